@@ -1,0 +1,1 @@
+"""Sub-commands of `humanoid-walk`; each module has `add_arguments(parser)` and `main(args)`."""

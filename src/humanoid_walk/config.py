@@ -1,0 +1,223 @@
+"""One configuration object per run, loadable from and saved to TOML.
+
+`RunConfig` holds every parameter of a run; `humanoid-walk run --config FILE.toml` loads it,
+command-line flags override it, and the effective configuration is saved as `DIR/config.toml`
+so that the same file repeats the run exactly.
+"""
+
+from __future__ import annotations
+
+import dataclasses
+import math
+import tomllib
+import types
+import typing
+from dataclasses import dataclass, field
+from pathlib import Path
+from typing import Any
+
+from .errors import UserError
+
+METHODS = ("pzcsa", "pzcsa-basic", "preview", "zpetc", "placo")
+
+
+@dataclass
+class PatternConfig:
+    """Pattern generator (the paper, Sec. III)."""
+
+    method: str = "pzcsa"
+    """pzcsa (advanced PZCSA, eq. 13), pzcsa-basic (eq. 9-10), preview (Kajita 2003), zpetc, placo."""
+    n_order: int = 320
+    """Forthcoming samples N_order (also the preview length of preview control)."""
+    poles: tuple[float, float] = (0.9, 0.9)
+    """The two free closed-loop poles (the third cancels the stable zero)."""
+    preview_qe: float = 1.0
+    preview_r: float = 1e-6
+    com_height_m: float | None = None
+    """CoM height of the LIPM; None takes the robot description's walking CoM height."""
+
+
+@dataclass
+class StabilizerConfig:
+    """Measured-ZMP / DCM feedback on the CoM reference (see `stabilizer`)."""
+
+    enabled: bool = True
+    dcm_gain: float = 2.0
+    """k_dcm: commanded ZMP offset per metre of DCM error (dimensionless, > 1 for convergence)."""
+    zmp_gain: float = 0.0
+    """Correction from the measured ZMP error (admittance), metres per metre per second."""
+    max_offset_m: float = 0.05
+    """Largest CoM-reference correction, metres."""
+
+
+@dataclass
+class SimConfig:
+    timestep_s: float = 0.002
+    control_dt_s: float = 0.005
+    duration_s: float | None = None
+    """None: the plan's duration plus `settle_s`."""
+    settle_s: float = 1.0
+
+
+@dataclass
+class ModelErrorConfig:
+    """Deliberate model error for robustness studies (1.0 = exact)."""
+
+    com_height_scale: float = 1.0
+    mass_scale: float = 1.0
+
+
+@dataclass
+class PushConfig:
+    """A horizontal impulse on the trunk (the `push` scenario)."""
+
+    force_n: float = 0.0
+    duration_s: float = 0.1
+    time_s: float = 0.0
+    direction: str = "forward"
+
+
+@dataclass
+class OutputConfig:
+    rrd: bool = True
+    video: bool = False
+
+
+@dataclass
+class RunConfig:
+    robot: str = "talos"
+    scenario: str = "forward"
+    pattern: PatternConfig = field(default_factory=PatternConfig)
+    stabilizer: StabilizerConfig = field(default_factory=StabilizerConfig)
+    sim: SimConfig = field(default_factory=SimConfig)
+    model_error: ModelErrorConfig = field(default_factory=ModelErrorConfig)
+    push: PushConfig = field(default_factory=PushConfig)
+    output: OutputConfig = field(default_factory=OutputConfig)
+
+    def validate(self) -> None:
+        """Raise UserError naming the first impossible value."""
+        p = self.pattern
+        if p.method not in METHODS:
+            raise UserError(f"unknown method {p.method!r} (choose from {', '.join(METHODS)})")
+        if p.n_order < 1:
+            raise UserError(f"n_order must be >= 1, got {p.n_order}")
+        for pole in p.poles:
+            if not math.isfinite(pole) or abs(pole) >= 1.0:
+                raise UserError(f"pole {pole} is not strictly inside the unit circle")
+        if p.com_height_m is not None and not (p.com_height_m > 0 and math.isfinite(p.com_height_m)):
+            raise UserError(f"com_height_m must be > 0, got {p.com_height_m}")
+        for name in ("preview_qe", "preview_r"):
+            v = getattr(p, name)
+            if not (v > 0 and math.isfinite(v)):
+                raise UserError(f"{name} must be > 0, got {v}")
+        s = self.sim
+        for name in ("timestep_s", "control_dt_s"):
+            v = getattr(s, name)
+            if not (v > 0 and math.isfinite(v)):
+                raise UserError(f"sim.{name} must be > 0, got {v}")
+        ratio = s.control_dt_s / s.timestep_s
+        if abs(ratio - round(ratio)) > 1e-9 or round(ratio) < 1:
+            raise UserError(
+                f"sim.control_dt_s {s.control_dt_s} must be a whole multiple of sim.timestep_s {s.timestep_s}"
+            )
+        if s.duration_s is not None and not (s.duration_s > 0 and math.isfinite(s.duration_s)):
+            raise UserError(f"duration must be > 0, got {s.duration_s}")
+        if not (s.settle_s >= 0 and math.isfinite(s.settle_s)):
+            raise UserError(f"sim.settle_s must be >= 0, got {s.settle_s}")
+        st = self.stabilizer
+        for name in ("dcm_gain", "zmp_gain", "max_offset_m"):
+            v = getattr(st, name)
+            if not (v >= 0 and math.isfinite(v)):
+                raise UserError(f"stabilizer.{name} must be >= 0, got {v}")
+        for name in ("com_height_scale", "mass_scale"):
+            v = getattr(self.model_error, name)
+            if not (v > 0 and math.isfinite(v)):
+                raise UserError(f"model_error.{name} must be > 0, got {v}")
+        pu = self.push
+        if pu.direction not in ("forward", "backward", "left", "right"):
+            raise UserError(f"push.direction {pu.direction!r} is not forward, backward, left or right")
+        for name in ("force_n", "duration_s", "time_s"):
+            v = getattr(pu, name)
+            if not math.isfinite(v) or v < 0:
+                raise UserError(f"push.{name} must be >= 0, got {v}")
+
+    # ---- TOML ---------------------------------------------------------------------------------
+    def to_dict(self) -> dict[str, Any]:
+        def clean(obj):
+            if dataclasses.is_dataclass(obj):
+                return {f.name: clean(getattr(obj, f.name)) for f in dataclasses.fields(obj)
+                        if getattr(obj, f.name) is not None}
+            if isinstance(obj, tuple):
+                return list(obj)
+            return obj
+
+        return clean(self)
+
+    def to_toml(self) -> str:
+        import tomli_w
+
+        return tomli_w.dumps(self.to_dict())
+
+    @classmethod
+    def from_dict(cls, data: dict[str, Any], where: str = "config") -> RunConfig:
+        return _build(cls, data, where)
+
+    @classmethod
+    def from_toml(cls, path: Path | str) -> RunConfig:
+        path = Path(path)
+        try:
+            data = tomllib.loads(path.read_text())
+        except FileNotFoundError:
+            raise UserError(f"config file not found: {str(path)!r}") from None
+        except (OSError, UnicodeDecodeError) as exc:
+            raise UserError(f"cannot read config file {str(path)!r}: {exc}") from None
+        except tomllib.TOMLDecodeError as exc:
+            raise UserError(f"config file {str(path)!r} is not valid TOML: {exc}") from None
+        return cls.from_dict(data, where=str(path))
+
+
+def _build(cls, data: Any, where: str):
+    if not isinstance(data, dict):
+        raise UserError(f"{where}: expected a table, got {data!r}")
+    hints = typing.get_type_hints(cls)
+    names = {f.name for f in dataclasses.fields(cls)}
+    unknown = sorted(set(data) - names)
+    if unknown:
+        raise UserError(f"{where}: unknown key {unknown[0]!r} (known: {', '.join(sorted(names))})")
+    kwargs = {}
+    for key, value in data.items():
+        kwargs[key] = _coerce(hints[key], value, f"{where}: {key}")
+    return cls(**kwargs)
+
+
+def _coerce(tp, value, where: str):
+    origin = typing.get_origin(tp)
+    if dataclasses.is_dataclass(tp):
+        return _build(tp, value, where)
+    if origin in (typing.Union, types.UnionType):
+        args = [a for a in typing.get_args(tp) if a is not type(None)]
+        return _coerce(args[0], value, where)
+    if origin is tuple:
+        args = typing.get_args(tp)
+        if not isinstance(value, (list, tuple)) or len(value) != len(args):
+            raise UserError(f"{where} must be a list of {len(args)} numbers, got {value!r}")
+        return tuple(_coerce(a, v, where) for a, v in zip(args, value))
+    if tp is bool:
+        if not isinstance(value, bool):
+            raise UserError(f"{where} must be true or false, got {value!r}")
+        return value
+    if tp is int:
+        if isinstance(value, bool) or not isinstance(value, int):
+            raise UserError(f"{where} must be an integer, got {value!r}")
+        return value
+    if tp is float:
+        if isinstance(value, bool) or not isinstance(value, (int, float)):
+            raise UserError(f"{where} must be a number, got {value!r}")
+        if not math.isfinite(value):
+            raise UserError(f"{where} must be finite, got {value!r}")
+        return float(value)
+    if tp is str:
+        if not isinstance(value, str):
+            raise UserError(f"{where} must be a string, got {value!r}")
+        return value
+    return value
