@@ -1,0 +1,165 @@
+"""Built-in scenarios: every file loads and fits the robot, key scenario numbers, errors, CLI."""
+
+from __future__ import annotations
+
+import math
+from types import SimpleNamespace
+
+import numpy as np
+import pytest
+
+from humanoid_walk import cli
+from humanoid_walk.errors import UserError
+from humanoid_walk.footsteps import (PlanTimeline, check_plan, plan_to_zmp, replace_steps_after)
+from humanoid_walk.robots import FootGeometry, WalkParams, robot_names
+from humanoid_walk.scenarios import list_scenarios, load_scenario
+
+TALOS = SimpleNamespace(
+    name="talos", foot=FootGeometry(0.205, 0.122),
+    walk=WalkParams(com_height_m=0.87, foot_spacing_m=0.17, step_height_m=0.05,
+                    single_support_s=0.7, double_support_s=0.1, step_length_max_m=0.3,
+                    step_width_min_m=0.12, step_width_max_m=0.4, step_yaw_max_rad=0.5))
+G1 = SimpleNamespace(
+    name="g1", foot=FootGeometry(0.17, 0.06),
+    walk=WalkParams(com_height_m=0.6, foot_spacing_m=0.2, step_height_m=0.04,
+                    single_support_s=0.6, double_support_s=0.1, step_length_max_m=0.2,
+                    step_width_min_m=0.12, step_width_max_m=0.35, step_yaw_max_rad=0.4))
+REQUIRED = {"stand", "forward", "backward", "lateral", "turn", "curve", "phase-times",
+            "step-positions", "sudden-change", "push"}
+DT = 0.005
+
+
+def test_every_builtin_scenario_loads_for_both_robots():
+    listed = dict(list_scenarios())
+    assert REQUIRED <= set(listed)
+    assert all(len(d) > 10 and "\n" not in d for d in listed.values())
+    for robot in (TALOS, G1):
+        for name in listed:
+            sc = load_scenario(name, robot)
+            check_plan(sc.plan, robot.walk, robot.foot)
+            check_plan(sc.final_plan, robot.walk, robot.foot)
+            assert sc.name == name and sc.duration_hint_s == pytest.approx(sc.final_plan.duration_s)
+
+
+def test_forward_is_the_papers_walk_on_talos():
+    sc = load_scenario("forward", TALOS)
+    steps = sc.plan.steps
+    assert len(steps) == 16 and sc.replans == () and sc.push is None
+    assert {(s.single_support_s, s.double_support_s) for s in steps} == {(0.7, 0.1)}
+    xs = [s.pose.x_m for s in steps]
+    np.testing.assert_allclose(np.diff(xs)[:-1], 0.2)  # each foot lands 0.2 m past the other
+    assert sc.final_plan.distance_m() == pytest.approx(3.0)
+    g1 = load_scenario("forward", G1)
+    assert g1.final_plan.distance_m() == pytest.approx(15 * 0.12)
+    assert g1.plan.steps[0].single_support_s == 0.6  # G1 durations from its description
+
+
+def test_turn_and_curve_scenarios():
+    for robot in (TALOS, G1):
+        left, right = load_scenario("turn", robot).plan.final_feet
+        assert left.yaw_rad == pytest.approx(math.pi / 2) and right.yaw_rad == pytest.approx(math.pi / 2)
+    cv = load_scenario("curve", TALOS).plan
+    for st in cv.steps:
+        r = math.hypot(st.pose.x_m, st.pose.y_m - 1.0)
+        assert r == pytest.approx(1.0 - 0.085 if st.side == "left" else 1.0 + 0.085)
+
+
+def test_phase_times_and_step_positions_vary_within_reach():
+    pt = load_scenario("phase-times", TALOS).plan
+    ss = [s.single_support_s for s in pt.steps]
+    ds = [s.double_support_s for s in pt.steps]
+    assert ds[:3] == [0.1, 0.5, 0.1] and ss[:2] == [0.9, 1.8] and min(ss) == 0.5
+    sp = load_scenario("step-positions", TALOS).plan
+    rel = [st.pose.relative_to(sp.support_pose(i)) for i, st in enumerate(sp.steps)]
+    lengths = [r.x_m for r in rel]
+    widths = [abs(r.y_m) for r in rel]
+    assert max(lengths) == pytest.approx(0.25) and min(lengths) == pytest.approx(0.0)
+    assert max(widths) - min(widths) > 0.07 and max(widths) < TALOS.walk.step_width_max_m
+
+
+def test_sudden_change_replans_at_3_4_s_and_keeps_the_past():
+    for robot in (TALOS, G1):
+        sc = load_scenario("sudden-change", robot)
+        (t, new), = sc.replans
+        assert t == 3.4 and len(new) > 5
+        re = replace_steps_after(sc.plan, t, new, DT)
+        assert re == sc.final_plan and re.steps[:3] == sc.plan.steps[:3]
+        k = int(round(t / DT))
+        a, b = plan_to_zmp(sc.plan, robot.foot, DT), plan_to_zmp(re, robot.foot, DT)
+        np.testing.assert_array_equal(a.zmp_xy_m[:k + 1], b.zmp_xy_m[:k + 1])
+        # the path moves left: the final feet are further left than the initial plan's
+        assert re.final_feet[1].y_m > sc.plan.final_feet[1].y_m + 0.1
+
+
+def test_push_falls_in_single_support():
+    for robot in (TALOS, G1):
+        sc = load_scenario("push", robot)
+        tl = PlanTimeline(sc.plan, DT)
+        for t in (sc.push.time_s, sc.push.time_s + sc.push.duration_s):
+            assert tl.at(t).kind == "single" and tl.at(t).support_side == "left"
+        assert sc.push.direction == "left" and sc.push.force_n > 0
+
+
+def test_unknown_and_user_scenarios(tmp_path):
+    with pytest.raises(UserError, match=r"unknown scenario 'fly' \(choose from .*forward.*sudden-change"):
+        load_scenario("fly", TALOS)
+    with pytest.raises(UserError, match="scenario file not found"):
+        load_scenario(tmp_path / "none.toml", TALOS)
+    p = tmp_path / "mine.toml"
+    p.write_text('description = "mine"\n[generator]\nkind = "straight"\nn_steps = 4\nstep_length_m = 0.25\n'
+                 '[robot.g1.generator]\nstep_length_m = 0.1\n')
+    assert load_scenario(p, TALOS).plan.steps[0].pose.x_m == pytest.approx(0.25)
+    assert load_scenario(p, G1).plan.steps[0].pose.x_m == pytest.approx(0.1)
+    p.write_text('[generator]\nkind = "straight"\nn_steps = 4\nstep_length_m = 0.25\n')
+    with pytest.raises(UserError, match=r"mine.toml: step 0 \(left foot\): step length 0.25 m .* 0.2"):
+        load_scenario(p, G1)  # Talos numbers out of G1's reach: rejected before anything runs
+    p.write_text('[generator]\nkind = "straight"\nn_steps = 8\nstep_length_m = 0.2\n'
+                 '[[replan]]\nt_s = 3.4\nsteps = [{ side = "right", x_m = 1.2, y_m = -0.085 }]\n')
+    with pytest.raises(UserError, match=r"replan\[0\] \(t_s 3.4\): step 3 \(right foot\): step length 0.6"):
+        load_scenario(p, TALOS)
+    p.write_text('[generator]\nkind = "straight"\nn_steps = 8\nstep_length_m = 0.2\n'
+                 '[push]\nforce_n = 50\nduration_s = 0.1\ntime_s = 2\ndirection = "up"\n')
+    with pytest.raises(UserError, match="push.direction must be one of"):
+        load_scenario(p, TALOS)
+    p.write_text('[generator]\nkind = "straight"\nn_steps = 8\nstep_length_m = 0.2\n'
+                 '[push]\nforce_n = 50\nduration_s = 0.1\ntime_s = 2\n')
+    with pytest.raises(UserError, match="push: missing key 'direction'"):
+        load_scenario(p, TALOS)
+    p.write_text('[generator]\nkind = "stand"\nduration_s = 2\n[robot.taloss]\nend_hold_s = 1\n')
+    with pytest.raises(UserError, match=r"\[robot.taloss\]: unknown robot"):
+        load_scenario(p, TALOS)
+    p.write_text('flavour = 1\n[generator]\nkind = "stand"\nduration_s = 2\n')
+    with pytest.raises(UserError, match="unknown key 'flavour'"):
+        load_scenario(p, TALOS)
+
+
+HAVE_ROBOTS = {"talos", "g1"} <= set(robot_names())
+
+
+@pytest.mark.skipif(not HAVE_ROBOTS, reason="robot descriptions not written yet")
+def test_scenarios_command_lists_steps_and_durations(capsys):
+    assert cli.main(["scenarios", "--robot", "talos"]) == 0
+    out = capsys.readouterr().out.splitlines()
+    assert out[0].split()[:3] == ["scenario", "steps", "duration_s"]
+    rows = {line.split()[0]: line.split() for line in out[1:]}
+    assert REQUIRED <= set(rows)
+    assert rows["forward"][1:3] == ["16", "14.9"]  # 1 + 16 * 0.8 + 0.1 + 1
+    assert rows["stand"][1:3] == ["0", "5.0"]
+    assert "replans at 3.4 s" in " ".join(rows["sudden-change"])
+    assert cli.main(["scenarios", "--robot", "nobody"]) == 2
+
+
+@pytest.mark.skipif(not HAVE_ROBOTS, reason="robot descriptions not written yet")
+def test_builtin_scenarios_fit_the_real_robot_descriptions():
+    from humanoid_walk.robots import load_robot
+
+    for name in ("talos", "g1"):
+        robot = load_robot(name)
+        for sc_name, _ in list_scenarios():
+            sc = load_scenario(sc_name, robot)  # checked against the description's limits
+            assert sc.final_plan.duration_s > 0
+            # the plan starts from the robot's nominal stance
+            left, right = sc.plan.left_start, sc.plan.right_start
+            assert left.y_m - right.y_m == pytest.approx(robot.walk.foot_spacing_m)
+        turn = load_scenario("turn", robot).plan
+        assert turn.final_feet[0].yaw_rad == pytest.approx(math.pi / 2)

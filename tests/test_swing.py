@@ -1,0 +1,117 @@
+"""Swing-foot trajectories: rest at both ends, apex height, exact landing, shortest yaw."""
+
+from __future__ import annotations
+
+import math
+
+import numpy as np
+import pytest
+
+from humanoid_walk.errors import UserError
+from humanoid_walk.footsteps import PlanTimeline, Pose2D, straight, turn
+from humanoid_walk.robots import WalkParams
+from humanoid_walk.swing import FootPose, SwingTrajectory, swing_for_step
+
+WALK = WalkParams(com_height_m=0.87, foot_spacing_m=0.17, step_height_m=0.05,
+                  single_support_s=0.7, double_support_s=0.1, step_length_max_m=0.3,
+                  step_width_min_m=0.12, step_width_max_m=0.4, step_yaw_max_rad=0.5)
+
+
+def _fd(tr, t, h=1e-6):
+    """Central finite differences of position and yaw."""
+    (p1, _, y1, _), (p0, _, y0, _) = tr.sample(t + h), tr.sample(t - h)
+    return (p1 - p0) / (2 * h), (y1 - y0) / (2 * h)
+
+
+def test_rest_at_lift_off_and_touch_down_and_exact_landing():
+    start, end = FootPose(-0.2, 0.085, 0.0, 0.1), FootPose(0.2, 0.11, 0.0, 0.3)
+    tr = SwingTrajectory(start, end, 1.1, 1.8, 0.05)
+    for t in (1.1, 1.8):
+        _, vel, _, yaw_rate = tr.sample(t)
+        assert np.all(vel == 0.0) and yaw_rate == 0.0
+    # velocity vanishes quadratically (zero acceleration): |v| ~ 30 u^2 / T * distance
+    eps = 1e-3
+    for t in (1.1 + eps, 1.8 - eps):
+        _, vel, _, yaw_rate = tr.sample(t)
+        assert np.linalg.norm(vel) < 1e-3 and abs(yaw_rate) < 1e-3
+    pos, vel, yaw, _ = tr.sample(1.8)
+    assert tuple(pos) == (0.2, 0.11, 0.0) and yaw == 0.3  # exact, not approximately
+    pos, _, yaw, _ = tr.sample(1.1)
+    assert tuple(pos) == (-0.2, 0.085, 0.0) and yaw == 0.1
+    assert tuple(tr.sample(5.0)[0]) == (0.2, 0.11, 0.0)  # clamped after touch-down
+    assert tuple(tr.sample(0.0)[0]) == (-0.2, 0.085, 0.0)
+
+
+def test_apex_height_and_velocity_consistency():
+    tr = SwingTrajectory((0.0, 0.0, 0.0, 0.0), (0.4, 0.0, 0.0, 0.0), 0.0, 0.7, 0.05)
+    pos, vel, _, _ = tr.sample(0.35)
+    assert pos[2] == pytest.approx(0.05, abs=1e-15) and pos[0] == pytest.approx(0.2)
+    assert vel[2] == pytest.approx(0.0, abs=1e-12)
+    # peak forward speed of minimum jerk: 1.875 * distance / T
+    assert vel[0] == pytest.approx(1.875 * 0.4 / 0.7)
+    ts = np.linspace(0.0, 0.7, 7001)
+    z = np.array([tr.sample(t)[0][2] for t in ts])
+    assert z.max() == pytest.approx(0.05, abs=1e-12) and z.min() >= 0.0
+    for t in (0.05, 0.2, 0.5, 0.66):
+        dp, _ = _fd(tr, t)
+        np.testing.assert_allclose(tr.sample(t)[1], dp, atol=1e-6)
+
+
+@pytest.mark.parametrize("z0, z1", [(0.0, 0.1), (0.15, 0.0), (0.0, 0.2)])
+def test_apex_above_the_higher_end_for_steps_up_and_down(z0, z1):
+    tr = SwingTrajectory((0, 0, z0, 0), (0.3, 0, z1, 0), 0.0, 1.0, 0.05)
+    ts = np.linspace(0.0, 1.0, 10001)
+    z = np.array([tr.sample(t)[0][2] for t in ts])
+    assert z.max() == pytest.approx(max(z0, z1) + 0.05, abs=1e-9)
+    assert z.min() >= min(z0, z1) - 1e-12  # no dip below the lower sole
+    assert tr.sample(1.0)[0][2] == z1
+
+
+def test_yaw_along_the_shortest_angle():
+    tr = SwingTrajectory((0, 0, 0, 3.0), (0.1, 0, 0, -3.0), 0.0, 1.0, 0.05)
+    _, _, yaw_mid, rate_mid = tr.sample(0.5)
+    assert yaw_mid == pytest.approx(3.0 + (2 * math.pi - 6.0) / 2)  # through pi, not through 0
+    assert rate_mid > 0
+    yaw_end = tr.sample(1.0)[2]
+    assert math.remainder(yaw_end - (-3.0), 2 * math.pi) == pytest.approx(0.0, abs=1e-12)
+    for t in (0.1, 0.5, 0.9):
+        _, dyaw = _fd(tr, t)
+        assert tr.sample(t)[3] == pytest.approx(dyaw, rel=1e-6)
+    plain = SwingTrajectory((0, 0, 0, 0.2), (0.1, 0, 0, -0.3), 0.0, 1.0, 0.05)
+    assert plain.sample(1.0)[2] == -0.3
+
+
+def test_swing_for_step_follows_the_plan_and_bad_inputs():
+    plan = turn(math.pi / 2, WALK)
+    tl = PlanTimeline(plan, 0.005)
+    tr = swing_for_step(tl, 3, 0.05)
+    left, right = plan.feet_before(3)
+    assert plan.steps[3].side == "right"
+    assert (tr.t_start_s, tr.t_end_s) == pytest.approx((1.0 + 3 * 0.8 + 0.1, 1.0 + 4 * 0.8))
+    assert tuple(tr.sample(tr.t_start_s)[0]) == (right.x_m, right.y_m, 0.0)
+    end = plan.steps[3].pose
+    pos, _, yaw, _ = tr.sample(tr.t_end_s)
+    assert tuple(pos) == (end.x_m, end.y_m, 0.0) and yaw == end.yaw_rad
+    with pytest.raises(UserError, match="out of range"):
+        swing_for_step(tl, 8, 0.05)
+    with pytest.raises(UserError, match="t_start < t_end"):
+        SwingTrajectory((0, 0, 0, 0), (1, 0, 0, 0), 1.0, 1.0, 0.05)
+    with pytest.raises(UserError, match="height_m must be >= 0"):
+        SwingTrajectory((0, 0, 0, 0), (1, 0, 0, 0), 0.0, 1.0, -0.01)
+    with pytest.raises(UserError, match="4 finite numbers"):
+        SwingTrajectory((0, 0, math.nan, 0), (1, 0, 0, 0), 0.0, 1.0, 0.05)
+    st = SwingTrajectory(Pose2D(0.1, 0.2, 0.3), Pose2D(0.4, 0.2, 0.3), 0.0, 1.0, 0.05)
+    assert st.start == FootPose(0.1, 0.2, 0.0, 0.3)
+
+
+def test_straight_swing_clears_the_floor_only_in_single_support():
+    plan = straight(4, 0.2, WALK)
+    tl = PlanTimeline(plan, 0.005)
+    trs = [swing_for_step(tl, i, 0.05) for i in range(4)]
+    for k in range(tl.n_samples):
+        ph = tl.sample(k)
+        if ph.kind == "single":
+            z = trs[ph.step_index].sample(tl.t_s[k])[0][2]
+            assert 0.0 <= z <= 0.05 + 1e-12
+    # step 1 (right foot) travels from behind to 0.2 m ahead of the left foot
+    assert trs[1].start.x_m == 0.0 and trs[1].end.x_m == pytest.approx(0.4)
