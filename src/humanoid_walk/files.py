@@ -27,6 +27,9 @@ def atomic_dir(out: Path | str, overwrite: bool = True) -> Iterator[Path]:
     try:
         parent.mkdir(parents=True, exist_ok=True)
         tmp = Path(tempfile.mkdtemp(prefix=f".{out.name}.tmp-", dir=parent))
+        umask = os.umask(0)
+        os.umask(umask)
+        tmp.chmod(0o777 & ~umask)  # mkdtemp makes 0700; a run folder gets the usual permissions
     except OSError as exc:
         raise UserError(f"cannot write output folder {str(out)!r}: {exc.strerror or exc}") from None
     try:

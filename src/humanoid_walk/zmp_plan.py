@@ -70,8 +70,15 @@ def desired_zmp(points_xy_m, hold_s, transfer_s, dt_s: float, single_support=Non
     knots_t = np.empty(2 * n)
     knots_t[0::2], knots_t[1::2] = hold_start, hold_end
     knots_p = np.repeat(pts, 2, axis=0)
-    # Zero-length transfers make repeated knot times: np.interp takes the right-hand value there.
-    zmp = np.column_stack([np.interp(t, knots_t, knots_p[:, j]) for j in range(2)])
+    # Interpolate on the integer sample grid, with knots that lie on a sample (to rounding of the
+    # durations) snapped onto it: a sample at a zero-length transfer (repeated knots, where np.interp
+    # takes the right-hand value) then always gets the new point, as its segment index below says,
+    # instead of depending on whether k * dt rounds below or above the cumulative sum.
+    knots_k = knots_t / dt_s
+    snapped = np.round(knots_k)
+    knots_k = np.where(np.abs(knots_k - snapped) < 1e-6, snapped, knots_k)
+    samples = np.arange(count, dtype=float)
+    zmp = np.column_stack([np.interp(samples, knots_k, knots_p[:, j]) for j in range(2)])
     # Segment of each sample, decided on the integer sample grid (robust to rounding of k * dt).
     k_edges = np.round(edges / dt_s)
     idx = np.searchsorted(k_edges, np.arange(count), side="right") - 1
