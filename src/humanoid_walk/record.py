@@ -1,0 +1,825 @@
+"""Rerun recording (.rrd) of a finished run, sent in columns (one `send_columns` call per entity).
+
+The walking loop buffers a `RunLog` and calls `write_recording` once at the end (or hands it to a
+`RecordingProcess` started with the run, which hides the cost of `import rerun`). Layout:
+
+- `world/robot/<body>`: a Transform3D per tick (world pose from `mj_kinematics` on the logged qpos);
+  its visual geoms are static children `world/robot/<body>/<geom>` (Mesh3D, Boxes3D, Ellipsoids3D,
+  Capsules3D, Cylinders3D) in the body frame, logged once.
+- `world/ground`, `world/footsteps/{left,right}` (static), `world/support_polygon`,
+  `world/zmp/{desired,reference,measured}/{point,trail}`, `world/com/...`, `world/forces/{left,right}`.
+- `plots/<plot>/<series>`: Scalars on the `sim_time` timeline (a duration, seconds), styled once with
+  SeriesLines; events as SeriesPoints in `plots/forces/events/<kind>` and a TextLog at `events`.
+- Metadata as a recording property (`__properties/metadata`, AnyValues) and a static TextDocument
+  at `metadata`; the default blueprint is stored in the file.
+"""
+
+from __future__ import annotations
+
+import importlib
+import json
+import math
+import os
+import sys
+import warnings
+from collections.abc import Mapping, Sequence
+from dataclasses import dataclass, field
+from pathlib import Path
+from types import ModuleType
+from typing import TYPE_CHECKING
+
+import mujoco
+import numpy as np
+
+if TYPE_CHECKING:
+    import rerun as rr
+    import rerun.blueprint as rrb
+else:
+
+    class _LazyModule:
+        """Imports a module on first attribute access: `import rerun` costs about 0.3 s, which a
+        run that only builds a RunLog (e.g. with --no-rrd) should not pay."""
+
+        def __init__(self, name: str) -> None:
+            self._name = name
+            self._module: ModuleType | None = None
+
+        def __getattr__(self, attr: str):
+            if self._module is None:
+                self._module = importlib.import_module(self._name)
+            return getattr(self._module, attr)
+
+    rr = _LazyModule("rerun")
+    rrb = _LazyModule("rerun.blueprint")
+
+TIMELINE = "sim_time"
+FORCE_SCALE_M_PER_N = 1e-3
+"""Length of a contact-force arrow: 1 mm per newton (Talos standing: about 0.9 m in total)."""
+SPAWN_PORT = 9876
+TRAIL_WINDOW_S = 0.5
+TRAIL_POINTS = 16
+Z_LIFT_M = 0.002
+"""Height above the ground at which ground-plane markings are drawn, so the floor does not hide them."""
+
+SUPPORT_CODES = {"none": 0.0, "left": 1.0, "right": 2.0, "double": 3.0}
+
+_GREEN = (0, 158, 115)
+_ORANGE = (230, 159, 0)
+_RED = (213, 30, 60)
+_BLUE = (0, 114, 178)
+_PURPLE = (150, 80, 190)
+_GREY = (90, 90, 90)
+_BLACK = (30, 30, 30)
+_SIDE_COLOR = {"left": _BLUE, "right": _PURPLE}
+_SIDE_COLOR_REPLANNED = {"left": (86, 180, 233), "right": (220, 150, 240)}
+
+# plot name -> [(series column, legend name, colour)]
+_PLOTS: dict[str, list[tuple[str, str, tuple[int, int, int]]]] = {
+    "zmp_x": [("zmp_desired_x", "desired", _GREEN), ("zmp_ref_x", "reference", _ORANGE),
+              ("zmp_measured_x", "measured", _RED)],
+    "zmp_y": [("zmp_desired_y", "desired", _GREEN), ("zmp_ref_y", "reference", _ORANGE),
+              ("zmp_measured_y", "measured", _RED)],
+    "com_x": [("com_ref_x", "reference", _ORANGE), ("com_x", "simulated", _BLUE)],
+    "com_y": [("com_ref_y", "reference", _ORANGE), ("com_y", "simulated", _BLUE)],
+    "com_z": [("com_ref_z", "reference", _ORANGE), ("com_z", "simulated", _BLUE)],
+    "forces": [("fz_left", "fz left", _SIDE_COLOR["left"]), ("fz_right", "fz right", _SIDE_COLOR["right"])],
+    "margin": [("zmp_margin_m", "ZMP margin", _GREEN)],
+    "error": [("zmp_error_m", "ZMP tracking error", _RED)],
+}
+_EVENT_MARKERS = {"liftoff": "Up", "touchdown": "Down", "replan": "Diamond", "fall": "Cross"}
+_EVENT_LEVELS = {"liftoff": "INFO", "touchdown": "INFO", "replan": "WARN", "fall": "ERROR"}
+_EVENT_COLORS = {"liftoff": (0, 150, 0), "touchdown": (0, 90, 200), "replan": (230, 120, 0),
+                 "fall": (220, 0, 0)}
+_ZMP_KINDS = [("desired", "zmp_desired", _GREEN), ("reference", "zmp_ref", _ORANGE),
+              ("measured", "zmp_measured", _RED)]
+
+
+@dataclass
+class FootstepMark:
+    """A planned footstep: sole centre (m), yaw (rad), sole size (m), landing time (s)."""
+
+    side: str  # 'left' | 'right'
+    x_m: float
+    y_m: float
+    yaw_rad: float
+    length_m: float
+    width_m: float
+    t_land_s: float
+    replanned: bool = False
+
+
+@dataclass
+class RunLog:
+    """Everything a run buffers for the recording; T control ticks.
+
+    t_s: (T,) simulated time of each tick, s. qpos: (T, nq) MuJoCo qpos per tick.
+    series: timeseries columns (names as in timeseries.parquet), each (T,); any may be missing.
+    support_polygons: per tick an (M_i, 2) array of ground-plane vertices, m (M_i may be 0).
+    events: (t_s, kind, text) with kind in liftoff, touchdown, replan, fall.
+    """
+
+    t_s: np.ndarray
+    qpos: np.ndarray
+    series: dict[str, np.ndarray] = field(default_factory=dict)
+    footsteps: list[FootstepMark] = field(default_factory=list)
+    support_polygons: list[np.ndarray] = field(default_factory=list)
+    events: list[tuple[float, str, str]] = field(default_factory=list)
+    metadata: dict[str, object] = field(default_factory=dict)
+
+
+# ----------------------------------------------------------------------------------------------
+# model geometry
+
+
+def visual_geom_ids(model: mujoco.MjModel) -> list[int]:
+    """Geoms to draw: the robot's visual-only geoms (contype = conaffinity = 0) when it has any,
+    otherwise every geom of a non-world body; fully transparent geoms are left out."""
+    robot = np.flatnonzero(model.geom_bodyid > 0)
+    visual_only = robot[(model.geom_contype[robot] == 0) & (model.geom_conaffinity[robot] == 0)]
+    ids = visual_only if len(visual_only) else robot
+    return [int(g) for g in ids if _geom_rgba(model, int(g))[3] > 0]
+
+
+def root_body_id(model: mujoco.MjModel) -> int:
+    """The body carrying the free joint (the floating base), else body 1."""
+    free = np.flatnonzero(model.jnt_type == mujoco.mjtJoint.mjJNT_FREE)
+    if len(free):
+        return int(model.jnt_bodyid[free[0]])
+    return 1 if model.nbody > 1 else 0
+
+
+def _path_part(name: str) -> str:
+    """An entity path part: characters other than letters, digits, `_`, `-` and `.` become `_`."""
+    return "".join(c if c.isascii() and (c.isalnum() or c in "_-.") else "_" for c in name) or "_"
+
+
+def body_entity_names(model: mujoco.MjModel) -> list[str]:
+    """One entity path part per body (its name, or `body_<i>` when unnamed or duplicated)."""
+    names: list[str] = []
+    seen: set[str] = set()
+    for b in range(model.nbody):
+        name = _path_part(mujoco.mj_id2name(model, mujoco.mjtObj.mjOBJ_BODY, b) or f"body_{b}")
+        if name in seen:
+            name = f"{name}_{b}"
+        seen.add(name)
+        names.append(name)
+    return names
+
+
+def _geom_rgba(model: mujoco.MjModel, g: int) -> np.ndarray:
+    rgba = np.array(model.geom_rgba[g], dtype=float)
+    mat = int(model.geom_matid[g])
+    if mat >= 0 and np.allclose(rgba, [0.5, 0.5, 0.5, 1.0]):
+        rgba = np.array(model.mat_rgba[mat], dtype=float)
+    return rgba
+
+
+def _rgba8(rgba: np.ndarray) -> list[int]:
+    return [int(round(255 * min(max(c, 0.0), 1.0))) for c in rgba]
+
+
+def _quat_xyzw(wxyz: np.ndarray) -> np.ndarray:
+    """MuJoCo quaternions are w, x, y, z; Rerun wants x, y, z, w."""
+    return np.asarray(wxyz)[..., [1, 2, 3, 0]]
+
+
+def _rotation(quat_wxyz: np.ndarray) -> np.ndarray:
+    mat = np.zeros(9)
+    mujoco.mju_quat2Mat(mat, np.asarray(quat_wxyz, dtype=float))
+    return mat.reshape(3, 3)
+
+
+def mesh_in_body_frame(model: mujoco.MjModel, g: int) -> tuple[np.ndarray, np.ndarray]:
+    """Vertices (V, 3) of mesh geom `g` expressed in its body's frame, m, and triangles (F, 3)."""
+    mid = int(model.geom_dataid[g])
+    v0, nv = int(model.mesh_vertadr[mid]), int(model.mesh_vertnum[mid])
+    f0, nf = int(model.mesh_faceadr[mid]), int(model.mesh_facenum[mid])
+    verts = np.asarray(model.mesh_vert[v0:v0 + nv], dtype=float)
+    faces = np.asarray(model.mesh_face[f0:f0 + nf], dtype=np.uint32)
+    verts = verts @ _rotation(model.geom_quat[g]).T + model.geom_pos[g]
+    return verts, faces
+
+
+def _vertex_normals(verts: np.ndarray, faces: np.ndarray) -> np.ndarray:
+    """Area-weighted vertex normals (unit; zero where a vertex has no face)."""
+    idx = faces.astype(np.int64)
+    tri = verts[idx]
+    fn = np.cross(tri[:, 1] - tri[:, 0], tri[:, 2] - tri[:, 0])  # length = twice the area
+    corners = idx.ravel()
+    normals = np.stack([np.bincount(corners, weights=np.repeat(fn[:, c], 3), minlength=len(verts))
+                        for c in range(3)], axis=1)
+    norm = np.linalg.norm(normals, axis=1, keepdims=True)
+    return np.divide(normals, norm, out=np.zeros_like(normals), where=norm > 0)
+
+
+@dataclass
+class GeomShape:
+    """One drawn geom in its body's frame: a Rerun archetype name and its arguments (numpy only)."""
+
+    entity: str
+    archetype: str  # Mesh3D | Boxes3D | Ellipsoids3D | Capsules3D | Cylinders3D
+    fields: dict[str, object]
+
+
+@dataclass
+class RobotScene:
+    """What the recording needs from the model, without rerun and cheap to pickle: the drawn
+    geoms, the bodies that carry them (plus the floating base) and their entity paths."""
+
+    bodies: list[int]
+    body_entities: list[str]
+    root_entity: str | None
+    geoms: list[GeomShape]
+
+    @property
+    def root_index(self) -> int | None:
+        """Index of the floating base in `bodies`."""
+        if self.root_entity is None:
+            return None
+        return self.body_entities.index(self.root_entity)
+
+
+def _geom_shape(model: mujoco.MjModel, g: int, entity: str) -> GeomShape | None:
+    """Geom `g` in its body's frame; None for types not drawn (planes, height fields, ...)."""
+    kind = int(model.geom_type[g])
+    size = np.asarray(model.geom_size[g], dtype=float)
+    pos = np.asarray(model.geom_pos[g], dtype=float)
+    quat = _quat_xyzw(model.geom_quat[g])
+    color = _rgba8(_geom_rgba(model, g))
+    T = mujoco.mjtGeom
+    if kind == T.mjGEOM_MESH:
+        verts, faces = mesh_in_body_frame(model, g)
+        return GeomShape(entity, "Mesh3D", {"vertex_positions": verts.astype(np.float32), "triangle_indices": faces,
+                                            "albedo_factor": color})
+    if kind == T.mjGEOM_BOX:
+        fields = {"half_sizes": [size], "centers": [pos], "quaternions": [quat]}
+        archetype = "Boxes3D"
+    elif kind in (T.mjGEOM_SPHERE, T.mjGEOM_ELLIPSOID):
+        half = np.full(3, size[0]) if kind == T.mjGEOM_SPHERE else size
+        fields = {"half_sizes": [half], "centers": [pos], "quaternions": [quat]}
+        archetype = "Ellipsoids3D"
+    elif kind == T.mjGEOM_CAPSULE:
+        # Rerun's capsule runs from its translation along +z; MuJoCo's is centred on the geom.
+        start = pos - _rotation(model.geom_quat[g])[:, 2] * size[1]
+        fields = {"lengths": [2 * size[1]], "radii": [size[0]], "translations": [start], "quaternions": [quat]}
+        archetype = "Capsules3D"
+    elif kind == T.mjGEOM_CYLINDER:
+        fields = {"lengths": [2 * size[1]], "radii": [size[0]], "centers": [pos], "quaternions": [quat]}
+        archetype = "Cylinders3D"
+    else:
+        return None
+    fields["colors"] = [color]
+    return GeomShape(entity, archetype, fields)
+
+
+def robot_scene(model: mujoco.MjModel) -> RobotScene:
+    """The drawn geoms of `model` (see `visual_geom_ids`) and the bodies to pose each tick."""
+    names = body_entity_names(model)
+    geoms = visual_geom_ids(model)
+    root = root_body_id(model)
+    bodies = sorted(b for b in {int(model.geom_bodyid[g]) for g in geoms} | {root} if b > 0)
+    shapes = []
+    for g in geoms:
+        gname = mujoco.mj_id2name(model, mujoco.mjtObj.mjOBJ_GEOM, g)
+        part = _path_part(gname) if gname else f"geom_{g}"
+        shape = _geom_shape(model, g, f"world/robot/{names[model.geom_bodyid[g]]}/{part}")
+        if shape is not None:
+            shapes.append(shape)
+    return RobotScene(bodies=bodies, body_entities=[f"world/robot/{names[b]}" for b in bodies],
+                      root_entity=f"world/robot/{names[root]}" if root > 0 else None, geoms=shapes)
+
+
+def body_poses(model: mujoco.MjModel, qpos: np.ndarray, bodies: Sequence[int]) -> tuple[np.ndarray, np.ndarray]:
+    """World positions (T, B, 3), m, and quaternions (T, B, 4) wxyz of `bodies` for each qpos row."""
+    data = mujoco.MjData(model)
+    ids = np.asarray(bodies, dtype=int)
+    pos = np.empty((len(qpos), len(ids), 3))
+    quat = np.empty((len(qpos), len(ids), 4))
+    for i, q in enumerate(qpos):
+        data.qpos[:] = q
+        mujoco.mj_kinematics(model, data)
+        pos[i] = data.xpos[ids]
+        quat[i] = data.xquat[ids]
+    return pos, quat
+
+
+# ----------------------------------------------------------------------------------------------
+# helpers for columns
+
+
+def _time(t_s: np.ndarray) -> rr.TimeColumn:
+    return rr.TimeColumn(TIMELINE, duration=np.asarray(t_s, dtype=float))
+
+
+def _finite_rows(a: np.ndarray) -> np.ndarray:
+    return np.isfinite(a.reshape(len(a), -1)).all(axis=1)
+
+
+def _xyz(series: Mapping[str, np.ndarray], prefix: str, z: float | str = Z_LIFT_M) -> np.ndarray | None:
+    """Stack `prefix_x`, `prefix_y` and a z (constant or the `prefix_z` column) into (T, 3)."""
+    if f"{prefix}_x" not in series or f"{prefix}_y" not in series:
+        return None
+    x = np.asarray(series[f"{prefix}_x"], dtype=float)
+    y = np.asarray(series[f"{prefix}_y"], dtype=float)
+    if isinstance(z, str):
+        if z not in series:
+            return None
+        zz = np.asarray(series[z], dtype=float)
+    else:
+        zz = np.full_like(x, z)
+    return np.stack([x, y, zz], axis=1)
+
+
+def _send_points(rec: rr.RecordingStream, path: str, t_s: np.ndarray, pos: np.ndarray,
+                 color: Sequence[int], radius: float) -> None:
+    """One point per tick; ticks with a non-finite position show nothing."""
+    ok = _finite_rows(pos)
+    columns = rr.Points3D.columns(positions=pos[ok].astype(np.float32)).partition(ok.astype(np.int32))
+    rec.send_columns(path, indexes=[_time(t_s)], columns=columns)
+    rec.log(path, rr.Points3D.from_fields(colors=[color], radii=[radius]), static=True)
+
+
+def _trail_indices(t_s: np.ndarray) -> np.ndarray:
+    """(T, K) tick indices of a trail of the last TRAIL_WINDOW_S seconds, newest first."""
+    dt = float(np.median(np.diff(t_s))) if len(t_s) > 1 else 1.0
+    stride = max(1, int(round(TRAIL_WINDOW_S / max(dt, 1e-9) / (TRAIL_POINTS - 1))))
+    idx = np.arange(len(t_s))[:, None] - stride * np.arange(TRAIL_POINTS)[None, :]
+    return np.clip(idx, 0, None)
+
+
+def _send_strips(rec: rr.RecordingStream, path: str, t_s: np.ndarray, strips: np.ndarray,
+                 color: Sequence[int], radius: float) -> None:
+    """One line strip per tick from (T, K, 3); ticks with a non-finite point show nothing."""
+    ok = _finite_rows(strips)
+    columns = rr.LineStrips3D.columns(strips=strips[ok].astype(np.float32)).partition(ok.astype(np.int32))
+    rec.send_columns(path, indexes=[_time(t_s)], columns=columns)
+    rec.log(path, rr.LineStrips3D.from_fields(colors=[color], radii=[radius]), static=True)
+
+
+def _closed_strip(poly: np.ndarray, z: float) -> np.ndarray:
+    poly = np.asarray(poly, dtype=float).reshape(-1, 2)
+    closed = np.vstack([poly, poly[:1]])
+    return np.column_stack([closed, np.full(len(closed), z)]).astype(np.float32)
+
+
+def _rectangle(step: FootstepMark, z: float) -> np.ndarray:
+    c, s = math.cos(step.yaw_rad), math.sin(step.yaw_rad)
+    hl, hw = step.length_m / 2, step.width_m / 2
+    local = np.array([[hl, hw], [-hl, hw], [-hl, -hw], [hl, -hw]])
+    world = local @ np.array([[c, s], [-s, c]]) + [step.x_m, step.y_m]
+    return _closed_strip(world, z)
+
+
+def _metadata_values(meta: Mapping[str, object], prefix: str = "") -> dict[str, object]:
+    """Flatten nested metadata to `a.b` keys with str/int/float/bool values (others as JSON text)."""
+    out: dict[str, object] = {}
+    for key, value in meta.items():
+        name = f"{prefix}{key}"
+        if isinstance(value, Mapping):
+            out.update(_metadata_values(value, prefix=f"{name}."))
+            continue
+        if isinstance(value, np.generic):
+            value = value.item()
+        if isinstance(value, (bool, int, float, str)):
+            out[name] = value
+        else:
+            out[name] = json.dumps(value, default=_json_default)
+    return out
+
+
+def _json_default(value: object) -> object:
+    if isinstance(value, np.ndarray):
+        return value.tolist()
+    if isinstance(value, np.generic):
+        return value.item()
+    return str(value)
+
+
+def has_display() -> bool:
+    """Whether a native viewer window can open here (always true outside Linux)."""
+    if not sys.platform.startswith("linux"):
+        return True
+    return bool(os.environ.get("DISPLAY") or os.environ.get("WAYLAND_DISPLAY") or os.environ.get("WAYLAND_SOCKET"))
+
+
+def viewer_url(address: str) -> str:
+    """A gRPC URL for `--connect ADDR`: `host:port` becomes `rerun+http://host:port/proxy`;
+    full `rerun://`, `rerun+http://` or `rerun+https://` URLs are kept; empty means the local default."""
+    address = address.strip()
+    if not address:
+        return "rerun+http://127.0.0.1:9876/proxy"
+    if address.startswith(("rerun://", "rerun+http://", "rerun+https://")):
+        return address
+    return f"rerun+http://{address}/proxy"
+
+
+# ----------------------------------------------------------------------------------------------
+# blueprint
+
+
+def default_blueprint(root_entity: str | None = None) -> rrb.Blueprint:
+    """3D view beside ZMP x, ZMP y, vertical forces and margin; CoM, error, support, events in tabs."""
+    eye = rrb.EyeControls3D(kind=rrb.Eye3DKind.Orbital, tracking_entity=root_entity) if root_entity else None
+    return rrb.Blueprint(
+        rrb.Horizontal(
+            rrb.Spatial3DView(name="3D", origin="world", eye_controls=eye, line_grid=rrb.LineGrid3D(visible=False)),
+            rrb.Vertical(
+                rrb.TimeSeriesView(name="ZMP x (m)", origin="plots/zmp_x"),
+                rrb.TimeSeriesView(name="ZMP y (m)", origin="plots/zmp_y"),
+                rrb.TimeSeriesView(name="Vertical force (N)", origin="plots/forces"),
+                rrb.TimeSeriesView(name="ZMP margin (m)", origin="plots/margin"),
+                rrb.Tabs(
+                    rrb.TimeSeriesView(name="CoM x (m)", origin="plots/com_x"),
+                    rrb.TimeSeriesView(name="CoM y (m)", origin="plots/com_y"),
+                    rrb.TimeSeriesView(name="ZMP error (m)", origin="plots/error"),
+                    rrb.TimeSeriesView(name="Support", origin="plots/support"),
+                    rrb.TextLogView(name="Events", origin="events"),
+                    rrb.TextDocumentView(name="Metadata", origin="metadata"),
+                ),
+                row_shares=[1, 1, 1, 1, 1],
+            ),
+            column_shares=[3, 2],
+        ),
+        rrb.BlueprintPanel(state="collapsed"),
+        rrb.SelectionPanel(state="collapsed"),
+        rrb.TimePanel(timeline=TIMELINE, state="expanded"),
+    )
+
+
+# ----------------------------------------------------------------------------------------------
+# the recording
+
+
+def _validate(model: mujoco.MjModel, log: RunLog) -> np.ndarray:
+    t_s = np.asarray(log.t_s, dtype=float).reshape(-1)
+    n = len(t_s)
+    if np.asarray(log.qpos).shape != (n, model.nq):
+        raise ValueError(f"RunLog.qpos has shape {np.asarray(log.qpos).shape}, expected ({n}, {model.nq})")
+    for name, col in log.series.items():
+        if len(col) != n:
+            raise ValueError(f"RunLog.series[{name!r}] has {len(col)} rows, expected {n}")
+    if log.support_polygons and len(log.support_polygons) != n:
+        raise ValueError(f"RunLog.support_polygons has {len(log.support_polygons)} entries, expected {n}")
+    if n and not np.all(np.diff(t_s) >= 0):
+        raise ValueError("RunLog.t_s is not non-decreasing")
+    return t_s
+
+
+def _log_robot(rec: rr.RecordingStream, scene: RobotScene, t_s: np.ndarray, pos: np.ndarray,
+               quat: np.ndarray) -> None:
+    """Static geoms, then one Transform3D column per body (pos (T, B, 3) m, quat (T, B, 4) wxyz)."""
+    solid = rr.components.FillMode.Solid
+    for shape in scene.geoms:
+        fields = dict(shape.fields)
+        if shape.archetype == "Mesh3D":
+            fields["vertex_normals"] = _vertex_normals(fields["vertex_positions"].astype(float),
+                                                       fields["triangle_indices"]).astype(np.float32)
+        else:
+            fields["fill_mode"] = solid
+        rec.log(shape.entity, getattr(rr, shape.archetype)(**fields), static=True)
+    tcol = _time(t_s)
+    for k, entity in enumerate(scene.body_entities):
+        rec.send_columns(entity, indexes=[tcol],
+                         columns=rr.Transform3D.columns(translation=pos[:, k].astype(np.float32),
+                                                        quaternion=_quat_xyzw(quat[:, k]).astype(np.float32)))
+
+
+def _log_ground(rec: rr.RecordingStream, log: RunLog, base_xy: np.ndarray) -> None:
+    """A grey floor quad 1 m beyond the base track and the footsteps."""
+    pts = np.vstack([np.asarray(base_xy, dtype=float).reshape(-1, 2), np.zeros((1, 2))]
+                    + [[[f.x_m, f.y_m]] for f in log.footsteps])
+    pts = pts[np.isfinite(pts).all(axis=1)]
+    (x0, y0), (x1, y1) = pts.min(axis=0) - 1.0, pts.max(axis=0) + 1.0
+    quad = np.array([[x0, y0, 0], [x1, y0, 0], [x1, y1, 0], [x0, y1, 0]], dtype=np.float32)
+    rec.log("world/ground", rr.Mesh3D(vertex_positions=quad, triangle_indices=[[0, 1, 2], [0, 2, 3]],
+                                      vertex_normals=[[0, 0, 1]] * 4, albedo_factor=[200, 200, 195, 255]),
+            static=True)
+
+
+def _log_footsteps(rec: rr.RecordingStream, steps: Sequence[FootstepMark]) -> None:
+    for side in ("left", "right"):
+        mine = [s for s in steps if s.side == side]
+        if not mine:
+            continue
+        rec.log(f"world/footsteps/{side}", rr.LineStrips3D(
+            [_rectangle(s, Z_LIFT_M) for s in mine],
+            colors=[_SIDE_COLOR_REPLANNED[side] if s.replanned else _SIDE_COLOR[side] for s in mine],
+            radii=[0.006 if s.replanned else 0.004 for s in mine],
+            labels=[f"{side[0].upper()}{i}{' replanned' if s.replanned else ''} t={s.t_land_s:.2f}s"
+                    for i, s in enumerate(mine)],
+            show_labels=False), static=True)
+
+
+def _padded_polygons(polys: Sequence[np.ndarray]) -> tuple[np.ndarray, np.ndarray]:
+    """Closed polygons as one (T, K, 2) array, each padded by repeating its first vertex (which
+    draws the same strip), and the vertex counts (T,)."""
+    counts = np.array([len(p) for p in polys], dtype=int)
+    k = int(counts.max()) + 1 if len(counts) else 1
+    out = np.zeros((len(polys), k, 2))
+    for i, p in enumerate(polys):
+        if len(p):
+            out[i, :len(p)] = p
+            out[i, len(p):] = p[0]
+    return out, counts
+
+
+def _log_support_polygons(rec: rr.RecordingStream, t_s: np.ndarray, polys: Sequence[np.ndarray]) -> None:
+    """Log the polygon only on the ticks where it changes (latest-at shows it in between)."""
+    closed, counts = _padded_polygons([np.asarray(p, dtype=float).reshape(-1, 2) for p in polys])
+    changed = np.ones(len(closed), dtype=bool)
+    changed[1:] = (counts[1:] != counts[:-1]) | np.any(closed[1:] != closed[:-1], axis=(1, 2))
+    rows = np.flatnonzero(changed)
+    shown = (counts[rows] > 0) & np.isfinite(closed[rows]).all(axis=(1, 2))
+    strips = np.concatenate([closed[rows[shown]], np.full((*closed[rows[shown]].shape[:2], 1), Z_LIFT_M)], axis=2)
+    columns = rr.LineStrips3D.columns(strips=strips.astype(np.float32)).partition(shown.astype(np.int32))
+    rec.send_columns("world/support_polygon", indexes=[_time(t_s[rows])], columns=columns)
+    rec.log("world/support_polygon", rr.LineStrips3D.from_fields(colors=[_BLACK], radii=[0.003]), static=True)
+
+
+def _log_scene_series(rec: rr.RecordingStream, t_s: np.ndarray, series: Mapping[str, np.ndarray]) -> None:
+    for name, prefix, color in _ZMP_KINDS:
+        pos = _xyz(series, prefix, z=2 * Z_LIFT_M)
+        if pos is None:
+            continue
+        _send_points(rec, f"world/zmp/{name}/point", t_s, pos, color, 0.012)
+        _send_strips(rec, f"world/zmp/{name}/trail", t_s, pos[_trail_indices(t_s)], color, 0.003)
+    for name, prefix, color in (("simulated", "com", _BLUE), ("reference", "com_ref", _ORANGE)):
+        com = _xyz(series, prefix, z=f"{prefix}_z")
+        if com is None:
+            continue
+        ground = com.copy()
+        ground[:, 2] = 2 * Z_LIFT_M
+        _send_points(rec, f"world/com/{name}/point", t_s, com, color, 0.02)
+        _send_points(rec, f"world/com/{name}/ground", t_s, ground, color, 0.012)
+        if name == "simulated":
+            _send_strips(rec, f"world/com/{name}/plumb", t_s, np.stack([com, ground], axis=1), color, 0.002)
+    for side in ("left", "right"):
+        cop = _xyz(series, f"cop_{side}", z=0.0)
+        fz = series.get(f"fz_{side}", series.get(f"f_{side}_z"))
+        if cop is None or fz is None:
+            continue
+        fz = np.asarray(fz, dtype=float)
+        fx = np.asarray(series.get(f"f_{side}_x", np.zeros_like(fz)), dtype=float)
+        fy = np.asarray(series.get(f"f_{side}_y", np.zeros_like(fz)), dtype=float)
+        vec = np.stack([fx, fy, fz], axis=1) * FORCE_SCALE_M_PER_N
+        ok = _finite_rows(cop) & _finite_rows(vec) & (fz > 1.0)  # no arrow for a foot in the air
+        columns = rr.Arrows3D.columns(origins=cop[ok].astype(np.float32), vectors=vec[ok].astype(np.float32))
+        rec.send_columns(f"world/forces/{side}", indexes=[_time(t_s)], columns=columns.partition(ok.astype(np.int32)))
+        rec.log(f"world/forces/{side}", rr.Arrows3D.from_fields(colors=[_SIDE_COLOR[side]], radii=[0.008]),
+                static=True)
+
+
+def _log_plots(rec: rr.RecordingStream, t_s: np.ndarray, series: Mapping[str, np.ndarray]) -> None:
+    tcol = _time(t_s)
+    used: set[str] = set()
+    for plot, lines in _PLOTS.items():
+        for column, label, color in lines:
+            if column not in series:
+                continue
+            used.add(column)
+            path = f"plots/{plot}/{_path_part(label)}"
+            rec.send_columns(path, indexes=[tcol],
+                             columns=rr.Scalars.columns(scalars=np.asarray(series[column], dtype=np.float64)))
+            rec.log(path, rr.SeriesLines(colors=[color], names=[label], widths=[1.5]), static=True)
+    for column, label in (("support", "measured"), ("support_planned", "planned")):
+        if column not in series:
+            continue
+        used.add(column)
+        codes = np.array([SUPPORT_CODES.get(str(s), np.nan) for s in series[column]])
+        path = f"plots/support/{label}"
+        rec.send_columns(path, indexes=[tcol], columns=rr.Scalars.columns(scalars=codes))
+        rec.log(path, rr.SeriesLines(names=[f"{label} (0 none, 1 left, 2 right, 3 double)"],
+                                     colors=[_RED if label == "measured" else _ORANGE],
+                                     interpolation_mode=rr.components.InterpolationMode.StepAfter), static=True)
+    for column, values in series.items():
+        if column in used or column in ("t", "t_s"):  # the time itself is the timeline
+            continue
+        arr = np.asarray(values)
+        if arr.dtype.kind in "fiub":
+            rec.send_columns(f"plots/other/{_path_part(column)}", indexes=[tcol],
+                             columns=rr.Scalars.columns(scalars=arr.astype(np.float64)))
+        else:  # text column: log its changes
+            text = [str(v) for v in arr]
+            rows = [i for i in range(len(text)) if i == 0 or text[i] != text[i - 1]]
+            rec.send_columns(f"events/{_path_part(column)}", indexes=[_time(t_s[rows])],
+                             columns=rr.TextLog.columns(text=[f"{column}: {text[i]}" for i in rows],
+                                                        level=["DEBUG"] * len(rows)))
+
+
+def _log_events(rec: rr.RecordingStream, events: Sequence[tuple[float, str, str]]) -> None:
+    if not events:
+        return
+    ev = sorted(events, key=lambda e: float(e[0]))
+    times = np.array([float(e[0]) for e in ev])
+    rec.send_columns("events", indexes=[_time(times)],
+                     columns=rr.TextLog.columns(text=[f"{kind}: {text}" if text else kind for _, kind, text in ev],
+                                                level=[_EVENT_LEVELS.get(kind, "INFO") for _, kind, _ in ev]))
+    for kind in sorted({e[1] for e in ev}):
+        sel = np.array([e[1] == kind for e in ev])
+        path = f"plots/forces/events/{_path_part(kind)}"
+        rec.send_columns(path, indexes=[_time(times[sel])], columns=rr.Scalars.columns(scalars=np.zeros(sel.sum())))
+        rec.log(path, rr.SeriesPoints(names=[kind], markers=[_EVENT_MARKERS.get(kind, "Circle")],
+                                      colors=[_EVENT_COLORS.get(kind, _GREY)], marker_sizes=[6.0]), static=True)
+
+
+def _log_metadata(rec: rr.RecordingStream, meta: Mapping[str, object]) -> None:
+    values = _metadata_values(meta)
+    if values:
+        rec.send_property("metadata", rr.AnyValues(**values))
+    text = "# Run metadata\n\n```json\n" + json.dumps(meta, indent=2, default=_json_default) + "\n```\n"
+    rec.log("metadata", rr.TextDocument(text, media_type=rr.MediaType.MARKDOWN), static=True)
+    name = " / ".join(str(meta[k]) for k in ("robot", "scenario", "method") if k in meta)
+    if name:
+        rec.send_recording_name(name)
+
+
+def _write(path: Path | None, scene: RobotScene, log: RunLog, pose_rows: np.ndarray, pos: np.ndarray, quat: np.ndarray,
+           *, spawn: bool, connect: str | None, application_id: str, recording_id: str | None) -> None:
+    """Send everything to the file sink and/or live sinks. pose_rows: ticks with a finite qpos."""
+    t_s = np.asarray(log.t_s, dtype=float).reshape(-1)
+    rec = rr.RecordingStream(application_id, recording_id=recording_id)
+    urls: list[str] = []
+    if spawn:
+        if not has_display():
+            warnings.warn("no display (DISPLAY / WAYLAND_DISPLAY unset): not spawning a Rerun viewer; "
+                          + (f"open the file later with `rerun {path}`" if path else "nothing is written"),
+                          RuntimeWarning, stacklevel=3)
+        else:
+            try:
+                rec.spawn(port=SPAWN_PORT, connect=False)
+                urls.append(viewer_url(f"127.0.0.1:{SPAWN_PORT}"))
+            except Exception as exc:  # no viewer executable, ...
+                warnings.warn(f"could not spawn a Rerun viewer: {exc}", RuntimeWarning, stacklevel=3)
+    if connect is not None and viewer_url(connect) not in urls:
+        urls.append(viewer_url(connect))
+    sinks = ([rr.FileSink(str(path))] if path is not None else []) + [rr.GrpcSink(u) for u in urls]
+    if not sinks:
+        rec.disconnect()
+        return
+    rec.set_sinks(*sinks, default_blueprint=default_blueprint(scene.root_entity))
+    try:
+        rec.log("world", rr.ViewCoordinates.RIGHT_HAND_Z_UP, static=True)
+        _log_metadata(rec, log.metadata)
+        if len(t_s):
+            _log_robot(rec, scene, t_s[pose_rows], pos, quat)
+            root = scene.root_index
+            _log_ground(rec, log, pos[:, root, :2] if root is not None else np.zeros((0, 2)))
+            _log_footsteps(rec, log.footsteps)
+            if log.support_polygons:
+                _log_support_polygons(rec, t_s, log.support_polygons)
+            _log_scene_series(rec, t_s, log.series)
+            _log_plots(rec, t_s, log.series)
+        _log_events(rec, log.events)
+        try:
+            rec.flush(timeout_sec=10.0 if urls else 1e38)
+        except RuntimeError as exc:
+            warnings.warn(f"live Rerun stream failed ({', '.join(urls)}): {exc}; the file is complete",
+                          RuntimeWarning, stacklevel=3)
+    finally:
+        rec.disconnect()
+
+
+def _prepare(model: mujoco.MjModel, log: RunLog) -> tuple[RobotScene, np.ndarray, np.ndarray, np.ndarray]:
+    """The model-dependent part: scene, ticks with a finite qpos, body poses at those ticks."""
+    _validate(model, log)
+    qpos = np.asarray(log.qpos, dtype=float)
+    scene = robot_scene(model)
+    rows = np.flatnonzero(_finite_rows(qpos)) if len(qpos) else np.zeros(0, dtype=int)
+    pos, quat = body_poses(model, qpos[rows], scene.bodies)
+    return scene, rows, pos, quat
+
+
+def write_recording(path: Path | None, model: mujoco.MjModel, log: RunLog, *, spawn: bool = False,
+                    connect: str | None = None, application_id: str = "humanoid-walk",
+                    recording_id: str | None = None) -> None:
+    """Write `log` as a Rerun recording at `path` (default blueprint included).
+
+    With `spawn` a local viewer is started and the same data streamed to it; with `connect` (an
+    address, see `viewer_url`) the data is also streamed to a running viewer; `path` None streams
+    only. The file is always complete; a viewer that cannot be reached gives a RuntimeWarning,
+    not an error.
+    `recording_id` None gives a fresh random id (two runs never merge in a viewer).
+    See `RecordingProcess` for the same work in a child process.
+    """
+    scene, rows, pos, quat = _prepare(model, log)
+    _write(None if path is None else Path(path), scene, log, rows, pos, quat, spawn=spawn, connect=connect,
+           application_id=application_id, recording_id=recording_id)
+
+
+def _child_main() -> None:
+    """RecordingProcess's child: import rerun at once, then write the one job read from stdin."""
+    import pickle
+
+    result_out = os.fdopen(os.dup(1), "wb")
+    os.dup2(2, 1)  # anything printed goes to stderr, not into the result pipe
+    import rerun.blueprint  # noqa: F401  (the slow import, overlapping the parent's simulation)
+
+    try:
+        args, kwargs = pickle.load(sys.stdin.buffer)
+    except EOFError:  # closed without a job
+        return
+    try:
+        with warnings.catch_warnings(record=True) as caught:
+            warnings.simplefilter("always")
+            _write(*args, **kwargs)
+        result = ("ok", [str(w.message) for w in caught if issubclass(w.category, RuntimeWarning)])
+    except Exception as exc:  # reported to the parent
+        result = ("error", f"{type(exc).__name__}: {exc}")
+    pickle.dump(result, result_out)
+    result_out.close()
+
+
+class RecordingProcess:
+    """`write_recording` in a child process, so that `import rerun` (about 0.3 s) and the writing
+    overlap the parent's work. Create it when the run starts, `submit` the log when the run ends,
+    do other output work, then `wait`:
+
+        rec = RecordingProcess()            # child starts, imports rerun
+        ...simulate...
+        rec.submit(path, model, log, spawn=False, connect=None)
+        ...write parquet, metrics...
+        rec.wait()                          # file complete; a failure raises RuntimeError
+
+    The child is a fresh interpreter (`python -c`, not multiprocessing: no re-import of the
+    caller's main module). The parent still computes the body poses (mj_kinematics) and pickles
+    the log and the drawn geometry, not the MjModel. `close()` (or leaving a `with` block) stops it.
+    """
+
+    def __init__(self) -> None:
+        import subprocess
+
+        src = str(Path(__file__).resolve().parents[1])
+        env = dict(os.environ)
+        env["PYTHONPATH"] = os.pathsep.join([src] + ([env["PYTHONPATH"]] if env.get("PYTHONPATH") else []))
+        self._proc = subprocess.Popen(
+            [sys.executable, "-c", "from humanoid_walk.record import _child_main; _child_main()"],
+            stdin=subprocess.PIPE, stdout=subprocess.PIPE, env=env)
+        self._submitted = False
+
+    def submit(self, path: Path | None, model: mujoco.MjModel, log: RunLog, *, spawn: bool = False,
+               connect: str | None = None, application_id: str = "humanoid-walk",
+               recording_id: str | None = None) -> None:
+        import pickle
+
+        if self._submitted:
+            raise RuntimeError("RecordingProcess takes one recording")
+        scene, rows, pos, quat = _prepare(model, log)
+        kwargs = {"spawn": spawn, "connect": connect, "application_id": application_id,
+                  "recording_id": recording_id}
+        self._submitted = True
+        try:
+            target = None if path is None else Path(path).resolve()
+            pickle.dump(((target, scene, log, rows, pos, quat), kwargs), self._proc.stdin,
+                        protocol=pickle.HIGHEST_PROTOCOL)
+        except BrokenPipeError:
+            pass  # the child died: wait() reports it
+        self._close_stdin()
+
+    def _close_stdin(self) -> None:
+        if self._proc.stdin is not None:
+            try:
+                self._proc.stdin.close()
+            except BrokenPipeError:
+                pass
+            self._proc.stdin = None  # so that communicate() does not flush it
+
+    def wait(self, timeout_s: float | None = None) -> None:
+        """Wait until the file is complete (the child then exits by itself); re-emit the child's
+        RuntimeWarnings; RuntimeError if it failed."""
+        import pickle
+        import select
+
+        if not self._submitted:
+            raise RuntimeError("nothing submitted")
+        ready, _, _ = select.select([self._proc.stdout], [], [], timeout_s)
+        if not ready:
+            self._proc.kill()
+            self.close()
+            raise RuntimeError(f"the recording was not written within {timeout_s} s")
+        try:
+            status, payload = pickle.load(self._proc.stdout)
+        except Exception:
+            status, payload = "error", f"the recording process died (exit code {self._proc.wait()})"
+        if status == "error":
+            raise RuntimeError(f"writing the recording failed: {payload}")
+        for message in payload:
+            warnings.warn(message, RuntimeWarning, stacklevel=2)
+
+    def close(self) -> None:
+        """Reap the child: it exits by itself after its job or, with none, once stdin closes;
+        one still busy after 5 s is killed."""
+        if self._proc.poll() is None:
+            self._close_stdin()
+            try:
+                self._proc.wait(timeout=5.0)
+            except Exception:
+                self._proc.kill()
+                self._proc.wait()
+        if self._proc.stdout is not None and not self._proc.stdout.closed:
+            self._proc.stdout.close()
+
+    def __enter__(self) -> RecordingProcess:
+        return self
+
+    def __exit__(self, *exc) -> None:
+        self.close()
