@@ -52,7 +52,8 @@ class StabilizerConfig:
 
 @dataclass
 class SimConfig:
-    timestep_s: float = 0.002
+    timestep_s: float = 0.0025
+    """Physics step; 2 steps per 5 ms control tick (see mjmodel.MjOptions)."""
     control_dt_s: float = 0.005
     duration_s: float | None = None
     """None: the plan's duration plus `settle_s`."""

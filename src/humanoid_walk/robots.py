@@ -13,6 +13,7 @@ import tomllib
 from dataclasses import dataclass, field
 from pathlib import Path
 
+from . import erd
 from .errors import UserError
 from .paths import models_dir
 
@@ -65,7 +66,31 @@ class ServoGroup:
 @dataclass(frozen=True)
 class FallBounds:
     base_height_min_m: float
+    """The run has fallen when the root link's origin is below this height, metres."""
     trunk_tilt_max_rad: float
+    """... or when the trunk link's z axis is tilted more than this from the vertical, radians."""
+
+
+@dataclass(frozen=True)
+class AddedFrame:
+    """A frame the URDF lacks, added in memory as a massless fixed link (e.g. G1's soles)."""
+
+    name: str
+    parent: str
+    xyz: tuple[float, float, float] = (0.0, 0.0, 0.0)
+    rpy: tuple[float, float, float] = (0.0, 0.0, 0.0)
+
+
+@dataclass(frozen=True)
+class ContactParams:
+    """Foot-ground contact in the simulation (box geoms matching the sole rectangle)."""
+
+    friction: tuple[float, float, float] = (1.0, 0.01, 0.0001)
+    """MuJoCo geom friction: sliding, torsional (m), rolling (m)."""
+    condim: int = 3
+    """3: point contacts with sliding friction (4 corners resist yaw); 4 or 6 add torsional/rolling torques."""
+    box_thickness_m: float = 0.02
+    """Thickness of the contact box; its bottom face lies in the sole plane."""
 
 
 @dataclass(frozen=True)
@@ -88,6 +113,38 @@ class RobotDescription:
     """Joint names of the legs (6 per leg at least)."""
     extra: dict = field(default_factory=dict)
     """Any other table of the file (robot-specific settings read by later stages)."""
+    frames: tuple[AddedFrame, ...] = ()
+    """Frames added to the URDF in memory (both MuJoCo and PlaCo see them)."""
+    contact: ContactParams = field(default_factory=ContactParams)
+    source: str = ""
+    """The TOML file the description was read from."""
+
+    def urdf_path(self) -> Path:
+        """The URDF file inside the installed example-robot-data (UserError if missing)."""
+        return erd.robot_file(self.urdf)
+
+
+def urdf_text(desc: RobotDescription, extra_frames: tuple[AddedFrame, ...] = ()) -> str:
+    """The description's URDF as text: `package://` URIs resolved to absolute paths, and the
+    description's added frames (plus `extra_frames`) appended as massless fixed links.
+
+    MuJoCo and PlaCo both load this text, so both see exactly the same kinematic tree.
+    """
+    text = erd.resolve_package_uris(desc.urdf_path().read_text())
+    frames = tuple(desc.frames) + tuple(extra_frames)
+    if frames:
+        links = "".join(
+            f'<link name="{f.name}"/>'
+            f'<joint name="{f.name}_fixed_joint" type="fixed"><parent link="{f.parent}"/>'
+            f'<child link="{f.name}"/><origin xyz="{" ".join(map(repr, f.xyz))}" '
+            f'rpy="{" ".join(map(repr, f.rpy))}"/></joint>'
+            for f in frames
+        )
+        end = text.rfind("</robot>")
+        if end < 0:
+            raise UserError(f"{desc.urdf!r} is not a URDF (no </robot>)")
+        text = text[:end] + links + "\n" + text[end:]
+    return text
 
 
 def robot_names() -> list[str]:
@@ -108,7 +165,7 @@ def load_robot(name_or_path: str) -> RobotDescription:
     except tomllib.TOMLDecodeError as exc:
         raise UserError(f"robot description {str(path)!r} is not valid TOML: {exc}") from None
     try:
-        return _parse(data)
+        return _parse(data, source=str(path))
     except (KeyError, TypeError, ValueError) as exc:
         raise UserError(f"robot description {str(path)!r}: bad or missing field {exc}") from None
 
@@ -120,7 +177,7 @@ def _positive(v, name):
     return v
 
 
-def _parse(d: dict) -> RobotDescription:
+def _parse(d: dict, source: str = "") -> RobotDescription:
     d = dict(d)
     foot = FootGeometry(**d.pop("foot"))
     walk = WalkParams(**d.pop("walk"))
@@ -133,11 +190,49 @@ def _parse(d: dict) -> RobotDescription:
         for k, v in d.pop("servo").items()
     )
     fall = FallBounds(**d.pop("fall"))
+    _positive(fall.base_height_min_m, "fall.base_height_min_m")
+    _positive(fall.trunk_tilt_max_rad, "fall.trunk_tilt_max_rad")
+    _positive(foot.length_m, "foot.length_m")
+    _positive(foot.width_m, "foot.width_m")
+    for g in servo:
+        _positive(g.kp, f"servo.{g.name}.kp")
+        if g.kv < 0 or g.armature < 0:
+            raise ValueError(f"servo.{g.name}: kv and armature must be >= 0")
+        if not g.patterns:
+            raise ValueError(f"servo.{g.name}.joints is empty")
+    frames = tuple(
+        AddedFrame(name=k, parent=str(v["parent"]), xyz=_vec3(v.get("xyz", (0, 0, 0)), f"frames.{k}.xyz"),
+                   rpy=_vec3(v.get("rpy", (0, 0, 0)), f"frames.{k}.rpy"))
+        for k, v in d.pop("frames", {}).items()
+    )
+    c = d.pop("contact", {})
+    contact = ContactParams(
+        friction=_vec3(c.get("friction", ContactParams.friction), "contact.friction"),
+        condim=int(c.get("condim", ContactParams.condim)),
+        box_thickness_m=_positive(c.get("box_thickness_m", ContactParams.box_thickness_m),
+                                  "contact.box_thickness_m"),
+    )
+    if contact.condim not in (1, 3, 4, 6):
+        raise ValueError(f"contact.condim={contact.condim} (must be 1, 3, 4 or 6)")
+    unknown_c = sorted(set(c) - {"friction", "condim", "box_thickness_m"})
+    if unknown_c:
+        raise ValueError(f"contact.{unknown_c[0]} (unknown key)")
     posture = {str(k): float(v) for k, v in d.pop("posture").items()}
     known = dict(
         name=d.pop("name"), description=d.pop("description", ""), urdf=d.pop("urdf"),
         root_link=d.pop("root_link"), left_sole=d.pop("left_sole"), right_sole=d.pop("right_sole"),
         trunk_link=d.pop("trunk_link"), leg_joints=tuple(d.pop("leg_joints")),
     )
+    if len(known["leg_joints"]) < 12:
+        raise ValueError(f"leg_joints has {len(known['leg_joints'])} names (need 6 per leg at least)")
     return RobotDescription(foot=foot, walk=walk, servo=servo, fall=fall, posture=posture,
-                            extra=d, **known)
+                            extra=d, frames=frames, contact=contact, source=source, **known)
+
+
+def _vec3(v, name) -> tuple[float, float, float]:
+    if not isinstance(v, (list, tuple)) or len(v) != 3:
+        raise ValueError(f"{name}={v!r} (must be 3 numbers)")
+    out = tuple(float(x) for x in v)
+    if not all(math.isfinite(x) for x in out):
+        raise ValueError(f"{name}={v!r} (must be finite)")
+    return out

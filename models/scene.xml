@@ -1,0 +1,29 @@
+<!-- The world a robot description is attached into (humanoid_walk.mjmodel): a floor at z = 0,
+     lights and a camera that follows the robot. Simulation options are set in code. -->
+<mujoco model="humanoid-walk scene">
+  <visual>
+    <headlight ambient="0.35 0.35 0.35" diffuse="0.5 0.5 0.5" specular="0.1 0.1 0.1"/>
+    <global offwidth="1280" offheight="720" azimuth="150" elevation="-15"/>
+    <quality shadowsize="2048"/>
+  </visual>
+  <asset>
+    <texture name="grid" type="2d" builtin="checker" rgb1="0.82 0.84 0.86" rgb2="0.70 0.72 0.75"
+             width="512" height="512" mark="edge" markrgb="0.55 0.57 0.6"/>
+    <material name="floor" texture="grid" texrepeat="1 1" texuniform="true" reflectance="0.05"/>
+    <texture name="sky" type="skybox" builtin="gradient" rgb1="0.62 0.74 0.88" rgb2="0.95 0.96 0.98"
+             width="256" height="256"/>
+  </asset>
+  <worldbody>
+    <!-- contype 0 / conaffinity 1: the floor collides with the robot's foot boxes
+         (contype 1 / conaffinity 0) and with nothing else. -->
+    <geom name="floor" type="plane" size="0 0 0.05" material="floor" contype="0" conaffinity="1"
+          condim="3" friction="1 0.01 0.0001" group="0"/>
+    <light name="sun" pos="2 -2 6" dir="-0.3 0.3 -1" directional="true" castshadow="true"
+           diffuse="0.6 0.6 0.6" specular="0.2 0.2 0.2"/>
+    <light name="fill" pos="-3 3 4" dir="0.5 -0.5 -1" directional="true" castshadow="false"
+           diffuse="0.25 0.25 0.25"/>
+    <!-- trackcom in the world body follows the whole model's centre of mass: the robot. -->
+    <camera name="follow" mode="trackcom" pos="2.6 -2.6 1.5" xyaxes="0.707 0.707 0 -0.23 0.23 0.945" fovy="45"/>
+    <camera name="side" mode="trackcom" pos="0 -3.4 0.9" xyaxes="1 0 0 0 0 1" fovy="45"/>
+  </worldbody>
+</mujoco>

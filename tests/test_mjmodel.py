@@ -1,0 +1,169 @@
+"""The MuJoCo model built from the URDF: mass, contacts, servos, keyframe, solver settings."""
+
+from __future__ import annotations
+
+import re
+
+import mujoco
+import numpy as np
+import pytest
+
+from humanoid_walk import mjmodel, robots
+from humanoid_walk.errors import UserError
+from humanoid_walk.measure import measure_zmp
+from humanoid_walk.mjmodel import MjOptions, build_mj_model
+from humanoid_walk.sim import Simulation
+
+URDF_MASS = {"talos": 90.272192, "g1": 33.34114202}
+# hip roll and ankle roll joints: the same roll offset at both, with opposite signs, sways the
+# pelvis sideways over flat feet (a parallelogram)
+ROLL = {"talos": (("leg_left_2_joint", "leg_right_2_joint"), ("leg_left_6_joint", "leg_right_6_joint")),
+        "g1": (("left_hip_roll_joint", "right_hip_roll_joint"), ("left_ankle_roll_joint", "right_ankle_roll_joint"))}
+
+
+@pytest.fixture(scope="module", params=["talos", "g1"])
+def robot(request):
+    return build_mj_model(robots.load_robot(request.param))
+
+
+def test_mass_is_the_urdf_mass(robot):
+    assert robot.mass_kg == pytest.approx(URDF_MASS[robot.desc.name], abs=1e-9)
+    assert robot.model.nq == 7 + len(robot.joint_names)  # free joint + one hinge per URDF joint
+
+
+def test_without_a_free_joint_fusestatic_welds_the_root_to_the_world():
+    """The FIELD-NOTES pitfall: compile the URDF as is and the root link's mass is gone."""
+    desc = robots.load_robot("talos")
+    spec = mujoco.MjSpec.from_string(robots.urdf_text(desc))  # discardvisual: fast, no meshes
+    m = spec.compile()
+    assert m.nq == 32
+    assert m.body_subtreemass[0] == pytest.approx(76.734092, abs=1e-6)
+
+
+def test_only_the_foot_boxes_and_the_floor_collide(robot):
+    m = robot.model
+    colliding = {m.geom(i).name for i in range(m.ngeom) if m.geom_contype[i] or m.geom_conaffinity[i]}
+    assert colliding == {"scene/floor", "left_foot", "right_foot"}
+    for side, g in zip(("left", "right"), robot.foot_geoms):
+        assert m.geom_type[g] == mujoco.mjtGeom.mjGEOM_BOX
+        f = robot.desc.foot
+        assert m.geom_size[g][:2] == pytest.approx([f.length_m / 2, f.width_m / 2])
+    # the visual meshes stay for rendering
+    meshes = int((m.geom_type == mujoco.mjtGeom.mjGEOM_MESH).sum())
+    assert meshes >= 25 and m.nmesh >= 25
+
+
+def test_one_position_servo_per_joint_with_its_group_gains(robot):
+    m = robot.model
+    assert m.nu == len(robot.joint_names)
+    for i, name in enumerate(robot.joint_names):
+        assert m.actuator(i).name == name
+        assert m.joint(int(m.actuator_trnid[i, 0])).name == name
+        g = mjmodel.servo_for(robot.desc, name)
+        assert m.actuator_gainprm[i, 0] == g.kp
+        assert m.actuator_biasprm[i, 1] == -g.kp and m.actuator_biasprm[i, 2] == -g.kv
+        assert m.dof_armature[robot.dof_adr[i]] == g.armature
+        assert m.jnt_actfrclimited[m.joint(name).id]  # the URDF effort limit clamps the servo
+    legs = robot.joint_index(robot.desc.leg_joints)
+    assert len(legs) == 12
+
+
+def test_unmatched_joint_is_a_user_error():
+    desc = robots.load_robot("g1")
+    servo = tuple(g for g in desc.servo if g.name != "wrists")
+    bad = type(desc)(**{**desc.__dict__, "servo": servo})
+    with pytest.raises(UserError, match="wrist.*matches no servo group"):
+        build_mj_model(bad)
+
+
+def test_stand_keyframe_puts_the_soles_on_the_floor(robot):
+    m = robot.model
+    d = mujoco.MjData(m)
+    mujoco.mj_resetDataKeyframe(m, d, robot.key_stand)
+    mujoco.mj_forward(m, d)
+    soles = d.site_xpos[list(robot.sole_sites)]
+    assert soles[:, 2] == pytest.approx([0, 0], abs=1e-12)
+    assert soles[:, :2].mean(axis=0) == pytest.approx([0, 0], abs=1e-12)
+    q = d.qpos[robot.qpos_adr]
+    for name, v in robot.desc.posture.items():
+        assert q[robot.joint_names.index(name)] == v
+    assert np.array_equal(d.ctrl, q)
+    # box feet: 4 corner contacts per foot once standing (Talos' half-sitting rolls the soles by
+    # 1.7 mrad, so at the keyframe itself only the inner or outer edge touches)
+    sim = Simulation(robot, 0.005)
+    for _ in range(100):
+        st = sim.step(sim.data.ctrl)
+    assert st.foot_contacts.tolist() == [4, 4]
+    d = sim.data
+    feet = [sorted(int(g) for g in d.contact[i].geom) for i in range(d.ncon)]
+    assert feet.count(sorted([robot.floor_geom, robot.foot_geoms[0]])) == 4
+    assert feet.count(sorted([robot.floor_geom, robot.foot_geoms[1]])) == 4
+
+
+def test_mass_scale_scales_the_simulated_robot():
+    desc = robots.load_robot("g1")
+    heavy = build_mj_model(desc, mass_scale=1.1)
+    assert heavy.mass_kg == pytest.approx(1.1 * URDF_MASS["g1"])
+    sim = Simulation(heavy, 0.005)
+    for _ in range(200):
+        st = sim.step(sim.data.ctrl)
+    assert st.foot_force_N[:, 2].sum() == pytest.approx(heavy.mass_kg * 9.81, rel=1e-3)
+    with pytest.raises(UserError, match="mass_scale"):
+        build_mj_model(desc, mass_scale=0.0)
+
+
+def _sway(name: str, options: MjOptions, seconds: float = 3.0, amplitude: float = 0.06):
+    """A 0.5 Hz lateral sway (hip/ankle roll parallelogram): CoM and measured ZMP per tick."""
+    mj = build_mj_model(robots.load_robot(name), options)
+    sim = Simulation(mj, 0.005)
+    hips, ankles = ROLL[name]
+    ih, ia = mj.joint_index(hips), mj.joint_index(ankles)
+    q0 = sim.data.ctrl.copy()
+    com, zmp, fell = [], [], False
+    for k in range(int(round(seconds / 0.005))):
+        t = (k + 1) * 0.005
+        delta = amplitude * np.sin(np.pi * t) * min(1.0, t)
+        q = q0.copy()
+        q[ih] += delta
+        q[ia] -= delta
+        st = sim.step(q)
+        com.append(st.com_m)
+        zmp.append(measure_zmp(st, mj.desc.foot).zmp_xy_m)
+        fell = fell or st.fall is not None
+    return np.array(com), np.array(zmp), fell
+
+
+def test_solver_settings():
+    """Why MjOptions' defaults: against a 0.5 ms reference during a vigorous sway of Talos (the
+    ZMP swings +-7 cm), implicitfast at 2.5 ms keeps the CoM within 2 mm and the measured ZMP
+    within 3 mm rms, clearly better than 5 ms; explicit Euler cannot integrate the servos'
+    damping (kv 500, armature 0.1: kv h / I > 2) and the robot falls."""
+    ref_c, ref_z, _ = _sway("talos", MjOptions(timestep_s=0.0005))
+    after = slice(100, None)  # after the first 0.5 s (initial settling onto the floor)
+    errors = {}
+    for h in (0.0025, 0.005):
+        c, z, fell = _sway("talos", MjOptions(timestep_s=h))
+        assert not fell
+        errors[h] = (np.abs(c - ref_c).max(), np.sqrt(np.mean((z[after] - ref_z[after]) ** 2)))
+    assert errors[0.0025][0] < 0.002 and errors[0.0025][1] < 0.003
+    assert errors[0.005][1] > 2 * errors[0.0025][1]
+    assert np.ptp(ref_z[:, 1]) > 0.1
+    _, _, fell = _sway("talos", MjOptions(timestep_s=0.0025, integrator="euler"))
+    assert fell
+    defaults = MjOptions()
+    assert (defaults.timestep_s, defaults.integrator, defaults.cone) == (0.0025, "implicitfast", "elliptic")
+
+
+def test_bad_options_are_user_errors():
+    desc = robots.load_robot("g1")
+    with pytest.raises(UserError, match="integrator"):
+        build_mj_model(desc, MjOptions(integrator="verlet"))
+    with pytest.raises(UserError, match="timestep"):
+        build_mj_model(desc, MjOptions(timestep_s=0.0))
+
+
+def test_scene_is_attached():
+    m = build_mj_model(robots.load_robot("g1")).model
+    assert m.ncam >= 1 and m.nlight >= 1
+    assert re.match("scene/", m.cam(0).name)
+    assert m.vis.headlight.ambient == pytest.approx([0.35, 0.35, 0.35])

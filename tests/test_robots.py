@@ -1,0 +1,108 @@
+"""Robot descriptions (models/robots/*.toml) and the example-robot-data files they name."""
+
+from __future__ import annotations
+
+import importlib.metadata
+from pathlib import Path
+
+import pytest
+
+from humanoid_walk import erd
+from humanoid_walk.commands.robots import urdf_summary
+from humanoid_walk.errors import UserError
+from humanoid_walk.paths import models_dir
+from humanoid_walk.robots import load_robot, robot_names, urdf_text
+
+
+def test_both_robots_are_described():
+    assert {"talos", "g1"} <= set(robot_names())
+
+
+def test_erd_found_from_the_installed_distribution():
+    share = erd.share_dir()
+    dist = importlib.metadata.distribution("example-robot-data")
+    assert share.is_relative_to(Path(dist.locate_file("")).resolve())
+    assert (erd.robots_dir() / "talos_data" / "robots" / "talos_reduced.urdf").is_file()
+    uri = "package://example-robot-data/robots/talos_data/srdf/talos.srdf"
+    assert erd.resolve_package_uri(uri) == erd.robots_dir() / "talos_data" / "srdf" / "talos.srdf"
+    assert erd.resolve_package_uri("/abs/file.stl") == Path("/abs/file.stl")
+    with pytest.raises(UserError, match="not found"):
+        erd.robot_file("no_such_robot/robot.urdf")
+
+
+@pytest.mark.parametrize("name, dof, mass, foot", [
+    ("talos", 32, 90.272192, (0.205, 0.122)),
+    ("g1", 29, 33.34114202, (0.18, 0.07)),
+])
+def test_description_matches_its_urdf(name, dof, mass, foot):
+    desc = load_robot(name)
+    assert desc.name == name
+    assert (desc.foot.length_m, desc.foot.width_m) == foot
+    text = urdf_text(desc)
+    assert "package://" not in text
+    n, m = urdf_summary(text)
+    assert n == dof
+    assert m == pytest.approx(mass, abs=1e-6)
+    assert len(desc.leg_joints) == 12
+    assert desc.walk.single_support_s > 0 and desc.walk.step_length_max_m > 0
+    # every mesh the text names is an existing absolute path
+    meshes = [piece.split('"')[0] for piece in text.split('<mesh filename="')[1:]]
+    assert len(meshes) > 20
+    assert all(Path(p).is_absolute() and Path(p).is_file() for p in meshes)
+
+
+def test_talos_posture_is_the_srdf_half_sitting():
+    desc = load_robot("talos")
+    srdf = erd.robot_file("talos_data/srdf/talos.srdf").read_text()
+    block = srdf[srdf.index('<group_state name="half_sitting"'):]
+    block = block[: block.index("</group_state>")]
+    values = {}
+    for piece in block.split("<joint name=")[1:]:
+        name = piece.split('"')[1]
+        value = piece.split('value="')[1].split('"')[0]
+        if name != "root_joint":
+            values[name] = float(value)
+    for name, v in values.items():
+        assert desc.posture.get(name, 0.0) == pytest.approx(v, abs=1e-9), name
+    assert desc.walk.single_support_s == 0.7 and desc.walk.double_support_s == 0.1
+
+
+def test_g1_sole_frames_are_added_in_memory():
+    desc = load_robot("g1")
+    assert {f.name for f in desc.frames} == {"left_sole", "right_sole"}
+    text = urdf_text(desc)
+    assert '<link name="left_sole"/>' in text and '<child link="right_sole"/>' in text
+    assert "left_sole" not in desc.urdf_path().read_text()  # the file itself is untouched
+
+
+def test_unknown_robot_is_a_user_error():
+    with pytest.raises(UserError, match="unknown robot 'asimo'"):
+        load_robot("asimo")
+    with pytest.raises(UserError, match="not found"):
+        load_robot("/nonexistent/robot.toml")
+
+
+def _talos_text() -> str:
+    return (models_dir() / "robots" / "talos.toml").read_text()
+
+
+def test_a_third_robot_is_one_file(tmp_path):
+    path = tmp_path / "talos2.toml"
+    path.write_text(_talos_text().replace('name = "talos"', 'name = "talos2"'))
+    desc = load_robot(str(path))
+    assert desc.name == "talos2" and desc.source == str(path)
+
+
+@pytest.mark.parametrize("edit, message", [
+    (lambda t: t.replace("[foot]", "[feet]"), "foot"),
+    (lambda t: t.replace("length_m = 0.205", "length_m = -0.205"), "foot.length_m"),
+    (lambda t: t.replace("single_support_s = 0.7", "single_support_s = 0.0"), "single_support_s"),
+    (lambda t: t.replace("condim = 3", "condim = 5"), "condim"),
+    (lambda t: t.replace("kp = 5000.0", "kp = 0.0", 1), "servo.legs.kp"),
+    (lambda t: t + "\n[broken\n", "not valid TOML"),
+])
+def test_bad_description_is_one_clear_error(tmp_path, edit, message):
+    path = tmp_path / "bad.toml"
+    path.write_text(edit(_talos_text()))
+    with pytest.raises(UserError, match=message):
+        load_robot(str(path))

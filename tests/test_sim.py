@@ -1,0 +1,163 @@
+"""The Simulation: standing under the servos, tick timing, falls, pushes, numerical failures."""
+
+from __future__ import annotations
+
+import math
+
+import mujoco
+import numpy as np
+import pytest
+
+from humanoid_walk import robots
+from humanoid_walk.errors import RunFailed, UserError
+from humanoid_walk.mjmodel import MjOptions, build_mj_model
+from humanoid_walk.sim import Simulation, build_robot
+
+
+@pytest.fixture(scope="module", params=["talos", "g1"])
+def robot(request):
+    return build_robot(request.param)
+
+
+def test_stands_ten_seconds_with_the_com_still(robot):
+    sim = robot.simulation(0.005)
+    hold = sim.data.ctrl.copy()
+    com, fz = [], []
+    for _ in range(2000):
+        st = sim.step(hold)
+        assert st.fall is None
+        com.append(st.com_m)
+        fz.append(st.foot_force_N[:, 2].sum())
+    assert st.t_s == pytest.approx(10.0, abs=1e-9)
+    com = np.array(com)
+    after = com[199:]  # from t = 1 s
+    assert np.linalg.norm(after - after[0], axis=1).max() < 0.005
+    mg = robot.mj.mass_kg * 9.81
+    assert np.abs(np.array(fz[199:]) / mg - 1).max() < 0.005
+    assert st.foot_contacts.tolist() == [4, 4]
+    assert sim.fall_time_s is None
+
+
+def test_state_kinematics_belong_to_the_reported_qpos(robot):
+    """FIELD-NOTES: after mj_step, xpos / subtree_com lag one step behind qpos. The tick uses
+    mj_step2 + mj_step1, so the state's CoM, soles and trunk are those of its qpos."""
+    sim = robot.simulation(0.005)
+    m = sim.model
+    q = sim.data.ctrl.copy()
+    q[robot.mj.joint_index(robot.desc.leg_joints[:1])] += 0.05  # move, so that lagging shows
+    for _ in range(5):
+        st = sim.step(q)
+    check = mujoco.MjData(m)
+    check.qpos[:] = st.qpos
+    mujoco.mj_kinematics(m, check)
+    mujoco.mj_comPos(m, check)
+    assert np.abs(check.subtree_com[robot.mj.root_body] - st.com_m).max() < 1e-12
+    assert np.abs(check.site_xpos[list(robot.mj.sole_sites)] - st.sole_pos_m).max() < 1e-12
+    # a plain mj_step leaves them one step behind
+    d = sim.data
+    mujoco.mj_step(m, d)
+    check.qpos[:] = d.qpos
+    mujoco.mj_kinematics(m, check)
+    mujoco.mj_comPos(m, check)
+    assert np.abs(check.subtree_com[robot.mj.root_body] - d.subtree_com[robot.mj.root_body]).max() > 1e-7
+
+
+def test_tick_timing_and_determinism(robot):
+    sim = robot.simulation(0.005)
+    assert sim.n_substeps == 2
+    q = sim.data.ctrl.copy()
+    a = [sim.step(q).qpos for _ in range(50)]
+    assert sim.time_s == pytest.approx(0.25, abs=1e-12)
+    st0 = sim.reset()
+    assert st0.t_s == 0.0
+    b = [sim.step(q).qpos for _ in range(50)]
+    assert all(np.array_equal(x, y) for x, y in zip(a, b))
+    with pytest.raises(UserError, match="whole multiple"):
+        robot.simulation(0.004)
+
+
+def test_reset_to_a_given_configuration(robot):
+    sim = robot.simulation(0.005)
+    qpos = robot.mj.nominal_qpos
+    qpos[0] += 0.3
+    st = sim.reset(qpos)
+    assert st.base_pos_m[0] == pytest.approx(qpos[0])
+    assert np.array_equal(st.ctrl, qpos[robot.mj.qpos_adr])
+    assert st.sole_pos_m[:, 0] == pytest.approx([0.3, 0.3], abs=1e-12)
+    with pytest.raises(UserError, match="qpos"):
+        sim.reset(np.zeros(3))
+
+
+def test_velocity_and_torque_feedforward_enter_the_servo_target(robot):
+    sim = robot.simulation(0.005)
+    n = len(robot.mj.joint_names)
+    q = sim.data.ctrl.copy()
+    qd = np.linspace(-0.1, 0.1, n)
+    tau = np.linspace(1.0, 2.0, n)
+    st = sim.step(q, qd, tau)
+    kp = sim.model.actuator_gainprm[:, 0]
+    kv = -sim.model.actuator_biasprm[:, 2]
+    assert np.allclose(st.ctrl, q + kv / kp * qd + tau / kp, rtol=0, atol=1e-15)
+    named = sim.targets_from({robot.desc.leg_joints[0]: 0.1})
+    assert named[robot.mj.joint_names.index(robot.desc.leg_joints[0])] == 0.1
+
+
+def test_vertical_force_on_the_root_unloads_the_feet(robot):
+    sim = robot.simulation(0.005)
+    hold = sim.data.ctrl.copy()
+    for _ in range(200):
+        sim.step(hold)
+    lift = 0.1 * robot.mj.mass_kg * 9.81
+    sim.apply_external_force(robot.desc.root_link, [0, 0, lift], until_time_s=2.0)
+    for _ in range(150):
+        st = sim.step(hold)
+    assert st.foot_force_N[:, 2].sum() == pytest.approx(0.9 * robot.mj.mass_kg * 9.81, rel=2e-3)
+    for _ in range(150):  # the force has ended at t = 2 s
+        st = sim.step(hold)
+    assert st.foot_force_N[:, 2].sum() == pytest.approx(robot.mj.mass_kg * 9.81, rel=2e-3)
+    with pytest.raises(UserError, match="unknown body"):
+        sim.apply_external_force("no_body", [1, 0, 0], 3.0)
+
+
+def test_a_hard_push_makes_it_fall_and_the_fall_is_timed(robot):
+    sim = robot.simulation(0.005)
+    hold = sim.data.ctrl.copy()
+    for _ in range(100):
+        sim.step(hold)
+    trunk = robot.mj.model.body(robot.mj.trunk_body).name
+    push = 3.0 * robot.mj.mass_kg * 9.81  # N, forward, for 0.3 s
+    sim.apply_external_force(trunk, [push, 0, 0], until_time_s=0.8)
+    fall = None
+    for _ in range(600):
+        st = sim.step(hold)
+        if st.fall is not None:
+            fall = st
+            break
+    assert fall is not None, "the robot should fall"
+    assert 0.5 < sim.fall_time_s == fall.t_s < 3.5
+    assert ("base height" in fall.fall) or ("trunk tilt" in fall.fall)
+    bounds = robot.desc.fall
+    assert fall.base_pos_m[2] < bounds.base_height_min_m or fall.trunk_tilt_rad > bounds.trunk_tilt_max_rad
+    assert sim.step(hold).fall == fall.fall  # stays fallen
+
+
+def test_non_finite_target_is_a_clean_failure(robot):
+    sim = robot.simulation(0.005)
+    q = sim.data.ctrl.copy()
+    q[3] = math.nan
+    with pytest.raises(RunFailed, match=f"non-finite joint target for '{robot.mj.joint_names[3]}'"):
+        sim.step(q)
+    with pytest.raises(UserError, match="joint targets must have"):
+        sim.step(q[:5])
+
+
+def test_divergence_is_a_clean_failure():
+    """Explicit Euler with a 20 ms step cannot hold the stiff servos: MuJoCo flags bad
+    accelerations and resets its data; the simulation turns that into RunFailed."""
+    mj = build_mj_model(robots.load_robot("g1"), MjOptions(timestep_s=0.02, integrator="euler"))
+    sim = Simulation(mj, 0.02)
+    q = sim.data.ctrl.copy()
+    with pytest.raises(RunFailed, match="numerical failure in the simulation near t = "):
+        for _ in range(500):
+            q[0] += 0.05
+            sim.step(q)
