@@ -42,10 +42,10 @@ class StabilizerConfig:
     """Measured-ZMP / DCM feedback on the CoM reference (see `stabilizer`)."""
 
     enabled: bool = True
-    dcm_gain: float = 2.0
+    dcm_gain: float = 1.5
     """k_dcm: commanded ZMP offset per metre of DCM error (dimensionless, > 1 for convergence)."""
-    zmp_gain: float = 0.0
-    """Correction from the measured ZMP error (admittance), metres per metre per second."""
+    zmp_gain: float = 1.0
+    """Share of the measured ZMP's departure from the commanded ZMP that is compensated (0..1)."""
     max_offset_m: float = 0.05
     """Largest CoM-reference correction, metres."""
 

@@ -1,81 +1,21 @@
-"""The `stand` scenario: hold the nominal posture under the servos and measure every tick.
-
-Also the shared per-tick recorder (`TickLog`) whose columns `timeseries.parquet` holds, so the
-walking scenarios can write the same columns and add their own.
-"""
+"""The `stand` scenario: hold the nominal posture under the servos (no IK) and measure every tick."""
 
 from __future__ import annotations
 
 import math
 import time
-from dataclasses import dataclass
-
 import numpy as np
 
 from . import __version__
 from .config import RunConfig
 from .errors import RunFailed
-from .measure import ZmpMeasurement, measure_zmp
-from .sim import Robot, SimState
+from .measure import measure_zmp
+from .sim import Robot
+from .ticks import RunResult, TickLog
 
 DEFAULT_STAND_DURATION_S = 10.0
 SETTLE_S = 1.0
 """Metrics of the standing still are taken after this time (the servos settle the posture)."""
-
-_FLOAT_COLUMNS = (
-    "t", "base_x", "base_y", "base_z", "base_qw", "base_qx", "base_qy", "base_qz",
-    "com_x", "com_y", "com_z", "com_vx", "com_vy", "com_vz",
-    "zmp_measured_x", "zmp_measured_y", "zmp_margin_m", "fz_left", "fz_right",
-    "cop_left_x", "cop_left_y", "cop_right_x", "cop_right_y",
-    "left_sole_x", "left_sole_y", "left_sole_z", "left_sole_yaw",
-    "right_sole_x", "right_sole_y", "right_sole_z", "right_sole_yaw",
-    "trunk_tilt_rad",
-)
-
-
-class TickLog:
-    """Preallocated per-tick columns (SI units: s, m, rad, N); `support` is a string column."""
-
-    def __init__(self, capacity: int):
-        self._buf = np.full((capacity, len(_FLOAT_COLUMNS)), np.nan)
-        self._support: list[str] = []
-        self.n = 0
-
-    def add(self, st: SimState, z: ZmpMeasurement) -> None:
-        if self.n == len(self._buf):
-            self._buf = np.vstack([self._buf, np.full_like(self._buf, np.nan)])
-        r = self._buf[self.n]
-        r[0] = st.t_s
-        r[1:8] = st.qpos[0:7]
-        r[8:11] = st.com_m
-        r[11:14] = st.com_vel_m_s
-        r[14:16] = z.zmp_xy_m
-        r[16] = z.margin_m
-        r[17] = z.fz_left_N
-        r[18] = z.fz_right_N
-        r[19:23] = z.cop_xy_m.ravel()
-        r[23:26] = st.sole_pos_m[0]
-        r[26] = st.sole_yaw_rad[0]
-        r[27:30] = st.sole_pos_m[1]
-        r[30] = st.sole_yaw_rad[1]
-        r[31] = st.trunk_tilt_rad
-        self._support.append(z.support)
-        self.n += 1
-
-    def columns(self) -> dict[str, np.ndarray | list]:
-        out: dict[str, np.ndarray | list] = {k: self._buf[: self.n, i].copy() for i, k in enumerate(_FLOAT_COLUMNS)}
-        out["support"] = list(self._support)
-        return out
-
-
-@dataclass
-class RunResult:
-    columns: dict
-    metrics: dict
-    fell: bool
-    failure: str | None = None
-    """Why the run could not finish (numerical failure), None otherwise."""
-
 
 def stand_duration(cfg: RunConfig) -> float:
     return DEFAULT_STAND_DURATION_S if cfg.sim.duration_s is None else float(cfg.sim.duration_s)
@@ -90,17 +30,21 @@ def run_stand(robot: Robot, cfg: RunConfig, progress=None) -> RunResult:
     sim = robot.simulation(cfg.sim.control_dt_s)
     duration = stand_duration(cfg)
     n_ticks = int(round(duration / sim.control_dt_s))
-    log = TickLog(n_ticks + 1)
+    log = TickLog(n_ticks + 1, robot.mj.model.nq)
     foot = robot.desc.foot
     targets = sim.data.ctrl.copy()
     st = sim.state()
-    log.add(st, measure_zmp(st, foot))
+    z = measure_zmp(st, foot)
+    log.add(st, z)
+    polygons = [z.polygon_xy_m]
     failure = None
     t0 = time.perf_counter()
     try:
         for k in range(n_ticks):
             st = sim.step(targets)
-            log.add(st, measure_zmp(st, foot))
+            z = measure_zmp(st, foot)
+            log.add(st, z)
+            polygons.append(z.polygon_xy_m)
             if st.fall is not None:
                 break
             if progress is not None and k % 100 == 99:
@@ -110,7 +54,14 @@ def run_stand(robot: Robot, cfg: RunConfig, progress=None) -> RunResult:
     wall = time.perf_counter() - t0
     cols = log.columns()
     metrics = _stand_metrics(robot, cfg, cols, sim, wall, failure)
-    return RunResult(columns=cols, metrics=metrics, fell=sim.fall_time_s is not None, failure=failure)
+    from .record import RunLog
+
+    events = [(sim.fall_time_s, "fall", sim.fall_reason)] if sim.fall_time_s is not None else []
+    run_log = RunLog(t_s=cols["t"], qpos=log.qpos(), series=cols, support_polygons=polygons, events=events,
+                     metadata={"robot": robot.desc.name, "scenario": "stand", "package_version": __version__,
+                               "config": cfg.to_dict()})
+    return RunResult(columns=cols, metrics=metrics, fell=sim.fall_time_s is not None, failure=failure,
+                     log=run_log)
 
 
 def _stand_metrics(robot: Robot, cfg: RunConfig, cols: dict, sim, wall_s: float, failure: str | None) -> dict:

@@ -1,49 +1,87 @@
-"""`humanoid-walk run`: simulate a scenario and write DIR/{timeseries.parquet, metrics.json, config.toml}.
+"""`humanoid-walk run`: simulate a scenario and write a run folder.
 
-Scenarios are dispatched through `SCENARIOS` (name -> function(robot, cfg) -> RunResult); for now
-only `stand` exists. Exit code 0 on success, 3 when the robot fell or the run failed (files are
-still written), 2 for bad input (nothing written).
+DIR/timeseries.parquet (one row per control tick), DIR/metrics.json, DIR/config.toml (the
+effective configuration: `--config DIR/config.toml` repeats the run), DIR/recording.rrd (Rerun,
+unless --no-rrd) and DIR/video.mp4 (with --video). The folder appears whole or not at all.
+Exit code 0 on success, 3 when the robot fell or the run failed (files still written), 2 for bad
+input (nothing written).
 """
 
 from __future__ import annotations
 
 import argparse
+import json
+import math
 import sys
 import time
 from pathlib import Path
 
-from ..config import RunConfig
+from ..config import METHODS, RunConfig
 from ..errors import UserError
 from ..files import atomic_dir, write_json, write_parquet
 from ..robots import load_robot
 
 
-def _run_stand(desc, cfg: RunConfig):
-    from ..sim import build_robot
-    from ..standing import run_stand
-
-    return run_stand(build_robot(desc, cfg), cfg)
-
-
-SCENARIOS = {"stand": _run_stand}
-
-
 def add_arguments(parser: argparse.ArgumentParser) -> None:
-    parser.add_argument("--scenario", help=f"scenario name (available: {', '.join(SCENARIOS)})")
-    parser.add_argument("--robot", help="robot description name or TOML file (default: talos)")
-    parser.add_argument("--duration", type=float, metavar="S", help="simulated seconds (stand: 10)")
+    parser.add_argument("--robot", help="robot name (talos, g1) or description TOML (default: talos)")
+    parser.add_argument("--scenario", metavar="NAME|PATH.toml",
+                        help="built-in scenario (see `humanoid-walk scenarios`) or a plan file (default: forward)")
+    parser.add_argument("--method", help=f"pattern generator: {', '.join(METHODS)} (default: pzcsa)")
+    parser.add_argument("--stabilizer", choices=("on", "off"), help="measured-ZMP/DCM feedback (default: on)")
+    parser.add_argument("--duration", type=float, metavar="S",
+                        help="simulated seconds (default: the plan's length + 1 s; stand: 10 s)")
+    parser.add_argument("--n-order", type=int, metavar="N", help="forthcoming samples N_order (default: 320)")
+    parser.add_argument("--poles", metavar="P2,P3", help="the two free closed-loop poles (default: 0.9,0.9)")
+    parser.add_argument("--com-height", type=float, metavar="M", help="LIPM CoM height (default: the robot's)")
     parser.add_argument("--out", metavar="DIR", help="output folder (default: a new folder under runs/)")
     parser.add_argument("--config", metavar="FILE.toml", help="run configuration; flags override it")
+    parser.add_argument("--no-rrd", action="store_true", help="do not write recording.rrd")
+    parser.add_argument("--video", action="store_true", help="also render DIR/video.mp4 (offscreen, slow)")
+    parser.add_argument("--spawn", action="store_true", help="stream to a new Rerun viewer as well")
+    parser.add_argument("--connect", nargs="?", const="", metavar="ADDR",
+                        help="stream to a running Rerun viewer (default 127.0.0.1:9876) as well")
+    parser.add_argument("--quiet", action="store_true", help="no progress bar and no summary")
+    parser.add_argument("--json", action="store_true", help="print metrics.json on stdout (implies --quiet)")
+
+
+def _poles(text: str) -> tuple[float, float]:
+    try:
+        values = tuple(float(v) for v in text.split(","))
+    except ValueError:
+        raise UserError(f"--poles must be two numbers like 0.9,0.9, got {text!r}") from None
+    if len(values) != 2:
+        raise UserError(f"--poles must be two numbers like 0.9,0.9, got {text!r}")
+    return values  # type: ignore[return-value]
 
 
 def effective_config(args: argparse.Namespace) -> RunConfig:
+    """The configuration file (if any), then the flags on top; validated."""
     cfg = RunConfig.from_toml(args.config) if getattr(args, "config", None) else RunConfig()
-    if getattr(args, "robot", None):
+    a = vars(args)
+    if a.get("robot"):
         cfg.robot = args.robot
-    if getattr(args, "scenario", None):
+    if a.get("scenario"):
         cfg.scenario = args.scenario
-    if getattr(args, "duration", None) is not None:
+    if a.get("method"):
+        cfg.pattern.method = args.method
+    if a.get("stabilizer"):
+        cfg.stabilizer.enabled = args.stabilizer == "on"
+    if a.get("duration") is not None:
         cfg.sim.duration_s = args.duration
+    if a.get("n_order") is not None:
+        cfg.pattern.n_order = args.n_order
+    if a.get("poles"):
+        cfg.pattern.poles = _poles(args.poles)
+    if a.get("com_height") is not None:
+        cfg.pattern.com_height_m = args.com_height
+    if a.get("no_rrd"):
+        cfg.output.rrd = False
+    if a.get("video"):
+        cfg.output.video = True
+    for name in ("duration", "com_height"):
+        v = a.get(name)
+        if v is not None and not math.isfinite(v):
+            raise UserError(f"--{name.replace('_', '-')} must be finite, got {v}")
     cfg.validate()
     return cfg
 
@@ -58,30 +96,121 @@ def default_out_dir(cfg: RunConfig, root: Path = Path("runs")) -> Path:
     return out
 
 
-def main(args: argparse.Namespace) -> int:
-    cfg = effective_config(args)
-    runner = SCENARIOS.get(cfg.scenario)
-    if runner is None:
-        raise UserError(f"scenario {cfg.scenario!r} is not available (available: {', '.join(SCENARIOS)})")
+class _Progress:
+    """A progress bar over simulated time; silent when not on a terminal or when quiet."""
+
+    def __init__(self, total_s: float, label: str, quiet: bool):
+        self.bar = None
+        if not quiet and sys.stderr.isatty():
+            from tqdm import tqdm
+
+            self.bar = tqdm(total=round(total_s, 2), desc=label, unit="s", leave=False,
+                            bar_format="{desc} {bar} {n:.1f}/{total:.1f} s sim [{elapsed}<{remaining}]")
+
+    def __call__(self, t_s: float) -> None:
+        if self.bar is not None:
+            self.bar.n = round(min(t_s, self.bar.total), 2)
+            self.bar.refresh()
+
+    def close(self) -> None:
+        if self.bar is not None:
+            self.bar.close()
+
+
+def execute(cfg: RunConfig, out: Path, *, spawn: bool = False, connect: str | None = None,
+            quiet: bool = True) -> dict:
+    """Run `cfg` and write its folder at `out`; returns the metrics (a fall is not an exception)."""
+    from ..scenarios import load_scenario
+    from ..sim import build_robot
+
     desc = load_robot(cfg.robot)
-    out = Path(args.out) if getattr(args, "out", None) else default_out_dir(cfg)
+    scenario = load_scenario(cfg.scenario, desc, cfg.sim.control_dt_s)  # checks the plan first
     if out.exists() and not out.is_dir():
         raise UserError(f"output {str(out)!r} exists and is not a folder")
-    with atomic_dir(out) as tmp:
-        result = runner(desc, cfg)
-        write_parquet(tmp / "timeseries.parquet", result.columns)
-        write_json(tmp / "metrics.json", result.metrics)
-        (tmp / "config.toml").write_text(cfg.to_toml())
-    m = result.metrics
-    rtf = m.get("real_time_factor")
-    print(f"{m['scenario']} {m['robot']}: {m['sim_time_s']:.2f} s simulated in {m['wall_time_s']:.2f} s"
-          f" ({rtf:.0f}x real time), fell: {'yes' if result.fell else 'no'} -> {out}" if rtf else
-          f"{m['scenario']} {m['robot']}: fell: {'yes' if result.fell else 'no'} -> {out}")
-    if result.failure:
-        print(f"humanoid-walk: run failed: {result.failure} (files in {out})", file=sys.stderr)
+    recorder = None
+    if cfg.output.rrd:
+        from ..record import RecordingProcess
+
+        recorder = RecordingProcess()  # imports rerun in a child while we simulate
+    try:
+        with atomic_dir(out) as tmp:
+            robot = build_robot(desc, cfg)
+            if scenario.name == "stand" and not scenario.plan.steps:
+                from ..standing import run_stand, stand_duration
+
+                progress = _Progress(stand_duration(cfg), f"{desc.name} stand", quiet)
+                result = run_stand(robot, cfg, progress=progress)
+            else:
+                from ..walk import planned_duration, run_walk
+
+                progress = _Progress(planned_duration(cfg, scenario), f"{desc.name} {scenario.name}", quiet)
+                result = run_walk(cfg, scenario, robot, progress=progress)
+            progress.close()
+            write_parquet(tmp / "timeseries.parquet", result.columns)
+            (tmp / "config.toml").write_text(cfg.to_toml())
+            metrics = dict(result.metrics)
+            if recorder is not None:
+                t0 = time.perf_counter()
+                recorder.submit(tmp / "recording.rrd", robot.mj.model, result.log, spawn=spawn, connect=connect)
+                recorder.wait()
+                metrics["record_wall_time_s"] = time.perf_counter() - t0
+            elif spawn or connect is not None:
+                from ..record import write_recording
+
+                write_recording(None, robot.mj.model, result.log, spawn=spawn, connect=connect)
+            if cfg.output.video:
+                from ..video import render_video
+
+                t0 = time.perf_counter()
+                render_video(tmp / "video.mp4", robot.mj.model, result.log.t_s, result.log.qpos)
+                metrics["video_wall_time_s"] = time.perf_counter() - t0
+            write_json(tmp / "metrics.json", metrics)
+    finally:
+        if recorder is not None:
+            recorder.close()
+    return metrics
+
+
+def summary(metrics: dict, out: Path, rrd: bool) -> str:
+    m = metrics
+    lines = [f"{m['robot']} {m['scenario']}"
+             + (f" ({m['method']}, stabilizer {m['stabilizer']})" if "method" in m else "")
+             + f": {'FELL at %.2f s' % m['fall_time_s'] if m.get('fell') else 'no fall'}"]
+    if m.get("steps_planned") is not None:
+        lines.append(f"  steps {m['steps_completed']}/{m['steps_planned']}, distance {m['distance_m']:.2f} m")
+    if m.get("zmp_error_rms_m") is not None:
+        lines.append(f"  ZMP error rms {m['zmp_error_rms_m'] * 1000:.1f} mm (max {m['zmp_error_max_m'] * 1000:.0f} mm),"
+                     f" inside polygon {100 * (m.get('zmp_inside_fraction') or 0):.1f} %")
+    margin = m.get("zmp_margin_min_single_support_m", m.get("zmp_margin_min_m"))
+    if margin is not None:
+        lines.append(f"  min ZMP margin {'(single support) ' if 'zmp_margin_min_single_support_m' in m else ''}"
+                     f"{margin * 1000:.1f} mm")
+    if m.get("foot_placement_error_max_m") is not None:
+        lines.append(f"  foot placement error max {m['foot_placement_error_max_m'] * 1000:.1f} mm")
+    if m.get("real_time_factor"):
+        lines.append(f"  {m['sim_time_s']:.1f} s simulated in {m['wall_time_s']:.2f} s ({m['real_time_factor']:.0f}x real time)")
+    lines.append(f"  -> {out}")
+    if rrd:
+        lines.append(f"  open the recording: humanoid-walk view {out}")
+    return "\n".join(lines)
+
+
+def main(args: argparse.Namespace) -> int:
+    cfg = effective_config(args)
+    quiet = args.quiet or args.json
+    out = Path(args.out) if args.out else default_out_dir(cfg)
+    metrics = execute(cfg, out, spawn=args.spawn, connect=args.connect, quiet=quiet)
+    if args.json:
+        from ..files import _jsonable
+
+        print(json.dumps(_jsonable(metrics), indent=2))
+    elif not args.quiet:
+        print(summary(metrics, out, cfg.output.rrd))
+    if metrics.get("failure"):
+        print(f"humanoid-walk: run failed: {metrics['failure']} (files in {out})", file=sys.stderr)
         return 3
-    if result.fell:
-        print(f"humanoid-walk: run failed: the robot fell at t = {m['fall_time_s']:.3f} s "
-              f"({m.get('fall_reason')}); files in {out}", file=sys.stderr)
+    if metrics.get("fell"):
+        print(f"humanoid-walk: run failed: the robot fell at t = {metrics['fall_time_s']:.3f} s "
+              f"({metrics.get('fall_reason')}); files in {out}", file=sys.stderr)
         return 3
     return 0

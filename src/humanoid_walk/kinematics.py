@@ -1,0 +1,153 @@
+"""Whole-body inverse kinematics with PlaCo's `KinematicsSolver`, once per control tick.
+
+Tasks (highest first): the support foot (or both feet in double support) fixed as a hard 6D
+frame task; the swing foot on its trajectory (soft, heavy); the CoM on the pattern generator's
+reference; the trunk upright with its yaw between the feet; every joint regularised towards the
+nominal posture (arms and head held there). Joint and velocity limits are on.
+
+The solver integrates its own kinematic model: its output configuration is the commanded one,
+sent to the simulation's joint servos. Stabilisation acts on the CoM target (`stabilizer`).
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+
+import numpy as np
+
+from .errors import RunFailed
+
+
+@dataclass(frozen=True)
+class IKWeights:
+    swing_foot: float = 100.0
+    com: float = 10.0
+    trunk: float = 1.0
+    posture: float = 1e-2
+    regularization: float = 1e-5
+
+
+@dataclass
+class BodyTargets:
+    """Targets of one tick, world frame, metres and radians."""
+
+    com_m: np.ndarray
+    """(3,) CoM position."""
+    left_foot: np.ndarray
+    """(4, 4) left sole frame pose."""
+    right_foot: np.ndarray
+    """(4, 4) right sole frame pose."""
+    trunk_yaw_rad: float
+    support: str
+    """'double', 'left' or 'right': which feet are fixed (hard) this tick."""
+
+
+def yaw_rotation(yaw_rad: float) -> np.ndarray:
+    c, s = np.cos(yaw_rad), np.sin(yaw_rad)
+    return np.array([[c, -s, 0.0], [s, c, 0.0], [0.0, 0.0, 1.0]])
+
+
+def pose_matrix(x_m: float, y_m: float, z_m: float, yaw_rad: float) -> np.ndarray:
+    """Homogeneous transform of a frame at (x, y, z) with yaw only."""
+    T = np.eye(4)
+    T[:3, :3] = yaw_rotation(yaw_rad)
+    T[:3, 3] = (x_m, y_m, z_m)
+    return T
+
+
+class WholeBodyIK:
+    """PlaCo kinematics solver set up for walking on a humanoid `placo.RobotWrapper`.
+
+    `left_sole` / `right_sole` / `trunk` are frame names of the robot; `posture` the nominal
+    joint angles (radians) every joint is regularised towards.
+    """
+
+    def __init__(self, robot, left_sole: str, right_sole: str, trunk: str,
+                 posture: dict[str, float], dt_s: float, weights: IKWeights | None = None):
+        import placo
+
+        self.robot = robot
+        self.weights = weights or IKWeights()
+        w = self.weights
+        self.joint_names: list[str] = list(robot.joint_names())
+        self.solver = placo.KinematicsSolver(robot)
+        self.solver.mask_fbase(False)
+        self.solver.enable_joint_limits(True)
+        self.solver.enable_velocity_limits(True)
+        self.solver.dt = dt_s
+        robot.update_kinematics()
+        self._feet = {
+            "left": self.solver.add_frame_task(left_sole, robot.get_T_world_frame(left_sole)),
+            "right": self.solver.add_frame_task(right_sole, robot.get_T_world_frame(right_sole)),
+        }
+        self._feet_names = {"left": left_sole, "right": right_sole}
+        self.com_task = self.solver.add_com_task(robot.com_world())
+        self.com_task.configure("com", "soft", w.com)
+        self.trunk_task = self.solver.add_orientation_task(trunk, np.eye(3))
+        self.trunk_task.configure("trunk", "soft", w.trunk)
+        self.posture_task = self.solver.add_joints_task()
+        self.posture_task.set_joints({n: float(posture.get(n, 0.0)) for n in self.joint_names})
+        self.posture_task.configure("posture", "soft", w.posture)
+        self.solver.add_regularization_task(w.regularization)
+        self._support: str | None = None
+        self._configure_support("double")
+
+    def _configure_support(self, support: str) -> None:
+        if support == self._support:
+            return
+        w = self.weights
+        for side, task in self._feet.items():
+            if support in ("double", side):
+                task.configure(f"{side}_foot", "hard", 1.0, 1.0)
+            else:
+                task.configure(f"{side}_foot", "soft", w.swing_foot, w.swing_foot)
+        self._support = support
+
+    def solve(self, targets: BodyTargets) -> np.ndarray:
+        """One IK step towards `targets`; returns the solver's configuration q (pinocchio order, xyzw)."""
+        self._configure_support(targets.support)
+        self._feet["left"].T_world_frame = targets.left_foot
+        self._feet["right"].T_world_frame = targets.right_foot
+        self.com_task.target_world = np.asarray(targets.com_m, dtype=float)
+        self.trunk_task.R_world_frame = yaw_rotation(targets.trunk_yaw_rad)
+        self.robot.update_kinematics()
+        try:
+            self.solver.solve(True)
+        except RuntimeError as exc:  # placo raises QPError (a RuntimeError) when infeasible
+            raise RunFailed(f"whole-body IK failed: {exc}") from None
+        q = self.robot.state.q
+        if not np.all(np.isfinite(q)):
+            raise RunFailed("whole-body IK returned a non-finite configuration")
+        return q.copy()
+
+    def feedforward_torques(self, qdd: np.ndarray | None, left_share: float) -> np.ndarray:
+        """Inverse-dynamics joint torques (N m, pinocchio joint order) of the IK motion with the
+        ground wrenches split between the soles: left carries `left_share` in [0, 1].
+
+        tau = (M qdd + h)_joints - J_L^T w_L - J_R^T w_R, where the sole wrenches w (force and
+        moment at each sole origin, world axes) balance the floating-base rows, M qdd + h =
+        J^T w on the base, with the least weighted norm sum |w_i|^2 / share_i (a side with no
+        share carries nothing). qdd None: static (gravity only).
+        """
+        r = self.robot
+        nv = 6 + len(self.joint_names)
+        if qdd is None:
+            rhs = np.asarray(r.generalized_gravity())
+        else:
+            rhs = np.asarray(r.mass_matrix()) @ qdd + np.asarray(r.non_linear_effects())
+        shares = {"left": float(np.clip(left_share, 0.0, 1.0))}
+        shares["right"] = 1.0 - shares["left"]
+        jac = {side: np.asarray(r.frame_jacobian(name, "local_world_aligned"))
+               for side, name in self._feet_names.items() if shares[side] > 1e-6}
+        # A w = rhs_base, A = [J_L,base^T  J_R,base^T]; weighted least norm w = S A^T (A S A^T)^-1 b
+        A = np.hstack([jac[side][:, :6].T for side in jac])
+        S = np.concatenate([np.full(6, shares[side]) for side in jac])
+        w = S * (A.T @ np.linalg.solve((A * S) @ A.T, rhs[:6]))
+        tau = rhs[6:nv].copy()
+        for i, side in enumerate(jac):
+            tau -= jac[side][:, 6:].T @ w[6 * i:6 * i + 6]
+        return tau
+
+    def sole_pose(self, side: str) -> np.ndarray:
+        """Current (4, 4) pose of a sole frame in the IK model."""
+        return self.robot.get_T_world_frame(self._feet_names[side])
