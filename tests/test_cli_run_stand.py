@@ -84,7 +84,7 @@ def test_default_out_dir_is_new_under_runs(tmp_path, capsys, monkeypatch):
 
 @pytest.mark.parametrize("argv, message", [
     (["--robot", "asimo"], "unknown robot 'asimo'"),
-    (["--scenario", "moonwalk"], "scenario 'moonwalk' is not available"),
+    (["--scenario", "moonwalk"], "unknown scenario 'moonwalk'"),
     (["--duration", "0"], "duration must be > 0"),
     (["--duration", "-1"], "duration must be > 0"),
     (["--duration", "nan"], "duration must be > 0"),
@@ -141,7 +141,7 @@ def test_a_numerical_failure_exits_3_with_the_reason_written(tmp_path, capsys, m
     from humanoid_walk.sim import build_robot
     from humanoid_walk.standing import run_stand
 
-    def diverging(desc, cfg):
+    def diverging(desc, cfg, scenario=None, progress=None):
         cfg.sim.control_dt_s = 0.02
         desc = dataclasses.replace(desc, fall=FallBounds(-math.inf, math.pi))
         robot = build_robot(desc, cfg, MjOptions(timestep_s=0.02, integrator="euler"))

@@ -61,7 +61,7 @@ def run_stand(robot: Robot, cfg: RunConfig, progress=None) -> RunResult:
                      metadata={"robot": robot.desc.name, "scenario": "stand", "package_version": __version__,
                                "config": cfg.to_dict()})
     return RunResult(columns=cols, metrics=metrics, fell=sim.fall_time_s is not None, failure=failure,
-                     log=run_log)
+                     log=run_log, mj_model=robot.mj.model)
 
 
 def _stand_metrics(robot: Robot, cfg: RunConfig, cols: dict, sim, wall_s: float, failure: str | None) -> dict:

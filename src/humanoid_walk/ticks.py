@@ -76,5 +76,7 @@ class RunResult:
     """Why the run could not finish (numerical failure), None otherwise."""
     log: object = None
     """record.RunLog of the run, for the recording and the video (None if not buffered)."""
+    mj_model: object = None
+    """The simulated mujoco.MjModel (for the recording and the video)."""
 
 

@@ -260,7 +260,8 @@ def run_walk(cfg: RunConfig, scenario: Scenario, robot: Robot,
                  metadata={"robot": desc.name, "scenario": scenario.name, "method": cfg.pattern.method,
                            "stabilizer": "on" if cfg.stabilizer.enabled else "off",
                            "package_version": __version__, "config": cfg.to_dict()})
-    return RunResult(columns=ts, metrics=metrics, fell=fell_reason is not None, failure=failure, log=log)
+    return RunResult(columns=ts, metrics=metrics, fell=fell_reason is not None, failure=failure, log=log,
+                     mj_model=robot.mj.model)
 
 
 def _metrics(cfg, scenario, robot, ts, single, plan, steps_completed, placement_err, fell_reason,

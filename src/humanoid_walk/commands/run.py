@@ -11,7 +11,6 @@ from __future__ import annotations
 
 import argparse
 import json
-import math
 import sys
 import time
 from pathlib import Path
@@ -78,12 +77,27 @@ def effective_config(args: argparse.Namespace) -> RunConfig:
         cfg.output.rrd = False
     if a.get("video"):
         cfg.output.video = True
-    for name in ("duration", "com_height"):
-        v = a.get(name)
-        if v is not None and not math.isfinite(v):
-            raise UserError(f"--{name.replace('_', '-')} must be finite, got {v}")
     cfg.validate()
     return cfg
+
+
+def _run_stand(desc, cfg: RunConfig, scenario=None, progress=None):
+    from ..sim import build_robot
+    from ..standing import run_stand
+
+    return run_stand(build_robot(desc, cfg), cfg, progress=progress)
+
+
+def _run_walk(desc, cfg: RunConfig, scenario, progress=None):
+    from ..sim import build_robot
+    from ..walk import run_walk
+
+    return run_walk(cfg, scenario, build_robot(desc, cfg), progress=progress)
+
+
+SCENARIOS = {"stand": _run_stand}
+"""Scenarios with a runner of their own (desc, cfg, scenario, progress) -> RunResult; every other
+scenario is a footstep plan run by `walk.run_walk`."""
 
 
 def default_out_dir(cfg: RunConfig, root: Path = Path("runs")) -> Path:
@@ -121,7 +135,6 @@ def execute(cfg: RunConfig, out: Path, *, spawn: bool = False, connect: str | No
             quiet: bool = True) -> dict:
     """Run `cfg` and write its folder at `out`; returns the metrics (a fall is not an exception)."""
     from ..scenarios import load_scenario
-    from ..sim import build_robot
 
     desc = load_robot(cfg.robot)
     scenario = load_scenario(cfg.scenario, desc, cfg.sim.control_dt_s)  # checks the plan first
@@ -134,35 +147,35 @@ def execute(cfg: RunConfig, out: Path, *, spawn: bool = False, connect: str | No
         recorder = RecordingProcess()  # imports rerun in a child while we simulate
     try:
         with atomic_dir(out) as tmp:
-            robot = build_robot(desc, cfg)
-            if scenario.name == "stand" and not scenario.plan.steps:
-                from ..standing import run_stand, stand_duration
+            if scenario.name in SCENARIOS and not scenario.plan.steps:
+                from ..standing import stand_duration
 
-                progress = _Progress(stand_duration(cfg), f"{desc.name} stand", quiet)
-                result = run_stand(robot, cfg, progress=progress)
+                progress = _Progress(stand_duration(cfg), f"{desc.name} {scenario.name}", quiet)
+                result = SCENARIOS[scenario.name](desc, cfg, scenario, progress)
             else:
-                from ..walk import planned_duration, run_walk
+                from ..walk import planned_duration
 
                 progress = _Progress(planned_duration(cfg, scenario), f"{desc.name} {scenario.name}", quiet)
-                result = run_walk(cfg, scenario, robot, progress=progress)
+                result = _run_walk(desc, cfg, scenario, progress)
             progress.close()
+            model = result.mj_model
             write_parquet(tmp / "timeseries.parquet", result.columns)
             (tmp / "config.toml").write_text(cfg.to_toml())
             metrics = dict(result.metrics)
             if recorder is not None:
                 t0 = time.perf_counter()
-                recorder.submit(tmp / "recording.rrd", robot.mj.model, result.log, spawn=spawn, connect=connect)
+                recorder.submit(tmp / "recording.rrd", model, result.log, spawn=spawn, connect=connect)
                 recorder.wait()
                 metrics["record_wall_time_s"] = time.perf_counter() - t0
             elif spawn or connect is not None:
                 from ..record import write_recording
 
-                write_recording(None, robot.mj.model, result.log, spawn=spawn, connect=connect)
+                write_recording(None, model, result.log, spawn=spawn, connect=connect)
             if cfg.output.video:
                 from ..video import render_video
 
                 t0 = time.perf_counter()
-                render_video(tmp / "video.mp4", robot.mj.model, result.log.t_s, result.log.qpos)
+                render_video(tmp / "video.mp4", model, result.log.t_s, result.log.qpos)
                 metrics["video_wall_time_s"] = time.perf_counter() - t0
             write_json(tmp / "metrics.json", metrics)
     finally:
