@@ -264,6 +264,15 @@ def run_walk(cfg: RunConfig, scenario: Scenario, robot: Robot,
                      mj_model=robot.mj.model)
 
 
+def _jerk_rms(ts, dt: float) -> float | None:
+    """RMS of the third derivative of the commanded CoM (m/s^3), a smoothness figure."""
+    x, y = ts["com_cmd_x"], ts["com_cmd_y"]
+    if len(x) < 4:
+        return None
+    j = np.hypot(np.diff(x, 3), np.diff(y, 3)) / dt ** 3
+    return float(np.sqrt(np.mean(j ** 2)))
+
+
 def _metrics(cfg, scenario, robot, ts, single, plan, steps_completed, placement_err, fell_reason,
              failure, sim_time, wall, sim) -> dict:
     zx, zy = ts["zmp_measured_x"], ts["zmp_measured_y"]
@@ -304,5 +313,8 @@ def _metrics(cfg, scenario, robot, ts, single, plan, steps_completed, placement_
         "zmp_margin_min_single_support_m": fin(margin[single_c].min()) if single_c.any() else None,
         "zmp_margin_min_m": fin(np.nanmin(margin)) if np.isfinite(margin).any() else None,
         "com_error_rms_m": fin(np.sqrt(np.mean(com_err ** 2))) if com_err.size else None,
+        "com_jerk_rms_mps3": _jerk_rms(ts, cfg.sim.control_dt_s),
+        "ticks": int(len(ts["t"])),
+        "wall_per_tick_us": 1e6 * wall / len(ts["t"]) if len(ts["t"]) else None,
         "parameters": cfg.to_dict(),
     }
