@@ -19,8 +19,16 @@ description's foot offset, with yaw), so PlaCo's support rectangles are our feet
 
 The samples are PlaCo's trajectory at t = k dt (k counts `step` calls), clamped to its end (at
 rest). The reference ZMP returned is c - c''/omega^2 with the project's omega^2 = 9.81 / z_c;
-PlaCo's own model uses g = 9.80665 (`LIPM::compute_omega`), a difference of
-c'' z_c (1/9.80665 - 1/9.81), a few micrometres.
+PlaCo's own model uses g = 9.80665 (`LIPM::compute_omega`; its CoM height is kept at z_c), a
+difference of c'' z_c (1/9.80665 - 1/9.81), at most 34 um on Talos `forward`.
+
+PlaCo's ZMP constraints hold at the QP knots t_start + j * lipm_dt, j >= 1, of each support, and
+its soft ZMP target in a double support is the middle of the feet: at lift-off the reference ZMP
+is still there (outside the support foot) and reaches the foot within the first QP step of the
+single support (Talos: 24 mm beyond the sole edge at lift-off, inside after 15 ms at lipm_dt
+0.05 s). That is PlaCo's method, kept as it is (the phase times match ours exactly).
+
+Cost: `python -m humanoid_walk.placo_wpg [--robot NAME]` prints plan, replan and per-tick costs.
 
 Replanning (`replan`): the new plan's supports from the one under way at t (its `elapsed_ratio`
 set to the part already done), passed to `WalkPatternGenerator.replan`, which starts from the old
@@ -100,7 +108,8 @@ class PlacoPattern:
 
     `step(window)` returns sample k (t = k dt) of PlaCo's CoM trajectory and advances; the window
     is ignored. `replan(plan, timeline, t)` replans from the trajectory's state at t.
-    Costs: `plan_cost_s` (the first plan, building the supports included) and `replan_costs_s`.
+    Costs (seconds): `plan_cost_s` (the constructor: PlaCo robot, supports and plan),
+    `qp_plan_cost_s` (`WalkPatternGenerator.plan` alone) and `replan_costs_s` (each `replan`).
     """
 
     window_length: int = 1
@@ -137,11 +146,14 @@ class PlacoPattern:
         self.wpg = self._placo.WalkPatternGenerator(self._robot, self.params)
         self.initial_com_m = self._initial_com(plan, com0[:2])
         supports = self._supports(plan)
+        t1 = time.perf_counter()
         try:
             traj = self.wpg.plan(supports, np.array([*self.initial_com_m, self.com_height_m]), 0.0)
         except RuntimeError as exc:
             raise UserError(f"method placo: PlaCo cannot plan the CoM for this plan ({exc})") from None
-        self.plan_cost_s = time.perf_counter() - t0
+        t2 = time.perf_counter()
+        self.plan_cost_s = t2 - t0
+        self.qp_plan_cost_s = t2 - t1
         self.plan = plan
         self.timeline = timeline
         self._trajs: list[tuple[float, object]] = [(0.0, traj)]
@@ -284,3 +296,47 @@ class PlacoPattern:
         self.replan_success.append(bool(traj.replan_success))
         self._trajs = [(a, b) for a, b in self._trajs if a < t_s - TIME_TOL_S] + [(float(t_s), traj)]
         self.plan, self.timeline = plan, timeline
+
+
+def _bench(argv: list[str] | None = None) -> int:
+    """Print PlaCo's plan / replan / per-tick costs for the built-in scenarios of one robot."""
+    import argparse
+
+    from .footsteps import replace_steps_after
+    from .scenarios import load_scenario, scenario_names
+    from .sim import build_robot
+
+    ap = argparse.ArgumentParser(prog="python -m humanoid_walk.placo_wpg")
+    ap.add_argument("--robot", default="talos")
+    ap.add_argument("--dt", type=float, default=0.005)
+    ap.add_argument("--lipm-dt", type=float, default=DEFAULT_LIPM_DT_S)
+    args = ap.parse_args(argv)
+    robot = build_robot(args.robot)
+    desc, dt = robot.desc, args.dt
+    print(f"{args.robot}: dt {dt} s, lipm_dt {args.lipm_dt} s, z_c {desc.walk.com_height_m} m")
+    for name in scenario_names():
+        sc = load_scenario(name, desc, dt)
+        plan = sc.plan
+        tl = PlanTimeline(plan, dt)
+        pat = PlacoPattern(robot, plan, tl, desc.walk.com_height_m, dt, lipm_dt_s=args.lipm_dt)
+        replans = list(sc.replans)
+        n = int(round(sc.duration_hint_s / dt)) + 1
+        tick = 0.0
+        for k in range(n):
+            t = k * dt
+            while replans and t >= replans[0][0] - 1e-9:
+                t_re, steps = replans.pop(0)
+                plan = replace_steps_after(plan, t_re, list(steps), dt)
+                pat.replan(plan, PlanTimeline(plan, dt), t)
+            t0 = time.perf_counter()
+            pat.step(None)
+            tick += time.perf_counter() - t0
+        re = ", ".join(f"{c * 1e3:.1f}" for c in pat.replan_costs_s) or "-"
+        print(f"  {name:15s} {len(sc.plan.steps):2d} steps: plan {pat.plan_cost_s * 1e3:6.1f} ms "
+              f"(QP {pat.qp_plan_cost_s * 1e3:6.1f}), "
+              f"replan {re} ms, step {tick / n * 1e6:5.1f} us/tick")
+    return 0
+
+
+if __name__ == "__main__":
+    raise SystemExit(_bench())
