@@ -39,15 +39,25 @@ class PatternConfig:
 
 @dataclass
 class StabilizerConfig:
-    """Measured-ZMP / DCM feedback on the CoM reference (see `stabilizer`)."""
+    """Closing the loop on the measured ZMP (see `stabilizer` and `dynamics_filter`)."""
 
     enabled: bool = True
+    zmp_gain: float = 0.6
+    """k_z: share of the estimated ZMP disturbance (measured minus commanded) cancelled."""
     dcm_gain: float = 1.5
-    """k_dcm: commanded ZMP offset per metre of DCM error (dimensionless, > 1 for convergence)."""
-    zmp_gain: float = 1.0
-    """Share of the measured ZMP's departure from the commanded ZMP that is compensated (0..1)."""
-    max_offset_m: float = 0.05
-    """Largest CoM-reference correction, metres."""
+    """k_xi: gain on the DCM of the CoM offset itself (> 1 keeps the offset bounded)."""
+    filter_s: float = 0.02
+    """Time constant of the low-pass ZMP-disturbance estimate, seconds."""
+    max_offset_m: float = 0.03
+    """Largest CoM-reference offset of the feedback, metres."""
+    feedforward_gain_x: float = 0.8
+    """Share of the multibody ZMP excess removed by the dynamics filter, sagittal."""
+    feedforward_gain_y: float = 0.5
+    """Same, lateral."""
+    foot_anchor_s: float = 0.2
+    """Low-pass time constant of the measured support-foot pose error fed to the IK (0: off)."""
+    velocity_ff_scale: float = 0.85
+    """Scale of the joint-velocity feedforward sent to the servos (empirical, measured best)."""
 
 
 @dataclass
@@ -126,10 +136,13 @@ class RunConfig:
         if not (s.settle_s >= 0 and math.isfinite(s.settle_s)):
             raise UserError(f"sim.settle_s must be >= 0, got {s.settle_s}")
         st = self.stabilizer
-        for name in ("dcm_gain", "zmp_gain", "max_offset_m"):
+        for name in ("dcm_gain", "zmp_gain", "max_offset_m", "feedforward_gain_x", "feedforward_gain_y",
+                     "foot_anchor_s", "velocity_ff_scale"):
             v = getattr(st, name)
             if not (v >= 0 and math.isfinite(v)):
                 raise UserError(f"stabilizer.{name} must be >= 0, got {v}")
+        if not (st.filter_s > 0 and math.isfinite(st.filter_s)):
+            raise UserError(f"stabilizer.filter_s must be > 0, got {st.filter_s}")
         for name in ("com_height_scale", "mass_scale"):
             v = getattr(self.model_error, name)
             if not (v > 0 and math.isfinite(v)):

@@ -1,17 +1,16 @@
-"""Closing the loop on the measured ZMP: a correction of the CoM reference sent to the IK.
+"""Closing the loop on the measured ZMP of a stiff position-controlled humanoid.
 
 The pattern generator plans the CoM of a LIPM; the multibody robot under position servos follows
-that CoM closely, but its measured ZMP differs from the planned one (swing-leg dynamics, angular
-momentum, servo compliance). The stabilizer shifts the commanded CoM by an offset `delta` so that
-the measured ZMP follows the reference ZMP, in the spirit of the DCM/ZMP feedback of
-lipm_walking_controller (Caron et al., ICRA 2019) adapted to a position-controlled robot:
+that CoM closely, but its measured ZMP departs from the planned one (the swing leg's angular
+momentum, servo tracking, feet creeping). Three parts, all on only with the stabilizer:
 
-- DCM feedback (Englsberger et al. 2015): xi = c + c_dot / omega; the desired ZMP is
-  p_d = p_ref + k_dcm (xi_meas - xi_ref), which pushes the DCM back onto its reference.
-- ZMP admittance: the commanded CoM is moved quasi-statically towards where the ZMP must go,
-  delta_dot = k_zmp (p_d - p_meas), so that a steady ZMP error is integrated away
-  (p = c - c_ddot / omega^2: a slow shift of the CoM shifts the ZMP by the same amount).
-- A leak (delta_dot -= delta / tau_leak) keeps the offset from drifting, and |delta| is clamped.
+1. Feedforward (`dynamics_filter`): the predictable multibody part of the ZMP error, computed by
+   a kinematic pre-pass, is removed through a second copy of the pattern generator (Kajita et al.
+   2003's two-stage dynamics filter). `multibody_zmp_excess` is its formula.
+2. `FootAnchor`: the IK's feet follow the simulated soles, so a creeping support foot does not
+   accumulate into the placement error.
+3. `Stabilizer`: the residual measured-ZMP error fed back through a CoM offset that is itself a
+   LIPM (moving the ZMP of a stiff robot means accelerating its CoM the other way).
 """
 
 from __future__ import annotations
@@ -22,51 +21,110 @@ from .config import StabilizerConfig
 
 
 class Stabilizer:
-    """CoM-reference offset from the measured DCM and ZMP (both horizontal axes, metres).
+    """CoM-reference offset delta (2,) from the measured ZMP (both horizontal axes, metres).
 
-    State: the offset delta (2,) and its rate, integrated as a LIPM driven by the commanded ZMP
-    change, delta_ddot = omega^2 (delta - (p_cmd - p_ref)), with
-    p_cmd = p_ref + k_dcm (xi_meas - xi_ref) - k_zmp d_hat, where d_hat is a low-pass estimate of
-    the measured ZMP's departure from the commanded one (multibody effects the LIPM does not
-    model, servo tracking). Moving the CoM target this way is what shifts the ZMP of a stiff
-    position-controlled robot: to move the ZMP forward, accelerate the CoM backward.
+    d_hat: first-order low-pass (filter_s) of p_meas - (p_ref + p_off), with p_off the ZMP offset
+    commanded last tick (a disturbance observer). The offset is a LIPM,
+    delta'' = omega^2 (delta - p_off), driven by p_off = -k_z d_hat + k_xi xi_off, where
+    xi_off = delta + delta' / omega is the offset's own DCM, so it stays bounded
+    (xi_off' = omega ((1 - k_xi) xi_off + k_z d_hat)). From -k_z d_hat to p_off the transfer is
+    (s - omega) / (s + omega (k_xi - 1)): unit gain above omega, -1 / (k_xi - 1) at DC, the LIPM's
+    non-minimum-phase zero: slow ZMP errors cannot be cancelled causally, which is why the
+    predictable part goes through the feedforward. The measured DCM is not fed back: the servoed
+    robot does not diverge like a LIPM, and doing so made G1 fall for every gain tried.
     """
 
-    def __init__(self, cfg: StabilizerConfig, omega_rad_s: float, dt_s: float, filter_s: float = 0.02):
+    def __init__(self, cfg: StabilizerConfig, omega_rad_s: float, dt_s: float):
         self.cfg = cfg
         self.omega = float(omega_rad_s)
         self.dt = float(dt_s)
-        self.filter_s = float(filter_s)
         self.reset()
 
     def reset(self) -> None:
         self.delta_m = np.zeros(2)
         self.delta_vel = np.zeros(2)
         self.d_hat = np.zeros(2)
-        self.p_cmd_offset = np.zeros(2)
+        self.p_off = np.zeros(2)
 
-    def update(self, com_ref_m, com_vel_ref_mps, zmp_ref_m, com_meas_m, com_vel_meas_mps,
-               zmp_meas_m) -> np.ndarray:
-        """Advance one tick; returns the offset (2,) to add to the reference CoM.
+    def update(self, zmp_ref_m, zmp_meas_m) -> np.ndarray:
+        """Advance one tick; returns delta (2,) to add to the reference CoM.
 
-        zmp_meas_m may be NaN (no ground contact): the ZMP estimate is then held.
+        zmp_meas_m NaN (no ground contact) holds d_hat.
         """
         if not self.cfg.enabled:
             return self.delta_m
-        w, dt = self.omega, self.dt
-        xi_err = (np.asarray(com_meas_m) + np.asarray(com_vel_meas_mps) / w) - (
-            np.asarray(com_ref_m) + np.asarray(com_vel_ref_mps) / w)
+        c, w, dt = self.cfg, self.omega, self.dt
         if np.all(np.isfinite(zmp_meas_m)):
-            # the ZMP commanded last tick was p_ref + p_cmd_offset (zmp_ref changes slowly)
-            d = np.asarray(zmp_meas_m) - (np.asarray(zmp_ref_m) + self.p_cmd_offset)
-            self.d_hat += (dt / self.filter_s) * (d - self.d_hat)
-        offset = self.cfg.dcm_gain * xi_err - self.cfg.zmp_gain * self.d_hat
-        acc = w * w * (self.delta_m - offset)
+            d = np.asarray(zmp_meas_m) - (np.asarray(zmp_ref_m) + self.p_off)
+            self.d_hat += (dt / c.filter_s) * (d - self.d_hat)
+        p_off = -c.zmp_gain * self.d_hat + c.dcm_gain * (self.delta_m + self.delta_vel / w)
+        acc = w * w * (self.delta_m - p_off)
         self.delta_vel = self.delta_vel + acc * dt
         self.delta_m = self.delta_m + self.delta_vel * dt
         n = float(np.hypot(*self.delta_m))
-        if n > self.cfg.max_offset_m:
-            self.delta_m *= self.cfg.max_offset_m / n
-            self.delta_vel *= 0.0
-        self.p_cmd_offset = self.delta_m - acc / (w * w)
+        if n > c.max_offset_m:
+            self.delta_m *= c.max_offset_m / n
+        self.p_off = self.delta_m - acc / (w * w)
         return self.delta_m
+
+
+def multibody_zmp_excess(com_m: np.ndarray, ang_mom: np.ndarray, zmp_lipm_m: np.ndarray,
+                         mass_kg: float, dt_s: float, g: float = 9.81) -> np.ndarray:
+    """(n, 2) multibody ZMP minus the LIPM ZMP, from sampled CoM (n, 3, metres) and centroidal
+    angular momentum (n, 3, kg m^2/s), by central differences (end samples copy their neighbours):
+
+        p_x = c_x - (c_z m c''_x + L'_y) / (m (g + c''_z)),
+        p_y = c_y - (c_z m c''_y - L'_x) / (m (g + c''_z)).
+    """
+    acc = np.zeros_like(com_m)
+    dL = np.zeros_like(ang_mom)
+    acc[1:-1] = (com_m[2:] - 2 * com_m[1:-1] + com_m[:-2]) / dt_s ** 2
+    dL[1:-1] = (ang_mom[2:] - ang_mom[:-2]) / (2 * dt_s)
+    fz = mass_kg * (acc[:, 2] + g)
+    px = com_m[:, 0] - (com_m[:, 2] * mass_kg * acc[:, 0] + dL[:, 1]) / fz
+    py = com_m[:, 1] - (com_m[:, 2] * mass_kg * acc[:, 1] - dL[:, 0]) / fz
+    e = np.c_[px, py] - zmp_lipm_m
+    if len(e) > 2:
+        e[0] = e[1]
+        e[-1] = e[-2]
+    return e
+
+
+class FootAnchor:
+    """IK foot targets anchored at the simulated soles.
+
+    The support foot's target is the planned pose plus the measured-minus-planned (x, y, yaw),
+    low-passed with time constant `tau_s`; the swing foot goes from where it really lifted off to
+    the planned landing (the lift-off error fades with the minimum-jerk scaling s(u)), so it lands
+    exactly on the plan. tau_s <= 0 disables the anchor (targets as planned).
+    """
+
+    def __init__(self, tau_s: float, dt_s: float):
+        self.tau = float(tau_s)
+        self.dt = float(dt_s)
+        self.err = [np.zeros(3), np.zeros(3)]    # (x, y, yaw) measured - planned, per side
+        self.lift = [np.zeros(3), np.zeros(3)]   # err at lift-off
+        self.swinging = [False, False]
+
+    def apply(self, j: int, planned_pose, swing_u: float | None, sole_xy_m, sole_yaw_rad: float):
+        """Corrected (x, y, z, yaw) target of foot j (0 left, 1 right). swing_u: the swing's
+        normalised time in [0, 1], None when the foot is on the ground."""
+        if self.tau <= 0:
+            return tuple(planned_pose)
+        p = np.array(planned_pose, dtype=float)
+        if swing_u is not None:
+            if not self.swinging[j]:
+                self.swinging[j] = True
+                self.lift[j] = self.err[j].copy()
+            u = min(1.0, max(0.0, swing_u))
+            corr = self.lift[j] * (1.0 - u ** 3 * (10 + u * (-15 + 6 * u)))
+        else:
+            if self.swinging[j]:
+                self.swinging[j] = False
+                self.err[j][:] = 0.0   # the swing ended on the planned pose
+            e = np.array([sole_xy_m[0] - p[0], sole_xy_m[1] - p[1],
+                          (sole_yaw_rad - p[3] + np.pi) % (2 * np.pi) - np.pi])
+            self.err[j] += (self.dt / self.tau) * (e - self.err[j])
+            corr = self.err[j]
+        p[[0, 1, 3]] += corr
+        return tuple(p)

@@ -16,20 +16,21 @@ import numpy as np
 from . import __version__
 from .config import RunConfig
 from .errors import RunFailed
-from .footsteps import PlanTimeline, plan_to_zmp, replace_steps_after
+from .dynamics_filter import DynamicsFilter
+from .footsteps import replace_steps_after
 from .kinematics import BodyTargets, WholeBodyIK, pose_matrix
 from .lipm import LipmParams
 from .measure import measure_zmp
 from .pattern import make_streaming
 from .scenarios import Scenario
 from .sim import Robot
-from .stabilizer import Stabilizer
-from .swing import swing_for_step
+from .stabilizer import FootAnchor, Stabilizer
+from .targets import PlanState, com_target, feet_targets, mean_angle
 from .ticks import RunResult, TickLog
 
 PUSH_DIRECTIONS = {"forward": (1.0, 0.0), "backward": (-1.0, 0.0), "left": (0.0, 1.0), "right": (0.0, -1.0)}
-FULL_ID = True
-COM_FADE_S = 0.5
+IK_WARM_TICKS = 20
+"""IK solves on the t = 0 targets before the run; the simulation starts from their configuration."""
 EXTRA_COLUMNS = (
     "zmp_desired_x", "zmp_desired_y", "zmp_ref_x", "zmp_ref_y", "com_ref_x", "com_ref_y", "com_ref_z",
     "com_cmd_x", "com_cmd_y",
@@ -37,22 +38,6 @@ EXTRA_COLUMNS = (
     "right_sole_planned_x", "right_sole_planned_y", "right_sole_planned_z", "right_sole_planned_yaw",
     "f_left_x", "f_left_y", "f_left_z", "f_right_x", "f_right_y", "f_right_z", "zmp_error_m")
 """Columns of timeseries.parquet that walking adds to the common ones of `ticks.TickLog`."""
-"""The CoM target blends from the robot's standing CoM into the pattern over this time (s)."""
-
-
-def _mean_angle(a: float, b: float) -> float:
-    return math.atan2(math.sin(a) + math.sin(b), math.cos(a) + math.cos(b))
-
-
-class _Plan:
-    """The current plan and everything derived from it (rebuilt on a replan)."""
-
-    def __init__(self, plan, foot, dt_s: float, step_height_m: float):
-        self.plan = plan
-        self.timeline = PlanTimeline(plan, dt_s)
-        self.zmp = plan_to_zmp(plan, foot, dt_s)
-        self.swings = [swing_for_step(self.timeline, i, step_height_m) for i in range(len(plan.steps))]
-        self.n = len(self.zmp.t_s)
 
 
 def planned_duration(cfg: RunConfig, scenario: Scenario) -> float:
@@ -63,7 +48,7 @@ def planned_duration(cfg: RunConfig, scenario: Scenario) -> float:
 
 
 def run_walk(cfg: RunConfig, scenario: Scenario, robot: Robot,
-             progress: Callable[[float], None] | None = None) -> WalkResult:
+             progress: Callable[[float], None] | None = None) -> RunResult:
     """Simulate `scenario` on `robot` with the parameters of `cfg` (see module docstring)."""
     from .record import FootstepMark, RunLog
 
@@ -75,29 +60,51 @@ def run_walk(cfg: RunConfig, scenario: Scenario, robot: Robot,
     lipm = LipmParams(com_height_m=z_c * cfg.model_error.com_height_scale, dt_s=dt)
     omega_true = math.sqrt(9.81 / z_c)
 
-    cur = _Plan(scenario.plan, foot, dt, desc.walk.step_height_m)
+    cur = PlanState(scenario.plan, foot, dt, desc.walk.step_height_m)
     replans = list(scenario.replans)
     push = scenario.push if scenario.push is not None else (cfg.push if cfg.push.force_n > 0 else None)
     duration = planned_duration(cfg, scenario)
     n_ticks = int(round(duration / dt))
+
+    def streaming():
+        return make_streaming(cfg.pattern.method, lipm, n_order=cfg.pattern.n_order, poles=cfg.pattern.poles,
+                              preview_qe=cfg.pattern.preview_qe, preview_r=cfg.pattern.preview_r)
 
     if cfg.pattern.method == "placo":
         from .placo_wpg import PlacoPattern
 
         pattern = PlacoPattern(robot, cur.plan, cur.timeline, z_c, dt)
     else:
-        pattern = make_streaming(cfg.pattern.method, lipm, n_order=cfg.pattern.n_order,
-                                 poles=cfg.pattern.poles, preview_qe=cfg.pattern.preview_qe,
-                                 preview_r=cfg.pattern.preview_r)
+        pattern = streaming()
     L = pattern.window_length
 
-    placo_robot = robot.make_placo()
-    ik = WholeBodyIK(placo_robot, desc.left_sole, desc.right_sole, desc.trunk_link, desc.posture, dt)
-    sim = robot.simulation(dt)
-    state = sim.reset()
+    def make_ik():
+        return WholeBodyIK(robot.make_placo(), desc.left_sole, desc.right_sole, desc.trunk_link, desc.posture, dt)
+
+    ik = make_ik()
+    placo_robot = ik.robot
     com0 = np.array(placo_robot.com_world())
-    stab = Stabilizer(cfg.stabilizer, omega_true, dt)
     qmap = robot.qmap
+    # settle the IK on the t = 0 targets (its first solves move the posture) and start the
+    # simulation from that configuration, at rest
+    (lp0, rp0), sup0, _ = feet_targets(cur, cur.timeline.sample(0), 0.0)
+    for _ in range(IK_WARM_TICKS):
+        q0 = ik.solve(BodyTargets(com_m=com0.copy(), left_foot=pose_matrix(*lp0), right_foot=pose_matrix(*rp0),
+                                  trunk_yaw_rad=mean_angle(lp0[3], rp0[3]), support=sup0))
+    placo_robot.state.qd[:] = 0.0
+    sim = robot.simulation(dt)
+    state = sim.reset(qpos=qmap.placo_to_qpos(q0))
+
+    scfg = cfg.stabilizer
+    on = scfg.enabled
+    stab = Stabilizer(scfg, omega_true, dt)
+    anchor = FootAnchor(scfg.foot_anchor_s if on else 0.0, dt)
+    gains = (scfg.feedforward_gain_x, scfg.feedforward_gain_y)
+    dyn = None
+    if on and any(gains) and cfg.pattern.method != "placo":  # placo's trajectory cannot be copied
+        dyn = DynamicsFilter(make_ik, streaming(), gains, n_ticks, com0, z_c, dt)
+        dyn.compute(cur, pattern, 0)
+    velocity_scale = scfg.velocity_ff_scale if on else 1.0
 
     ticks = TickLog(n_ticks, robot.mj.model.nq)
     cols = {name: np.full(n_ticks, np.nan) for name in EXTRA_COLUMNS}
@@ -109,7 +116,7 @@ def run_walk(cfg: RunConfig, scenario: Scenario, robot: Robot,
     placement_err: list[float] = []
     steps_completed = 0
     last_phase_key = None
-    q_prev = None
+    q_prev = qmap.placo_to_ctrl(q0)
     qd_ik_prev = None
     zmp_prev = np.full(2, np.nan)
     replanned_steps: set[int] = set()
@@ -127,10 +134,12 @@ def run_walk(cfg: RunConfig, scenario: Scenario, robot: Robot,
                 new_plan = replace_steps_after(cur.plan, t_re, list(new_steps), dt)
                 kept = sum(1 for a, b in zip(cur.plan.steps, new_plan.steps) if a == b)
                 first_new = kept
-                cur = _Plan(new_plan, foot, dt, desc.walk.step_height_m)
+                cur = PlanState(new_plan, foot, dt, desc.walk.step_height_m)
                 replanned_steps.update(range(first_new, len(new_plan.steps)))
                 if hasattr(pattern, "replan"):
                     pattern.replan(cur.plan, cur.timeline, t)
+                if dyn is not None:
+                    dyn.compute(cur, pattern, k)
                 events.append((t, "replan", f"steps {first_new}.. replaced ({len(new_plan.steps) - first_new} new)"))
             kk = min(k, cur.n - 1)
             ph = cur.timeline.sample(kk)
@@ -139,20 +148,12 @@ def run_walk(cfg: RunConfig, scenario: Scenario, robot: Robot,
             window = cur.zmp.zmp_xy_m[kk:kk + L]
             s = pattern.step(window)
 
-            # -- feet -----------------------------------------------------------------------------------
-            left, right = ph.left_start, ph.right_start
-            lpose = (left.x_m, left.y_m, 0.0, left.yaw_rad)
-            rpose = (right.x_m, right.y_m, 0.0, right.yaw_rad)
-            if ph.kind == "single" and ph.swing_side is not None:
-                pos, _vel, yaw, _ = cur.swings[ph.step_index].sample(t)
-                swing_pose = (pos[0], pos[1], pos[2], yaw)
-                if ph.swing_side == "left":
-                    lpose = swing_pose
-                else:
-                    rpose = swing_pose
-                ik_support = ph.support_side
-            else:
-                ik_support = "double"
+            com_ref = s.com_m if dyn is None else s.com_m + dyn.com_correction(k)
+
+            # -- feet (anchored at the simulated soles when the stabilizer is on) --------------------
+            poses, ik_support, swing_u = feet_targets(cur, ph, t)
+            lpose, rpose = (anchor.apply(j, poses[j], swing_u[j], state.sole_pos_m[j], state.sole_yaw_rad[j])
+                            for j in (0, 1))
             phase_key = (ph.step_index, ph.kind)
             if phase_key != last_phase_key:
                 if ph.kind == "single" and ph.swing_side is not None:
@@ -165,18 +166,12 @@ def run_walk(cfg: RunConfig, scenario: Scenario, robot: Robot,
                     landed[i] = (st.side, np.array([st.pose.x_m, st.pose.y_m]))
                 last_phase_key = phase_key
 
-            # -- CoM target: pattern + stabilizer offset, blended in from the standing CoM ---------
-            fade = max(0.0, 1.0 - t / COM_FADE_S)
-            fade = fade * fade * (3 - 2 * fade)
-            offset = stab.update(s.com_m, s.com_vel_mps, s.zmp_ref_m, state.com_m[:2], state.com_vel_m_s[:2],
-                                 zmp_prev)
-            com_xy = s.com_m + offset
-            com_xy = com_xy + fade * (com0[:2] - s.com_m)
-            com_z = z_c + fade * (com0[2] - z_c)
-            targets = BodyTargets(
-                com_m=np.array([com_xy[0], com_xy[1], com_z]),
-                left_foot=pose_matrix(*lpose), right_foot=pose_matrix(*rpose),
-                trunk_yaw_rad=_mean_angle(lpose[3], rpose[3]), support=ik_support)
+            # -- CoM target: pattern (+ dynamics filter) + stabilizer offset, blended in at the start --
+            offset = stab.update(s.zmp_ref_m, zmp_prev)
+            com_cmd = com_target(com_ref + offset, t, com0, z_c)
+            com_xy = com_cmd[:2]
+            targets = BodyTargets(com_m=com_cmd, left_foot=pose_matrix(*lpose), right_foot=pose_matrix(*rpose),
+                                  trunk_yaw_rad=mean_angle(lpose[3], rpose[3]), support=ik_support)
             q = ik.solve(targets)
             ctrl = qmap.placo_to_ctrl(q)
             # weight share of the left foot: from the desired ZMP between the two sole centres
@@ -189,7 +184,7 @@ def run_walk(cfg: RunConfig, scenario: Scenario, robot: Robot,
             qd_ik = np.array(placo_robot.state.qd)
             qdd_ik = None if qd_ik_prev is None else (qd_ik - qd_ik_prev) / dt
             qd_ik_prev = qd_ik
-            tau_ff = qmap.placo_to_ctrl(np.concatenate([np.zeros(7), ik.feedforward_torques(qdd_ik if FULL_ID else None, left_share)]))
+            tau_ff = qmap.placo_to_ctrl(np.concatenate([np.zeros(7), ik.feedforward_torques(qdd_ik, left_share)]))
             qd = np.zeros_like(ctrl) if q_prev is None else (ctrl - q_prev) / dt
             q_prev = ctrl
 
@@ -199,7 +194,7 @@ def run_walk(cfg: RunConfig, scenario: Scenario, robot: Robot,
                 sim.apply_external_force(robot.mj.model.body(robot.mj.trunk_body).name,
                                          (push.force_n * dx, push.force_n * dy, 0.0), t + push.duration_s)
                 events.append((t, "push", f"{push.force_n:g} N {push.direction} for {push.duration_s:g} s"))
-            state = sim.step(ctrl, qd, tau_ff)
+            state = sim.step(ctrl, velocity_scale * qd, tau_ff)
             m = measure_zmp(state, foot)
             zmp_prev = m.zmp_xy_m
 
@@ -211,9 +206,9 @@ def run_walk(cfg: RunConfig, scenario: Scenario, robot: Robot,
             c["com_ref_x"][k], c["com_ref_y"][k], c["com_ref_z"][k] = s.com_m[0], s.com_m[1], z_c
             c["com_cmd_x"][k], c["com_cmd_y"][k] = com_xy
             (c["left_sole_planned_x"][k], c["left_sole_planned_y"][k], c["left_sole_planned_z"][k],
-             c["left_sole_planned_yaw"][k]) = lpose
+             c["left_sole_planned_yaw"][k]) = poses[0]
             (c["right_sole_planned_x"][k], c["right_sole_planned_y"][k], c["right_sole_planned_z"][k],
-             c["right_sole_planned_yaw"][k]) = rpose
+             c["right_sole_planned_yaw"][k]) = poses[1]
             c["f_left_x"][k], c["f_left_y"][k], c["f_left_z"][k] = state.foot_force_N[0]
             c["f_right_x"][k], c["f_right_y"][k], c["f_right_z"][k] = state.foot_force_N[1]
             c["zmp_error_m"][k] = float(np.hypot(*(m.zmp_xy_m - s.zmp_ref_m)))

@@ -1,0 +1,57 @@
+"""Per-tick targets of the whole body from the plan: the feet (planned) and the CoM target.
+
+Shared by the walking loop and the kinematic pre-pass of the dynamics filter, so both command
+the same motion.
+"""
+
+from __future__ import annotations
+
+import math
+
+import numpy as np
+
+from .footsteps import PlanTimeline, plan_to_zmp
+from .swing import swing_for_step
+
+COM_FADE_S = 0.5
+"""The CoM target blends from the robot's standing CoM into the pattern over this time (s)."""
+
+
+class PlanState:
+    """The current plan and everything derived from it (rebuilt on a replan)."""
+
+    def __init__(self, plan, foot, dt_s: float, step_height_m: float):
+        self.plan = plan
+        self.timeline = PlanTimeline(plan, dt_s)
+        self.zmp = plan_to_zmp(plan, foot, dt_s)
+        self.swings = [swing_for_step(self.timeline, i, step_height_m) for i in range(len(plan.steps))]
+        self.n = len(self.zmp.t_s)
+
+
+def mean_angle(a: float, b: float) -> float:
+    return math.atan2(math.sin(a) + math.sin(b), math.cos(a) + math.cos(b))
+
+
+def feet_targets(cur: PlanState, ph, t_s: float):
+    """Planned (x, y, z, yaw) of [left, right] at time t (metres, radians), the IK support label
+    ('double', 'left', 'right') and each foot's normalised swing time (None on the ground)."""
+    left, right = ph.left_start, ph.right_start
+    poses = [(left.x_m, left.y_m, 0.0, left.yaw_rad), (right.x_m, right.y_m, 0.0, right.yaw_rad)]
+    swing_u: list[float | None] = [None, None]
+    if ph.kind == "single" and ph.swing_side is not None:
+        sw = cur.swings[ph.step_index]
+        pos, _vel, yaw, _ = sw.sample(t_s)
+        j = 0 if ph.swing_side == "left" else 1
+        poses[j] = (pos[0], pos[1], pos[2], yaw)
+        swing_u[j] = (t_s - sw.t_start_s) / (sw.t_end_s - sw.t_start_s)
+        return poses, ph.support_side, swing_u
+    return poses, "double", swing_u
+
+
+def com_target(com_ref_xy_m, t_s: float, com0_m, z_c_m: float) -> np.ndarray:
+    """(3,) CoM target: the reference at height z_c, blended in from the standing CoM com0 over
+    the first COM_FADE_S seconds (smoothstep)."""
+    fade = max(0.0, 1.0 - t_s / COM_FADE_S)
+    fade = fade * fade * (3 - 2 * fade)
+    xy = np.asarray(com_ref_xy_m) + fade * (com0_m[:2] - np.asarray(com_ref_xy_m))
+    return np.array([xy[0], xy[1], z_c_m + fade * (com0_m[2] - z_c_m)])

@@ -1,0 +1,170 @@
+"""Stability tests on the measured ZMP: short walks of Talos and G1 in MuJoCo.
+
+Each test runs the whole pipeline (footsteps -> advanced PZCSA -> swing feet -> PlaCo IK ->
+MuJoCo -> ZMP from contact forces) for a few steps and asserts on what the physics measured.
+Long versions of every built-in scenario run under the `slow` marker.
+"""
+
+from __future__ import annotations
+
+import dataclasses
+import math
+
+import numpy as np
+import pytest
+
+from humanoid_walk.config import RunConfig
+from humanoid_walk.footsteps import lateral, straight, turn
+from humanoid_walk.robots import load_robot
+from humanoid_walk.scenarios import Scenario, load_scenario, scenario_names
+from humanoid_walk.sim import build_robot
+from humanoid_walk.walk import run_walk
+
+# The contract of issue 4 for short walks.
+INSIDE_MIN = 0.99
+ZMP_RMS_MAX_M = 0.03
+PLACEMENT_MAX_M = 0.02
+
+
+@pytest.fixture(scope="module")
+def robots():
+    cache = {}
+
+    def get(name):
+        if name not in cache:
+            cache[name] = build_robot(name, RunConfig(robot=name))
+        return cache[name]
+
+    return get
+
+
+def short_plan(kind: str, desc):
+    w = desc.walk
+    if kind == "forward":
+        return straight(4, 0.6 * w.step_length_max_m, w, start_hold_s=1.0)
+    if kind == "lateral":
+        return lateral(4, 0.5 * (w.step_width_max_m - w.foot_spacing_m), w, start_hold_s=1.0)
+    if kind == "turn":
+        return turn(math.radians(45), w, start_hold_s=1.0)
+    raise ValueError(kind)
+
+
+def walk(robot, kind: str, **overrides):
+    cfg = RunConfig(robot=robot.desc.name, scenario=kind)
+    for section, values in overrides.items():
+        for key, value in values.items():
+            setattr(getattr(cfg, section), key, value)
+    plan = short_plan(kind, robot.desc)
+    sc = Scenario(name=f"short-{kind}", description="", plan=plan, replans=(), push=None,
+                  duration_hint_s=plan.duration_s, final_plan=plan, path=None)
+    return run_walk(cfg, sc, robot)
+
+
+def assert_stable(m):
+    assert not m["fell"], f"fell at {m['fall_time_s']} s: {m['fall_reason']}"
+    assert m["failure"] is None
+    assert m["steps_completed"] == m["steps_planned"]
+    assert m["zmp_inside_fraction_single_support"] >= INSIDE_MIN
+    assert m["zmp_error_rms_m"] <= ZMP_RMS_MAX_M
+    assert m["foot_placement_error_max_m"] <= PLACEMENT_MAX_M
+
+
+@pytest.mark.parametrize("kind", ["forward", "lateral", "turn"])
+def test_talos_short_walk_is_stable(robots, kind):
+    r = walk(robots("talos"), kind)
+    assert_stable(r.metrics)
+
+
+@pytest.mark.parametrize("kind", ["forward", "lateral", "turn"])
+def test_g1_short_walk_is_stable(robots, kind):
+    r = walk(robots("g1"), kind)
+    assert_stable(r.metrics)
+
+
+def test_walk_goes_where_planned(robots):
+    """The simulated feet end on the plan's final footsteps; the CoM follows its reference."""
+    robot = robots("talos")
+    r = walk(robot, "forward")
+    ts = r.columns
+    plan = short_plan("forward", robot.desc)
+    left, right = plan.final_feet
+    assert ts["left_sole_x"][-1] == pytest.approx(left.x_m, abs=PLACEMENT_MAX_M)
+    assert ts["right_sole_x"][-1] == pytest.approx(right.x_m, abs=PLACEMENT_MAX_M)
+    assert r.metrics["distance_m"] == pytest.approx(plan.distance_m(), abs=0.03)
+    assert r.metrics["com_error_rms_m"] < 0.02
+
+
+def test_measured_zmp_is_the_physics(robots):
+    """The measured ZMP is a consequence of the contact forces: total fz = m g on average, and in
+    single support the ZMP lies on the support foot (not on the swing foot)."""
+    robot = robots("talos")
+    r = walk(robot, "forward")
+    ts = r.columns
+    mg = robot.mj.mass_kg * 9.81
+    fz = ts["fz_left"] + ts["fz_right"]
+    assert np.mean(fz) == pytest.approx(mg, rel=0.01)
+    single = np.array([s in ("left", "right") for s in ts["support"]])
+    left_support = np.array([s == "left" for s in ts["support"]])
+    # in left support the ZMP is nearer the left sole than the right one
+    dl = np.hypot(ts["zmp_measured_x"] - ts["left_sole_x"], ts["zmp_measured_y"] - ts["left_sole_y"])
+    dr = np.hypot(ts["zmp_measured_x"] - ts["right_sole_x"], ts["zmp_measured_y"] - ts["right_sole_y"])
+    assert single.sum() > 200
+    assert np.all(dl[left_support] < dr[left_support])
+
+
+# ---- tests of the tests: the checks above do fail when the walk is unstable ---------------------
+
+def test_too_short_phase_times_make_the_check_fail(robots):
+    """Talos stepping with 0.25 s single support and no double support: the stability check
+    must fail (it falls or its ZMP leaves the polygon)."""
+    robot = robots("talos")
+    w = dataclasses.replace(robot.desc.walk, single_support_s=0.25, double_support_s=0.0)
+    plan = straight(6, 0.9 * w.step_length_max_m, w, start_hold_s=1.0)
+    sc = Scenario(name="too-fast", description="", plan=plan, replans=(), push=None,
+                  duration_hint_s=plan.duration_s, final_plan=plan, path=None)
+    r = run_walk(RunConfig(), sc, robot)
+    with pytest.raises(AssertionError):
+        assert_stable(r.metrics)
+
+
+def test_a_hard_push_without_stabilizer_makes_the_check_fail(robots):
+    robot = robots("talos")
+    cfg = RunConfig()
+    cfg.stabilizer.enabled = False
+    sc = load_scenario("push", robot.desc, cfg.sim.control_dt_s)
+    sc = dataclasses.replace(sc, push=dataclasses.replace(sc.push, force_n=400.0))
+    r = run_walk(cfg, sc, robot)
+    assert r.metrics["fell"] or r.metrics["zmp_inside_fraction_single_support"] < INSIDE_MIN
+    with pytest.raises(AssertionError):
+        assert_stable(r.metrics)
+
+
+def test_stabilizer_off_runs_the_pattern_open_loop(robots):
+    """With the stabilizer off the commanded CoM is the generator's reference, sample by sample."""
+    robot = robots("talos")
+    r = walk(robot, "forward", stabilizer={"enabled": False})
+    ts = r.columns
+    late = ts["t"] > 0.6  # after the blend-in from the standing CoM
+    np.testing.assert_array_equal(ts["com_cmd_x"][late], ts["com_ref_x"][late])
+    np.testing.assert_array_equal(ts["com_cmd_y"][late], ts["com_ref_y"][late])
+
+
+def test_same_configuration_gives_identical_metrics(robots):
+    robot = robots("talos")
+    a = walk(robot, "turn").metrics
+    b = walk(robot, "turn").metrics
+    for key in ("zmp_error_rms_m", "zmp_error_max_m", "foot_placement_error_max_m", "com_error_rms_m",
+                "zmp_margin_min_single_support_m", "distance_m"):
+        assert a[key] == b[key], key
+
+
+@pytest.mark.slow
+@pytest.mark.parametrize("robot_name", ["talos", "g1"])
+@pytest.mark.parametrize("scenario", [s for s in scenario_names() if s != "stand"])
+def test_every_scenario_walks_without_falling(robots, robot_name, scenario):
+    robot = robots(robot_name)
+    cfg = RunConfig(robot=robot_name, scenario=scenario)
+    sc = load_scenario(scenario, load_robot(robot_name), cfg.sim.control_dt_s)
+    m = run_walk(cfg, sc, robot).metrics
+    assert not m["fell"], f"fell at {m['fall_time_s']} s: {m['fall_reason']}"
+    assert m["steps_completed"] == m["steps_planned"]
