@@ -14,9 +14,8 @@ from humanoid_walk.measure import (convex_hull, cop_from_wrench, foot_wrenches_f
 from humanoid_walk.mjmodel import build_mj_model
 from humanoid_walk.robots import FootGeometry
 from humanoid_walk.sim import Simulation, SimState
+from conftest import ROLL
 
-ROLL = {"talos": (("leg_left_2_joint", "leg_right_2_joint"), ("leg_left_6_joint", "leg_right_6_joint")),
-        "g1": (("left_hip_roll_joint", "right_hip_roll_joint"), ("left_ankle_roll_joint", "right_ankle_roll_joint"))}
 
 
 @pytest.fixture(scope="module", params=["talos", "g1"])

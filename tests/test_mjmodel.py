@@ -13,12 +13,9 @@ from humanoid_walk.errors import UserError
 from humanoid_walk.measure import measure_zmp
 from humanoid_walk.mjmodel import MjOptions, build_mj_model
 from humanoid_walk.sim import Simulation
+from conftest import ROLL
 
 URDF_MASS = {"talos": 90.272192, "g1": 33.34114202}
-# hip roll and ankle roll joints: the same roll offset at both, with opposite signs, sways the
-# pelvis sideways over flat feet (a parallelogram)
-ROLL = {"talos": (("leg_left_2_joint", "leg_right_2_joint"), ("leg_left_6_joint", "leg_right_6_joint")),
-        "g1": (("left_hip_roll_joint", "right_hip_roll_joint"), ("left_ankle_roll_joint", "right_ankle_roll_joint"))}
 
 
 @pytest.fixture(scope="module", params=["talos", "g1"])

@@ -9,7 +9,6 @@ from __future__ import annotations
 
 import dataclasses
 import math
-import tomllib
 import types
 import typing
 from dataclasses import dataclass, field
@@ -178,16 +177,9 @@ class RunConfig:
 
     @classmethod
     def from_toml(cls, path: Path | str) -> RunConfig:
-        path = Path(path)
-        try:
-            data = tomllib.loads(path.read_text())
-        except FileNotFoundError:
-            raise UserError(f"config file not found: {str(path)!r}") from None
-        except (OSError, UnicodeDecodeError) as exc:
-            raise UserError(f"cannot read config file {str(path)!r}: {exc}") from None
-        except tomllib.TOMLDecodeError as exc:
-            raise UserError(f"config file {str(path)!r} is not valid TOML: {exc}") from None
-        return cls.from_dict(data, where=str(path))
+        from .files import read_toml
+
+        return cls.from_dict(read_toml(path, "config file"), where=str(path))
 
 
 def _build(cls, data: Any, where: str):

@@ -66,6 +66,21 @@ def atomic_write_bytes(path: Path | str, data: bytes) -> None:
         raise
 
 
+def read_toml(path: Path | str, what: str = "file") -> dict:
+    """Parse a TOML file; a missing, unreadable or invalid file is a UserError naming it."""
+    import tomllib
+
+    path = Path(path)
+    try:
+        return tomllib.loads(path.read_text())
+    except FileNotFoundError:
+        raise UserError(f"{what} not found: {str(path)!r}") from None
+    except (OSError, UnicodeDecodeError) as exc:
+        raise UserError(f"cannot read {what} {str(path)!r}: {exc}") from None
+    except tomllib.TOMLDecodeError as exc:
+        raise UserError(f"{what} {str(path)!r} is not valid TOML: {exc}") from None
+
+
 def _jsonable(value):
     if isinstance(value, Mapping):
         return {str(k): _jsonable(v) for k, v in value.items()}

@@ -16,7 +16,6 @@ from __future__ import annotations
 
 import inspect
 import math
-import tomllib
 from collections.abc import Sequence
 from dataclasses import dataclass, field
 from pathlib import Path
@@ -25,6 +24,7 @@ from typing import Any
 import numpy as np
 
 from .errors import UserError
+from .files import read_toml
 from .robots import FootGeometry, WalkParams
 from .zmp_plan import DesiredZmp, desired_zmp
 
@@ -759,21 +759,9 @@ def plan_from_dict(data: dict, walk: WalkParams, foot: FootGeometry, where: str 
     return plan
 
 
-def read_toml(path: Path | str, what: str = "plan file") -> dict:
-    path = Path(path)
-    try:
-        return tomllib.loads(path.read_text())
-    except FileNotFoundError:
-        raise UserError(f"{what} not found: {str(path)!r}") from None
-    except (OSError, UnicodeDecodeError) as exc:
-        raise UserError(f"cannot read {what} {str(path)!r}: {exc}") from None
-    except tomllib.TOMLDecodeError as exc:
-        raise UserError(f"{what} {str(path)!r} is not valid TOML: {exc}") from None
-
-
 def load_plan_toml(path: Path | str, walk: WalkParams, foot: FootGeometry) -> FootstepPlan:
     """Load and check a plan file (see `plan_from_dict` for the format)."""
-    return plan_from_dict(read_toml(path), walk, foot, where=str(path))
+    return plan_from_dict(read_toml(path, "plan file"), walk, foot, where=str(path))
 
 
 def _pose_dict(p: Pose2D) -> dict:

@@ -9,12 +9,12 @@ Adding a humanoid means writing one such file.
 from __future__ import annotations
 
 import math
-import tomllib
 from dataclasses import dataclass, field
 from pathlib import Path
 
 from . import erd
 from .errors import UserError
+from .files import read_toml
 from .paths import models_dir
 
 
@@ -160,10 +160,7 @@ def load_robot(name_or_path: str) -> RobotDescription:
             raise UserError(f"unknown robot {name_or_path!r} (choose from {', '.join(robot_names())})")
     elif not path.is_file():
         raise UserError(f"robot description not found: {str(path)!r}")
-    try:
-        data = tomllib.loads(path.read_text())
-    except tomllib.TOMLDecodeError as exc:
-        raise UserError(f"robot description {str(path)!r} is not valid TOML: {exc}") from None
+    data = read_toml(path, "robot description")
     try:
         return _parse(data, source=str(path))
     except (KeyError, TypeError, ValueError) as exc:

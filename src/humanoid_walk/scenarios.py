@@ -24,7 +24,8 @@ from typing import Any
 
 from .config import PushConfig
 from .errors import UserError
-from .footsteps import (Footstep, FootstepPlan, check_plan, plan_from_dict, read_toml,
+from .files import read_toml
+from .footsteps import (Footstep, FootstepPlan, check_plan, plan_from_dict,
                         replace_steps_after, steps_from_toml)
 from .paths import models_dir
 from .robots import robot_names
