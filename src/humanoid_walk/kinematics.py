@@ -91,6 +91,7 @@ class WholeBodyIK:
         self.solver.add_regularization_task(w.regularization)
         self._support: str | None = None
         self._configure_support("double")
+        self._pin = None  # (pinocchio model, data) for the inverse dynamics, made on first use
 
     def _configure_support(self, support: str) -> None:
         if support == self._support:
@@ -124,29 +125,34 @@ class WholeBodyIK:
         """Inverse-dynamics joint torques (N m, pinocchio joint order) of the IK motion with the
         ground wrenches split between the soles: left carries `left_share` in [0, 1].
 
-        tau = (M qdd + h)_joints - J_L^T w_L - J_R^T w_R, where the sole wrenches w (force and
-        moment at each sole origin, world axes) balance the floating-base rows, M qdd + h =
-        J^T w on the base, with the least weighted norm sum |w_i|^2 / share_i (a side with no
-        share carries nothing). qdd None: static (gravity only).
+        tau = RNEA(q, v, qdd)_joints - J_L^T w_L - J_R^T w_R, where the sole wrenches w (force and
+        moment at each sole origin, world axes) balance the floating-base rows, RNEA_base = J^T w,
+        with the least weighted norm sum |w_i|^2 / share_i (a side with no share carries nothing;
+        one side alone is the unique fixed-foot solution). qdd None: static (gravity only).
         """
+        import pinocchio as pin
+
         r = self.robot
-        nv = 6 + len(self.joint_names)
+        if self._pin is None:
+            self._pin = (r.model, r.model.createData())
+        model, data = self._pin
+        q = r.state.q
         if qdd is None:
-            rhs = np.asarray(r.generalized_gravity())
+            rhs = pin.computeGeneralizedGravity(model, data, q)
         else:
-            rhs = np.asarray(r.mass_matrix()) @ qdd + np.asarray(r.non_linear_effects())
-        shares = {"left": float(np.clip(left_share, 0.0, 1.0))}
-        shares["right"] = 1.0 - shares["left"]
-        jac = {side: np.asarray(r.frame_jacobian(name, "local_world_aligned"))
-               for side, name in self._feet_names.items() if shares[side] > 1e-6}
-        # A w = rhs_base, A = [J_L,base^T  J_R,base^T]; weighted least norm w = S A^T (A S A^T)^-1 b
-        A = np.hstack([jac[side][:, :6].T for side in jac])
-        S = np.concatenate([np.full(6, shares[side]) for side in jac])
+            rhs = pin.rnea(model, data, q, r.state.qd, qdd)
+        share = min(1.0, max(0.0, float(left_share)))
+        if share >= 1.0 - 1e-6 or share <= 1e-6:
+            J = r.frame_jacobian(self._feet_names["left" if share > 0.5 else "right"], "local_world_aligned")
+            w = np.linalg.solve(J[:, :6].T, rhs[:6])
+            return rhs[6:] - J[:, 6:].T @ w
+        JL = r.frame_jacobian(self._feet_names["left"], "local_world_aligned")
+        JR = r.frame_jacobian(self._feet_names["right"], "local_world_aligned")
+        # A w = rhs_base with A = [J_L,base^T  J_R,base^T]; weighted least norm w = S A^T (A S A^T)^-1 b
+        A = np.hstack([JL[:, :6].T, JR[:, :6].T])
+        S = np.repeat([share, 1.0 - share], 6)
         w = S * (A.T @ np.linalg.solve((A * S) @ A.T, rhs[:6]))
-        tau = rhs[6:nv].copy()
-        for i, side in enumerate(jac):
-            tau -= jac[side][:, 6:].T @ w[6 * i:6 * i + 6]
-        return tau
+        return rhs[6:] - JL[:, 6:].T @ w[:6] - JR[:, 6:].T @ w[6:]
 
     def sole_pose(self, side: str) -> np.ndarray:
         """Current (4, 4) pose of a sole frame in the IK model."""
