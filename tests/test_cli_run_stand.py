@@ -141,7 +141,8 @@ def test_a_numerical_failure_exits_3_with_the_reason_written(tmp_path, capsys, m
     from humanoid_walk.sim import build_robot
     from humanoid_walk.standing import run_stand
 
-    def diverging(desc, cfg, scenario=None, progress=None):
+    def diverging(robot, cfg, scenario=None, progress=None):
+        desc = robot.desc
         cfg.sim.control_dt_s = 0.02
         desc = dataclasses.replace(desc, fall=FallBounds(-math.inf, math.pi))
         robot = build_robot(desc, cfg, MjOptions(timestep_s=0.02, integrator="euler"))

@@ -80,7 +80,8 @@ def test_config_toml_repeats_the_run_exactly(first_run, tmp_path, capsys):
     b = json.loads(stdout)
     assert b == json.loads((again / "metrics.json").read_text())
     for key in a:
-        if key not in ("wall_time_s", "real_time_factor", "wall_per_tick_us", "record_wall_time_s", "parameters"):
+        if key not in ("wall_time_s", "real_time_factor", "wall_per_tick_us", "record_wall_time_s", "record_overhead_fraction",
+                       "parameters"):
             assert a[key] == b[key], key
     ta, tb = read_parquet(out / "timeseries.parquet"), read_parquet(again / "timeseries.parquet")
     np.testing.assert_array_equal(ta["zmp_measured_x"], tb["zmp_measured_x"])

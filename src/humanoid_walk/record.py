@@ -465,9 +465,8 @@ def _validate(model: mujoco.MjModel, log: RunLog) -> np.ndarray:
     return t_s
 
 
-def _log_robot(rec: rr.RecordingStream, scene: RobotScene, t_s: np.ndarray, pos: np.ndarray,
-               quat: np.ndarray) -> None:
-    """Static geoms, then one Transform3D column per body (pos (T, B, 3) m, quat (T, B, 4) wxyz)."""
+def _log_robot_geoms(rec: rr.RecordingStream, scene: RobotScene) -> None:
+    """The robot's drawn geoms, static, each in its body's frame."""
     solid = rr.components.FillMode.Solid
     for shape in scene.geoms:
         fields = dict(shape.fields)
@@ -477,6 +476,11 @@ def _log_robot(rec: rr.RecordingStream, scene: RobotScene, t_s: np.ndarray, pos:
         else:
             fields["fill_mode"] = solid
         rec.log(shape.entity, getattr(rr, shape.archetype)(**fields), static=True)
+
+
+def _log_robot_transforms(rec: rr.RecordingStream, scene: RobotScene, t_s: np.ndarray, pos: np.ndarray,
+                          quat: np.ndarray) -> None:
+    """One Transform3D column per body (pos (T, B, 3) m, quat (T, B, 4) wxyz)."""
     tcol = _time(t_s)
     for k, entity in enumerate(scene.body_entities):
         rec.send_columns(entity, indexes=[tcol],
@@ -633,10 +637,10 @@ def _log_metadata(rec: rr.RecordingStream, meta: Mapping[str, object]) -> None:
         rec.send_recording_name(name)
 
 
-def _write(path: Path | None, scene: RobotScene, log: RunLog, pose_rows: np.ndarray, pos: np.ndarray, quat: np.ndarray,
-           *, spawn: bool, connect: str | None, application_id: str, recording_id: str | None) -> None:
-    """Send everything to the file sink and/or live sinks. pose_rows: ticks with a finite qpos."""
-    t_s = np.asarray(log.t_s, dtype=float).reshape(-1)
+def _open(path: Path | None, scene: RobotScene, *, spawn: bool, connect: str | None, application_id: str,
+          recording_id: str | None) -> tuple[rr.RecordingStream | None, list[str]]:
+    """A recording stream with its sinks (file and/or live) and the static robot meshes logged;
+    None when there is nowhere to send."""
     rec = rr.RecordingStream(application_id, recording_id=recording_id)
     urls: list[str] = []
     if spawn:
@@ -655,13 +659,23 @@ def _write(path: Path | None, scene: RobotScene, log: RunLog, pose_rows: np.ndar
     sinks = ([rr.FileSink(str(path))] if path is not None else []) + [rr.GrpcSink(u) for u in urls]
     if not sinks:
         rec.disconnect()
-        return
+        return None, urls
     rec.set_sinks(*sinks, default_blueprint=default_blueprint(scene.root_entity))
+    rec.log("world", rr.ViewCoordinates.RIGHT_HAND_Z_UP, static=True)
+    _log_robot_geoms(rec, scene)
+    return rec, urls
+
+
+def _finish(rec: rr.RecordingStream | None, urls: list[str], scene: RobotScene, log: RunLog, pose_rows: np.ndarray,
+            pos: np.ndarray, quat: np.ndarray) -> None:
+    """Everything of the run itself (transforms, scene, series, events, metadata), then flush."""
+    if rec is None:
+        return
+    t_s = np.asarray(log.t_s, dtype=float).reshape(-1)
     try:
-        rec.log("world", rr.ViewCoordinates.RIGHT_HAND_Z_UP, static=True)
         _log_metadata(rec, log.metadata)
         if len(t_s):
-            _log_robot(rec, scene, t_s[pose_rows], pos, quat)
+            _log_robot_transforms(rec, scene, t_s[pose_rows], pos, quat)
             root = scene.root_index
             _log_ground(rec, log, pos[:, root, :2] if root is not None else np.zeros((0, 2)))
             _log_footsteps(rec, log.footsteps)
@@ -677,6 +691,14 @@ def _write(path: Path | None, scene: RobotScene, log: RunLog, pose_rows: np.ndar
                           RuntimeWarning, stacklevel=3)
     finally:
         rec.disconnect()
+
+
+def _write(path: Path | None, scene: RobotScene, log: RunLog, pose_rows: np.ndarray, pos: np.ndarray, quat: np.ndarray,
+           *, spawn: bool, connect: str | None, application_id: str, recording_id: str | None) -> None:
+    """Send everything to the file sink and/or live sinks. pose_rows: ticks with a finite qpos."""
+    rec, urls = _open(path, scene, spawn=spawn, connect=connect, application_id=application_id,
+                      recording_id=recording_id)
+    _finish(rec, urls, scene, log, pose_rows, pos, quat)
 
 
 def _prepare(model: mujoco.MjModel, log: RunLog) -> tuple[RobotScene, np.ndarray, np.ndarray, np.ndarray]:
@@ -707,24 +729,32 @@ def write_recording(path: Path | None, model: mujoco.MjModel, log: RunLog, *, sp
 
 
 def _child_main() -> None:
-    """RecordingProcess's child: import rerun at once, then write the one job read from stdin."""
+    """RecordingProcess's child: import rerun at once; then a "start" job (open the sinks, log the
+    static robot meshes while the parent simulates) and a "finish" job (the run), from stdin."""
     import pickle
 
     result_out = os.fdopen(os.dup(1), "wb")
     os.dup2(2, 1)  # anything printed goes to stderr, not into the result pipe
     import rerun.blueprint  # noqa: F401  (the slow import, overlapping the parent's simulation)
 
-    try:
-        args, kwargs = pickle.load(sys.stdin.buffer)
-    except EOFError:  # closed without a job
-        return
-    try:
-        with warnings.catch_warnings(record=True) as caught:
-            warnings.simplefilter("always")
-            _write(*args, **kwargs)
-        result = ("ok", [str(w.message) for w in caught if issubclass(w.category, RuntimeWarning)])
-    except Exception as exc:  # reported to the parent
-        result = ("error", f"{type(exc).__name__}: {exc}")
+    with warnings.catch_warnings(record=True) as caught:
+        warnings.simplefilter("always")
+        try:
+            try:
+                kind, (path, scene, kwargs) = pickle.load(sys.stdin.buffer)
+            except EOFError:  # closed without a job
+                return
+            rec, urls = _open(path, scene, **kwargs)
+            try:
+                kind, (log, rows, pos, quat) = pickle.load(sys.stdin.buffer)
+            except EOFError:  # started but never finished: leave no half-written stream open
+                if rec is not None:
+                    rec.disconnect()
+                return
+            _finish(rec, urls, scene, log, rows, pos, quat)
+            result = ("ok", [str(w.message) for w in caught if issubclass(w.category, RuntimeWarning)])
+        except Exception as exc:  # reported to the parent
+            result = ("error", f"{type(exc).__name__}: {exc}")
     pickle.dump(result, result_out)
     result_out.close()
 
@@ -755,25 +785,52 @@ class RecordingProcess:
             [sys.executable, "-c", "from humanoid_walk.record import _child_main; _child_main()"],
             stdin=subprocess.PIPE, stdout=subprocess.PIPE, env=env)
         self._submitted = False
+        self._model: mujoco.MjModel | None = None
+        self._scene: RobotScene | None = None
+
+    def start(self, path: Path | None, model: mujoco.MjModel, *, spawn: bool = False, connect: str | None = None,
+              application_id: str = "humanoid-walk", recording_id: str | None = None) -> None:
+        """Open the recording in the child and log the robot's meshes there, while the run goes
+        on; `finish(log)` sends the run."""
+        import pickle
+
+        if self._model is not None:
+            raise RuntimeError("RecordingProcess takes one recording")
+        self._model = model
+        self._scene = robot_scene(model)
+        kwargs = {"spawn": spawn, "connect": connect, "application_id": application_id,
+                  "recording_id": recording_id}
+        target = None if path is None else Path(path).resolve()
+        self._send(("start", (target, self._scene, kwargs)))
+
+    def finish(self, log: RunLog) -> None:
+        """Send the run's log to the child started with `start`; `wait()` for the file."""
+        if self._model is None or self._submitted:
+            raise RuntimeError("finish() needs one start() before it")
+        _validate(self._model, log)
+        qpos = np.asarray(log.qpos, dtype=float)
+        rows = np.flatnonzero(_finite_rows(qpos)) if len(qpos) else np.zeros(0, dtype=int)
+        pos, quat = body_poses(self._model, qpos[rows], self._scene.bodies)
+        self._submitted = True
+        self._send(("finish", (log, rows, pos, quat)))
+        self._close_stdin()
 
     def submit(self, path: Path | None, model: mujoco.MjModel, log: RunLog, *, spawn: bool = False,
                connect: str | None = None, application_id: str = "humanoid-walk",
                recording_id: str | None = None) -> None:
+        """`start` and `finish` at once."""
+        self.start(path, model, spawn=spawn, connect=connect, application_id=application_id,
+                   recording_id=recording_id)
+        self.finish(log)
+
+    def _send(self, job) -> None:
         import pickle
 
-        if self._submitted:
-            raise RuntimeError("RecordingProcess takes one recording")
-        scene, rows, pos, quat = _prepare(model, log)
-        kwargs = {"spawn": spawn, "connect": connect, "application_id": application_id,
-                  "recording_id": recording_id}
-        self._submitted = True
         try:
-            target = None if path is None else Path(path).resolve()
-            pickle.dump(((target, scene, log, rows, pos, quat), kwargs), self._proc.stdin,
-                        protocol=pickle.HIGHEST_PROTOCOL)
+            pickle.dump(job, self._proc.stdin, protocol=pickle.HIGHEST_PROTOCOL)
+            self._proc.stdin.flush()
         except BrokenPipeError:
             pass  # the child died: wait() reports it
-        self._close_stdin()
 
     def _close_stdin(self) -> None:
         if self._proc.stdin is not None:

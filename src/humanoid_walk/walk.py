@@ -53,6 +53,7 @@ def run_walk(cfg: RunConfig, scenario: Scenario, robot: Robot,
     from .record import FootstepMark, RunLog
 
     cfg.validate()
+    wall0 = time.perf_counter()  # the run's cost: set-up, pre-pass and the loop
     desc = robot.desc
     foot = desc.foot
     dt = cfg.sim.control_dt_s
@@ -122,7 +123,6 @@ def run_walk(cfg: RunConfig, scenario: Scenario, robot: Robot,
     replanned_steps: set[int] = set()
     fell_reason = None
     failure = None
-    wall0 = time.perf_counter()
     k_done = 0
 
     try:

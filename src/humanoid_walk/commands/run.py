@@ -81,23 +81,21 @@ def effective_config(args: argparse.Namespace) -> RunConfig:
     return cfg
 
 
-def _run_stand(desc, cfg: RunConfig, scenario=None, progress=None):
-    from ..sim import build_robot
+def _run_stand(robot, cfg: RunConfig, scenario=None, progress=None):
     from ..standing import run_stand
 
-    return run_stand(build_robot(desc, cfg), cfg, progress=progress)
+    return run_stand(robot, cfg, progress=progress)
 
 
-def _run_walk(desc, cfg: RunConfig, scenario, progress=None):
-    from ..sim import build_robot
+def _run_walk(robot, cfg: RunConfig, scenario, progress=None):
     from ..walk import run_walk
 
-    return run_walk(cfg, scenario, build_robot(desc, cfg), progress=progress)
+    return run_walk(cfg, scenario, robot, progress=progress)
 
 
 SCENARIOS = {"stand": _run_stand}
-"""Scenarios with a runner of their own (desc, cfg, scenario, progress) -> RunResult; every other
-scenario is a footstep plan run by `walk.run_walk`."""
+"""Scenarios with a runner of their own (robot, cfg, scenario, progress) -> RunResult; every
+other scenario is a footstep plan run by `walk.run_walk`."""
 
 
 def default_out_dir(cfg: RunConfig, root: Path = Path("runs")) -> Path:
@@ -135,6 +133,7 @@ def execute(cfg: RunConfig, out: Path, *, spawn: bool = False, connect: str | No
             quiet: bool = True) -> dict:
     """Run `cfg` and write its folder at `out`; returns the metrics (a fall is not an exception)."""
     from ..scenarios import load_scenario
+    from ..sim import build_robot
 
     desc = load_robot(cfg.robot)
     scenario = load_scenario(cfg.scenario, desc, cfg.sim.control_dt_s)  # checks the plan first
@@ -147,26 +146,31 @@ def execute(cfg: RunConfig, out: Path, *, spawn: bool = False, connect: str | No
         recorder = RecordingProcess()  # imports rerun in a child while we simulate
     try:
         with atomic_dir(out) as tmp:
+            robot = build_robot(desc, cfg)
+            if recorder is not None:  # the child logs the robot's meshes while we simulate
+                recorder.start(tmp / "recording.rrd", robot.mj.model, spawn=spawn, connect=connect)
             if scenario.name in SCENARIOS and not scenario.plan.steps:
                 from ..standing import stand_duration
 
                 progress = _Progress(stand_duration(cfg), f"{desc.name} {scenario.name}", quiet)
-                result = SCENARIOS[scenario.name](desc, cfg, scenario, progress)
+                result = SCENARIOS[scenario.name](robot, cfg, scenario, progress)
             else:
                 from ..walk import planned_duration
 
                 progress = _Progress(planned_duration(cfg, scenario), f"{desc.name} {scenario.name}", quiet)
-                result = _run_walk(desc, cfg, scenario, progress)
+                result = _run_walk(robot, cfg, scenario, progress)
             progress.close()
             model = result.mj_model
+            t0 = time.perf_counter()
+            if recorder is not None:
+                recorder.finish(result.log)
             write_parquet(tmp / "timeseries.parquet", result.columns)
             (tmp / "config.toml").write_text(cfg.to_toml())
             metrics = dict(result.metrics)
             if recorder is not None:
-                t0 = time.perf_counter()
-                recorder.submit(tmp / "recording.rrd", model, result.log, spawn=spawn, connect=connect)
                 recorder.wait()
                 metrics["record_wall_time_s"] = time.perf_counter() - t0
+                metrics["record_overhead_fraction"] = metrics["record_wall_time_s"] / metrics["wall_time_s"]
             elif spawn or connect is not None:
                 from ..record import write_recording
 
