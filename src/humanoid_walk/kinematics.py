@@ -11,6 +11,7 @@ sent to the simulation's joint servos. Stabilisation acts on the CoM target (`st
 
 from __future__ import annotations
 
+import math
 from dataclasses import dataclass
 
 import numpy as np
@@ -49,10 +50,8 @@ def yaw_rotation(yaw_rad: float) -> np.ndarray:
 
 def pose_matrix(x_m: float, y_m: float, z_m: float, yaw_rad: float) -> np.ndarray:
     """Homogeneous transform of a frame at (x, y, z) with yaw only."""
-    T = np.eye(4)
-    T[:3, :3] = yaw_rotation(yaw_rad)
-    T[:3, 3] = (x_m, y_m, z_m)
-    return T
+    c, s = math.cos(yaw_rad), math.sin(yaw_rad)
+    return np.array([[c, -s, 0.0, x_m], [s, c, 0.0, y_m], [0.0, 0.0, 1.0, z_m], [0.0, 0.0, 0.0, 1.0]])
 
 
 class WholeBodyIK:

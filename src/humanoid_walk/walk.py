@@ -178,7 +178,7 @@ def run_walk(cfg: RunConfig, scenario: Scenario, robot: Robot,
             if ik_support == "double":
                 a = np.array(lpose[:2]); b = np.array(rpose[:2])
                 ab = b - a
-                left_share = 1.0 - float(np.clip(np.dot(s.zmp_ref_m - a, ab) / max(np.dot(ab, ab), 1e-9), 0, 1))
+                left_share = 1.0 - min(1.0, max(0.0, float(np.dot(s.zmp_ref_m - a, ab) / max(np.dot(ab, ab), 1e-9))))
             else:
                 left_share = 1.0 if ik_support == "left" else 0.0
             qd_ik = np.array(placo_robot.state.qd)
