@@ -63,11 +63,20 @@ def test_a_plan_file_walks_and_writes_the_folder(first_run, plan_file):
     # the final feet stand where the plan put them (metres)
     assert ts["left_sole_x"][-1] == pytest.approx(0.15, abs=0.02)
     assert ts["right_sole_x"][-1] == pytest.approx(0.15, abs=0.02)
-    # the recording is a Rerun file with the measured ZMP in it
+    # the recording holds the measured ZMP of timeseries.parquet, the blueprint and the meshes
+    from test_record import read_entities
     from rerun.chunk import RrdReader
 
-    paths = {str(c.entity_path) for c in RrdReader(str(out / "recording.rrd")).stream()}
-    assert "/plots/zmp_x/measured" in paths and "/world/footsteps/left" in paths
+    assert RrdReader(str(out / "recording.rrd")).blueprints()
+    ents = read_entities(out / "recording.rrd")
+    for axis in "xy":
+        got = np.array([row[0] for row in ents[f"/plots/zmp_{axis}/measured"]["Scalars:scalars"]], dtype=float)
+        want = ts[f"zmp_measured_{axis}"]
+        np.testing.assert_array_equal(np.isnan(got), np.isnan(want))
+        assert np.nanmax(np.abs(got - want)) < 1e-9
+    meshes = [e for e, c in ents.items() if "Mesh3D:vertex_positions" in c and e.startswith("/world/robot/")]
+    assert len(meshes) > 20  # Talos' visual meshes
+    assert "/world/footsteps/left" in ents and "/world/support_polygon" in ents
 
 
 def test_config_toml_repeats_the_run_exactly(first_run, tmp_path, capsys):
@@ -122,3 +131,27 @@ def test_bad_flags_are_one_line_exit_2(tmp_path, capsys, argv, word):
     code, _, err = _run(["run", *argv, "--out", str(out)], capsys)
     assert code == 2 and word in err and len(err.strip().splitlines()) == 1
     assert not out.exists()
+
+
+def test_an_ik_failure_ends_the_run_with_exit_3_and_the_reason(plan_file, tmp_path, capsys, monkeypatch):
+    """An infeasible whole-body IK (placo raises) ends the run: the reason in metrics.json, exit 3."""
+    from humanoid_walk import kinematics
+
+    calls = {"n": 0}
+    real = kinematics.WholeBodyIK.solve
+
+    def failing(self, targets):
+        calls["n"] += 1
+        if calls["n"] > 300:  # after the warm-up and the first second
+            raise kinematics.RunFailed("whole-body IK failed: Infeasible QP")
+        return real(self, targets)
+
+    monkeypatch.setattr(kinematics.WholeBodyIK, "solve", failing)
+    out = tmp_path / "run"
+    code, _, err = _run(["run", "--scenario", str(plan_file), "--stabilizer", "off", "--out", str(out), "--quiet"],
+                        capsys)
+    assert code == 3
+    assert "Infeasible QP" in err and "Traceback" not in err and len(err.strip().splitlines()) == 1
+    m = json.loads((out / "metrics.json").read_text())
+    assert m["failure"] == "whole-body IK failed: Infeasible QP" and m["sim_time_s"] < 2.0
+    assert (out / "timeseries.parquet").is_file()

@@ -112,6 +112,40 @@ def test_measured_zmp_is_the_physics(robots):
     assert np.all(dl[left_support] < dr[left_support])
 
 
+def test_replanning_keeps_the_commanded_joints_continuous(robots, monkeypatch):
+    """Sudden change (Fig. 10's idea): the steps ahead are replaced at 3.4 s. The joint targets
+    sent to the servos do not jump at the replan: their largest per-tick change around it is
+    no larger than during ordinary walking, and the commanded CoM moves less than 2 mm a tick."""
+    from humanoid_walk import sim as sim_module
+
+    robot = robots("talos")
+    sent = []
+    real = sim_module.Simulation.step
+
+    def spy(self, q_target, qd_target=None, tau_ff=None):
+        sent.append(np.array(q_target))
+        return real(self, q_target, qd_target, tau_ff)
+
+    monkeypatch.setattr(sim_module.Simulation, "step", spy)
+    cfg = RunConfig()
+    sc = load_scenario("sudden-change", robot.desc, cfg.sim.control_dt_s)
+    r = run_walk(cfg, sc, robot)
+    assert not r.metrics["fell"] and r.metrics["steps_completed"] == r.metrics["steps_planned"]
+    t_replan = sc.replans[0][0]
+    assert any(kind == "replan" and abs(t - t_replan) < 0.006 for t, kind, _ in r.log.events)
+    step = np.abs(np.diff(np.array(sent), axis=0)).max(axis=1)  # rad per tick
+    k = int(round(t_replan / cfg.sim.control_dt_s))
+    around = step[k - 5:k + 5].max()
+    assert around <= np.percentile(step[200:], 99.5)
+    ts = r.columns
+    com_step = np.hypot(np.diff(ts["com_cmd_x"]), np.diff(ts["com_cmd_y"]))
+    assert com_step[k - 5:k + 5].max() < 0.002
+    # and the path did change: the final feet are the replanned ones, 0.24 m to the left
+    left, right = sc.final_plan.final_feet
+    assert ts["left_sole_y"][-1] == pytest.approx(left.y_m, abs=PLACEMENT_MAX_M)
+    assert left.y_m - sc.plan.final_feet[0].y_m == pytest.approx(0.24, abs=0.01)
+
+
 # ---- tests of the tests: the checks above do fail when the walk is unstable ---------------------
 
 def test_too_short_phase_times_make_the_check_fail(robots):
