@@ -760,19 +760,20 @@ def _child_main() -> None:
 
 
 class RecordingProcess:
-    """`write_recording` in a child process, so that `import rerun` (about 0.3 s) and the writing
-    overlap the parent's work. Create it when the run starts, `submit` the log when the run ends,
-    do other output work, then `wait`:
+    """`write_recording` in a child process, so that `import rerun` (about 0.3 s), the static
+    meshes and the writing overlap the parent's work:
 
         rec = RecordingProcess()            # child starts, imports rerun
+        rec.start(path, model)              # child opens the file, logs the meshes
         ...simulate...
-        rec.submit(path, model, log, spawn=False, connect=None)
+        rec.finish(log)                     # the run's log (body poses computed here)
         ...write parquet, metrics...
         rec.wait()                          # file complete; a failure raises RuntimeError
 
-    The child is a fresh interpreter (`python -c`, not multiprocessing: no re-import of the
-    caller's main module). The parent still computes the body poses (mj_kinematics) and pickles
-    the log and the drawn geometry, not the MjModel. `close()` (or leaving a `with` block) stops it.
+    `submit(path, model, log)` is start + finish at once. The child is a fresh interpreter
+    (`python -c`, not multiprocessing: no re-import of the caller's main module); the parent
+    pickles the drawn geometry and the log, not the MjModel. `close()` (or leaving a `with` block)
+    stops it.
     """
 
     def __init__(self) -> None:
