@@ -6,7 +6,9 @@ reference; the trunk upright with its yaw between the feet; every joint regulari
 nominal posture (arms and head held there). Joint and velocity limits are on.
 
 The solver integrates its own kinematic model: its output configuration is the commanded one,
-sent to the simulation's joint servos. Stabilisation acts on the CoM target (`stabilizer`).
+sent to the simulation's joint servos together with its velocity and the inverse-dynamics torques
+of the motion (`WholeBodyIK.feedforward_torques`). Stabilisation acts on the CoM and feet targets
+(`stabilizer`, `dynamics_filter`).
 """
 
 from __future__ import annotations
@@ -21,6 +23,8 @@ from .errors import RunFailed
 
 @dataclass(frozen=True)
 class IKWeights:
+    """Weights of the soft tasks (the support feet are hard constraints)."""
+
     swing_foot: float = 100.0
     com: float = 10.0
     trunk: float = 1.0

@@ -132,8 +132,7 @@ def run_walk(cfg: RunConfig, scenario: Scenario, robot: Robot,
             while replans and t >= replans[0][0] - 1e-9:
                 t_re, new_steps = replans.pop(0)
                 new_plan = replace_steps_after(cur.plan, t_re, list(new_steps), dt)
-                kept = sum(1 for a, b in zip(cur.plan.steps, new_plan.steps) if a == b)
-                first_new = kept
+                first_new = sum(1 for a, b in zip(cur.plan.steps, new_plan.steps) if a == b)  # steps kept
                 cur = PlanState(new_plan, foot, dt, desc.walk.step_height_m)
                 replanned_steps.update(range(first_new, len(new_plan.steps)))
                 if hasattr(pattern, "replan"):
@@ -185,7 +184,7 @@ def run_walk(cfg: RunConfig, scenario: Scenario, robot: Robot,
             qdd_ik = None if qd_ik_prev is None else (qd_ik - qd_ik_prev) / dt
             qd_ik_prev = qd_ik
             tau_ff = qmap.placo_to_ctrl(np.concatenate([np.zeros(7), ik.feedforward_torques(qdd_ik, left_share)]))
-            qd = np.zeros_like(ctrl) if q_prev is None else (ctrl - q_prev) / dt
+            qd = (ctrl - q_prev) / dt
             q_prev = ctrl
 
             # -- physics and measurement ------------------------------------------------------------
@@ -245,11 +244,10 @@ def run_walk(cfg: RunConfig, scenario: Scenario, robot: Robot,
             placement_err.append(float(np.hypot(*(last - xy))))
     metrics = _metrics(cfg, scenario, robot, ts, single_planned[:n], cur.plan, steps_completed,
                        placement_err, fell_reason, failure, n * dt, wall, sim)
-    marks = [FootstepMark(side=s_.side, x_m=s_.pose.sole_centre(foot)[0], y_m=s_.pose.sole_centre(foot)[1],
-                          yaw_rad=s_.pose.yaw_rad,
-                          length_m=foot.length_m, width_m=foot.width_m,
-                          t_land_s=float(cur.timeline.single_end_s[i]), replanned=i in replanned_steps)
-             for i, s_ in enumerate(cur.plan.steps)]
+    marks = [FootstepMark(side=s_.side, x_m=cx, y_m=cy, yaw_rad=s_.pose.yaw_rad, length_m=foot.length_m,
+                          width_m=foot.width_m, t_land_s=float(cur.timeline.single_end_s[i]),
+                          replanned=i in replanned_steps)
+             for i, s_ in enumerate(cur.plan.steps) for cx, cy in [s_.pose.sole_centre(foot)]]
     log = RunLog(t_s=ts["t"], qpos=ticks.qpos(), series=ts, footsteps=marks,
                  support_polygons=polygons[:n], events=events,
                  metadata={"robot": desc.name, "scenario": scenario.name, "method": cfg.pattern.method,
