@@ -39,7 +39,7 @@ def test_stage_costs_are_positive_and_add_up(setup):
     if "DynamicsFilter.compute" not in r.missing and cfg.stabilizer.enabled:
         assert r.setup_s[bench.SETUP_PREPASS] > 0  # the pre-pass is set-up, not a tick cost
     assert r.call_s >= r.wall_s  # the call contains the loop (structure, not speed)
-    # the named stages are nested inside the loop: they cannot exceed it, and they are most of it
+    # the named stages are nested inside the loop: they cannot exceed it
     assert r.named_sum_us <= r.total_us * 1.001
     assert math.isclose(r.named_sum_us + r.per_tick_us[bench.REST], r.total_us, rel_tol=1e-9)
 
