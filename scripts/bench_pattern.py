@@ -20,6 +20,7 @@ from pathlib import Path  # noqa: E402
 import numpy as np  # noqa: E402
 import scipy  # noqa: E402
 
+from humanoid_walk.files import atomic_write_bytes
 from humanoid_walk import paper  # noqa: E402
 from humanoid_walk.pattern import METHODS, design, make_streaming, run_offline  # noqa: E402
 
@@ -138,7 +139,7 @@ def main() -> int:
     text = markdown(rows, a.offline_samples, a.ticks, a.repeat)
     out = Path(a.out)
     out.parent.mkdir(parents=True, exist_ok=True)
-    out.write_text(text)
+    atomic_write_bytes(out, text.encode())
     print(text)
     return 0
 

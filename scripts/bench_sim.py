@@ -22,6 +22,7 @@ from pathlib import Path
 import mujoco
 import numpy as np
 
+from humanoid_walk.files import atomic_write_bytes
 from humanoid_walk.config import RunConfig
 from humanoid_walk.measure import foot_wrenches_from_contacts, measure_zmp
 from humanoid_walk.sim import build_robot
@@ -128,7 +129,7 @@ def main(argv=None) -> int:
     text = "\n".join(lines)
     out = Path(args.out)
     out.parent.mkdir(parents=True, exist_ok=True)
-    out.write_text(text)
+    atomic_write_bytes(out, text.encode())
     print(text)
     return 0
 

@@ -14,7 +14,7 @@ from humanoid_walk.measure import (convex_hull, cop_from_wrench, foot_wrenches_f
 from humanoid_walk.mjmodel import build_mj_model
 from humanoid_walk.robots import FootGeometry
 from humanoid_walk.sim import Simulation, SimState
-from conftest import ROLL
+from conftest import ROLL, sway_targets
 
 
 
@@ -137,10 +137,7 @@ def _cross_check_during_sway(mj, seconds=3.0, amplitude=None):
     loop_err, mom_err, zmps, torques = 0.0, 0.0, [], 0.0
     for k in range(int(round(seconds / 0.005))):
         t = (k + 1) * 0.005
-        delta = amplitude * np.sin(np.pi * t) * min(1.0, t)
-        q = q0.copy()
-        q[ih] += delta
-        q[ia] -= delta
+        q = sway_targets(q0, ih, ia, t, amplitude)
         sim.step(q)
         mujoco.mj_forward(m, d)  # contacts and forces of this instant, for all three methods
         st = sim.state()

@@ -13,7 +13,7 @@ from humanoid_walk.errors import UserError
 from humanoid_walk.measure import measure_zmp
 from humanoid_walk.mjmodel import MjOptions, build_mj_model
 from humanoid_walk.sim import Simulation
-from conftest import ROLL
+from conftest import ROLL, sway_targets
 
 URDF_MASS = {"talos": 90.272192, "g1": 33.34114202}
 
@@ -119,10 +119,7 @@ def _sway(name: str, options: MjOptions, seconds: float = 3.0, amplitude: float 
     com, zmp, fell = [], [], False
     for k in range(int(round(seconds / 0.005))):
         t = (k + 1) * 0.005
-        delta = amplitude * np.sin(np.pi * t) * min(1.0, t)
-        q = q0.copy()
-        q[ih] += delta
-        q[ia] -= delta
+        q = sway_targets(q0, ih, ia, t, amplitude)
         st = sim.step(q)
         com.append(st.com_m)
         zmp.append(measure_zmp(st, mj.desc.foot).zmp_xy_m)
