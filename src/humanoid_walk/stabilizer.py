@@ -15,6 +15,8 @@ momentum, servo tracking, feet creeping). Three parts, all on only with the stab
 
 from __future__ import annotations
 
+import math
+
 import numpy as np
 
 from .config import StabilizerConfig
@@ -54,17 +56,28 @@ class Stabilizer:
         if not self.cfg.enabled:
             return self.delta_m
         c, w, dt = self.cfg, self.omega, self.dt
-        if np.all(np.isfinite(zmp_meas_m)):
-            d = np.asarray(zmp_meas_m) - (np.asarray(zmp_ref_m) + self.p_off)
-            self.d_hat += (dt / c.filter_s) * (d - self.d_hat)
-        p_off = -c.zmp_gain * self.d_hat + c.dcm_gain * (self.delta_m + self.delta_vel / w)
-        acc = w * w * (self.delta_m - p_off)
-        self.delta_vel = self.delta_vel + acc * dt
-        self.delta_m = self.delta_m + self.delta_vel * dt
-        n = float(np.hypot(*self.delta_m))
+        # plain floats per axis: the same arithmetic as on 2-vectors, without numpy's per-call cost
+        mx, my = float(zmp_meas_m[0]), float(zmp_meas_m[1])
+        rx, ry = float(zmp_ref_m[0]), float(zmp_ref_m[1])
+        (dhx, dhy), (px, py) = self.d_hat, self.p_off
+        if math.isfinite(mx) and math.isfinite(my):
+            k = dt / c.filter_s
+            dhx += k * ((mx - (rx + px)) - dhx)
+            dhy += k * ((my - (ry + py)) - dhy)
+        (ex, ey), (vx, vy) = self.delta_m, self.delta_vel
+        ox = -c.zmp_gain * dhx + c.dcm_gain * (ex + vx / w)
+        oy = -c.zmp_gain * dhy + c.dcm_gain * (ey + vy / w)
+        w2 = w * w
+        ax, ay = w2 * (ex - ox), w2 * (ey - oy)
+        vx, vy = vx + ax * dt, vy + ay * dt
+        ex, ey = ex + vx * dt, ey + vy * dt
+        n = float(np.hypot(ex, ey))
         if n > c.max_offset_m:
-            self.delta_m *= c.max_offset_m / n
-        self.p_off = self.delta_m - acc / (w * w)
+            ex, ey = ex * (c.max_offset_m / n), ey * (c.max_offset_m / n)
+        self.d_hat = np.array([dhx, dhy])
+        self.delta_vel = np.array([vx, vy])
+        self.delta_m = np.array([ex, ey])
+        self.p_off = np.array([ex - ax / w2, ey - ay / w2])
         return self.delta_m
 
 
