@@ -81,6 +81,15 @@ def read_toml(path: Path | str, what: str = "file") -> dict:
         raise UserError(f"{what} {str(path)!r} is not valid TOML: {exc}") from None
 
 
+def check_keys(table, known, where: str) -> None:
+    """UserError unless `table` is a dict whose keys are all in `known` (names the first bad one)."""
+    if not isinstance(table, dict):
+        raise UserError(f"{where} must be a table, got {table!r}")
+    bad = sorted(set(table) - set(known))
+    if bad:
+        raise UserError(f"{where}: unknown key {bad[0]!r} (known: {', '.join(known)})")
+
+
 def _jsonable(value):
     if isinstance(value, Mapping):
         return {str(k): _jsonable(v) for k, v in value.items()}

@@ -24,7 +24,7 @@ from typing import Any
 import numpy as np
 
 from .errors import UserError
-from .files import read_toml
+from .files import check_keys, read_toml
 from .robots import FootGeometry, WalkParams
 from .zmp_plan import DesiredZmp, desired_zmp
 
@@ -628,16 +628,10 @@ def _positive(v: Any, where: str, allow_zero: bool = False) -> float:
     return x
 
 
-def _unknown(table: dict, known: Sequence[str], where: str) -> None:
-    bad = sorted(set(table) - set(known))
-    if bad:
-        raise UserError(f"{where}: unknown key {bad[0]!r} (known: {', '.join(known)})")
-
-
 def _pose(table: Any, where: str) -> Pose2D:
     if not isinstance(table, dict):
         raise UserError(f"{where} must be a table with x_m, y_m, yaw_rad, got {table!r}")
-    _unknown(table, ("x_m", "y_m", "yaw_rad"), where)
+    check_keys(table, ("x_m", "y_m", "yaw_rad"), where)
     for key in ("x_m", "y_m"):
         if key not in table:
             raise UserError(f"{where}: missing key {key!r}")
@@ -655,7 +649,7 @@ def steps_from_toml(items: Any, where: str, single_support_s: float,
         w = f"{where}[{i}] (step {i})"
         if not isinstance(item, dict):
             raise UserError(f"{w} must be a table, got {item!r}")
-        _unknown(item, _STEP_KEYS, w)
+        check_keys(item, _STEP_KEYS, w)
         for key in ("side", "x_m", "y_m"):
             if key not in item:
                 raise UserError(f"{w}: missing key {key!r}")
@@ -686,7 +680,7 @@ def _generator_from_toml(table: Any, walk: WalkParams, where: str) -> FootstepPl
         if "total_yaw_rad" in table:
             raise UserError(f"{where}: give total_yaw_rad or total_yaw_deg, not both")
         table["total_yaw_rad"] = math.radians(_number(table.pop("total_yaw_deg"), f"{where}.total_yaw_deg"))
-    _unknown(table, known, f"{where} (kind {kind!r})")
+    check_keys(table, known, f"{where} (kind {kind!r})")
     kwargs: dict[str, Any] = {}
     start = [table.pop(k, 0.0) for k in ("start_x_m", "start_y_m", "start_yaw_rad")]
     kwargs["start"] = Pose2D(*(_number(v, f"{where}.start") for v in start))
@@ -728,7 +722,7 @@ def plan_from_dict(data: dict, walk: WalkParams, foot: FootGeometry, where: str 
     `single_support_s`/`double_support_s` (default: the robot's), and `[[steps]]` with side, x_m,
     y_m (required), yaw_rad, single_support_s, double_support_s. Checked with `check_plan`.
     """
-    _unknown(data, _PLAN_KEYS, where)
+    check_keys(data, _PLAN_KEYS, where)
     if "generator" in data:
         extra = sorted(set(data) - {"generator"})
         if extra:

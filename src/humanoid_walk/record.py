@@ -330,13 +330,19 @@ def _xyz(series: Mapping[str, np.ndarray], prefix: str, z: float | str = Z_LIFT_
     return np.stack([x, y, zz], axis=1)
 
 
+def _send_per_tick(rec: rr.RecordingStream, path: str, t_s: np.ndarray, data: np.ndarray, archetype,
+                   field: str, color: Sequence[int], radius: float) -> None:
+    """One `archetype` item per tick (Points3D positions (T, 3) or LineStrips3D strips (T, K, 3));
+    ticks with a non-finite value show nothing."""
+    ok = _finite_rows(data)
+    columns = archetype.columns(**{field: data[ok].astype(np.float32)}).partition(ok.astype(np.int32))
+    rec.send_columns(path, indexes=[_time(t_s)], columns=columns)
+    rec.log(path, archetype.from_fields(colors=[color], radii=[radius]), static=True)
+
+
 def _send_points(rec: rr.RecordingStream, path: str, t_s: np.ndarray, pos: np.ndarray,
                  color: Sequence[int], radius: float) -> None:
-    """One point per tick; ticks with a non-finite position show nothing."""
-    ok = _finite_rows(pos)
-    columns = rr.Points3D.columns(positions=pos[ok].astype(np.float32)).partition(ok.astype(np.int32))
-    rec.send_columns(path, indexes=[_time(t_s)], columns=columns)
-    rec.log(path, rr.Points3D.from_fields(colors=[color], radii=[radius]), static=True)
+    _send_per_tick(rec, path, t_s, pos, rr.Points3D, "positions", color, radius)
 
 
 def _trail_indices(t_s: np.ndarray) -> np.ndarray:
@@ -349,11 +355,7 @@ def _trail_indices(t_s: np.ndarray) -> np.ndarray:
 
 def _send_strips(rec: rr.RecordingStream, path: str, t_s: np.ndarray, strips: np.ndarray,
                  color: Sequence[int], radius: float) -> None:
-    """One line strip per tick from (T, K, 3); ticks with a non-finite point show nothing."""
-    ok = _finite_rows(strips)
-    columns = rr.LineStrips3D.columns(strips=strips[ok].astype(np.float32)).partition(ok.astype(np.int32))
-    rec.send_columns(path, indexes=[_time(t_s)], columns=columns)
-    rec.log(path, rr.LineStrips3D.from_fields(colors=[color], radii=[radius]), static=True)
+    _send_per_tick(rec, path, t_s, strips, rr.LineStrips3D, "strips", color, radius)
 
 
 def _closed_strip(poly: np.ndarray, z: float) -> np.ndarray:

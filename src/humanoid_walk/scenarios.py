@@ -24,7 +24,7 @@ from typing import Any
 
 from .config import PushConfig
 from .errors import UserError
-from .files import read_toml
+from .files import check_keys, read_toml
 from .footsteps import (Footstep, FootstepPlan, check_plan, plan_from_dict,
                         replace_steps_after, steps_from_toml)
 from .paths import models_dir
@@ -88,12 +88,8 @@ def _resolve(name_or_path: str | Path) -> Path:
 
 
 def _push(table: Any, where: str) -> PushConfig:
-    if not isinstance(table, dict):
-        raise UserError(f"{where} must be a table, got {table!r}")
     keys = ("force_n", "duration_s", "time_s", "direction")
-    bad = sorted(set(table) - set(keys))
-    if bad:
-        raise UserError(f"{where}: unknown key {bad[0]!r} (known: {', '.join(keys)})")
+    check_keys(table, keys, where)
     for k in keys:
         if k not in table:
             raise UserError(f"{where}: missing key {k!r}")
@@ -149,12 +145,7 @@ def load_scenario(name_or_path: str | Path, robot_desc, dt_s: float = 0.005) -> 
     last_t = -math.inf
     for j, tab in enumerate(replan_tables):
         w = f"{where}: replan[{j}]"
-        if not isinstance(tab, dict):
-            raise UserError(f"{w} must be a table, got {tab!r}")
-        known = ("t_s", "steps", "single_support_s", "double_support_s")
-        bad = sorted(set(tab) - set(known))
-        if bad:
-            raise UserError(f"{w}: unknown key {bad[0]!r} (known: {', '.join(known)})")
+        check_keys(tab, ("t_s", "steps", "single_support_s", "double_support_s"), w)
         for k in ("t_s", "steps"):
             if k not in tab:
                 raise UserError(f"{w}: missing key {k!r}")
