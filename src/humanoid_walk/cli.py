@@ -30,7 +30,9 @@ class _Parser(argparse.ArgumentParser):
 
 
 def build_parser() -> argparse.ArgumentParser:
-    parser = _Parser(prog="humanoid-walk", description=__doc__.splitlines()[0])
+    parser = _Parser(prog="humanoid-walk", description="Headless humanoid walking experiments: LIPM pattern "
+                     "generation (pole placement + advanced PZCSA), PlaCo whole-body IK, MuJoCo physics, ZMP "
+                     "measured from contact forces, Rerun recordings. `humanoid-walk run` is the default walk.")
     parser.add_argument("--version", action="version", version=f"humanoid-walk {__version__}")
     sub = parser.add_subparsers(dest="command", metavar="COMMAND", parser_class=_Parser)
     for name, help_text in COMMANDS.items():

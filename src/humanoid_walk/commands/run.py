@@ -26,7 +26,8 @@ def add_arguments(parser: argparse.ArgumentParser) -> None:
     parser.add_argument("--scenario", metavar="NAME|PATH.toml",
                         help="built-in scenario (see `humanoid-walk scenarios`) or a plan file (default: forward)")
     parser.add_argument("--method", help=f"pattern generator: {', '.join(METHODS)} (default: pzcsa)")
-    parser.add_argument("--stabilizer", choices=("on", "off"), help="measured-ZMP/DCM feedback (default: on)")
+    parser.add_argument("--stabilizer", choices=("on", "off"), help="dynamics-filter feedforward and measured-ZMP feedback; off runs the pattern "
+                        "open loop (default: on)")
     parser.add_argument("--duration", type=float, metavar="S",
                         help="simulated seconds (default: the plan's length + 1 s; stand: 10 s)")
     parser.add_argument("--n-order", type=int, metavar="N", help="forthcoming samples N_order (default: 320)")
