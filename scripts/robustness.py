@@ -278,7 +278,7 @@ def main() -> int:
                   f"The `push` scenario's walk (12 steps forward), a horizontal force on the trunk for "
                   f"{PUSH_DURATION_S:g} s at " + ", ".join(f"{rb} {t:g} s" for rb, t in push_time.items())
                   + " (the middle of step 5's single support, left foot supporting); *forward* = +x, *lateral* = +y "
-                  f"(to the left, outward over the support foot). "
+                  "(to the left, outward over the support foot). "
                   + (f"Runs end {args.after:g} s after the push (still up then = survived). " if args.after
                      else "Each run is the whole plan + 1 s (still up at the end = survived). ")
                   + "Search: force doubled from "

@@ -449,7 +449,7 @@ def pattern_costs(robot, cfg: RunConfig, scenario, repeat: int) -> list[dict]:
     and for placo: plan_ms, replan_ms_mean / replan_ms_max (a replan at each step's lift-off, the
     plan unchanged, as it would run online), replans, us_per_tick_replanning (amortised).
     """
-    from .footsteps import PlanTimeline, plan_to_zmp
+    from .footsteps import plan_to_zmp
     from .lipm import LipmParams
     from .pattern import make_streaming
     from .walk import planned_duration

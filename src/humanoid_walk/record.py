@@ -795,7 +795,6 @@ class RecordingProcess:
               application_id: str = "humanoid-walk", recording_id: str | None = None) -> None:
         """Open the recording in the child and log the robot's meshes there, while the run goes
         on; `finish(log)` sends the run."""
-        import pickle
 
         if self._model is not None:
             raise RuntimeError("RecordingProcess takes one recording")
