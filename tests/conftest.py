@@ -1,4 +1,21 @@
-"""Shared test data."""
+"""Shared test data and fixtures."""
+
+import os
+
+import pytest
+
+
+@pytest.fixture(scope="session", autouse=True)
+def _model_cache_in_tmp(tmp_path_factory):
+    """Compiled models go to a per-session folder, not ~/.cache (through os.environ, so that the
+    CLI subprocesses of the tests inherit it)."""
+    old = os.environ.get("HUMANOID_WALK_CACHE")
+    os.environ["HUMANOID_WALK_CACHE"] = str(tmp_path_factory.mktemp("model-cache"))
+    yield
+    if old is None:
+        os.environ.pop("HUMANOID_WALK_CACHE", None)
+    else:
+        os.environ["HUMANOID_WALK_CACHE"] = old
 
 # Hip-roll and ankle-roll joints of each robot: the same roll offset at both, with opposite signs,
 # sways the pelvis sideways over flat feet (a parallelogram).

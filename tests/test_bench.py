@@ -33,7 +33,8 @@ def test_stage_costs_are_positive_and_add_up(setup):
     for key, _ in bench.STAGES:
         v = r.per_tick_us[key]
         assert math.isfinite(v) and v >= 0.0, key
-        if key != "replan":  # forward has no replan
+        # forward has no replan; with the dynamics filter on, its set-up ticks the pattern ahead
+        if key not in ("replan", "pattern"):
             assert v > 0.0, key
     assert r.per_tick_us["replan"] == 0.0
     if "DynamicsFilter.compute" not in r.missing and cfg.stabilizer.enabled:
@@ -46,12 +47,12 @@ def test_stage_costs_are_positive_and_add_up(setup):
 
 def test_instrumentation_changes_nothing_and_is_removed(setup):
     cfg, robot, sc = setup
-    step_before = Simulation.__dict__["step"]
+    step_before = Simulation.__dict__["advance"]
     acc = bench.StageTimes()
     with bench.instrumented(acc):
-        assert Simulation.__dict__["step"] is not step_before
+        assert Simulation.__dict__["advance"] is not step_before
         timed = run_walk(cfg, sc, robot)
-    assert Simulation.__dict__["step"] is step_before
+    assert Simulation.__dict__["advance"] is step_before
     from humanoid_walk import sim as sim_module
     import mujoco
 

@@ -89,7 +89,7 @@ def test_config_toml_repeats_the_run_exactly(first_run, tmp_path, capsys):
     b = json.loads(stdout)
     assert b == json.loads((again / "metrics.json").read_text())
     for key in a:
-        if key not in ("wall_time_s", "real_time_factor", "wall_per_tick_us", "record_wall_time_s", "record_overhead_fraction",
+        if key not in ("wall_time_s", "loop_wall_time_s", "real_time_factor", "wall_per_tick_us", "record_wall_time_s", "record_overhead_fraction",
                        "parameters"):
             assert a[key] == b[key], key
     ta, tb = read_parquet(out / "timeseries.parquet"), read_parquet(again / "timeseries.parquet")
@@ -140,11 +140,11 @@ def test_an_ik_failure_ends_the_run_with_exit_3_and_the_reason(plan_file, tmp_pa
     calls = {"n": 0}
     real = kinematics.WholeBodyIK.solve
 
-    def failing(self, targets):
+    def failing(self, targets, predict=False):
         calls["n"] += 1
-        if calls["n"] > 300:  # after the warm-up and the first second
+        if calls["n"] > 80:  # after the warm-up and about the first second (50 solves / s)
             raise kinematics.RunFailed("whole-body IK failed: Infeasible QP")
-        return real(self, targets)
+        return real(self, targets, predict)
 
     monkeypatch.setattr(kinematics.WholeBodyIK, "solve", failing)
     out = tmp_path / "run"

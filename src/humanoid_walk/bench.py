@@ -6,8 +6,9 @@ the calls it makes per tick (pattern step, stabilizer, targets, IK, torque feedf
 steps, state readout, ZMP measurement, tick buffer, ...) are wrapped with `time.perf_counter`
 (class attributes, `walk` module names and `sim`'s `mujoco`, all restored afterwards), as self
 time: a timed call inside another counts for its own stage only. What no wrapper covers is
-walk.py's own loop body ("rest of the loop"). Timers are armed when the run creates its TickLog
-(just before the loop); the dynamics filter's pre-pass before the loop is reported as set-up.
+walk.py's own loop body ("rest of the loop"). Timers are armed when the run creates its
+`sim.Trace` (just before the loop) and stop at the measurement after the loop
+(`measure_zmp_series`); the dynamics filter's pre-pass before the loop is reported as set-up.
 The plain run (no wrappers) is timed apart: the instrumentation's own cost is the difference.
 
 Physics floors: plain `mj_step` on the same MjModel for the same simulated time, replaying the
@@ -36,23 +37,21 @@ from .config import RunConfig
 
 STAGES: tuple[tuple[str, str], ...] = (
     ("pattern", "pattern generator (`step`)"),
-    ("dynfilter", "dynamics filter, second-stage generator (`com_correction`)"),
     ("stabilizer", "stabilizer (`Stabilizer.update`)"),
     ("feet", "phase, feet and CoM targets (timeline, `feet_targets`, `FootAnchor`, poses)"),
     ("ik", "IK solve (`WholeBodyIK.solve`)"),
     ("feedforward", "torque feedforward (`feedforward_torques`)"),
     ("qmap", "joint mapping (`placo_to_ctrl`, 2 calls)"),
     ("mujoco", "physics: MuJoCo `mj_step2` + `mj_step1` (C), all substeps"),
-    ("physics", "physics: the rest of `Simulation.step` (Python: targets, checks)"),
-    ("state", "state readout (`Simulation.state`)"),
-    ("zmp", "ZMP measurement (`measure_zmp`)"),
-    ("buffer", "tick buffer (`TickLog.add`)"),
+    ("physics", "physics: the rest of `Simulation.advance`, `servo_ctrl`, `check_fall` (Python)"),
+    ("zmp", "latest ZMP for the stabilizer (`Trace.zmp_xy_m`, once per whole-body period)"),
+    ("buffer", "raw trace (`Trace.add`: copies of MuJoCo's data)"),
     ("replan", "replanning (new plan, pattern replan, pre-pass again)"),
 )
 """(key, label) of the per-tick stages timed inside run_walk, in loop order. Each is self time:
 a timed call inside another (the state readout inside Simulation.step) counts for its own stage
 only; inside an *opaque* stage (OPAQUE) nothing else is timed apart."""
-OPAQUE = frozenset({"dynfilter", "replan"})
+OPAQUE = frozenset({"replan"})
 SETUP_PREPASS = "dynamics-filter pre-pass (`DynamicsFilter.compute`, before the loop)"
 REST = "rest"
 REST_LABEL = "rest of the loop (walk.py's own code: phase events, column buffers, glue)"
@@ -113,13 +112,13 @@ class StageTimes:
     """Timed calls made before the loop (not per-tick costs), by label."""
     armed: bool = False
     """Stage timers count only once armed: `instrumented` arms them when run_walk creates its
-    TickLog, its last set-up step before the loop."""
+    `sim.Trace`, its last set-up step before the loop."""
     missing: list[str] = field(default_factory=list)
     """Functions the instrumentation looked for and did not find (their time is in REST)."""
     t_loop_start: float | None = None
-    """perf_counter when the loop starts (the run's TickLog created)."""
+    """perf_counter when the loop starts (the run's Trace created)."""
     t_loop_end: float | None = None
-    """perf_counter when the loop has ended (the first `TickLog.columns` call)."""
+    """perf_counter when the loop has ended (the first `measure_zmp_series` call)."""
     _stack: list = field(default_factory=list)
     _opaque: int = 0
 
@@ -193,15 +192,15 @@ def _targets() -> list[tuple[object, str, str, str | None]]:
     g = lambda m, name: getattr(m, name, None) if m is not None else None  # noqa: E731
     return [
         (g(pat, "StreamingPattern"), "step", "pattern", None), (g(pw, "PlacoPattern"), "step", "pattern", None),
-        (g(dyn, "DynamicsFilter"), "com_correction", "dynfilter", None),
         (g(stab, "Stabilizer"), "update", "stabilizer", None),
         (g(fs, "PlanTimeline"), "sample", "feet", None), (walk, "feet_targets", "feet", None),
         (g(stab, "FootAnchor"), "apply", "feet", None), (walk, "pose_matrix", "feet", None),
         (walk, "BodyTargets", "feet", None), (walk, "mean_angle", "feet", None), (walk, "com_target", "feet", None),
         (g(kin, "WholeBodyIK"), "solve", "ik", None), (g(kin, "WholeBodyIK"), "feedforward_torques", "feedforward", None),
         (g(qm, "QMap"), "placo_to_ctrl", "qmap", None),
-        (g(sim, "Simulation"), "step", "physics", None), (g(sim, "Simulation"), "state", "state", None),
-        (walk, "measure_zmp", "zmp", None), (g(ticks, "TickLog"), "add", "buffer", None),
+        (g(sim, "Simulation"), "advance", "physics", None), (g(sim, "Simulation"), "servo_ctrl", "physics", None),
+        (g(sim, "Simulation"), "check_fall", "physics", None),
+        (g(sim, "Trace"), "zmp_xy_m", "zmp", None), (g(sim, "Trace"), "add", "buffer", None),
         (walk, "replace_steps_after", "replan", None), (g(walk, "PlanState"), "__init__", "replan", None),
         (g(pw, "PlacoPattern"), "replan", "replan", None),
         (g(dyn, "DynamicsFilter"), "compute", "replan", SETUP_PREPASS),
@@ -211,29 +210,31 @@ def _targets() -> list[tuple[object, str, str, str | None]]:
 @contextlib.contextmanager
 def instrumented(acc: StageTimes, stages: bool = True) -> Iterator[StageTimes]:
     """Wrap the per-tick calls of `walk.run_walk` with timers accumulating into `acc` (restored
-    on exit), armed from the creation of the run's TickLog on (one run per `acc`). The loop's
-    start and end are always marked (TickLog created, first TickLog.columns call) and the
+    on exit), armed from the creation of the run's Trace on (one run per `acc`). The loop's
+    start and end are always marked (Trace created, first measure_zmp_series call) and the
     pre-pass timed; `stages=False` times nothing else (a plain run, two hooks per run)."""
     from . import sim as sim_module
-    from .ticks import TickLog
+    from . import walk as walk_module
+    from .sim import Trace
 
-    saved = [(TickLog, "__init__", TickLog.__dict__["__init__"]), (TickLog, "columns", TickLog.__dict__["columns"])]
-    tick_log_init, tick_log_columns = TickLog.__dict__["__init__"], TickLog.__dict__["columns"]
+    saved = [(Trace, "__init__", Trace.__dict__["__init__"]),
+             (walk_module, "measure_zmp_series", walk_module.measure_zmp_series)]
+    tick_log_init, tick_log_columns = Trace.__dict__["__init__"], walk_module.measure_zmp_series
 
     def arm(self, *args, **kwargs):
         tick_log_init(self, *args, **kwargs)
         acc.armed = stages
         acc.t_loop_start = time.perf_counter()
 
-    def columns(self, *args, **kwargs):
+    def columns(*args, **kwargs):
         if acc.t_loop_end is None and acc.t_loop_start is not None:
             acc.t_loop_end = time.perf_counter()
             acc.armed = False
-        return tick_log_columns(self, *args, **kwargs)
+        return tick_log_columns(*args, **kwargs)
 
     try:
-        TickLog.__init__ = arm
-        TickLog.columns = columns
+        Trace.__init__ = arm
+        walk_module.measure_zmp_series = columns
         if stages:
             saved.append((sim_module, "mujoco", sim_module.mujoco))
             sim_module.mujoco = _TimedMujoco(sim_module.mujoco, acc)
@@ -263,7 +264,7 @@ class StageRun:
     ticks: int
     sim_time_s: float
     wall_s: float
-    """The loop's wall time (from the TickLog's creation to the first `columns` call), with the
+    """The loop's wall time (from the Trace's creation to the measurement after it), with the
     instrumentation."""
     call_s: float
     """The whole run_walk call (set-up, loop, metrics and log), seconds."""
@@ -393,7 +394,7 @@ def capture_ctrl(robot, cfg: RunConfig, scenario) -> ServoLog:
 
     out: list[np.ndarray] = []
     start: list[tuple[np.ndarray, np.ndarray]] = []
-    step0, reset0 = Simulation.__dict__["step"], Simulation.__dict__["reset"]
+    step0, reset0 = Simulation.__dict__["advance"], Simulation.__dict__["reset"]
 
     def step(self, *args, **kwargs):
         st = step0(self, *args, **kwargs)
@@ -405,11 +406,11 @@ def capture_ctrl(robot, cfg: RunConfig, scenario) -> ServoLog:
         start.append((self.data.qpos.copy(), self.data.ctrl.copy()))
         return st
 
-    Simulation.step, Simulation.reset = step, reset
+    Simulation.advance, Simulation.reset = step, reset
     try:
         res = run_walk(cfg, scenario, robot)
     finally:
-        Simulation.step, Simulation.reset = step0, reset0
+        Simulation.advance, Simulation.reset = step0, reset0
     qpos0, ctrl0 = start[-1]
     return ServoLog(qpos0=qpos0, ctrl0=ctrl0, ctrl=np.array(out), qpos_end=res.log.qpos[-1].copy())
 
@@ -677,7 +678,7 @@ def markdown(results: list[RobotBench], command: str, cpu: int | None, seconds: 
         "Ways of counting one run (the scenario's whole plan + 1 s of settling; real-time factor RTF = "
         "simulated / wall seconds):",
         "",
-        "- *loop*: the control loop alone (from the run's TickLog creation to the loop's end);",
+        "- *loop*: the control loop alone (from the run's Trace creation to the loop's end);",
         "- *run_walk*: the whole `walk.run_walk` call: set-up before the loop (PlaCo robot, IK warm-up, "
         "the stabilizer's kinematic pre-pass over the plan), the loop, metrics and the buffered log;",
         "- *run_walk + recording*: plus writing recording.rrd as `humanoid-walk run` does "
@@ -749,16 +750,16 @@ def markdown(results: list[RobotBench], command: str, cpu: int | None, seconds: 
 
     if any(r.methods_in_loop for r in results):
         out += ["", "### Per tick in the loop, by pattern generator (us; stabilizer on)", "",
-                "| robot | method | fell | ticks | pattern (+ 2nd stage) | IK | feedforward | physics (MuJoCo + Python + state) | ZMP | other named stages | rest of the loop | loop total | set-up per tick |",
+                "| robot | method | fell | ticks | pattern in the loop | IK | feedforward | physics (MuJoCo + Python + trace) | ZMP | other named stages | rest of the loop | loop total | set-up per tick |",
                 "|---|---|---|---|---|---|---|---|---|---|---|---|---|"]
         for r in results:
             for s in r.methods_in_loop:
                 u = s.per_tick_us
-                patt = u["pattern"] + u["dynfilter"]
-                phys = u["mujoco"] + u["physics"] + u["state"]
+                patt = u["pattern"]
+                phys = u["mujoco"] + u["physics"] + u["buffer"]
                 other = s.named_sum_us - patt - u["ik"] - u["feedforward"] - phys - u["zmp"]
                 out.append(f"| {r.robot} | {s.method} | {'yes' if s.fell else 'no'} | {s.ticks} | "
-                           f"{u['pattern']:.1f} (+ {u['dynfilter']:.1f}) | {u['ik']:.1f} | {u['feedforward']:.1f} | "
+                           f"{u['pattern']:.1f} | {u['ik']:.1f} | {u['feedforward']:.1f} | "
                            f"{phys:.1f} | {u['zmp']:.1f} | {other:.1f} | {u[REST]:.1f} | {s.total_us:.0f} | "
                            f"{1e6 * (s.call_s - s.wall_s) / s.ticks:.0f} |")
 

@@ -41,11 +41,13 @@ class StabilizerConfig:
     """Closing the loop on the measured ZMP (see `stabilizer` and `dynamics_filter`)."""
 
     enabled: bool = True
-    zmp_gain: float = 0.6
-    """k_z: share of the estimated ZMP disturbance (measured minus commanded) cancelled."""
+    zmp_gain: float = 0.45
+    """k_z: share of the estimated ZMP disturbance (measured minus commanded) cancelled (0.6 was
+    best with a 5 ms whole-body period; at 20 ms the longer loop delay made 0.6 overshoot after
+    lift-off, Talos lateral min margin 7.8 mm)."""
     dcm_gain: float = 1.5
     """k_xi: gain on the DCM of the CoM offset itself (> 1 keeps the offset bounded)."""
-    filter_s: float = 0.02
+    filter_s: float = 0.04
     """Time constant of the low-pass ZMP-disturbance estimate, seconds."""
     max_offset_m: float = 0.03
     """Largest CoM-reference offset of the feedback, metres."""
@@ -64,6 +66,11 @@ class SimConfig:
     timestep_s: float = 0.0025
     """Physics step; 2 steps per 5 ms control tick (see mjmodel.MjOptions)."""
     control_dt_s: float = 0.005
+    """Tick of the pattern generator (the LIPM's T), of the servo targets and of the measurement."""
+    whole_body_dt_s: float = 0.02
+    """Period of the whole-body stage (IK, torque feedforward, stabilizer, foot anchor), a whole
+    multiple of control_dt_s: it solves for the targets of its last tick, one period ahead, and
+    the servo targets ramp linearly to them tick by tick (see `walk`)."""
     duration_s: float | None = None
     """None: the plan's duration plus `settle_s`."""
     settle_s: float = 1.0
@@ -129,6 +136,11 @@ class RunConfig:
         if abs(ratio - round(ratio)) > 1e-9 or round(ratio) < 1:
             raise UserError(
                 f"sim.control_dt_s {s.control_dt_s} must be a whole multiple of sim.timestep_s {s.timestep_s}"
+            )
+        wb = s.whole_body_dt_s / s.control_dt_s
+        if not (math.isfinite(s.whole_body_dt_s) and s.whole_body_dt_s > 0) or abs(wb - round(wb)) > 1e-9 or round(wb) < 1:
+            raise UserError(
+                f"sim.whole_body_dt_s {s.whole_body_dt_s} must be a whole multiple of sim.control_dt_s {s.control_dt_s}"
             )
         if s.duration_s is not None and not (s.duration_s > 0 and math.isfinite(s.duration_s)):
             raise UserError(f"duration must be > 0, got {s.duration_s}")

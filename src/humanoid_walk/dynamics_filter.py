@@ -7,83 +7,148 @@ swing leg's angular momentum. The walking loop feeds -g e through a second copy 
 generator (same design, same preview window) and adds its CoM to the reference CoM: the LIPM ZMP
 of the sum is p_ref - g e, so the multibody ZMP of the commanded motion is p_ref (Talos forward:
 the IK motion's own ZMP error drops from 30 / 6.6 mm to 5.8 / 1.9 mm rms in x / y).
+
+The pre-pass solves the IK at the whole-body period (every `every` ticks, at the ticks whose
+targets the loop solves for) and interpolates the excess linearly onto the ticks. Both
+generators are ticked here, every tick, on windows known at set-up (the plan, and the excess):
+`com_ref`, `zmp_ref` and `correction` hold their samples, and the loop reads them. A replan at
+tick k0 restores both generators to their state before k0 (kept per tick) and recomputes from
+there, so the samples are those a generator streaming in the loop would give.
 """
 
 from __future__ import annotations
 
-import copy
+import math
 
 import numpy as np
 
 from .kinematics import BodyTargets, WholeBodyIK, pose_matrix
 from .stabilizer import multibody_zmp_excess
-from .targets import PlanState, com_target, feet_targets, mean_angle
+from .targets import PlanState, com_target, com_targets, feet_targets, mean_angle
 
 SETTLE_TICKS = 4
 """Ticks at the start of a pre-pass whose excess is replaced by the next one (IK start-up)."""
 
 
-class DynamicsFilter:
-    """The pre-pass and the second-stage generator of one run.
+def solve_ticks(k0: int, n_ticks: int, every: int) -> np.ndarray:
+    """Ticks >= k0 at which the whole-body stage solves: k = m * every + every - 1 (the last
+    tick of each period), plus the run's last tick."""
+    first = k0 + (-(k0 + 1)) % every
+    ks = np.arange(first, n_ticks, every)
+    if n_ticks - 1 >= k0 and (len(ks) == 0 or ks[-1] != n_ticks - 1):
+        ks = np.append(ks, n_ticks - 1)
+    return ks
 
-    `make_ik()` builds a fresh `WholeBodyIK` for the pre-pass; `correction_pattern` is a streaming
-    generator of the same design as the main one; `gain_xy` weighs the excess per axis.
+
+class DynamicsFilter:
+    """The pre-pass, the main pattern's samples and the second-stage generator of one run.
+
+    `make_ik(dt_s)` builds a fresh `WholeBodyIK` for the pre-pass; `main_pattern` and
+    `correction_pattern` are fresh streaming generators of the same design; `gain_xy` weighs the
+    excess per axis; `every` is the whole-body period in ticks.
     """
 
-    def __init__(self, make_ik, correction_pattern, gain_xy, n_ticks: int, com0_m, z_c_m: float, dt_s: float):
+    def __init__(self, make_ik, main_pattern, correction_pattern, gain_xy, n_ticks: int, com0_m,
+                 z_c_m: float, dt_s: float, every: int = 1):
         self.make_ik = make_ik
+        self.main = main_pattern
         self.pattern = correction_pattern
         self.gain = np.asarray(gain_xy, dtype=float)
         self.n_ticks = int(n_ticks)
         self.com0 = np.asarray(com0_m, dtype=float)
         self.z_c = float(z_c_m)
         self.dt = float(dt_s)
-        self.e_ff = np.zeros((self.n_ticks, 2))
-        self._q: np.ndarray | None = None
-        self._qd: np.ndarray | None = None
+        self.every = int(every)
+        n = self.n_ticks
+        self.com_ref = np.zeros((n, 2))
+        """(n, 2) the main pattern's CoM per tick, metres."""
+        self.zmp_ref = np.zeros((n, 2))
+        """(n, 2) the main pattern's reference ZMP per tick, metres."""
+        self.e_ff = np.zeros((n, 2))
+        """(n, 2) gain-weighted multibody ZMP excess of the commanded motion, metres."""
+        self.correction = np.zeros((n, 2))
+        """(n, 2) the second stage's CoM, metres: add it to com_ref."""
+        self._z_main: list = [None] * n   # generator states before each tick
+        self._z_corr: list = [None] * n
+        self._q: dict[int, tuple[np.ndarray, np.ndarray]] = {}  # pre-pass IK (q, qd) at solve ticks
 
-    def compute(self, cur: PlanState, main_pattern, k0: int = 0) -> None:
-        """(Re)compute the excess from tick k0 on with a copy of `main_pattern` in its state at k0
-        (a replan restarts the pre-pass from its own stored IK state, not the loop's)."""
-        ik: WholeBodyIK = self.make_ik()
+    def compute(self, cur: PlanState, k0: int = 0) -> None:
+        """(Re)compute everything from tick k0 on for the plan `cur`."""
+        n, L = self.n_ticks, self.main.window_length
+        if k0 >= n:
+            return
+        main = self.main
+        main.restore(self._z_main[k0], k0)
+        zmp = cur.zmp.zmp_xy_m
+        last = cur.n - 1
+        for k in range(k0, n):
+            self._z_main[k] = main.state()
+            kk = k if k < last else last
+            s = main.step(zmp[kk:kk + L])
+            self.com_ref[k] = s.com_m
+            self.zmp_ref[k] = s.zmp_ref_m
+
+        # kinematic pre-pass at the whole-body period
+        ks = solve_ticks(k0, n, self.every)
+        ik: WholeBodyIK = self.make_ik(self.every * self.dt)
         r = ik.robot
-        if k0 > 0 and self._q is not None:
-            r.state.q = self._q[k0 - 1].copy()
-            r.state.qd = self._qd[k0 - 1].copy()
-        pattern = copy.deepcopy(main_pattern)
-        L = pattern.window_length
-        n = self.n_ticks - k0
-        com = np.zeros((n, 3))
-        ang = np.zeros((n, 3))
-        ref = np.zeros((n, 2))
-        qs = np.zeros((n, len(r.state.q)))
-        qds = np.zeros((n, len(r.state.qd)))
-        for j in range(n):
-            k = k0 + j
+        before = [k for k in self._q if k < k0]
+        if before:
+            q, qd = self._q[max(before)]
+            r.state.q = q.copy()
+            r.state.qd = qd.copy()
+        com = np.zeros((len(ks), 3))
+        ang = np.zeros((len(ks), 3))
+        for j, k in enumerate(ks.tolist()):
             t = k * self.dt
-            kk = min(k, cur.n - 1)
-            ph = cur.timeline.sample(kk)
-            s = pattern.step(cur.zmp.zmp_xy_m[kk:kk + L])
+            ph = cur.timeline.sample(min(k, last))
             (lp, rp), support, _ = feet_targets(cur, ph, t)
-            ik.solve(BodyTargets(com_m=com_target(s.com_m, t, self.com0, self.z_c), left_foot=pose_matrix(*lp),
-                                 right_foot=pose_matrix(*rp), trunk_yaw_rad=mean_angle(lp[3], rp[3]),
-                                 support=support))
+            ik.solve(BodyTargets(com_m=com_target(self.com_ref[k], t, self.com0, self.z_c),
+                                 left_foot=pose_matrix(*lp), right_foot=pose_matrix(*rp),
+                                 trunk_yaw_rad=mean_angle(lp[3], rp[3]), support=support), predict=True)
             com[j] = r.com_world()
             ang[j] = (np.asarray(r.centroidal_map()) @ np.asarray(r.state.qd))[3:6]
-            ref[j] = s.zmp_ref_m
-            qs[j] = r.state.q
-            qds[j] = r.state.qd
-        e = multibody_zmp_excess(com, ang, ref, r.total_mass(), self.dt)
-        if len(e) > SETTLE_TICKS:
-            e[:SETTLE_TICKS] = e[SETTLE_TICKS]  # the IK's first solves carry its start-up transient
-        self.e_ff[k0:] = e * self.gain
-        if self._q is None:
-            self._q = np.zeros((self.n_ticks, qs.shape[1]))
-            self._qd = np.zeros((self.n_ticks, qds.shape[1]))
-        self._q[k0:] = qs
-        self._qd[k0:] = qds
+            self._q[k] = (np.array(r.state.q), np.array(r.state.qd))
+        solved = set(ks.tolist())
+        for k in [k for k in self._q if k >= k0 and k not in solved]:
+            del self._q[k]
+        if len(ks):
+            # The excess at the solve ticks (spacing `every` ticks but perhaps the last). The
+            # commanded CoM alone has a LIPM ZMP of zmp_ref by construction, but its sampled
+            # acceleration is not that of every tick: take that part out at the solve ticks and
+            # put it back per tick, so only the smooth rest (the IK CoM's deviation from the
+            # command, the angular momentum) is interpolated.
+            mass = r.total_mass()
+            t_all = np.arange(k0, n) * self.dt
+            cmd = com_targets(self.com_ref[k0:], t_all, self.com0, self.z_c)
+            e = _excess(com, ang, self.zmp_ref[ks], mass, ks * self.dt)
+            if self.every > 1:
+                e -= _excess(cmd[ks - k0], np.zeros_like(ang), self.zmp_ref[ks], mass, ks * self.dt)
+            settle = math.ceil(SETTLE_TICKS / self.every)
+            if len(e) > settle:
+                e[:settle] = e[settle]  # the IK's first solves carry its start-up transient
+            t = np.arange(k0, n, dtype=float)
+            e_all = np.c_[np.interp(t, ks, e[:, 0]), np.interp(t, ks, e[:, 1])]
+            if self.every > 1:
+                e_all += multibody_zmp_excess(cmd, np.zeros_like(cmd), self.zmp_ref[k0:], mass, self.dt)
+            self.e_ff[k0:] = self.gain * e_all
 
-    def com_correction(self, k: int) -> np.ndarray:
-        """One tick of the second stage: the CoM (2,) whose LIPM ZMP is -e_ff from tick k on."""
-        L = self.pattern.window_length
-        return self.pattern.step(-self.e_ff[k:k + L]).com_m
+        # second stage on the excess
+        corr = self.pattern
+        corr.restore(self._z_corr[k0], k0)
+        for k in range(k0, n):
+            self._z_corr[k] = corr.state()
+            self.correction[k] = corr.step(-self.e_ff[k:k + L]).com_m
+
+
+def _excess(com, ang, zmp_ref, mass, t_s) -> np.ndarray:
+    """`multibody_zmp_excess` on samples at times t_s: uniform spacing but for a shorter last
+    interval, which is handled by interpolating the last sample onto the uniform grid."""
+    late = {"ang_mom_half_step_late": True}
+    if len(t_s) < 3:
+        return multibody_zmp_excess(com, ang, zmp_ref, mass, float(t_s[1] - t_s[0]) if len(t_s) > 1 else 1.0, **late)
+    h = float(t_s[1] - t_s[0])
+    if abs((t_s[-1] - t_s[-2]) - h) < 1e-9:
+        return multibody_zmp_excess(com, ang, zmp_ref, mass, h, **late)
+    e = multibody_zmp_excess(com[:-1], ang[:-1], zmp_ref[:-1], mass, h, **late)
+    return np.vstack([e, e[-1:]])

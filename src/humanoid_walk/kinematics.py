@@ -95,6 +95,7 @@ class WholeBodyIK:
         self._support: str | None = None
         self._configure_support("double")
         self._pin = None  # (pinocchio model, data) for the inverse dynamics, made on first use
+        self._stepped = False  # a velocity to predict with (after the first solve)
 
     def _configure_support(self, support: str) -> None:
         if support == self._support:
@@ -107,8 +108,20 @@ class WholeBodyIK:
                 task.configure(f"{side}_foot", "soft", w.swing_foot, w.swing_foot)
         self._support = support
 
-    def solve(self, targets: BodyTargets) -> np.ndarray:
-        """One IK step towards `targets`; returns the solver's configuration q (pinocchio order, xyzw)."""
+    def solve(self, targets: BodyTargets, predict: bool = False) -> np.ndarray:
+        """One IK step towards `targets`; returns the solver's configuration q (pinocchio order, xyzw).
+
+        predict: linearise the QP about q + qd dt (the last step repeated) instead of q, so that
+        one step has only the change of velocity left to solve (at a long period, one QP step
+        from q leaves the motion's curvature unsolved); qd is then the whole step's velocity.
+        """
+        q_start = None
+        if predict and self._stepped:
+            import pinocchio as pin
+
+            r = self.robot
+            q_start = np.array(r.state.q)
+            r.state.q = pin.integrate(r.model, q_start, np.asarray(r.state.qd) * self.solver.dt)
         self._configure_support(targets.support)
         self._feet["left"].T_world_frame = targets.left_foot
         self._feet["right"].T_world_frame = targets.right_foot
@@ -122,6 +135,11 @@ class WholeBodyIK:
         q = self.robot.state.q
         if not np.all(np.isfinite(q)):
             raise RunFailed("whole-body IK returned a non-finite configuration")
+        if q_start is not None:
+            import pinocchio as pin
+
+            self.robot.state.qd = pin.difference(self.robot.model, q_start, q) / self.solver.dt
+        self._stepped = True
         return q.copy()
 
     def feedforward_torques(self, qdd: np.ndarray | None, left_share: float) -> np.ndarray:

@@ -14,6 +14,10 @@ Two independent ways to get the wrenches:
   `reduce="netforce"`), read by `sim.Simulation.state()` into `SimState.foot_force_N/moment_Nm`;
 - cross-check (tests): the contact loop `foot_wrenches_from_contacts`, summing
   `mj_contactForce` over `data.contact` with each contact frame and sign handled here.
+
+Per tick `measure_zmp(state)` (~20-30 us); for a whole run, `measure_zmp_series` on the buffered
+wrenches and sole poses gives the same numbers in one vectorised call, and `zmp_from_wrenches`
+the ZMP alone for the loop's feedback (~1 us).
 """
 
 from __future__ import annotations
@@ -25,6 +29,7 @@ from dataclasses import dataclass
 import mujoco
 import numpy as np
 
+from .errors import UserError
 from .mjmodel import MjRobotModel
 from .robots import FootGeometry
 from .sim import SimState, cross3
@@ -246,3 +251,183 @@ def zmp_from_momentum(before: Momentum, after: Momentum, dt_s: float, gravity=(0
     force = (after.linear_kg_m_s - before.linear_kg_m_s) / dt_s - weight
     moment = (after.angular_origin_kg_m2_s - before.angular_origin_kg_m2_s) / dt_s - cross3(before.com_m, weight)
     return cop_from_wrench(force, moment), force, moment
+
+
+# ---- after the loop: the whole run at once --------------------------------------------------------
+
+def zmp_from_wrenches(force_N, moment_Nm, fz_min_N: float = DEFAULT_FZ_MIN_N) -> np.ndarray:
+    """(2) ZMP of one tick from the two feet's wrenches ((2, 3) forces, (2, 3) moments about the
+    origin), as in `measure_zmp`: NaN when the total f_z <= fz_min_N. Plain float arithmetic
+    (about 1-2 us), for the walking loop's feedback."""
+    (_, _, fzl), (_, _, fzr) = np.asarray(force_N, dtype=float).tolist()
+    (mxl, myl, _), (mxr, myr, _) = np.asarray(moment_Nm, dtype=float).tolist()
+    fz_total = fzl + fzr
+    if fz_total > fz_min_N:
+        return np.array([-(myl + myr) / fz_total, (mxl + mxr) / fz_total])
+    return np.array([math.nan, math.nan])
+
+
+@dataclass(frozen=True)
+class ZmpSeries:
+    """`measure_zmp` of every tick of a run, as arrays (index 0 = left, 1 = right)."""
+
+    zmp_xy_m: np.ndarray
+    """(T, 2) ZMP from both feet's wrenches, NaN where the total f_z <= fz_min."""
+    cop_xy_m: np.ndarray
+    """(T, 2, 2) CoP of each foot, NaN where that foot's f_z <= fz_min."""
+    fz_N: np.ndarray
+    """(T, 2) normal force of each foot."""
+    in_contact: np.ndarray
+    """(T, 2) bool, f_z > fz_min."""
+    support: list[str]
+    """(T) labels from SUPPORT_LABELS."""
+    polygon_xy_m: np.ndarray
+    """(T, 8, 2) support polygon vertices (as `support_polygon`: CCW, same order), NaN padded."""
+    polygon_count: np.ndarray
+    """(T) int, number of valid vertices: 0, 4 (one foot) or the hull's count (two feet)."""
+    margin_m: np.ndarray
+    """(T) `signed_margin` of the ZMP, NaN without a polygon (< 3 vertices) or without a ZMP."""
+
+    def polygon(self, i: int) -> np.ndarray:
+        """(M_i, 2) support polygon of tick i, equal to `support_polygon` of that tick."""
+        return self.polygon_xy_m[i, : int(self.polygon_count[i])].copy()
+
+
+def _hull_of_points(x: np.ndarray, y: np.ndarray) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+    """`convex_hull` of D sets of K points at once (x, y (D, K)): Andrew's monotone chain run on
+    all sets together, one point at a time, with the same comparisons and the same float
+    arithmetic as `convex_hull` (so the same vertices, collinear and duplicate points dropped
+    alike, in the same order). Returns the vertices' x and y (K, D) (vertex-major, NaN-padded)
+    and counts (D,)."""
+    d, n_pts = x.shape
+    order = np.lexsort((y, x), axis=-1)  # by x, then y: Python's tuple order
+    xs = np.ascontiguousarray(np.take_along_axis(x, order, axis=1).T)  # (K, D)
+    ys = np.ascontiguousarray(np.take_along_axis(y, order, axis=1).T)
+    xf, yf = xs.ravel(), ys.ravel()  # point k of set r at k * d + r
+    rows = np.arange(d)
+
+    def chain(seq):
+        """Stack (K + 1, D) of point numbers (sorted order) and lengths (D,) after pushing `seq`."""
+        stack = np.zeros((n_pts + 1, d), dtype=np.intp)
+        flat = stack.ravel()  # entry j of stack r at j * d + r
+        stack[0], stack[1] = seq[0], seq[1]
+        n = np.full(d, 2, dtype=np.intp)
+        # the two top points of every stack (o below a), kept up to date without gathers
+        ox, oy, ax, ay = xs[seq[0]], ys[seq[0]], xs[seq[1]], ys[seq[1]]
+        for p in seq[2:]:
+            px, py = xs[p], ys[p]
+            cross = (ax - ox) * (py - oy) - (ay - oy) * (px - ox)
+            popped = np.flatnonzero(cross <= 0)
+            ox, oy, ax, ay = ax, ay, px, py  # after pushing p, where nothing was popped
+            if popped.size:
+                n[popped] -= 1
+                act = popped[n[popped] >= 2]
+                while act.size:  # further pops, on the few stacks that need them
+                    na = n[act]
+                    i0 = flat[(na - 2) * d + act] * d + act
+                    i1 = flat[(na - 1) * d + act] * d + act
+                    qx, qy = xf[i0], yf[i0]
+                    cross = (xf[i1] - qx) * (py[act] - qy) - (yf[i1] - qy) * (px[act] - qx)
+                    act = act[cross <= 0]
+                    n[act] -= 1
+                    act = act[n[act] >= 2]
+                below = flat[(n[popped] - 1) * d + popped] * d + popped
+                ox, oy = ox.copy(), oy.copy()
+                ox[popped], oy[popped] = xf[below], yf[below]
+            flat[n * d + rows] = p
+            n += 1
+        return stack, n
+
+    lower, nl = chain(list(range(n_pts)))
+    upper, nu = chain(list(range(n_pts - 1, -1, -1)))
+    count = nl + nu - 2  # lower[:-1] + upper[:-1]
+    k = np.arange(n_pts)[:, None]
+    m = nl - 1
+    both = np.concatenate([lower, upper], axis=0)  # (2K + 2, D)
+    src = np.where(k < m, k, np.minimum(n_pts + 1 + k - m, 2 * n_pts + 1))
+    idx = both.ravel()[src * d + rows] * d + rows
+    invalid = k >= count
+    hx, hy = xf[idx], yf[idx]
+    hx[invalid] = np.nan
+    hy[invalid] = np.nan
+    return hx, hy, count
+
+
+def _margins(px: np.ndarray, py: np.ndarray, vx: np.ndarray, vy: np.ndarray, count: np.ndarray) -> np.ndarray:
+    """`signed_margin` of T points (px, py (T,)) to T polygons (vx, vy (K, T), vertex-major,
+    NaN-padded after the first count (T,) vertices)."""
+    n_v, t_count = vx.shape
+    rows = np.arange(t_count)
+    last = np.minimum(count, n_v)
+    # closed polygons: vertex 0 repeated after the last one; edges from NaN padding give NaN,
+    # which fmin ignores
+    cx = np.full((n_v + 1, t_count), np.nan)
+    cy = np.full((n_v + 1, t_count), np.nan)
+    cx[:n_v], cy[:n_v] = vx, vy
+    cx.ravel()[last * t_count + rows] = vx[0]
+    cy.ravel()[last * t_count + rows] = vy[0]
+    ax, ay = cx[:-1], cy[:-1]
+    ex, ey = cx[1:] - ax, cy[1:] - ay
+    rx, ry = px - ax, py - ay
+    with np.errstate(invalid="ignore", divide="ignore"):
+        length2 = ex * ex + ey * ey
+        side = (ex * ry - ey * rx) / np.sqrt(length2)  # > 0: left of the edge = inside
+        t = np.minimum(1.0, np.maximum(0.0, (rx * ex + ry * ey) / length2))
+        dx, dy = rx - t * ex, ry - t * ey
+        dist = np.sqrt(dx * dx + dy * dy)
+    all_in = ~(side < 0).any(axis=0)
+    margin = np.where(all_in, np.fmin.reduce(side, axis=0), -np.fmin.reduce(dist, axis=0))
+    ok = (count >= 3) & np.isfinite(px) & np.isfinite(py)
+    return np.where(ok, margin, np.nan)
+
+
+def _check_shape(name: str, a, shape: tuple) -> np.ndarray:
+    a = np.asarray(a, dtype=float)
+    if a.ndim != len(shape) or a.shape[1:] != shape[1:]:
+        want = "(T, " + ", ".join(map(str, shape[1:])) + ")"
+        raise UserError(f"{name} must have shape {want}, got {a.shape}")
+    return a
+
+
+def measure_zmp_series(force_N, moment_Nm, sole_pos_m, sole_rot, foot: FootGeometry,
+                       fz_min_N: float = DEFAULT_FZ_MIN_N) -> ZmpSeries:
+    """`measure_zmp` of T ticks in one vectorised call, from the buffered per-tick quantities:
+    per-foot ground force (T, 2, 3) N and moment about the world origin (T, 2, 3) N m, sole
+    positions (T, 2, 3) m and rotations (T, 2, 3, 3). Same numbers as calling `measure_zmp`,
+    `support_polygon` and `signed_margin` per tick (polygons to the bit, margins to ~1e-15)."""
+    force = _check_shape("force_N", force_N, (0, 2, 3))
+    t_count = force.shape[0]
+    moment = _check_shape("moment_Nm", moment_Nm, (t_count, 2, 3))
+    pos = _check_shape("sole_pos_m", sole_pos_m, (t_count, 2, 3))
+    rot = _check_shape("sole_rot", sole_rot, (t_count, 2, 3, 3))
+    if not (moment.shape[0] == pos.shape[0] == rot.shape[0] == t_count):
+        raise UserError(f"tick counts differ: force {t_count}, moment {moment.shape[0]}, "
+                        f"sole_pos {pos.shape[0]}, sole_rot {rot.shape[0]}")
+    fz = force[:, :, 2]
+    mx, my = moment[:, :, 0], moment[:, :, 1]
+    contact = fz > fz_min_N
+    with np.errstate(invalid="ignore", divide="ignore"):
+        cop = np.stack([-my / fz, mx / fz], axis=-1)
+        cop[~contact] = np.nan
+        fz_total = fz[:, 0] + fz[:, 1]
+        zmp = np.stack([-(my[:, 0] + my[:, 1]) / fz_total, (mx[:, 0] + mx[:, 1]) / fz_total], axis=-1)
+    zmp[~(fz_total > fz_min_N)] = np.nan
+    code = contact[:, 0].astype(np.intp) + 2 * contact[:, 1]
+    labels = np.array(SUPPORT_LABELS, dtype=object)[code].tolist()
+
+    # corners, the same float operations as support_polygon: (T, 2, 3, 4) -> x, y (T, 2, 4)
+    world = rot @ _local_corners(foot).T
+    cx, cy = world[:, :, 0, :] + pos[:, :, 0, None], world[:, :, 1, :] + pos[:, :, 1, None]
+    vx = np.full((8, t_count), np.nan)  # vertex-major while computing
+    vy = np.full((8, t_count), np.nan)
+    count = np.zeros(t_count, dtype=np.intp)
+    for side, c in ((0, 1), (1, 2)):  # single support: that foot's rectangle, corner order
+        sel = np.flatnonzero(code == c)
+        vx[:4, sel], vy[:4, sel] = cx[sel, side].T, cy[sel, side].T
+        count[sel] = 4
+    sel = np.flatnonzero(code == 3)
+    if sel.size:
+        vx[:, sel], vy[:, sel], count[sel] = _hull_of_points(cx[sel].reshape(-1, 8), cy[sel].reshape(-1, 8))
+    return ZmpSeries(zmp_xy_m=zmp, cop_xy_m=cop, fz_N=fz.copy(), in_contact=contact, support=labels,
+                     polygon_xy_m=np.stack([vx.T, vy.T], axis=-1), polygon_count=count,
+                     margin_m=_margins(zmp[:, 0], zmp[:, 1], vx, vy, count))

@@ -16,18 +16,26 @@ What `build_mj_model` does to the URDF (see FIELD-NOTES for why):
   momentum sensors;
 - attaches `models/scene.xml` (floor, lights, cameras) under the prefix `scene/`;
 - adds a `stand` keyframe: the nominal posture, soles on the floor, sole midpoint at the origin.
+
+The physics options (`MjOptions`) and the mass scaling are applied to the compiled model; the
+compiled model before them is cached on disk (`model_cache`, keyed by `cache_key`), since the
+compile (the visual meshes) costs ~200 ms for Talos and a cached load ~30 ms.
 """
 
 from __future__ import annotations
 
+import dataclasses
 import fnmatch
+import hashlib
+import platform
 import re
 from dataclasses import dataclass
+from pathlib import Path
 
 import mujoco
 import numpy as np
 
-from . import robots
+from . import __version__, model_cache, robots
 from .errors import UserError
 from .paths import models_dir
 from .robots import RobotDescription
@@ -120,20 +128,6 @@ def servo_for(desc: RobotDescription, joint: str) -> robots.ServoGroup:
                     f"({', '.join(g.name for g in desc.servo)})")
 
 
-def _robot_spec(desc: RobotDescription) -> mujoco.MjSpec:
-    text = robots.urdf_text(desc)
-    text, n = re.subn(r"(<robot\b[^>]*>)",
-                      r'\1<mujoco><compiler discardvisual="false" strippath="false"/></mujoco>',
-                      text, count=1)
-    if n != 1:
-        raise UserError(f"{desc.urdf!r}: no <robot> element")
-    try:
-        spec = mujoco.MjSpec.from_string(text)
-    except ValueError as exc:
-        raise UserError(f"{desc.urdf!r}: MuJoCo cannot read it: {exc}") from None
-    return spec
-
-
 def _copy_visual(dst: mujoco.MjSpec, src: mujoco.MjSpec) -> None:
     for part in ("global_", "headlight", "map", "quality", "rgba", "scale"):
         a, b = getattr(dst.visual, part), getattr(src.visual, part)
@@ -152,11 +146,17 @@ def _dfs_bodies(body):
 
 
 def build_mj_model(desc: RobotDescription, options: MjOptions | None = None,
-                   mass_scale: float = 1.0) -> MjRobotModel:
+                   mass_scale: float = 1.0, *, cache: bool = True) -> MjRobotModel:
     """Build and compile the simulation model of `desc` (see the module docstring).
 
     mass_scale multiplies every body's mass and inertia of the compiled model (model-error
     studies: the simulated robot is heavier or lighter than the one the controller knows).
+
+    The compiled model before the options and the mass scaling (which do not change what the
+    compiler produces) is kept in `model_cache` under a digest of its inputs (`cache_key`); a hit
+    costs a file load (Talos ~30 ms) instead of the compile (~200 ms). Both ways end in the same
+    `_apply_options` + `_robot_model`, and the cached file is the freshly compiled model itself,
+    so a hit gives the identical model. `cache=False` neither reads nor writes the cache.
     """
     options = options or MjOptions()
     if options.integrator not in _INTEGRATORS:
@@ -167,7 +167,69 @@ def build_mj_model(desc: RobotDescription, options: MjOptions | None = None,
         raise UserError(f"timestep must be > 0, got {options.timestep_s}")
     if not (mass_scale > 0 and np.isfinite(mass_scale)):
         raise UserError(f"mass_scale must be > 0, got {mass_scale}")
-    spec = _robot_spec(desc)
+    text = _mujoco_urdf_text(desc)
+    path = model_cache.entry_path(f"{desc.name}-mujoco", cache_key(desc, text), ".mjb") if cache else None
+    m = model_cache.load_model(path)
+    if m is not None:
+        try:
+            _robot_model(m, desc, options, 1.0)  # the file is what it claims to be
+        except Exception:  # a foreign or damaged file that MuJoCo still loaded: rebuild it
+            m = None
+    if m is None:
+        m = _compile(desc, text)
+        _set_stand_key(_robot_model(m, desc, options, 1.0))
+        if path is not None:
+            model_cache.save_model(m, path)
+    _apply_options(m, options, mass_scale)
+    return _robot_model(m, desc, options, mass_scale)
+
+
+CACHE_SCHEMA = 1
+"""Bump when `_compile` / `_set_stand_key` change what they produce (this file's text is part of
+the key as well, so an edit here without a bump still misses)."""
+
+
+def cache_key(desc: RobotDescription, urdf_text: str) -> str:
+    """Digest of everything `_compile` reads: the description (not its file path), the URDF text
+    MuJoCo parses, the meshes it names (path, size, mtime), `models/scene.xml`, this builder's
+    source, the MuJoCo and package versions, the machine type."""
+    content = dataclasses.asdict(desc)
+    content.pop("source", None)
+    meshes = sorted(set(_MESH_FILE.findall(urdf_text)))
+    scene = models_dir() / "scene.xml"
+    return model_cache.digest({
+        "schema": CACHE_SCHEMA,
+        "builder": hashlib.blake2b(Path(__file__).read_bytes(), digest_size=16).hexdigest(),
+        "mujoco": mujoco.__version__,
+        "humanoid_walk": __version__,
+        "machine": platform.machine(),
+        "desc": content,
+        "urdf": hashlib.blake2b(urdf_text.encode(), digest_size=20).hexdigest(),
+        "meshes": [model_cache.file_stamp(p) for p in meshes],
+        "scene": scene.read_text(),
+    })
+
+
+_MESH_FILE = re.compile(r"""<mesh\b[^>]*?\bfilename\s*=\s*["']([^"']+)["']""")
+
+
+def _mujoco_urdf_text(desc: RobotDescription) -> str:
+    """`robots.urdf_text` with the compiler element that keeps the visual meshes."""
+    text, n = re.subn(r"(<robot\b[^>]*>)",
+                      r'\1<mujoco><compiler discardvisual="false" strippath="false"/></mujoco>',
+                      robots.urdf_text(desc), count=1)
+    if n != 1:
+        raise UserError(f"{desc.urdf!r}: no <robot> element")
+    return text
+
+
+def _compile(desc: RobotDescription, text: str) -> mujoco.MjModel:
+    """The compiled model of the module docstring, with MuJoCo's default options and a zero
+    `stand` keyframe (`_set_stand_key` fills it in)."""
+    try:
+        spec = mujoco.MjSpec.from_string(text)
+    except ValueError as exc:
+        raise UserError(f"{desc.urdf!r}: MuJoCo cannot read it: {exc}") from None
 
     def body(name: str, what: str):
         b = spec.body(name)
@@ -235,15 +297,6 @@ def build_mj_model(desc: RobotDescription, options: MjOptions | None = None,
     spec.add_sensor(name="angmom", type=mujoco.mjtSensor.mjSENS_SUBTREEANGMOM,
                     objtype=mujoco.mjtObj.mjOBJ_BODY, objname=desc.root_link)
 
-    o = spec.option
-    o.timestep = options.timestep_s
-    o.integrator = _INTEGRATORS[options.integrator]
-    o.cone = _CONES[options.cone]
-    o.solver = mujoco.mjtSolver.mjSOL_NEWTON
-    o.iterations = options.iterations
-    o.ls_iterations = options.ls_iterations
-    o.tolerance = options.tolerance
-
     scene = mujoco.MjSpec.from_file(str(models_dir() / "scene.xml"))
     _copy_visual(spec, scene)
     spec.attach(scene, frame=spec.worldbody.add_frame(), prefix="scene/")
@@ -251,28 +304,42 @@ def build_mj_model(desc: RobotDescription, options: MjOptions | None = None,
     nq = 7 + len(joint_specs)
     spec.add_key(name=KEY_STAND, qpos=np.zeros(nq), ctrl=np.zeros(len(joint_specs)))
     try:
-        m = spec.compile()
+        return spec.compile()
     except ValueError as exc:
         raise UserError(f"{desc.name}: the MuJoCo model does not compile: {exc}") from None
 
-    jids = [m.joint(n).id for n in names]
-    if [m.actuator_trnid[i, 0] for i in range(m.nu)] != jids or sorted(jids) != jids:
-        raise RuntimeError("actuator order differs from the model's joint order")
-    qpos_adr = m.jnt_qposadr[jids].copy()
-    dof_adr = m.jnt_dofadr[jids].copy()
 
+def _apply_options(m: mujoco.MjModel, options: MjOptions, mass_scale: float) -> None:
+    """Set the physics options and scale the masses of a compiled model (in place)."""
+    o = m.opt
+    o.timestep = options.timestep_s
+    o.integrator = _INTEGRATORS[options.integrator]
+    o.cone = _CONES[options.cone]
+    o.solver = mujoco.mjtSolver.mjSOL_NEWTON
+    o.iterations = options.iterations
+    o.ls_iterations = options.ls_iterations
+    o.tolerance = options.tolerance
     if mass_scale != 1.0:
         m.body_mass[:] *= mass_scale
         m.body_inertia[:] *= mass_scale
         mujoco.mj_setConst(m, mujoco.MjData(m))
 
+
+def _robot_model(m: mujoco.MjModel, desc: RobotDescription, options: MjOptions,
+                 mass_scale: float) -> MjRobotModel:
+    """The indices of `MjRobotModel`, found by name in a compiled model (fresh or loaded): the
+    joints are the actuators' (one per hinge, named after it, in joint order)."""
+    names = [m.actuator(i).name for i in range(m.nu)]
+    jids = [m.joint(n).id for n in names]
+    if ([int(m.actuator_trnid[i, 0]) for i in range(m.nu)] != jids or sorted(jids) != jids
+            or any(m.jnt_type[j] != mujoco.mjtJoint.mjJNT_HINGE for j in jids)):
+        raise RuntimeError("actuator order differs from the model's joint order")
     sid = lambda n: m.site(n).id  # noqa: E731
     gid = lambda n: m.geom(n).id  # noqa: E731
     sensor_adr = lambda n: int(m.sensor_adr[m.sensor(n).id])  # noqa: E731
-    key = m.key(KEY_STAND).id
-    robot = MjRobotModel(
+    return MjRobotModel(
         model=m, desc=desc, options=options, joint_names=tuple(names),
-        qpos_adr=qpos_adr, dof_adr=dof_adr,
+        qpos_adr=m.jnt_qposadr[jids].copy(), dof_adr=m.jnt_dofadr[jids].copy(),
         root_body=m.body(desc.root_link).id, trunk_body=int(m.site_bodyid[sid("trunk")]),
         trunk_site=sid("trunk"), sole_sites=(sid("left_sole"), sid("right_sole")),
         foot_geoms=(gid("left_foot"), gid("right_foot")),
@@ -280,10 +347,8 @@ def build_mj_model(desc: RobotDescription, options: MjOptions | None = None,
         floor_geom=gid(FLOOR_GEOM),
         contact_sensor_adr=(sensor_adr("left_foot_contact"), sensor_adr("right_foot_contact")),
         com_vel_sensor_adr=sensor_adr("com_vel"), angmom_sensor_adr=sensor_adr("angmom"),
-        key_stand=key, mass_kg=float(m.body_subtreemass[0]), mass_scale=float(mass_scale),
+        key_stand=m.key(KEY_STAND).id, mass_kg=float(m.body_subtreemass[0]), mass_scale=float(mass_scale),
     )
-    _set_stand_key(robot)
-    return robot
 
 
 def posture_qpos(robot: MjRobotModel, posture: dict[str, float] | None = None) -> np.ndarray:

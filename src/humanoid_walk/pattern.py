@@ -46,12 +46,20 @@ from dataclasses import dataclass
 
 import numpy as np
 import scipy.linalg
-import scipy.signal
 
 from .errors import UserError
 from .lipm import LipmParams, matrices, numerator_gain, output_matrix, stable_zero, unstable_zero
 
 METHODS = ("pzcsa", "pzcsa-basic", "preview", "zpetc")
+
+
+def _signal():
+    """scipy.signal, imported on first use by the offline generator (its import costs ~0.45 s,
+    which the walking loop's streaming generators do not need)."""
+    import scipy.signal
+
+    return scipy.signal
+
 DEFAULT_POLES = (0.9, 0.9)
 """Free closed-loop poles: a double pole at 0.9 (time constant -T/ln 0.9 = 47 ms at T = 5 ms,
 2 % settling of the double pole about 0.3 s), fast against a 1 s step yet smooth; see
@@ -274,7 +282,7 @@ def run_offline(d: PatternDesign, zmp_desired_xy_m) -> PatternResult:
     for i in range(m):
         taps = d.fir[i][::-1]
         if L > 64 and n > 256:
-            du[i] = scipy.signal.oaconvolve(dev, taps[:, None], mode="valid", axes=0)
+            du[i] = _signal().oaconvolve(dev, taps[:, None], mode="valid", axes=0)
         else:
             du[i] = np.stack([np.convolve(dev[:, a], taps, mode="valid") for a in range(2)], axis=1)
     # The loop z(k+1) = phi z(k) + gamma u(k), from zero deviation at time -L, in the Schur basis
@@ -291,7 +299,7 @@ def run_offline(d: PatternDesign, zmp_desired_xy_m) -> PatternResult:
         for l in range(i + 1, nz):
             if T[i, l] != 0.0:
                 drive = drive + T[i, l] * zeta[l, :-1]
-        zeta[i, 1:] = scipy.signal.lfilter([1.0], [1.0, -T[i, i]], drive, axis=0)
+        zeta[i, 1:] = _signal().lfilter([1.0], [1.0, -T[i, i]], drive, axis=0)
     states = (Q[:3] @ zeta[:, L:].reshape(nz, -1)).real.reshape(3, n, 2)
     states += d.rest_state(y0)[:3, None, :]
     com, vel, acc = states
@@ -369,6 +377,11 @@ class StreamingPattern:
     def state(self) -> np.ndarray | None:
         """Copy of the current (n_z, 2) state, or None before the first step."""
         return None if self._z is None else self._z.copy()
+
+    def restore(self, state: np.ndarray | None, k: int) -> None:
+        """Back to a `state()` taken before sample k (None: before the first step)."""
+        self._z = None if state is None else np.array(state, dtype=float)
+        self.k = int(k)
 
 
 def make_streaming(method: str, params: LipmParams, n_order: int = 320, poles=DEFAULT_POLES,

@@ -9,6 +9,7 @@ is the one MuJoCo reads (`robots.urdf_text`), with `package://` URIs already res
 from __future__ import annotations
 
 import contextlib
+import hashlib
 import os
 import re
 import sys
@@ -17,7 +18,7 @@ import warnings
 
 import numpy as np
 
-from . import robots
+from . import model_cache, robots
 from .errors import UserError
 from .robots import AddedFrame, RobotDescription
 
@@ -112,14 +113,49 @@ def set_nominal_posture(desc: RobotDescription, robot, posture: dict[str, float]
     return q.copy()
 
 
-def placo_joint_names(desc: RobotDescription) -> tuple[str, ...]:
+def placo_joint_names(desc: RobotDescription, *, cache: bool = True) -> tuple[str, ...]:
     """PlaCo's joint order without building PlaCo: pinocchio's model of the same URDF text
-    (PlaCo builds its model with pinocchio's URDF parser and a free flyer)."""
+    (PlaCo builds its model with pinocchio's URDF parser and a free flyer).
+
+    The list is kept in `model_cache` under a digest of the URDF text and the installed
+    pinocchio's files, so a hit neither imports pinocchio (~50 ms) nor parses (~3 ms)."""
+    text = placo_urdf_text(desc)
+    path = None
+    if cache:
+        stamp = _pinocchio_stamp()
+        if stamp is not None:
+            key = model_cache.digest({"schema": 1, "urdf": hashlib.blake2b(text.encode(), digest_size=20).hexdigest(),
+                                      "pinocchio": stamp})
+            path = model_cache.entry_path(f"{desc.name}-placo-joints", key, ".json")
+    cached = model_cache.load_json(path)
+    if isinstance(cached, list) and cached and all(isinstance(n, str) for n in cached):
+        return tuple(cached)
     pin = _import("pinocchio")
-    model = pin.buildModelFromXML(placo_urdf_text(desc), pin.JointModelFreeFlyer())
+    model = pin.buildModelFromXML(text, pin.JointModelFreeFlyer())
     names = []
     for j in range(2, model.njoints):  # 0: universe, 1: the free flyer
         if model.nqs[j] != 1 or model.nvs[j] != 1:
             raise UserError(f"{desc.name}: joint {model.names[j]!r} is not a 1-DOF revolute/prismatic joint")
         names.append(model.names[j])
+    if path is not None:
+        model_cache.save_json(names, path)
     return tuple(names)
+
+
+def _pinocchio_stamp() -> list | None:
+    """(path, size, mtime) of the installed pinocchio's `__init__.py` and compiled modules, found
+    without importing it (None when it is not installed)."""
+    import importlib.util
+
+    try:
+        spec = importlib.util.find_spec("pinocchio")
+    except (ImportError, ValueError):
+        return None
+    if spec is None or not spec.origin:
+        return None
+    folder = os.path.dirname(spec.origin)
+    try:
+        libs = sorted(e.path for e in os.scandir(folder) if e.name.endswith((".so", ".pyd", ".dylib")))
+    except OSError:
+        return None
+    return [model_cache.file_stamp(p) for p in [spec.origin, *libs]]

@@ -16,6 +16,8 @@ The walking loop buffers a `RunLog` and calls `write_recording` once at the end 
 
 from __future__ import annotations
 
+import dataclasses
+
 import importlib
 import json
 import math
@@ -125,6 +127,11 @@ class RunLog:
     support_polygons: list[np.ndarray] = field(default_factory=list)
     events: list[tuple[float, str, str]] = field(default_factory=list)
     metadata: dict[str, object] = field(default_factory=dict)
+    body_pos_m: np.ndarray | None = None
+    """Optional (T, nbody, 3) world position of every MuJoCo body per tick (data.xpos), m: when
+    given, the recording uses it instead of recomputing the kinematics from qpos."""
+    body_quat_wxyz: np.ndarray | None = None
+    """Optional (T, nbody, 4) world orientation of every body per tick (data.xquat)."""
 
 
 # ----------------------------------------------------------------------------------------------
@@ -287,6 +294,18 @@ def robot_scene(model: mujoco.MjModel) -> RobotScene:
             shapes.append(shape)
     return RobotScene(bodies=bodies, body_entities=[f"world/robot/{names[b]}" for b in bodies],
                       root_entity=f"world/robot/{names[root]}" if root > 0 else None, geoms=shapes)
+
+
+def log_body_poses(model: mujoco.MjModel, log: RunLog, rows: np.ndarray,
+                   bodies: Sequence[int]) -> tuple[np.ndarray, np.ndarray]:
+    """Body poses of `log` at `rows`: its own `body_pos_m` / `body_quat_wxyz` when it has them
+    (taken from the simulation), else recomputed from qpos."""
+    ids = np.asarray(bodies, dtype=int)
+    if log.body_pos_m is not None and log.body_quat_wxyz is not None:
+        bp, bq = np.asarray(log.body_pos_m), np.asarray(log.body_quat_wxyz)
+        if bp.shape == (len(log.qpos), model.nbody, 3) and bq.shape == (len(log.qpos), model.nbody, 4):
+            return bp[rows][:, ids], bq[rows][:, ids]
+    return body_poses(model, np.asarray(log.qpos, dtype=float)[rows], bodies)
 
 
 def body_poses(model: mujoco.MjModel, qpos: np.ndarray, bodies: Sequence[int]) -> tuple[np.ndarray, np.ndarray]:
@@ -709,7 +728,7 @@ def _prepare(model: mujoco.MjModel, log: RunLog) -> tuple[RobotScene, np.ndarray
     qpos = np.asarray(log.qpos, dtype=float)
     scene = robot_scene(model)
     rows = np.flatnonzero(_finite_rows(qpos)) if len(qpos) else np.zeros(0, dtype=int)
-    pos, quat = body_poses(model, qpos[rows], scene.bodies)
+    pos, quat = log_body_poses(model, log, rows, scene.bodies)
     return scene, rows, pos, quat
 
 
@@ -812,9 +831,10 @@ class RecordingProcess:
         _validate(self._model, log)
         qpos = np.asarray(log.qpos, dtype=float)
         rows = np.flatnonzero(_finite_rows(qpos)) if len(qpos) else np.zeros(0, dtype=int)
-        pos, quat = body_poses(self._model, qpos[rows], self._scene.bodies)
+        pos, quat = log_body_poses(self._model, log, rows, self._scene.bodies)
         self._submitted = True
-        self._send(("finish", (log, rows, pos, quat)))
+        light = dataclasses.replace(log, body_pos_m=None, body_quat_wxyz=None)  # the poses go as pos, quat
+        self._send(("finish", (light, rows, pos, quat)))
         self._close_stdin()
 
     def submit(self, path: Path | None, model: mujoco.MjModel, log: RunLog, *, spawn: bool = False,

@@ -121,6 +121,7 @@ class Simulation:
         m = self.model
         self._kp = m.actuator_gainprm[:, 0].copy()
         self._kv = -m.actuator_biasprm[:, 2].copy()
+        self._kv_over_kp = self._kv / self._kp
         self._sole = np.array(mj.sole_sites)
         self._wrench_idx = np.array(mj.contact_sensor_adr)[:, None] + np.arange(10)
         self._comvel = slice(mj.com_vel_sensor_adr, mj.com_vel_sensor_adr + 3)
@@ -233,6 +234,35 @@ class Simulation:
             self._numerical_failure(t_end)
         return self.state()
 
+    def servo_ctrl(self, q_target: np.ndarray, qd_target: np.ndarray, tau_ff: np.ndarray) -> np.ndarray:
+        """The ctrl that `step(q, qd, tau)` sets: q + kv/kp qd + tau/kp (see the class docstring)."""
+        return q_target + self._kv_over_kp * qd_target + tau_ff / self._kp
+
+    def advance(self, ctrl: np.ndarray) -> None:
+        """One control tick with the final servo targets `ctrl` (from `servo_ctrl`), without the
+        `SimState` readout: the fast path of the walking loop, which reads `data` into a
+        `Trace`. Same physics as `step`; raises RunFailed on a non-finite target or a numerical
+        failure. Call `check_fall()` after it."""
+        m, d = self.model, self.data
+        if not math.isfinite(float(ctrl @ ctrl)):
+            bad = self.mj.joint_names[int(np.flatnonzero(~np.isfinite(ctrl))[0])]
+            raise RunFailed(f"non-finite joint target for {bad!r} at t = {d.time:.4f} s")
+        d.ctrl[:] = ctrl
+        t_end = d.time + self.n_substeps * m.opt.timestep
+        for _ in range(self.n_substeps):
+            if self._pushes:
+                self._update_pushes()
+            mujoco.mj_step2(m, d)
+            mujoco.mj_step1(m, d)
+        self._ticks += 1
+        if self._warn.sum() != self._warnings or abs(d.time - t_end) > 0.5 * m.opt.timestep:
+            self._numerical_failure(t_end)
+
+    def check_fall(self) -> str | None:
+        """Why the robot counts as fallen now (sticky: the first reason), or None."""
+        d = self.data
+        return self._check_fall(float(d.qpos[2]), float(d.site_xmat[self.mj.trunk_site, 8]))
+
     def _numerical_failure(self, t_end: float):
         d = self.data
         what = [text for w, text in _BAD_TEXT.items() if d.warning[w].number > 0]
@@ -261,6 +291,79 @@ class Simulation:
         self._pushes = [p for p in self._pushes if d.time < p[2] - 1e-12]
         for bid, w, _ in self._pushes:
             d.xfrc_applied[bid] += w
+
+
+class Trace:
+    """Raw per-tick copies of the simulation's data, preallocated for `capacity` ticks: what the
+    walking loop keeps (a few microseconds per tick) so that the measurement and the columns are
+    computed once, vectorised, after the loop. Index 0 = left sole, 1 = right sole.
+
+    t_s (T,); qpos (T, nq); com_m, com_vel_m_s (T, 3); wrench (T, 2, 10) the per-foot contact
+    sensors (found, force (3) N, torque about the contact centroid (3) N m, centroid (3) m,
+    world); sole_pos_m (T, 2, 3); sole_rot (T, 2, 3, 3); trunk_z_axis_z (T,); body_pos_m
+    (T, nbody, 3), body_quat_wxyz (T, nbody, 4) (for the recording).
+    """
+
+    def __init__(self, sim: Simulation, capacity: int):
+        m, mj = sim.model, sim.mj
+        n = int(capacity)
+        self.n = 0
+        self.t_s = np.zeros(n)
+        self.qpos = np.zeros((n, m.nq))
+        self.com_m = np.zeros((n, 3))
+        self.com_vel_m_s = np.zeros((n, 3))
+        self.wrench = np.zeros((n, 2, 10))
+        self.sole_pos_m = np.zeros((n, 2, 3))
+        self.sole_rot = np.zeros((n, 2, 3, 3))
+        self.trunk_z_axis_z = np.zeros(n)
+        self.body_pos_m = np.zeros((n, m.nbody, 3))
+        self.body_quat_wxyz = np.zeros((n, m.nbody, 4))
+        self._sim = sim
+        self._wrench_idx = sim._wrench_idx
+        self._comvel = sim._comvel
+        self._root = mj.root_body
+        self._sole = sim._sole
+        self._trunk = mj.trunk_site
+
+    def add(self) -> int:
+        """Copy the simulation's current data into row n; returns that row."""
+        d = self._sim.data
+        k = self.n
+        sens = d.sensordata
+        self.t_s[k] = d.time
+        self.qpos[k] = d.qpos
+        self.com_m[k] = d.subtree_com[self._root]
+        self.com_vel_m_s[k] = sens[self._comvel]
+        self.wrench[k] = sens[self._wrench_idx]
+        self.sole_pos_m[k] = d.site_xpos[self._sole]
+        self.sole_rot[k] = d.site_xmat[self._sole].reshape(2, 3, 3)
+        self.trunk_z_axis_z[k] = d.site_xmat[self._trunk, 8]
+        self.body_pos_m[k] = d.xpos
+        self.body_quat_wxyz[k] = d.xquat
+        self.n = k + 1
+        return k
+
+    def foot_force_N(self) -> np.ndarray:
+        """(T, 2, 3) net ground force on each foot, world frame."""
+        return self.wrench[: self.n, :, 1:4]
+
+    def foot_moment_Nm(self) -> np.ndarray:
+        """(T, 2, 3) net ground moment on each foot about the world origin (torque about the
+        contact centroid + centroid x force), world frame."""
+        w = self.wrench[: self.n]
+        return w[:, :, 4:7] + cross3(w[:, :, 7:10], w[:, :, 1:4])
+
+    def zmp_xy_m(self, k: int, fz_min_N: float) -> tuple[float, float]:
+        """Measured ZMP of row k from both feet's wrenches (NaN with fz <= fz_min_N): the
+        walking loop's feedback, in plain floats."""
+        (_, fx0, fy0, fz0, tx0, ty0, _, px0, py0, pz0), (_, fx1, fy1, fz1, tx1, ty1, _, px1, py1, pz1) = \
+            self.wrench[k].tolist()
+        fz = fz0 + fz1
+        if not fz > fz_min_N:
+            return math.nan, math.nan
+        mx = tx0 + py0 * fz0 - pz0 * fy0 + tx1 + py1 * fz1 - pz1 * fy1
+        my = ty0 + pz0 * fx0 - px0 * fz0 + ty1 + pz1 * fx1 - px1 * fz1
+        return -my / fz, mx / fz
 
 
 @dataclass

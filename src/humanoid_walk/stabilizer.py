@@ -82,17 +82,24 @@ class Stabilizer:
 
 
 def multibody_zmp_excess(com_m: np.ndarray, ang_mom: np.ndarray, zmp_lipm_m: np.ndarray,
-                         mass_kg: float, dt_s: float, g: float = 9.81) -> np.ndarray:
+                         mass_kg: float, dt_s: float, g: float = 9.81,
+                         ang_mom_half_step_late: bool = False) -> np.ndarray:
     """(n, 2) multibody ZMP minus the LIPM ZMP, from sampled CoM (n, 3, metres) and centroidal
     angular momentum (n, 3, kg m^2/s), by central differences (end samples copy their neighbours):
 
         p_x = c_x - (c_z m c''_x + L'_y) / (m (g + c''_z)),
         p_y = c_y - (c_z m c''_y - L'_x) / (m (g + c''_z)).
+
+    `ang_mom_half_step_late`: L[k] belongs to t_k - dt/2 (momentum of the backward-difference
+    velocity of an IK step, as the pre-pass computes it), so L'(t_k) = (L[k+1] - L[k]) / dt.
     """
     acc = np.zeros_like(com_m)
     dL = np.zeros_like(ang_mom)
     acc[1:-1] = (com_m[2:] - 2 * com_m[1:-1] + com_m[:-2]) / dt_s ** 2
-    dL[1:-1] = (ang_mom[2:] - ang_mom[:-2]) / (2 * dt_s)
+    if ang_mom_half_step_late:
+        dL[1:-1] = (ang_mom[2:] - ang_mom[1:-1]) / dt_s
+    else:
+        dL[1:-1] = (ang_mom[2:] - ang_mom[:-2]) / (2 * dt_s)
     fz = mass_kg * (acc[:, 2] + g)
     px = com_m[:, 0] - (com_m[:, 2] * mass_kg * acc[:, 0] + dL[:, 1]) / fz
     py = com_m[:, 1] - (com_m[:, 2] * mass_kg * acc[:, 1] - dL[:, 0]) / fz

@@ -55,3 +55,12 @@ def com_target(com_ref_xy_m, t_s: float, com0_m, z_c_m: float) -> np.ndarray:
     fade = fade * fade * (3 - 2 * fade)
     xy = np.asarray(com_ref_xy_m) + fade * (com0_m[:2] - np.asarray(com_ref_xy_m))
     return np.array([xy[0], xy[1], z_c_m + fade * (com0_m[2] - z_c_m)])
+
+
+def com_targets(com_ref_xy_m: np.ndarray, t_s: np.ndarray, com0_m, z_c_m: float) -> np.ndarray:
+    """`com_target` for (n, 2) references at times (n,): (n, 3)."""
+    fade = np.clip(1.0 - np.asarray(t_s, dtype=float) / COM_FADE_S, 0.0, None)
+    fade = fade * fade * (3 - 2 * fade)
+    ref = np.asarray(com_ref_xy_m, dtype=float)
+    xy = ref + fade[:, None] * (np.asarray(com0_m)[:2] - ref)
+    return np.c_[xy, z_c_m + fade * (com0_m[2] - z_c_m)]

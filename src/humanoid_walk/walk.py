@@ -20,13 +20,13 @@ from .dynamics_filter import DynamicsFilter
 from .footsteps import replace_steps_after
 from .kinematics import BodyTargets, WholeBodyIK, pose_matrix
 from .lipm import LipmParams
-from .measure import measure_zmp
+from .measure import DEFAULT_FZ_MIN_N, measure_zmp_series
 from .pattern import make_streaming
 from .scenarios import Scenario
-from .sim import Robot
+from .sim import Robot, Trace
 from .stabilizer import FootAnchor, Stabilizer
-from .targets import PlanState, com_target, feet_targets, mean_angle
-from .ticks import RunResult, TickLog
+from .targets import COM_FADE_S, PlanState, com_target, feet_targets, mean_angle
+from .ticks import RunResult
 
 PUSH_DIRECTIONS = {"forward": (1.0, 0.0), "backward": (-1.0, 0.0), "left": (0.0, 1.0), "right": (0.0, -1.0)}
 IK_WARM_TICKS = 20
@@ -49,7 +49,15 @@ def planned_duration(cfg: RunConfig, scenario: Scenario) -> float:
 
 def run_walk(cfg: RunConfig, scenario: Scenario, robot: Robot,
              progress: Callable[[float], None] | None = None) -> RunResult:
-    """Simulate `scenario` on `robot` with the parameters of `cfg` (see module docstring)."""
+    """Simulate `scenario` on `robot` with the parameters of `cfg` (see module docstring).
+
+    Two rates: every tick (control_dt_s, the LIPM's T) the pattern generator gives a sample, the
+    servo targets move and MuJoCo advances; every `whole_body_dt_s` (n ticks) the whole-body stage
+    (stabilizer, feet targets, IK, torque feedforward) solves for the targets of the period's
+    last tick, and the servo targets ramp linearly from the previous solution to it over the n
+    ticks (n = 1: one solve per tick). The measurement is computed after the loop from the raw
+    per-tick trace, except the latest ZMP, which the stabilizer reads at each solve.
+    """
     from .record import FootstepMark, RunLog
 
     cfg.validate()
@@ -57,6 +65,8 @@ def run_walk(cfg: RunConfig, scenario: Scenario, robot: Robot,
     desc = robot.desc
     foot = desc.foot
     dt = cfg.sim.control_dt_s
+    every = int(round(cfg.sim.whole_body_dt_s / dt))
+    dt_wb = every * dt
     z_c = cfg.pattern.com_height_m or desc.walk.com_height_m
     lipm = LipmParams(com_height_m=z_c * cfg.model_error.com_height_scale, dt_s=dt)
     omega_true = math.sqrt(9.81 / z_c)
@@ -79,8 +89,8 @@ def run_walk(cfg: RunConfig, scenario: Scenario, robot: Robot,
         pattern = streaming()
     L = pattern.window_length
 
-    def make_ik():
-        return WholeBodyIK(robot.make_placo(), desc.left_sole, desc.right_sole, desc.trunk_link, desc.posture, dt)
+    def make_ik(ik_dt_s: float = dt_wb):
+        return WholeBodyIK(robot.make_placo(), desc.left_sole, desc.right_sole, desc.trunk_link, desc.posture, ik_dt_s)
 
     ik = make_ik()
     placo_robot = ik.robot
@@ -98,37 +108,48 @@ def run_walk(cfg: RunConfig, scenario: Scenario, robot: Robot,
 
     scfg = cfg.stabilizer
     on = scfg.enabled
-    stab = Stabilizer(scfg, omega_true, dt)
-    anchor = FootAnchor(scfg.foot_anchor_s if on else 0.0, dt)
+    stab = Stabilizer(scfg, omega_true, dt_wb)
+    anchor = FootAnchor(scfg.foot_anchor_s if on else 0.0, dt_wb)
     gains = (scfg.feedforward_gain_x, scfg.feedforward_gain_y)
     dyn = None
     if on and any(gains) and cfg.pattern.method != "placo":  # placo's trajectory cannot be copied
-        dyn = DynamicsFilter(make_ik, streaming(), gains, n_ticks, com0, z_c, dt)
-        dyn.compute(cur, pattern, 0)
+        dyn = DynamicsFilter(make_ik, pattern, streaming(), gains, n_ticks, com0, z_c, dt, every)
+        dyn.compute(cur, 0)
     velocity_scale = scfg.velocity_ff_scale if on else 1.0
 
-    ticks = TickLog(n_ticks, robot.mj.model.nq)
+    trace = Trace(sim, n_ticks)
     cols = {name: np.full(n_ticks, np.nan) for name in EXTRA_COLUMNS}
+    offset_xy = np.full((n_ticks, 2), np.nan)  # stabilizer offset at the solve ticks
     support_planned = [""] * n_ticks
     single_planned = np.zeros(n_ticks, bool)
-    polygons: list[np.ndarray] = []
     events: list[tuple[float, str, str]] = []
     landed: dict[int, tuple[str, np.ndarray]] = {}  # step -> (side, planned xy) awaiting measurement
-    placement_err: list[float] = []
+    placement_rows: list[tuple[int, int, np.ndarray]] = []  # (tick, side index, planned xy)
     steps_completed = 0
+    last_segment = last_timeline = None
     last_phase_key = None
-    q_prev = qmap.placo_to_ctrl(q0)
+    q_prev = qmap.placo_to_ctrl(q0)  # servo targets of the last tick of the previous period
+    tau_prev = None
     qd_ik_prev = None
-    zmp_prev = np.full(2, np.nan)
     replanned_steps: set[int] = set()
     fell_reason = None
     failure = None
     k_done = 0
+    k_fed = 0   # ticks whose pattern sample is in `cols`
+    ctrl0 = dctrl = None
+    sole_pos, sole_yaw = state.sole_pos_m, state.sole_yaw_rad
+    zmp_meas = (math.nan, math.nan)
+    c_dx, c_dy = cols["zmp_desired_x"], cols["zmp_desired_y"]
+    c_rx, c_ry = cols["zmp_ref_x"], cols["zmp_ref_y"]
+    c_cx, c_cy = cols["com_ref_x"], cols["com_ref_y"]
+    com_corr = np.zeros((n_ticks, 2))
 
-    try:
-        for k in range(n_ticks):
+    def feed(k_end: int) -> None:
+        """Pattern samples (and replans learnt by then) for every tick up to k_end."""
+        nonlocal cur, k_fed
+        while k_fed <= k_end:
+            k = k_fed
             t = k * dt
-            # -- plan: replans learnt only at their time (the paper's sudden change, Fig. 10) ----------
             while replans and t >= replans[0][0] - 1e-9:
                 t_re, new_steps = replans.pop(0)
                 new_plan = replace_steps_after(cur.plan, t_re, list(new_steps), dt)
@@ -138,123 +159,216 @@ def run_walk(cfg: RunConfig, scenario: Scenario, robot: Robot,
                 if hasattr(pattern, "replan"):
                     pattern.replan(cur.plan, cur.timeline, t)
                 if dyn is not None:
-                    dyn.compute(cur, pattern, k)
+                    dyn.compute(cur, k)
                 events.append((t, "replan", f"steps {first_new}.. replaced ({len(new_plan.steps) - first_new} new)"))
             kk = min(k, cur.n - 1)
-            ph = cur.timeline.sample(kk)
-
-            # -- pattern generator: one tick with the window of forthcoming desired ZMP ---------------
-            window = cur.zmp.zmp_xy_m[kk:kk + L]
-            s = pattern.step(window)
-
-            com_ref = s.com_m if dyn is None else s.com_m + dyn.com_correction(k)
-
-            # -- feet (anchored at the simulated soles when the stabilizer is on) --------------------
-            poses, ik_support, swing_u = feet_targets(cur, ph, t)
-            lpose, rpose = (anchor.apply(j, poses[j], swing_u[j], state.sole_pos_m[j], state.sole_yaw_rad[j])
-                            for j in (0, 1))
-            phase_key = (ph.step_index, ph.kind)
-            if phase_key != last_phase_key:
-                if ph.kind == "single" and ph.swing_side is not None:
-                    events.append((t, "liftoff", f"step {ph.step_index}: {ph.swing_side} foot lifts off"))
-                if last_phase_key is not None and last_phase_key[1] == "single" and 0 <= last_phase_key[0] < len(cur.plan.steps):
-                    i = last_phase_key[0]
-                    st = cur.plan.steps[i]
-                    events.append((t, "touchdown", f"step {i}: {st.side} foot touches down"))
-                    steps_completed += 1
-                    landed[i] = (st.side, np.array([st.pose.x_m, st.pose.y_m]))
-                last_phase_key = phase_key
-
-            # -- CoM target: pattern (+ dynamics filter) + stabilizer offset, blended in at the start --
-            offset = stab.update(s.zmp_ref_m, zmp_prev)
-            com_cmd = com_target(com_ref + offset, t, com0, z_c)
-            com_xy = com_cmd[:2]
-            targets = BodyTargets(com_m=com_cmd, left_foot=pose_matrix(*lpose), right_foot=pose_matrix(*rpose),
-                                  trunk_yaw_rad=mean_angle(lpose[3], rpose[3]), support=ik_support)
-            q = ik.solve(targets)
-            ctrl = qmap.placo_to_ctrl(q)
-            # weight share of the left foot: from the desired ZMP between the two sole centres
-            if ik_support == "double":
-                a = np.array(lpose[:2]); b = np.array(rpose[:2])
-                ab = b - a
-                left_share = 1.0 - min(1.0, max(0.0, float(np.dot(s.zmp_ref_m - a, ab) / max(np.dot(ab, ab), 1e-9))))
+            c_dx[k], c_dy[k] = cur.zmp.zmp_xy_m[kk]
+            if dyn is not None:
+                c_cx[k], c_cy[k] = dyn.com_ref[k]
+                c_rx[k], c_ry[k] = dyn.zmp_ref[k]
+                com_corr[k] = dyn.correction[k]
             else:
-                left_share = 1.0 if ik_support == "left" else 0.0
-            qd_ik = np.array(placo_robot.state.qd)
-            qdd_ik = None if qd_ik_prev is None else (qd_ik - qd_ik_prev) / dt
-            qd_ik_prev = qd_ik
-            tau_ff = qmap.placo_to_ctrl(np.concatenate([np.zeros(7), ik.feedforward_torques(qdd_ik, left_share)]))
-            qd = (ctrl - q_prev) / dt
-            q_prev = ctrl
+                s = pattern.step(cur.zmp.zmp_xy_m[kk:kk + L])
+                c_cx[k], c_cy[k] = s.com_m
+                c_rx[k], c_ry[k] = s.zmp_ref_m
+            k_fed += 1
 
-            # -- physics and measurement ------------------------------------------------------------
+    try:
+        for k in range(n_ticks):
+            t = k * dt
+            if k % every == 0:
+                # -- the whole-body stage: targets of tick kc, the last of this period --------------
+                kc = min(k + every - 1, n_ticks - 1)
+                tc = kc * dt
+                feed(kc)
+                kkc = min(kc, cur.n - 1)
+                ph = cur.timeline.sample(kkc)
+                zmp_ref_c = np.array([c_rx[kc], c_ry[kc]])
+                com_ref = np.array([c_cx[kc], c_cy[kc]]) + com_corr[kc]
+                poses, ik_support, swing_u = feet_targets(cur, ph, tc)
+                for side, p_ in zip(("left", "right"), poses):
+                    (cols[f"{side}_sole_planned_x"][kc], cols[f"{side}_sole_planned_y"][kc],
+                     cols[f"{side}_sole_planned_z"][kc], cols[f"{side}_sole_planned_yaw"][kc]) = p_
+                lpose, rpose = (anchor.apply(j, poses[j], swing_u[j], sole_pos[j], sole_yaw[j]) for j in (0, 1))
+                # the stabilizer compares the latest measured ZMP with the reference of its tick
+                km = max(k - 1, 0)
+                offset = stab.update((c_rx[km], c_ry[km]), zmp_meas)
+                offset_xy[kc] = offset
+                com_cmd = com_target(com_ref + offset, tc, com0, z_c)
+                q = ik.solve(BodyTargets(com_m=com_cmd, left_foot=pose_matrix(*lpose), right_foot=pose_matrix(*rpose),
+                                         trunk_yaw_rad=mean_angle(lpose[3], rpose[3]), support=ik_support),
+                             predict=True)
+                q_new = qmap.placo_to_ctrl(q)
+                # weight share of the left foot: from the reference ZMP between the two sole centres
+                if ik_support == "double":
+                    ax, ay = lpose[0], lpose[1]
+                    abx, aby = rpose[0] - ax, rpose[1] - ay
+                    u = ((zmp_ref_c[0] - ax) * abx + (zmp_ref_c[1] - ay) * aby) / max(abx * abx + aby * aby, 1e-9)
+                    left_share = 1.0 - min(1.0, max(0.0, u))
+                else:
+                    left_share = 1.0 if ik_support == "left" else 0.0
+                qd_ik = np.array(placo_robot.state.qd)
+                qdd_ik = None if qd_ik_prev is None else (qd_ik - qd_ik_prev) / dt_wb
+                qd_ik_prev = qd_ik
+                tau_new = qmap.placo_to_ctrl(np.concatenate([np.zeros(7), ik.feedforward_torques(qdd_ik, left_share)]))
+                if tau_prev is None:
+                    tau_prev = tau_new
+                # servo targets ramp from the previous period's to these over the period's ticks
+                m_ticks = kc - k + 1
+                qd_servo = velocity_scale * (q_new - q_prev) / (m_ticks * dt)
+                ctrl0 = sim.servo_ctrl(q_prev, qd_servo, tau_prev)
+                dctrl = (sim.servo_ctrl(q_new, qd_servo, tau_new) - ctrl0) / m_ticks
+                q_prev, tau_prev = q_new, tau_new
+                i_ramp = 0
+
+            # -- plan bookkeeping of this tick (events, planned support) -------------------------
+            kk = min(k, cur.n - 1)
+            seg = int(cur.timeline.segment[kk])
+            if seg != last_segment or cur.timeline is not last_timeline:
+                ph = cur.timeline.sample(kk)
+                phase_key = (ph.step_index, ph.kind)
+                if phase_key != last_phase_key:
+                    if ph.kind == "single" and ph.swing_side is not None:
+                        events.append((t, "liftoff", f"step {ph.step_index}: {ph.swing_side} foot lifts off"))
+                    if last_phase_key is not None and last_phase_key[1] == "single" and 0 <= last_phase_key[0] < len(cur.plan.steps):
+                        i = last_phase_key[0]
+                        st = cur.plan.steps[i]
+                        events.append((t, "touchdown", f"step {i}: {st.side} foot touches down"))
+                        steps_completed += 1
+                        landed[i] = (st.side, np.array([st.pose.x_m, st.pose.y_m]))
+                    last_phase_key = phase_key
+                # a landed foot is measured once it is the support foot again (or at the end)
+                for i in [i for i, (side, _) in landed.items() if ph.kind == "single" and ph.support_side == side]:
+                    side, xy = landed.pop(i)
+                    placement_rows.append((k, 0 if side == "left" else 1, xy))
+                last_segment, last_timeline = seg, cur.timeline
+                label = ph.support_label
+                single = ph.kind == "single" and ph.swing_side is not None
+            support_planned[k] = label
+            single_planned[k] = single
+
+            # -- physics -------------------------------------------------------------------------
             if push is not None and abs(t - push.time_s) < dt / 2:
                 dx, dy = PUSH_DIRECTIONS[push.direction]
                 sim.apply_external_force(robot.mj.model.body(robot.mj.trunk_body).name,
                                          (push.force_n * dx, push.force_n * dy, 0.0), t + push.duration_s)
                 events.append((t, "push", f"{push.force_n:g} N {push.direction} for {push.duration_s:g} s"))
-            state = sim.step(ctrl, velocity_scale * qd, tau_ff)
-            m = measure_zmp(state, foot)
-            zmp_prev = m.zmp_xy_m
-
-            # -- buffer ------------------------------------------------------------------------------
-            ticks.add(state, m)
-            c = cols
-            c["zmp_desired_x"][k], c["zmp_desired_y"][k] = cur.zmp.zmp_xy_m[kk]
-            c["zmp_ref_x"][k], c["zmp_ref_y"][k] = s.zmp_ref_m
-            c["com_ref_x"][k], c["com_ref_y"][k], c["com_ref_z"][k] = s.com_m[0], s.com_m[1], z_c
-            c["com_cmd_x"][k], c["com_cmd_y"][k] = com_xy
-            (c["left_sole_planned_x"][k], c["left_sole_planned_y"][k], c["left_sole_planned_z"][k],
-             c["left_sole_planned_yaw"][k]) = poses[0]
-            (c["right_sole_planned_x"][k], c["right_sole_planned_y"][k], c["right_sole_planned_z"][k],
-             c["right_sole_planned_yaw"][k]) = poses[1]
-            c["f_left_x"][k], c["f_left_y"][k], c["f_left_z"][k] = state.foot_force_N[0]
-            c["f_right_x"][k], c["f_right_y"][k], c["f_right_z"][k] = state.foot_force_N[1]
-            c["zmp_error_m"][k] = float(np.hypot(*(m.zmp_xy_m - s.zmp_ref_m)))
-            support_planned[k] = ph.support_label
-            single_planned[k] = ph.kind == "single" and ph.swing_side is not None
-            polygons.append(m.polygon_xy_m)
-            # a landed foot is measured once it is the support foot again (or at the end)
-            for i in [i for i, (side, _) in landed.items() if ph.kind == "single" and ph.support_side == side]:
-                side, xy = landed.pop(i)
-                j = 0 if side == "left" else 1
-                placement_err.append(float(np.hypot(*(state.sole_pos_m[j, :2] - xy))))
+            i_ramp += 1
+            sim.advance(ctrl0 + i_ramp * dctrl)
+            row = trace.add()
             k_done = k + 1
+            if (k + 1) % every == 0:  # what the next solve reads
+                zmp_meas = trace.zmp_xy_m(row, DEFAULT_FZ_MIN_N)
+                rot = trace.sole_rot[row]
+                sole_pos = trace.sole_pos_m[row]
+                sole_yaw = np.arctan2(rot[:, 1, 0], rot[:, 0, 0])
             if progress is not None and k % 50 == 0:
-                progress(state.t_s)
-            if state.fall is not None:
-                fell_reason = state.fall
-                events.append((state.t_s, "fall", state.fall))
+                progress(trace.t_s[row])
+            fall = sim.check_fall()
+            if fall is not None:
+                fell_reason = fall
+                events.append((sim.time_s, "fall", fall))
                 break
     except RunFailed as exc:
         failure = str(exc)
         events.append((k_done * dt, "failure", failure))
-    wall = time.perf_counter() - wall0
+    wall_loop = time.perf_counter()
     if progress is not None:
         progress(k_done * dt)
 
     n = k_done
-    ts = ticks.columns()
+    feed(n - 1) if n else None
+    z = measure_zmp_series(trace.foot_force_N(), trace.foot_moment_Nm(), trace.sole_pos_m[:n],
+                           trace.sole_rot[:n], foot)
+    ts = _trace_columns(trace, z)
     ts.update({k_: v[:n] for k_, v in cols.items()})
+    _fill_commands(ts, cols, offset_xy[:n], com_corr[:n], com0, z_c, dt, n)
+    f = trace.foot_force_N()
+    for j, side in enumerate(("left", "right")):
+        for a, axis in enumerate("xyz"):
+            ts[f"f_{side}_{axis}"] = f[:, j, a].copy()
+    ts["zmp_error_m"] = np.hypot(ts["zmp_measured_x"] - ts["zmp_ref_x"], ts["zmp_measured_y"] - ts["zmp_ref_y"])
     ts["support_planned"] = support_planned[:n]
+    placement_err = [float(np.hypot(*(trace.sole_pos_m[k_, j, :2] - xy))) for k_, j, xy in placement_rows if k_ < n]
     # feet that landed but were not yet measured: measure at the last tick
     if n and fell_reason is None:
         for side, xy in landed.values():
             last = np.array([ts[f"{side}_sole_x"][-1], ts[f"{side}_sole_y"][-1]])
             placement_err.append(float(np.hypot(*(last - xy))))
+    wall = time.perf_counter() - wall0
     metrics = _metrics(cfg, scenario, robot, ts, single_planned[:n], cur.plan, steps_completed,
                        placement_err, fell_reason, failure, n * dt, wall, sim)
+    metrics["loop_wall_time_s"] = wall_loop - wall0
     marks = [FootstepMark(side=s_.side, x_m=cx, y_m=cy, yaw_rad=s_.pose.yaw_rad, length_m=foot.length_m,
                           width_m=foot.width_m, t_land_s=float(cur.timeline.single_end_s[i]),
                           replanned=i in replanned_steps)
              for i, s_ in enumerate(cur.plan.steps) for cx, cy in [s_.pose.sole_centre(foot)]]
-    log = RunLog(t_s=ts["t"], qpos=ticks.qpos(), series=ts, footsteps=marks,
-                 support_polygons=polygons[:n], events=events,
+    log = RunLog(t_s=ts["t"], qpos=trace.qpos[:n].copy(), series=ts, footsteps=marks,
+                 support_polygons=[z.polygon(i) for i in range(n)], events=events,
                  metadata={"robot": desc.name, "scenario": scenario.name, "method": cfg.pattern.method,
                            "stabilizer": "on" if cfg.stabilizer.enabled else "off",
-                           "package_version": __version__, "config": cfg.to_dict()})
+                           "package_version": __version__, "config": cfg.to_dict()},
+                 body_pos_m=trace.body_pos_m[:n], body_quat_wxyz=trace.body_quat_wxyz[:n])
     return RunResult(columns=ts, metrics=metrics, fell=fell_reason is not None, failure=failure, log=log,
                      mj_model=robot.mj.model)
+
+
+def _trace_columns(trace: Trace, z) -> dict:
+    """The common columns of timeseries.parquet (`ticks.FLOAT_COLUMNS`) from the raw trace."""
+    n = trace.n
+    q = trace.qpos[:n]
+    rot = trace.sole_rot[:n]
+    yaw = np.arctan2(rot[:, :, 1, 0], rot[:, :, 0, 0])
+    sole = trace.sole_pos_m[:n]
+    out = {
+        "t": trace.t_s[:n].copy(),
+        "base_x": q[:, 0], "base_y": q[:, 1], "base_z": q[:, 2],
+        "base_qw": q[:, 3], "base_qx": q[:, 4], "base_qy": q[:, 5], "base_qz": q[:, 6],
+        "com_x": trace.com_m[:n, 0], "com_y": trace.com_m[:n, 1], "com_z": trace.com_m[:n, 2],
+        "com_vx": trace.com_vel_m_s[:n, 0], "com_vy": trace.com_vel_m_s[:n, 1], "com_vz": trace.com_vel_m_s[:n, 2],
+        "zmp_measured_x": z.zmp_xy_m[:, 0], "zmp_measured_y": z.zmp_xy_m[:, 1], "zmp_margin_m": z.margin_m,
+        "fz_left": z.fz_N[:, 0], "fz_right": z.fz_N[:, 1],
+        "cop_left_x": z.cop_xy_m[:, 0, 0], "cop_left_y": z.cop_xy_m[:, 0, 1],
+        "cop_right_x": z.cop_xy_m[:, 1, 0], "cop_right_y": z.cop_xy_m[:, 1, 1],
+        "left_sole_x": sole[:, 0, 0], "left_sole_y": sole[:, 0, 1], "left_sole_z": sole[:, 0, 2],
+        "left_sole_yaw": yaw[:, 0],
+        "right_sole_x": sole[:, 1, 0], "right_sole_y": sole[:, 1, 1], "right_sole_z": sole[:, 1, 2],
+        "right_sole_yaw": yaw[:, 1],
+        "trunk_tilt_rad": np.arccos(np.clip(trace.trunk_z_axis_z[:n], -1.0, 1.0)),
+    }
+    out = {k: np.array(v, dtype=float) for k, v in out.items()}
+    out["support"] = list(z.support)
+    return out
+
+
+def _fill_commands(ts, cols, offset_xy, com_corr, com0, z_c, dt, n) -> None:
+    """Per-tick commanded CoM: pattern + second stage + the stabilizer offset (held between its
+    solves, as the servo targets ramp), blended in from the standing CoM like `com_target`."""
+    have = np.flatnonzero(np.isfinite(offset_xy[:, 0]))
+    off = np.zeros((n, 2))
+    if len(have):
+        t_all = np.arange(n, dtype=float)
+        for a in (0, 1):
+            off[:, a] = np.interp(t_all, have, offset_xy[have, a], left=0.0)
+    ref = np.c_[ts["com_ref_x"], ts["com_ref_y"]] + com_corr + off
+    t = np.arange(n) * dt
+    fade = np.clip(1.0 - t / COM_FADE_S, 0.0, None)
+    fade = fade * fade * (3 - 2 * fade)
+    xy = ref + fade[:, None] * (com0[:2] - ref)
+    ts["com_cmd_x"], ts["com_cmd_y"] = xy[:, 0].copy(), xy[:, 1].copy()
+    ts["com_ref_z"] = np.full(n, z_c)
+    # planned sole poses: exact at the solves, linear in between (yaw unwrapped)
+    for side in ("left", "right"):
+        for a in ("x", "y", "z", "yaw"):
+            name = f"{side}_sole_planned_{a}"
+            v = cols[name][:n]
+            have = np.flatnonzero(np.isfinite(v))
+            if len(have) == 0:
+                ts[name] = v.copy()
+                continue
+            known = np.unwrap(v[have]) if a == "yaw" else v[have]
+            out = np.interp(np.arange(n, dtype=float), have, known)
+            ts[name] = (out + np.pi) % (2 * np.pi) - np.pi if a == "yaw" else out
 
 
 def _jerk_rms(ts, dt: float) -> float | None:

@@ -1,0 +1,229 @@
+"""The vectorised ZMP series against the per-tick `measure_zmp` / `support_polygon` / `signed_margin`."""
+
+from __future__ import annotations
+
+import numpy as np
+import pytest
+
+from humanoid_walk.errors import UserError
+from humanoid_walk.measure import (
+    ZmpSeries,
+    measure_zmp,
+    measure_zmp_series,
+    signed_margin,
+    support_polygon,
+    zmp_from_wrenches,
+)
+from humanoid_walk.robots import FootGeometry
+from humanoid_walk.sim import SimState, build_robot
+
+FOOT = FootGeometry(length_m=0.2, width_m=0.1, offset_x_m=0.02)
+
+
+def _rot(yaw, roll=0.0, pitch=0.0):
+    cy, sy = np.cos(yaw), np.sin(yaw)
+    cr, sr = np.cos(roll), np.sin(roll)
+    cp, sp = np.cos(pitch), np.sin(pitch)
+    rz = np.array([[cy, -sy, 0], [sy, cy, 0], [0, 0, 1.0]])
+    ry = np.array([[cp, 0, sp], [0, 1.0, 0], [-sp, 0, cp]])
+    rx = np.array([[1.0, 0, 0], [0, cr, -sr], [0, sr, cr]])
+    return rz @ ry @ rx
+
+
+def _state(force, moment, pos, rot) -> SimState:
+    z = np.zeros(3)
+    return SimState(t_s=0.0, qpos=np.zeros(7), qvel=np.zeros(6), ctrl=np.zeros(0), base_pos_m=z,
+                    base_quat_wxyz=np.array([1.0, 0, 0, 0]), com_m=z, com_vel_m_s=z, sole_pos_m=pos,
+                    sole_rot=rot, sole_yaw_rad=np.zeros(2), foot_force_N=force, foot_moment_Nm=moment,
+                    foot_contacts=np.array([4, 4]), trunk_tilt_rad=0.0)
+
+
+def _same_nan(a, b, tol=0.0):
+    a, b = np.asarray(a, float), np.asarray(b, float)
+    assert a.shape == b.shape
+    assert np.array_equal(np.isnan(a), np.isnan(b))
+    ok = ~np.isnan(a)
+    assert np.all(np.abs(a[ok] - b[ok]) <= tol), np.abs(a[ok] - b[ok]).max()
+
+
+def _compare(force, moment, pos, rot, foot, fz_min=5.0) -> ZmpSeries:
+    """Batch against per tick, tick by tick. Returns the series."""
+    s = measure_zmp_series(force, moment, pos, rot, foot, fz_min)
+    n = len(force)
+    assert s.zmp_xy_m.shape == (n, 2) and s.cop_xy_m.shape == (n, 2, 2) and s.polygon_xy_m.shape == (n, 8, 2)
+    assert len(s.support) == n
+    for i in range(n):
+        z = measure_zmp(_state(force[i], moment[i], pos[i], rot[i]), foot, fz_min)
+        _same_nan(s.zmp_xy_m[i], z.zmp_xy_m)  # the same float operations: equal to the bit
+        _same_nan(s.cop_xy_m[i], z.cop_xy_m)
+        assert s.fz_N[i].tolist() == [z.fz_left_N, z.fz_right_N]
+        assert s.in_contact[i].tolist() == z.in_contact.tolist()
+        assert s.support[i] == z.support
+        # the same vertices in the same (CCW) order, to the bit
+        assert np.array_equal(s.polygon(i), z.polygon_xy_m), (i, s.polygon(i), z.polygon_xy_m)
+        assert int(s.polygon_count[i]) == len(z.polygon_xy_m)
+        assert np.isnan(s.polygon_xy_m[i, len(z.polygon_xy_m):]).all()
+        _same_nan(s.margin_m[i], z.margin_m, tol=1e-12)
+        zz = zmp_from_wrenches(force[i], moment[i], fz_min)
+        _same_nan(zz, z.zmp_xy_m)
+    return s
+
+
+def test_random_configurations_match_per_tick():
+    rng = np.random.default_rng(20240611)
+    n = 3000
+    pos = np.zeros((n, 2, 3))
+    pos[:, :, :2] = rng.uniform(-0.3, 0.3, (n, 2, 2))
+    pos[:, :, 2] = rng.uniform(-0.01, 0.01, (n, 2))
+    close = rng.random(n) < 0.4  # overlapping feet, one often inside the other's hull
+    pos[close, 1, :2] = pos[close, 0, :2] + rng.uniform(-0.08, 0.08, (close.sum(), 2))
+    yaw = rng.uniform(-np.pi, np.pi, (n, 2))
+    tilt = rng.normal(0.0, 0.03, (n, 2, 2))
+    nested = rng.random(n) < 0.1  # the right foot, tilted, at the left one's place: inside it
+    pos[nested, 1] = pos[nested, 0]
+    yaw[nested, 1] = yaw[nested, 0]
+    tilt[nested, 0] = 0.0
+    pitch = rng.choice([-1.0, 1.0], nested.sum()) * rng.uniform(0.02, 0.05, nested.sum())
+    tilt[nested, 1] = np.stack([0.5 * pitch, pitch], axis=1)  # (roll < pitch: strictly inside)
+    rot = np.array([[_rot(yaw[i, k], *tilt[i, k]) for k in range(2)] for i in range(n)])
+    fz = rng.choice([-20.0, 0.0, 3.0, 5.0, 50.0, 400.0], (n, 2)) * rng.uniform(0.5, 1.5, (n, 2))
+    fz[rng.random((n, 2)) < 0.1] = 5.0  # exactly the threshold: not in contact
+    force = np.concatenate([rng.normal(0, 20, (n, 2, 2)), fz[:, :, None]], axis=2)
+    moment = rng.normal(0, 30, (n, 2, 3))
+    s = _compare(force, moment, pos, rot, FOOT)
+    assert set(s.support) == {"none", "left", "right", "double"}
+    double = s.in_contact.all(axis=1)
+    assert (s.polygon_count[double & nested] == 4).all()  # the outer rectangle alone
+    assert set(s.polygon_count[double & ~nested].tolist()) >= {5, 6, 7, 8}
+    margins = s.margin_m[np.isfinite(s.margin_m)]
+    assert (margins > 0).any() and (margins < 0).any()
+    nan_zmp_with_polygon = np.isnan(s.zmp_xy_m[:, 0]) & (s.polygon_count > 0)
+    assert nan_zmp_with_polygon.any() and np.isnan(s.margin_m[nan_zmp_with_polygon]).all()
+
+
+def _wrench_at(points_xy, fz):
+    """Forces (2, 3) and moments about the origin (2, 3) of vertical forces fz at points on z = 0."""
+    f = np.zeros((2, 3))
+    f[:, 2] = fz
+    p = np.zeros((2, 3))
+    p[:, :2] = points_xy
+    return f, np.cross(p, f)
+
+
+EDGE_CASES = {
+    # name: (left pos, right pos, left yaw, right yaw, left tilt (roll, pitch), right tilt, fz, zmp-ish points)
+    "no contact": ((0, 0.1), (0, -0.1), 0, 0, (0, 0), (0, 0), (0.0, 0.0), ((0, 0.1), (0, -0.1))),
+    "below threshold": ((0, 0.1), (0, -0.1), 0, 0, (0, 0), (0, 0), (4.0, 5.0), ((0, 0.1), (0, -0.1))),
+    "negative total": ((0, 0.1), (0, -0.1), 0, 0, (0, 0), (0, 0), (30.0, -40.0), ((0, 0.1), (0, -0.1))),
+    "polygon but no zmp": ((0, 0.1), (0, -0.1), 0, 0, (0, 0), (0, 0), (8.0, -4.0), ((0, 0.1), (0, -0.1))),
+    "left only": ((0.1, 0.1), (0, -0.1), 0.3, 0, (0, 0), (0, 0), (300.0, 2.0), ((0.1, 0.12), (0, -0.1))),
+    "right only": ((0.1, 0.1), (0, -0.1), 0, -0.4, (0, 0), (0, 0), (0.0, 300.0), ((0.1, 0.1), (0.3, -0.1))),
+    "side by side (collinear edges)": ((0, 0.1), (0, -0.1), 0, 0, (0, 0), (0, 0), (200.0, 300.0),
+                                       ((0.02, 0.1), (0.02, -0.1))),
+    "touching (duplicate corners)": ((0, 0.05), (0, -0.05), 0, 0, (0, 0), (0, 0), (200.0, 300.0),
+                                     ((0, 0.05), (0, -0.05))),
+    "same place (all duplicates)": ((0.1, 0.1), (0.1, 0.1), 0, 0, (0, 0), (0, 0), (200.0, 300.0),
+                                    ((0.1, 0.1), (0.1, 0.1))),
+    "shifted copy": ((0, 0), (0.01, 0.01), 0, 0, (0, 0), (0, 0), (200.0, 300.0), ((0, 0), (0.01, 0.01))),
+    "nested (tilted foot inside)": ((0.1, 0.1), (0.1, 0.1), 0.3, 0.3, (0, 0), (0.02, 0.04), (200.0, 300.0),
+                                    ((0.1, 0.1), (0.1, 0.1))),
+    "overlapping crossed": ((0, 0), (0.0, 0.0), 0, np.pi / 2, (0, 0), (0, 0), (200.0, 300.0),
+                            ((0.02, 0), (0, 0.02))),
+    "in line (heel to toe)": ((0.2, 0.0), (0, 0.0), 0, 0, (0, 0), (0, 0), (200.0, 300.0),
+                              ((0.22, 0), (0.02, 0))),
+    "yawed and tilted": ((0.1, 0.12), (-0.05, -0.1), 0.4, -0.2, (0.02, -0.01), (-0.03, 0.02), (250.0, 350.0),
+                         ((0.1, 0.1), (0, -0.1))),
+    "same yaw, offset": ((0.1, 0.1), (-0.1, -0.1), np.pi / 4, np.pi / 4, (0, 0), (0, 0), (250.0, 350.0),
+                         ((0.1, 0.1), (-0.1, -0.1))),
+    "zmp far outside (to a corner)": ((0, 0.1), (0, -0.1), 0, 0, (0, 0), (0, 0), (100.0, 100.0),
+                                      ((1.0, 1.0), (1.0, 1.0))),
+    "zmp on an edge": ((0, 0.1), (0, -0.1), 0, 0, (0, 0), (0, 0), (100.0, 100.0),
+                       ((0.12, 0.1), (0.12, -0.1))),
+    "zmp on a vertex": ((0, 0.1), (0, -0.1), 0, 0, (0, 0), (0, 0), (100.0, 100.0),
+                        ((0.12, 0.15), (0.12, 0.15))),
+}
+
+
+def _edge_case_arrays():
+    force, moment, pos, rot = [], [], [], []
+    for lp, rp, ly, ry, lt, rt, fz, pts in EDGE_CASES.values():
+        f, m = _wrench_at(np.array(pts, float), np.array(fz))
+        force.append(f)
+        moment.append(m)
+        pos.append([[lp[0], lp[1], 0.0], [rp[0], rp[1], 0.0]])
+        rot.append([_rot(ly, *lt), _rot(ry, *rt)])
+    return np.array(force), np.array(moment), np.array(pos), np.array(rot)
+
+
+def test_edge_cases_match_per_tick():
+    force, moment, pos, rot = _edge_case_arrays()
+    s = _compare(force, moment, pos, rot, FOOT)
+    got = dict(zip(EDGE_CASES, range(len(EDGE_CASES))))
+    assert s.support[got["no contact"]] == "none" and s.polygon_count[got["no contact"]] == 0
+    assert np.isnan(s.zmp_xy_m[got["no contact"]]).all() and np.isnan(s.margin_m[got["no contact"]])
+    assert np.isnan(s.zmp_xy_m[got["negative total"]]).all()
+    i = got["polygon but no zmp"]
+    assert s.support[i] == "left" and s.polygon_count[i] == 4 and np.isnan(s.margin_m[i])
+    assert s.support[got["left only"]] == "left" and s.support[got["right only"]] == "right"
+    # collinear and duplicate corners are dropped: two aligned rectangles give a 4-vertex hull
+    for name in ("side by side (collinear edges)", "touching (duplicate corners)", "same place (all duplicates)",
+                 "in line (heel to toe)"):
+        assert s.polygon_count[got[name]] == 4, name
+    assert s.polygon_count[got["shifted copy"]] == 6
+    i = got["nested (tilted foot inside)"]  # the hull is the flat (left) foot's rectangle
+    assert s.polygon_count[i] == 4
+    assert sorted(map(tuple, s.polygon(i))) == sorted(map(tuple, support_polygon(pos[i], rot[i], FOOT, [1, 0])))
+    assert s.polygon_count[got["overlapping crossed"]] == 8
+    assert s.margin_m[got["zmp on an edge"]] == pytest.approx(0.0, abs=1e-15)
+    assert s.margin_m[got["zmp on a vertex"]] == pytest.approx(0.0, abs=1e-15)
+    assert s.margin_m[got["zmp far outside (to a corner)"]] == pytest.approx(-np.hypot(0.88, 0.85))
+    area = [0.5 * np.sum(p[:, 0] * np.roll(p[:, 1], -1) - np.roll(p[:, 0], -1) * p[:, 1])
+            for p in (s.polygon(k) for k in range(len(EDGE_CASES))) if len(p) >= 3]
+    assert min(area) > 0  # counter-clockwise
+
+
+def test_margins_of_a_zmp_swept_across_both_feet():
+    """Independent numbers: two aligned feet side by side, ZMP swept along y across the gap."""
+    foot = FootGeometry(length_m=0.2, width_m=0.1)
+    ys = np.linspace(-0.3, 0.3, 61)
+    n = len(ys)
+    pos = np.tile(np.array([[0.0, 0.1, 0.0], [0.0, -0.1, 0.0]]), (n, 1, 1))
+    rot = np.tile(np.eye(3), (n, 2, 1, 1))
+    force = np.tile(np.array([[0, 0, 200.0], [0, 0, 200.0]]), (n, 1, 1))
+    moment = np.zeros((n, 2, 3))
+    moment[:, :, 0] = ys[:, None] * 200.0  # M_x = p_y f_z per foot: ZMP at (0, ys)
+    s = _compare(force, moment, pos, rot, foot)
+    assert s.zmp_xy_m[:, 1] == pytest.approx(ys)
+    # the hull: |x| <= 0.1, |y| <= 0.15; outside, the distance to the side edge
+    assert s.margin_m == pytest.approx(np.minimum(0.1, 0.15 - np.abs(ys)), abs=1e-12)
+    assert (s.polygon_count == 4).all()
+
+
+def test_bad_shapes_raise_user_error():
+    force, moment, pos, rot = _edge_case_arrays()
+    with pytest.raises(UserError, match="sole_rot"):
+        measure_zmp_series(force, moment, pos, rot[:, :, :2], FOOT)
+    with pytest.raises(UserError, match="tick counts"):
+        measure_zmp_series(force, moment[:-1], pos, rot, FOOT)
+
+
+def test_simulated_ticks_match_measure_zmp():
+    robot = build_robot("talos")
+    sim = robot.simulation(0.005)
+    hold = robot.mj.nominal_ctrl
+    states = [sim.step(hold) for _ in range(200)]
+    s = measure_zmp_series(np.array([st.foot_force_N for st in states]),
+                           np.array([st.foot_moment_Nm for st in states]),
+                           np.array([st.sole_pos_m for st in states]),
+                           np.array([st.sole_rot for st in states]), robot.desc.foot)
+    for i, st in enumerate(states):
+        z = measure_zmp(st, robot.desc.foot)
+        _same_nan(s.zmp_xy_m[i], z.zmp_xy_m)
+        _same_nan(s.cop_xy_m[i], z.cop_xy_m)
+        assert s.support[i] == z.support
+        assert np.array_equal(s.polygon(i), z.polygon_xy_m)
+        assert np.array_equal(s.polygon(i), support_polygon(st.sole_pos_m, st.sole_rot, robot.desc.foot,
+                                                            z.in_contact))
+        _same_nan(s.margin_m[i], signed_margin(z.zmp_xy_m, z.polygon_xy_m), tol=1e-12)
+        _same_nan(zmp_from_wrenches(st.foot_force_N, st.foot_moment_Nm), z.zmp_xy_m)
+    assert s.support[-1] == "double" and s.margin_m[-1] > 0.02  # standing: ZMP well inside

@@ -1,0 +1,160 @@
+"""The two-rate walking loop's parts: the raw trace equals the per-tick state readout, the
+pre-pass schedule and its replan restart, the IK's predicted linearisation, the config check."""
+
+from __future__ import annotations
+
+import numpy as np
+import pytest
+
+from humanoid_walk.config import RunConfig
+from humanoid_walk.dynamics_filter import DynamicsFilter, solve_ticks
+from humanoid_walk.errors import UserError
+from humanoid_walk.footsteps import replace_steps_after
+from humanoid_walk.kinematics import BodyTargets, WholeBodyIK
+from humanoid_walk.lipm import LipmParams
+from humanoid_walk.measure import DEFAULT_FZ_MIN_N, measure_zmp, measure_zmp_series
+from humanoid_walk.pattern import make_streaming
+from humanoid_walk.scenarios import load_scenario
+from humanoid_walk.sim import Trace, build_robot
+from humanoid_walk.targets import PlanState
+
+from conftest import ROLL, sway_targets
+
+
+@pytest.fixture(scope="module")
+def talos():
+    return build_robot("talos")
+
+
+def test_trace_equals_the_state_readout(talos):
+    """advance(servo_ctrl(q, qd, tau)) + Trace is step(q, qd, tau) + SimState, bit for bit, and
+    the trace's wrenches give measure_zmp's ZMP (swaying, so the ZMP moves)."""
+    robot = talos
+    a, b = robot.simulation(0.005), robot.simulation(0.005)
+    q0 = robot.mj.nominal_ctrl.copy()
+    (hl, hr), (al, ar) = ROLL["talos"]
+    hips, ankles = robot.mj.joint_index([hl, hr]), robot.mj.joint_index([al, ar])
+    trace = Trace(b, 300)
+    states = []
+    rng = np.random.default_rng(3)
+    for k in range(300):
+        q = sway_targets(q0, hips, ankles, k * 0.005, 0.05)
+        qd = rng.normal(0, 0.01, q.shape)
+        tau = rng.normal(0, 1.0, q.shape)
+        states.append(a.step(q, qd, tau))
+        b.advance(b.servo_ctrl(q, qd, tau))
+        trace.add()
+    assert trace.n == 300
+    np.testing.assert_array_equal(trace.qpos, np.array([s.qpos for s in states]))
+    np.testing.assert_array_equal(trace.foot_force_N(), np.array([s.foot_force_N for s in states]))
+    np.testing.assert_allclose(trace.foot_moment_Nm(), np.array([s.foot_moment_Nm for s in states]), atol=1e-12)
+    np.testing.assert_array_equal(trace.sole_pos_m, np.array([s.sole_pos_m for s in states]))
+    z = measure_zmp_series(trace.foot_force_N(), trace.foot_moment_Nm(), trace.sole_pos_m, trace.sole_rot,
+                           robot.desc.foot)
+    want = np.array([measure_zmp(s, robot.desc.foot).zmp_xy_m for s in states])
+    np.testing.assert_allclose(z.zmp_xy_m, want, atol=1e-12)
+    assert np.ptp(want[:, 1]) > 0.01  # the sway moved the ZMP by more than a centimetre
+    for k in (0, 150, 299):
+        np.testing.assert_allclose(trace.zmp_xy_m(k, DEFAULT_FZ_MIN_N), want[k], atol=1e-12)
+    assert a.check_fall() is None and b.check_fall() is None
+
+
+def test_solve_ticks_end_each_period_and_the_run():
+    assert solve_ticks(0, 10, 4).tolist() == [3, 7, 9]
+    assert solve_ticks(0, 8, 4).tolist() == [3, 7]
+    assert solve_ticks(5, 12, 4).tolist() == [7, 11]
+    assert solve_ticks(0, 5, 1).tolist() == [0, 1, 2, 3, 4]
+
+
+def _filter(robot, sc, cfg, every):
+    desc = robot.desc
+    dt = cfg.sim.control_dt_s
+    lipm = LipmParams(com_height_m=desc.walk.com_height_m, dt_s=dt)
+    cur = PlanState(sc.plan, desc.foot, dt, desc.walk.step_height_m)
+
+    def make_ik(h):
+        return WholeBodyIK(robot.make_placo(), desc.left_sole, desc.right_sole, desc.trunk_link, desc.posture, h)
+
+    com0 = np.array(make_ik(dt).robot.com_world())
+    n = cur.n + 100
+    f = DynamicsFilter(make_ik, make_streaming("pzcsa", lipm), make_streaming("pzcsa", lipm), (0.8, 0.5), n, com0,
+                       desc.walk.com_height_m, dt, every)
+    return f, cur, lipm
+
+
+def test_replan_restart_gives_the_streaming_samples(talos):
+    """A replan at tick k0 restores the generators to their state before k0: the pattern samples
+    are those of one generator streaming the old plan's windows before k0 and the new one's after,
+    and the second stage likewise on the recomputed excess."""
+    cfg = RunConfig()
+    sc = load_scenario("sudden-change", talos.desc, cfg.sim.control_dt_s)
+    f, cur, lipm = _filter(talos, sc, cfg, every=4)
+    f.compute(cur, 0)
+    t_re, steps = sc.replans[0]
+    dt = cfg.sim.control_dt_s
+    k0 = int(round(t_re / dt))
+    new = PlanState(replace_steps_after(cur.plan, t_re, list(steps), dt), talos.desc.foot, dt,
+                    talos.desc.walk.step_height_m)
+    before = f.com_ref[:k0].copy()
+    e_old = f.e_ff.copy()
+    f.compute(new, k0)
+    np.testing.assert_array_equal(f.com_ref[:k0], before)
+    stream = make_streaming("pzcsa", lipm)
+    L = stream.window_length
+    want = np.zeros_like(f.com_ref)
+    for k in range(f.n_ticks):
+        plan = cur if k < k0 else new
+        kk = min(k, plan.n - 1)
+        want[k] = stream.step(plan.zmp.zmp_xy_m[kk:kk + L]).com_m
+    np.testing.assert_allclose(f.com_ref, want, atol=1e-12)
+    second = make_streaming("pzcsa", lipm)
+    corr = np.array([second.step(-(e_old if k < k0 else f.e_ff)[k:k + L]).com_m for k in range(f.n_ticks)])
+    np.testing.assert_allclose(f.correction[k0:], corr[k0:], atol=1e-12)
+    assert np.abs(f.com_ref[-1] - before[-1]).max() > 0.1  # the new plan goes elsewhere
+
+
+def test_coarse_prepass_excess_is_close_to_the_per_tick_one(talos):
+    """The pre-pass at a 20 ms period (predicted IK steps, excess interpolated) against one IK
+    solve per 5 ms tick: within a few millimetres rms of an excess of ~30 mm rms."""
+    cfg = RunConfig()
+    cfg.sim.duration_s = 4.0
+    sc = load_scenario("forward", talos.desc, cfg.sim.control_dt_s)
+    fine, cur, _ = _filter(talos, sc, cfg, every=1)
+    coarse, _, _ = _filter(talos, sc, cfg, every=4)
+    fine.compute(cur, 0)
+    coarse.compute(cur, 0)
+    k = slice(200, 800)  # walking, past the start-up
+    rms = np.sqrt(np.mean(fine.e_ff[k] ** 2, axis=0))
+    diff = np.sqrt(np.mean((coarse.e_ff[k] - fine.e_ff[k]) ** 2, axis=0))
+    assert rms[0] > 0.01
+    assert np.all(diff < 0.25 * rms + 0.002), (diff, rms)
+
+
+def test_predicted_ik_step_tracks_a_moving_com_closer(talos):
+    """At a 20 ms period, linearising about q + qd dt leaves less CoM tracking error on a
+    sinusoidal CoM target than linearising about q."""
+    desc = talos.desc
+    errs = {}
+    for predict in (False, True):
+        ik = WholeBodyIK(talos.make_placo(), desc.left_sole, desc.right_sole, desc.trunk_link, desc.posture, 0.02)
+        r = ik.robot
+        lf, rf = r.get_T_world_frame(desc.left_sole), r.get_T_world_frame(desc.right_sole)
+        c0 = np.array(r.com_world())
+        e = []
+        for i in range(150):
+            t = 0.02 * i
+            target = c0 + np.array([0.0, 0.05 * np.sin(2 * np.pi * 0.6 * t), 0.0])
+            ik.solve(BodyTargets(target, lf, rf, 0.0, "double"), predict=predict)
+            if i > 50:
+                e.append(np.linalg.norm(np.array(r.com_world()) - target))
+        errs[predict] = float(np.sqrt(np.mean(np.square(e))))
+    assert errs[True] < 0.5 * errs[False], errs
+
+
+def test_whole_body_period_must_be_a_multiple_of_the_tick():
+    cfg = RunConfig()
+    cfg.sim.whole_body_dt_s = 0.012
+    with pytest.raises(UserError, match="whole_body_dt_s 0.012"):
+        cfg.validate()
+    cfg.sim.whole_body_dt_s = 0.005
+    cfg.validate()
