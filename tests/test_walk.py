@@ -122,9 +122,9 @@ def test_replanning_keeps_the_commanded_joints_continuous(robots, monkeypatch):
     sent = []
     real = sim_module.Simulation.advance
 
-    def spy(self, ctrl):
+    def spy(self, ctrl, check=True):
         sent.append(np.array(ctrl))
-        return real(self, ctrl)
+        return real(self, ctrl, check)
 
     monkeypatch.setattr(sim_module.Simulation, "advance", spy)
     cfg = RunConfig()

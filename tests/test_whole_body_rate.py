@@ -158,3 +158,48 @@ def test_whole_body_period_must_be_a_multiple_of_the_tick():
         cfg.validate()
     cfg.sim.whole_body_dt_s = 0.005
     cfg.validate()
+
+
+@pytest.mark.parametrize("method", ["pzcsa", "pzcsa-basic", "preview", "zpetc"])
+def test_batched_pattern_equals_streaming(method):
+    """run_profile = step on the same windows: from the start, across the profile's end (held),
+    and resumed from a restored mid-run state."""
+    rng = np.random.default_rng(7)
+    lipm = LipmParams(com_height_m=0.85, dt_s=0.005)
+    prof = np.cumsum(rng.normal(0, 0.002, (900, 2)), axis=0)
+    a, b = make_streaming(method, lipm, n_order=120), make_streaming(method, lipm, n_order=120)
+    L = a.window_length
+    want = np.array([[*(s := a.step(prof[min(k, 899):min(k, 899) + L])).com_m, *s.zmp_ref_m] for k in range(1000)])
+    com1, zmp1, st1 = b.run_profile(prof, 0, 600, 0)
+    com2, zmp2, st2 = b.run_profile(prof, 600, 1000, 600)
+    got = np.c_[np.r_[com1, com2], np.r_[zmp1, zmp2]]
+    np.testing.assert_allclose(got, want, atol=1e-12)
+    assert np.isnan(st1[0]).all() and not np.isnan(st1[1:]).any()
+    c = make_streaming(method, lipm, n_order=120)
+    c.restore(st2[100], 700)
+    com3, _, _ = c.run_profile(prof, 700, 1000, 700)
+    np.testing.assert_allclose(com3, want[700:, :2], atol=1e-12)
+    assert np.ptp(want[:, 0]) > 0.01
+
+
+def test_closed_form_base_wrench_equals_the_linear_solve(talos):
+    """The single-support wrench of the torque feedforward without a linear solve: equal to
+    numpy's solve of J_base^T w = b for random configurations and base orientations."""
+    from humanoid_walk.kinematics import _solve_base_transpose
+
+    desc = talos.desc
+    ik = WholeBodyIK(talos.make_placo(), desc.left_sole, desc.right_sole, desc.trunk_link, desc.posture, 0.02)
+    r = ik.robot
+    rng = np.random.default_rng(0)
+    for _ in range(5):
+        q = np.array(r.state.q)
+        q[7:] += rng.normal(0, 0.2, len(q) - 7)
+        q[:3] += rng.normal(0, 0.3, 3)
+        quat = rng.normal(size=4)
+        q[3:7] = quat / np.linalg.norm(quat)
+        r.state.q = q
+        r.update_kinematics()
+        for frame in (desc.left_sole, desc.right_sole):
+            J = r.frame_jacobian(frame, "local_world_aligned")
+            b = rng.normal(size=6) * 100
+            np.testing.assert_allclose(_solve_base_transpose(J[:, :6], b), np.linalg.solve(J[:, :6].T, b), atol=1e-9)

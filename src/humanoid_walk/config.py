@@ -55,6 +55,10 @@ class StabilizerConfig:
     """Share of the multibody ZMP excess removed by the dynamics filter, sagittal."""
     feedforward_gain_y: float = 0.5
     """Same, lateral."""
+    prepass_dt_s: float = 0.04
+    """Period of the dynamics filter's kinematic pre-pass (IK solves over the plan), a whole
+    multiple of sim.control_dt_s; its ZMP excess is interpolated onto the ticks (see
+    results/bench.md for what the period costs and changes)."""
     foot_anchor_s: float = 0.2
     """Low-pass time constant of the measured support-foot pose error fed to the IK (0: off)."""
     velocity_ff_scale: float = 0.85
@@ -142,6 +146,11 @@ class RunConfig:
             raise UserError(
                 f"sim.whole_body_dt_s {s.whole_body_dt_s} must be a whole multiple of sim.control_dt_s {s.control_dt_s}"
             )
+        pp = self.stabilizer.prepass_dt_s / s.control_dt_s
+        if not (math.isfinite(self.stabilizer.prepass_dt_s) and self.stabilizer.prepass_dt_s > 0) \
+                or abs(pp - round(pp)) > 1e-9 or round(pp) < 1:
+            raise UserError(f"stabilizer.prepass_dt_s {self.stabilizer.prepass_dt_s} must be a whole multiple of "
+                            f"sim.control_dt_s {s.control_dt_s}")
         if s.duration_s is not None and not (s.duration_s > 0 and math.isfinite(s.duration_s)):
             raise UserError(f"duration must be > 0, got {s.duration_s}")
         if not (s.settle_s >= 0 and math.isfinite(s.settle_s)):

@@ -68,25 +68,19 @@ class DynamicsFilter:
         """(n, 2) gain-weighted multibody ZMP excess of the commanded motion, metres."""
         self.correction = np.zeros((n, 2))
         """(n, 2) the second stage's CoM, metres: add it to com_ref."""
-        self._z_main: list = [None] * n   # generator states before each tick
-        self._z_corr: list = [None] * n
+        nz = main_pattern.design.phi.shape[0]
+        self._z_main = np.full((n, nz, 2), np.nan)  # generator states before each tick (NaN: none yet)
+        self._z_corr = np.full((n, nz, 2), np.nan)
         self._q: dict[int, tuple[np.ndarray, np.ndarray]] = {}  # pre-pass IK (q, qd) at solve ticks
 
     def compute(self, cur: PlanState, k0: int = 0) -> None:
         """(Re)compute everything from tick k0 on for the plan `cur`."""
-        n, L = self.n_ticks, self.main.window_length
+        n = self.n_ticks
         if k0 >= n:
             return
-        main = self.main
-        main.restore(self._z_main[k0], k0)
-        zmp = cur.zmp.zmp_xy_m
         last = cur.n - 1
-        for k in range(k0, n):
-            self._z_main[k] = main.state()
-            kk = k if k < last else last
-            s = main.step(zmp[kk:kk + L])
-            self.com_ref[k] = s.com_m
-            self.zmp_ref[k] = s.zmp_ref_m
+        self._restore(self.main, self._z_main, k0)
+        self.com_ref[k0:], self.zmp_ref[k0:], self._z_main[k0:] = self.main.run_profile(cur.zmp.zmp_xy_m, k0, n, k0)
 
         # kinematic pre-pass at the whole-body period
         ks = solve_ticks(k0, n, self.every)
@@ -134,11 +128,13 @@ class DynamicsFilter:
             self.e_ff[k0:] = self.gain * e_all
 
         # second stage on the excess
-        corr = self.pattern
-        corr.restore(self._z_corr[k0], k0)
-        for k in range(k0, n):
-            self._z_corr[k] = corr.state()
-            self.correction[k] = corr.step(-self.e_ff[k:k + L]).com_m
+        self._restore(self.pattern, self._z_corr, k0)
+        self.correction[k0:], _, self._z_corr[k0:] = self.pattern.run_profile(-self.e_ff, k0, n, k0)
+
+    @staticmethod
+    def _restore(pattern, states: np.ndarray, k0: int) -> None:
+        z = states[k0]
+        pattern.restore(None if np.isnan(z).any() else z, k0)
 
 
 def _excess(com, ang, zmp_ref, mass, t_s) -> np.ndarray:

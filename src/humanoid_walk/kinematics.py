@@ -58,6 +58,18 @@ def pose_matrix(x_m: float, y_m: float, z_m: float, yaw_rad: float) -> np.ndarra
     return np.array([[c, -s, 0.0, x_m], [s, c, 0.0, y_m], [0.0, 0.0, 1.0, z_m], [0.0, 0.0, 0.0, 1.0]])
 
 
+def _solve_base_transpose(J_base: np.ndarray, b: np.ndarray) -> np.ndarray:
+    """w with J_base^T w = b, for the free-flyer block of a frame Jacobian in world-aligned axes
+    at the frame: J_base = [[R, -[d]x R], [0, R]] (R the base orientation, d the frame's offset
+    from the base origin), so f = R b_lin and m = R b_ang - d x f: no linear solve (~15 us)."""
+    R = J_base[3:, 3:]
+    f = R @ b[:3]
+    D = -J_base[:3, 3:] @ R.T  # [d]x
+    d = np.array([D[2, 1], D[0, 2], D[1, 0]])
+    m = R @ b[3:] - np.cross(d, f)
+    return np.concatenate([f, m])
+
+
 class WholeBodyIK:
     """PlaCo kinematics solver set up for walking on a humanoid `placo.RobotWrapper`.
 
@@ -165,7 +177,7 @@ class WholeBodyIK:
         share = min(1.0, max(0.0, float(left_share)))
         if share >= 1.0 - 1e-6 or share <= 1e-6:
             J = r.frame_jacobian(self._feet_names["left" if share > 0.5 else "right"], "local_world_aligned")
-            w = np.linalg.solve(J[:, :6].T, rhs[:6])
+            w = _solve_base_transpose(J[:, :6], rhs[:6])
             return rhs[6:] - J[:, 6:].T @ w
         JL = r.frame_jacobian(self._feet_names["left"], "local_world_aligned")
         JR = r.frame_jacobian(self._feet_names["right"], "local_world_aligned")

@@ -45,7 +45,6 @@ import math
 from dataclasses import dataclass
 
 import numpy as np
-import scipy.linalg
 
 from .errors import UserError
 from .lipm import LipmParams, matrices, numerator_gain, output_matrix, stable_zero, unstable_zero
@@ -59,6 +58,14 @@ def _signal():
     import scipy.signal
 
     return scipy.signal
+
+
+def _linalg():
+    """scipy.linalg, imported on first use (DARE of the preview design, Schur form of the offline
+    generator): ~0.15 s of import the default walking run does not need."""
+    import scipy.linalg
+
+    return scipy.linalg
 
 DEFAULT_POLES = (0.9, 0.9)
 """Free closed-loop poles: a double pole at 0.9 (time constant -T/ln 0.9 = 47 ms at T = 5 ms,
@@ -159,7 +166,7 @@ def preview_gains(params: LipmParams, n_preview: int, qe: float = 1.0, r: float 
     Ft = np.vstack([C @ A, A])
     Qt = np.zeros((4, 4))
     Qt[0, 0] = qe
-    P = scipy.linalg.solve_discrete_are(At, Bt, Qt, np.array([[r]]))
+    P = _linalg().solve_discrete_are(At, Bt, Qt, np.array([[r]]))
     denom = float(r + (Bt.T @ P @ Bt)[0, 0])
     g_i = float((Bt.T @ P @ It)[0, 0]) / denom
     g_x = (Bt.T @ P @ Ft)[0] / denom
@@ -288,9 +295,9 @@ def run_offline(d: PatternDesign, zmp_desired_xy_m) -> PatternResult:
     # The loop z(k+1) = phi z(k) + gamma u(k), from zero deviation at time -L, in the Schur basis
     # phi = Q T Q^H: back-substitution, one first-order recursion per component (well conditioned
     # even for the preview loop's near-double pole on z_s). Real arithmetic when all poles are real.
-    T, Q = scipy.linalg.schur(d.phi, output="real")
+    T, Q = _linalg().schur(d.phi, output="real")
     if np.any(np.diag(T, -1) != 0.0):
-        T, Q = scipy.linalg.rsf2csf(T, Q)
+        T, Q = _linalg().rsf2csf(T, Q)
     nz = d.phi.shape[0]
     wq = ((Q.conj().T @ d.gamma) @ du.reshape(m, -1)).reshape(nz, n + L, 2)
     zeta = np.zeros((nz, n + L, 2), dtype=T.dtype)  # zeta[:, j]: state at time j - L
@@ -313,6 +320,35 @@ def generate(method: str, zmp_desired_xy_m, params: LipmParams, n_order: int = 3
     """Offline pattern for a whole (N, 2) desired ZMP sampled at params.dt_s (vectorised)."""
     d = design(method, params, n_order, poles, preview_qe, preview_r)
     return run_offline(d, zmp_desired_xy_m)
+
+
+def _recurrence(phi: np.ndarray, z0: np.ndarray, drive: np.ndarray, block: int = 64) -> np.ndarray:
+    """States of z[i + 1] = phi z[i] + drive[i] from z[0] = z0: (K + 1, n, m), in blocks of
+    `block` samples, each one matrix product with the block's lower-triangular Toeplitz matrix of
+    powers of phi (phi stable: its powers stay bounded)."""
+    K, n, m = drive.shape
+    out = np.empty((K + 1, n, m))
+    out[0] = z0
+    B = min(block, max(K, 1))
+    powers = np.empty((B + 1, n, n))
+    powers[0] = np.eye(n)
+    for i in range(1, B + 1):
+        powers[i] = phi @ powers[i - 1]
+    # T[i, j] = phi^(i - j) for j <= i: state i + 1 of the block from drive j
+    T = np.zeros((B, n, B, n))
+    for i in range(B):
+        for j in range(i + 1):
+            T[i, :, j, :] = powers[i - j]
+    T = T.reshape(B * n, B * n)
+    P = powers[1:].reshape(B * n, n)  # state i + 1 from the block's start: phi^(i + 1)
+    z = np.asarray(z0, dtype=float)
+    for k0 in range(0, K, B):
+        b = min(B, K - k0)
+        d = drive[k0:k0 + b].reshape(b * n, m)
+        zs = T[:b * n, :b * n] @ d + P[:b * n] @ z
+        out[k0 + 1:k0 + 1 + b] = zs.reshape(b, n, m)
+        z = out[k0 + b]
+    return out
 
 
 # ---- streaming -----------------------------------------------------------------------------------
@@ -377,6 +413,56 @@ class StreamingPattern:
     def state(self) -> np.ndarray | None:
         """Copy of the current (n_z, 2) state, or None before the first step."""
         return None if self._z is None else self._z.copy()
+
+    def run_profile(self, profile_xy_m: np.ndarray, k_from: int, k_to: int, first_row: int = 0):
+        """`step` for samples k_from .. k_to - 1 on windows cut from one known (N, 2) profile,
+        batched: window k is profile[j : j + L] with j = min(first_row + k - k_from, N - 1),
+        padded by holding the profile's last row, exactly as `step` pads a short window.
+
+        The taps' products for all windows are correlations of the profile with each tap row, the
+        state recursion goes in blocks (`_recurrence`): no Python loop per sample. Returns (com (K, 2),
+        zmp_ref (K, 2), states (K, n_z, 2) before each sample (as `state()` would give; the first
+        is None-equivalent NaN when the stream had not started)). Same samples as K `step` calls
+        to ~1e-15 (the sums are ordered differently).
+        """
+        K = int(k_to) - int(k_from)
+        prof = np.asarray(profile_xy_m, dtype=float)
+        L = self.window_length
+        nz = self._phi.shape[0]
+        com = np.empty((K, 2))
+        zmp = np.empty((K, 2))
+        states = np.full((K, nz, 2), np.nan)
+        if K <= 0:
+            return com, zmp, states
+        if prof.ndim != 2 or len(prof) < 1 or prof.shape[1] != 2:
+            raise UserError(f"ZMP profile must be an (n >= 1, 2) array, got shape {prof.shape}")
+        rows = np.minimum(first_row + np.arange(K), len(prof) - 1)
+        padded = np.concatenate([prof, np.repeat(prof[-1:], L, axis=0)])
+        if not np.isfinite(padded[rows.min():rows.max() + L]).all():
+            raise UserError(f"ZMP window at sample {self.k} is not finite")
+        hi = int(rows.max()) + L
+        seg = padded[:hi]
+        # taps @ window for every window start j: a correlation of each tap row with the profile
+        drive = np.empty((hi - L + 1, nz, 2))
+        for i in range(nz):
+            for c in range(2):
+                drive[:, i, c] = np.correlate(seg[:, c], self._taps[i], mode="valid")
+        drive = drive[rows]
+        z = self._z
+        if z is None:
+            z = self._warm_up(np.ascontiguousarray(padded[rows[0]:rows[0] + L]))
+        else:
+            states[0] = z
+        zs = _recurrence(self._phi, z, drive)  # (K + 1, nz, 2): zs[i] before sample i
+        if self._z is None:
+            states[1:] = zs[1:K]
+        else:
+            states[:] = zs[:K]
+        com[:] = zs[:K, 0]
+        zmp[:] = zs[:K, 0] + self._c2 * zs[:K, 2]
+        self._z = zs[K].copy()
+        self.k += K
+        return com, zmp, states
 
     def restore(self, state: np.ndarray | None, k: int) -> None:
         """Back to a `state()` taken before sample k (None: before the first step)."""

@@ -122,6 +122,7 @@ class Simulation:
         self._kp = m.actuator_gainprm[:, 0].copy()
         self._kv = -m.actuator_biasprm[:, 2].copy()
         self._kv_over_kp = self._kv / self._kp
+        self._h = float(m.opt.timestep)
         self._sole = np.array(mj.sole_sites)
         self._wrench_idx = np.array(mj.contact_sensor_adr)[:, None] + np.arange(10)
         self._comvel = slice(mj.com_vel_sensor_adr, mj.com_vel_sensor_adr + 3)
@@ -238,24 +239,27 @@ class Simulation:
         """The ctrl that `step(q, qd, tau)` sets: q + kv/kp qd + tau/kp (see the class docstring)."""
         return q_target + self._kv_over_kp * qd_target + tau_ff / self._kp
 
-    def advance(self, ctrl: np.ndarray) -> None:
+    def advance(self, ctrl: np.ndarray, check: bool = True) -> None:
         """One control tick with the final servo targets `ctrl` (from `servo_ctrl`), without the
         `SimState` readout: the fast path of the walking loop, which reads `data` into a
         `Trace`. Same physics as `step`; raises RunFailed on a non-finite target or a numerical
-        failure. Call `check_fall()` after it."""
+        failure (MuJoCo's warning counters are read only with `check`: a caller may check once
+        every few ticks; a reset state is seen at once). Call `check_fall()` after it."""
         m, d = self.model, self.data
         if not math.isfinite(float(ctrl @ ctrl)):
             bad = self.mj.joint_names[int(np.flatnonzero(~np.isfinite(ctrl))[0])]
             raise RunFailed(f"non-finite joint target for {bad!r} at t = {d.time:.4f} s")
         d.ctrl[:] = ctrl
-        t_end = d.time + self.n_substeps * m.opt.timestep
+        h = self._h
+        t_end = d.time + self.n_substeps * h
+        step1, step2 = mujoco.mj_step1, mujoco.mj_step2
         for _ in range(self.n_substeps):
             if self._pushes:
                 self._update_pushes()
-            mujoco.mj_step2(m, d)
-            mujoco.mj_step1(m, d)
+            step2(m, d)
+            step1(m, d)
         self._ticks += 1
-        if self._warn.sum() != self._warnings or abs(d.time - t_end) > 0.5 * m.opt.timestep:
+        if abs(d.time - t_end) > 0.5 * h or (check and self._warn.sum() != self._warnings):
             self._numerical_failure(t_end)
 
     def check_fall(self) -> str | None:
@@ -298,10 +302,10 @@ class Trace:
     walking loop keeps (a few microseconds per tick) so that the measurement and the columns are
     computed once, vectorised, after the loop. Index 0 = left sole, 1 = right sole.
 
-    t_s (T,); qpos (T, nq); com_m, com_vel_m_s (T, 3); wrench (T, 2, 10) the per-foot contact
-    sensors (found, force (3) N, torque about the contact centroid (3) N m, centroid (3) m,
-    world); sole_pos_m (T, 2, 3); sole_rot (T, 2, 3, 3); trunk_z_axis_z (T,); body_pos_m
-    (T, nbody, 3), body_quat_wxyz (T, nbody, 4) (for the recording).
+    Rows 0..n-1 of: t_s (T,); qpos (T, nq); com_m (T, 3) whole-robot CoM; sensordata (T, ns);
+    site_xpos (T, nsite, 3), site_xmat (T, nsite, 9); body_pos_m (T, nbody, 3), body_quat_wxyz
+    (T, nbody, 4) (for the recording). Derived: `wrench`, `com_vel_m_s`, `sole_pos_m`,
+    `sole_rot`, `trunk_z_axis_z`.
     """
 
     def __init__(self, sim: Simulation, capacity: int):
@@ -311,53 +315,79 @@ class Trace:
         self.t_s = np.zeros(n)
         self.qpos = np.zeros((n, m.nq))
         self.com_m = np.zeros((n, 3))
-        self.com_vel_m_s = np.zeros((n, 3))
-        self.wrench = np.zeros((n, 2, 10))
-        self.sole_pos_m = np.zeros((n, 2, 3))
-        self.sole_rot = np.zeros((n, 2, 3, 3))
-        self.trunk_z_axis_z = np.zeros(n)
+        self.sensordata = np.zeros((n, m.nsensordata))
+        self.site_xpos = np.zeros((n, m.nsite, 3))
+        self.site_xmat = np.zeros((n, m.nsite, 9))
         self.body_pos_m = np.zeros((n, m.nbody, 3))
         self.body_quat_wxyz = np.zeros((n, m.nbody, 4))
         self._sim = sim
         self._wrench_idx = sim._wrench_idx
         self._comvel = sim._comvel
-        self._root = mj.root_body
         self._sole = sim._sole
         self._trunk = mj.trunk_site
+        d = sim.data
+        # views into MjData (valid for its lifetime): the copies below are plain slice assignments
+        self._src = (d.qpos, d.subtree_com[mj.root_body], d.sensordata, d.site_xpos, d.site_xmat, d.xpos, d.xquat)
 
     def add(self) -> int:
         """Copy the simulation's current data into row n; returns that row."""
-        d = self._sim.data
         k = self.n
-        sens = d.sensordata
-        self.t_s[k] = d.time
-        self.qpos[k] = d.qpos
-        self.com_m[k] = d.subtree_com[self._root]
-        self.com_vel_m_s[k] = sens[self._comvel]
-        self.wrench[k] = sens[self._wrench_idx]
-        self.sole_pos_m[k] = d.site_xpos[self._sole]
-        self.sole_rot[k] = d.site_xmat[self._sole].reshape(2, 3, 3)
-        self.trunk_z_axis_z[k] = d.site_xmat[self._trunk, 8]
-        self.body_pos_m[k] = d.xpos
-        self.body_quat_wxyz[k] = d.xquat
+        qpos, com, sens, sxp, sxm, xp, xq = self._src
+        self.t_s[k] = self._sim.data.time
+        self.qpos[k] = qpos
+        self.com_m[k] = com
+        self.sensordata[k] = sens
+        self.site_xpos[k] = sxp
+        self.site_xmat[k] = sxm
+        self.body_pos_m[k] = xp
+        self.body_quat_wxyz[k] = xq
         self.n = k + 1
         return k
 
+    @property
+    def wrench(self) -> np.ndarray:
+        """(T, 2, 10) per-foot contact sensors: found, force (3) N, torque about the contact
+        centroid (3) N m, centroid (3) m, world frame."""
+        return self.sensordata[: self.n][:, self._wrench_idx]
+
+    @property
+    def com_vel_m_s(self) -> np.ndarray:
+        return self.sensordata[: self.n, self._comvel]
+
+    @property
+    def sole_pos_m(self) -> np.ndarray:
+        """(T, 2, 3) sole frame origins, world."""
+        return self.site_xpos[: self.n][:, self._sole]
+
+    @property
+    def sole_rot(self) -> np.ndarray:
+        """(T, 2, 3, 3) sole frame orientations (columns = sole axes in world)."""
+        return self.site_xmat[: self.n][:, self._sole].reshape(-1, 2, 3, 3)
+
+    @property
+    def trunk_z_axis_z(self) -> np.ndarray:
+        return self.site_xmat[: self.n, self._trunk, 8]
+
+    def sole_pose(self, k: int) -> tuple[np.ndarray, np.ndarray]:
+        """Row k's sole positions (2, 3), m, and yaws (2,), rad."""
+        rot = self.site_xmat[k, self._sole]
+        return self.site_xpos[k, self._sole], np.arctan2(rot[:, 3], rot[:, 0])
+
     def foot_force_N(self) -> np.ndarray:
         """(T, 2, 3) net ground force on each foot, world frame."""
-        return self.wrench[: self.n, :, 1:4]
+        return self.wrench[:, :, 1:4]
 
     def foot_moment_Nm(self) -> np.ndarray:
         """(T, 2, 3) net ground moment on each foot about the world origin (torque about the
         contact centroid + centroid x force), world frame."""
-        w = self.wrench[: self.n]
+        w = self.wrench
         return w[:, :, 4:7] + cross3(w[:, :, 7:10], w[:, :, 1:4])
 
     def zmp_xy_m(self, k: int, fz_min_N: float) -> tuple[float, float]:
         """Measured ZMP of row k from both feet's wrenches (NaN with fz <= fz_min_N): the
         walking loop's feedback, in plain floats."""
         (_, fx0, fy0, fz0, tx0, ty0, _, px0, py0, pz0), (_, fx1, fy1, fz1, tx1, ty1, _, px1, py1, pz1) = \
-            self.wrench[k].tolist()
+            self.sensordata[k, self._wrench_idx].tolist()
         fz = fz0 + fz1
         if not fz > fz_min_N:
             return math.nan, math.nan

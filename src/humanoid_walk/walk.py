@@ -17,7 +17,7 @@ from . import __version__
 from .config import RunConfig
 from .errors import RunFailed
 from .dynamics_filter import DynamicsFilter
-from .footsteps import replace_steps_after
+from .footsteps import SINGLE, replace_steps_after
 from .kinematics import BodyTargets, WholeBodyIK, pose_matrix
 from .lipm import LipmParams
 from .measure import DEFAULT_FZ_MIN_N, measure_zmp_series
@@ -113,20 +113,24 @@ def run_walk(cfg: RunConfig, scenario: Scenario, robot: Robot,
     gains = (scfg.feedforward_gain_x, scfg.feedforward_gain_y)
     dyn = None
     if on and any(gains) and cfg.pattern.method != "placo":  # placo's trajectory cannot be copied
-        dyn = DynamicsFilter(make_ik, pattern, streaming(), gains, n_ticks, com0, z_c, dt, every)
+        dyn = DynamicsFilter(make_ik, pattern, streaming(), gains, n_ticks, com0, z_c, dt,
+                             int(round(scfg.prepass_dt_s / dt)))
         dyn.compute(cur, 0)
     velocity_scale = scfg.velocity_ff_scale if on else 1.0
 
     trace = Trace(sim, n_ticks)
     cols = {name: np.full(n_ticks, np.nan) for name in EXTRA_COLUMNS}
     offset_xy = np.full((n_ticks, 2), np.nan)  # stabilizer offset at the solve ticks
-    support_planned = [""] * n_ticks
+    support_planned = np.full(n_ticks, "", dtype="<U6")
     single_planned = np.zeros(n_ticks, bool)
+    segment = np.zeros(n_ticks, np.int32)       # the plan's segment of each tick ...
+    timeline_of = np.zeros(n_ticks, np.int32)   # ... in the timeline timelines[timeline_of[k]]
+    timelines: list = []
+    planned_poses: dict[int, list] = {}         # solve tick -> planned [left, right] (x, y, z, yaw)
     events: list[tuple[float, str, str]] = []
     landed: dict[int, tuple[str, np.ndarray]] = {}  # step -> (side, planned xy) awaiting measurement
     placement_rows: list[tuple[int, int, np.ndarray]] = []  # (tick, side index, planned xy)
     steps_completed = 0
-    last_segment = last_timeline = None
     last_phase_key = None
     q_prev = qmap.placo_to_ctrl(q0)  # servo targets of the last tick of the previous period
     tau_prev = None
@@ -145,11 +149,10 @@ def run_walk(cfg: RunConfig, scenario: Scenario, robot: Robot,
     com_corr = np.zeros((n_ticks, 2))
 
     def feed(k_end: int) -> None:
-        """Pattern samples (and replans learnt by then) for every tick up to k_end."""
+        """Pattern samples (and the replans learnt by then) for every tick up to k_end."""
         nonlocal cur, k_fed
         while k_fed <= k_end:
-            k = k_fed
-            t = k * dt
+            t = k_fed * dt
             while replans and t >= replans[0][0] - 1e-9:
                 t_re, new_steps = replans.pop(0)
                 new_plan = replace_steps_after(cur.plan, t_re, list(new_steps), dt)
@@ -159,116 +162,139 @@ def run_walk(cfg: RunConfig, scenario: Scenario, robot: Robot,
                 if hasattr(pattern, "replan"):
                     pattern.replan(cur.plan, cur.timeline, t)
                 if dyn is not None:
-                    dyn.compute(cur, k)
+                    dyn.compute(cur, k_fed)
                 events.append((t, "replan", f"steps {first_new}.. replaced ({len(new_plan.steps) - first_new} new)"))
-            kk = min(k, cur.n - 1)
-            c_dx[k], c_dy[k] = cur.zmp.zmp_xy_m[kk]
-            if dyn is not None:
-                c_cx[k], c_cy[k] = dyn.com_ref[k]
-                c_rx[k], c_ry[k] = dyn.zmp_ref[k]
-                com_corr[k] = dyn.correction[k]
+            # ticks up to k_end, or up to the next replan, on the current plan
+            k1 = k_end + 1
+            if replans:
+                k1 = min(k1, max(k_fed + 1, int(math.ceil(replans[0][0] / dt - 1e-9))))
+            idx = np.minimum(np.arange(k_fed, k1), cur.n - 1)
+            c_dx[k_fed:k1], c_dy[k_fed:k1] = cur.zmp.zmp_xy_m[idx].T
+            tl = cur.timeline
+            support_planned[k_fed:k1] = tl.support_planned[idx]
+            single_planned[k_fed:k1] = (tl.phase_code[idx] == SINGLE) & (tl.step_index[idx] >= 0) & \
+                (tl.step_index[idx] < len(cur.plan.steps))
+            segment[k_fed:k1] = tl.segment[idx]
+            timeline_of[k_fed:k1] = len(timelines)
+            if not timelines or timelines[-1] is not tl:
+                timelines.append(tl)
             else:
-                s = pattern.step(cur.zmp.zmp_xy_m[kk:kk + L])
-                c_cx[k], c_cy[k] = s.com_m
-                c_rx[k], c_ry[k] = s.zmp_ref_m
-            k_fed += 1
+                timeline_of[k_fed:k1] -= 1
+            if dyn is None:
+                for k in range(k_fed, k1):
+                    kk = min(k, cur.n - 1)
+                    s = pattern.step(cur.zmp.zmp_xy_m[kk:kk + L])
+                    c_cx[k], c_cy[k] = s.com_m
+                    c_rx[k], c_ry[k] = s.zmp_ref_m
+            k_fed = k1
 
-    try:
-        for k in range(n_ticks):
+    def phase_events(k_from: int, k_to: int) -> None:
+        """Lift-off / touch-down events and the landed feet to measure, for ticks k_from..k_to."""
+        nonlocal last_phase_key, steps_completed
+        for k in range(k_from, k_to + 1):
+            tl = timelines[timeline_of[k]]
+            ph = tl.phases[segment[k]]
+            phase_key = (ph.step_index, ph.kind)
+            if phase_key == last_phase_key:
+                continue
             t = k * dt
-            if k % every == 0:
-                # -- the whole-body stage: targets of tick kc, the last of this period --------------
-                kc = min(k + every - 1, n_ticks - 1)
-                tc = kc * dt
-                feed(kc)
-                kkc = min(kc, cur.n - 1)
-                ph = cur.timeline.sample(kkc)
-                zmp_ref_c = np.array([c_rx[kc], c_ry[kc]])
-                com_ref = np.array([c_cx[kc], c_cy[kc]]) + com_corr[kc]
-                poses, ik_support, swing_u = feet_targets(cur, ph, tc)
-                for side, p_ in zip(("left", "right"), poses):
-                    (cols[f"{side}_sole_planned_x"][kc], cols[f"{side}_sole_planned_y"][kc],
-                     cols[f"{side}_sole_planned_z"][kc], cols[f"{side}_sole_planned_yaw"][kc]) = p_
-                lpose, rpose = (anchor.apply(j, poses[j], swing_u[j], sole_pos[j], sole_yaw[j]) for j in (0, 1))
-                # the stabilizer compares the latest measured ZMP with the reference of its tick
-                km = max(k - 1, 0)
-                offset = stab.update((c_rx[km], c_ry[km]), zmp_meas)
-                offset_xy[kc] = offset
-                com_cmd = com_target(com_ref + offset, tc, com0, z_c)
-                q = ik.solve(BodyTargets(com_m=com_cmd, left_foot=pose_matrix(*lpose), right_foot=pose_matrix(*rpose),
-                                         trunk_yaw_rad=mean_angle(lpose[3], rpose[3]), support=ik_support),
-                             predict=True)
-                q_new = qmap.placo_to_ctrl(q)
-                # weight share of the left foot: from the reference ZMP between the two sole centres
-                if ik_support == "double":
-                    ax, ay = lpose[0], lpose[1]
-                    abx, aby = rpose[0] - ax, rpose[1] - ay
-                    u = ((zmp_ref_c[0] - ax) * abx + (zmp_ref_c[1] - ay) * aby) / max(abx * abx + aby * aby, 1e-9)
-                    left_share = 1.0 - min(1.0, max(0.0, u))
-                else:
-                    left_share = 1.0 if ik_support == "left" else 0.0
-                qd_ik = np.array(placo_robot.state.qd)
-                qdd_ik = None if qd_ik_prev is None else (qd_ik - qd_ik_prev) / dt_wb
-                qd_ik_prev = qd_ik
-                tau_new = qmap.placo_to_ctrl(np.concatenate([np.zeros(7), ik.feedforward_torques(qdd_ik, left_share)]))
-                if tau_prev is None:
-                    tau_prev = tau_new
-                # servo targets ramp from the previous period's to these over the period's ticks
-                m_ticks = kc - k + 1
-                qd_servo = velocity_scale * (q_new - q_prev) / (m_ticks * dt)
-                ctrl0 = sim.servo_ctrl(q_prev, qd_servo, tau_prev)
-                dctrl = (sim.servo_ctrl(q_new, qd_servo, tau_new) - ctrl0) / m_ticks
-                q_prev, tau_prev = q_new, tau_new
-                i_ramp = 0
-
-            # -- plan bookkeeping of this tick (events, planned support) -------------------------
-            kk = min(k, cur.n - 1)
-            seg = int(cur.timeline.segment[kk])
-            if seg != last_segment or cur.timeline is not last_timeline:
-                ph = cur.timeline.sample(kk)
-                phase_key = (ph.step_index, ph.kind)
-                if phase_key != last_phase_key:
-                    if ph.kind == "single" and ph.swing_side is not None:
-                        events.append((t, "liftoff", f"step {ph.step_index}: {ph.swing_side} foot lifts off"))
-                    if last_phase_key is not None and last_phase_key[1] == "single" and 0 <= last_phase_key[0] < len(cur.plan.steps):
-                        i = last_phase_key[0]
-                        st = cur.plan.steps[i]
-                        events.append((t, "touchdown", f"step {i}: {st.side} foot touches down"))
-                        steps_completed += 1
-                        landed[i] = (st.side, np.array([st.pose.x_m, st.pose.y_m]))
-                    last_phase_key = phase_key
-                # a landed foot is measured once it is the support foot again (or at the end)
-                for i in [i for i, (side, _) in landed.items() if ph.kind == "single" and ph.support_side == side]:
+            plan = tl.plan
+            if ph.kind == "single" and ph.swing_side is not None:
+                events.append((t, "liftoff", f"step {ph.step_index}: {ph.swing_side} foot lifts off"))
+            if last_phase_key is not None and last_phase_key[1] == "single" and 0 <= last_phase_key[0] < len(plan.steps):
+                i = last_phase_key[0]
+                st = plan.steps[i]
+                events.append((t, "touchdown", f"step {i}: {st.side} foot touches down"))
+                steps_completed += 1
+                landed[i] = (st.side, np.array([st.pose.x_m, st.pose.y_m]))
+            last_phase_key = phase_key
+            # a landed foot is measured once it is the support foot again (or at the end)
+            if ph.kind == "single":
+                for i in [i for i, (side, _) in landed.items() if ph.support_side == side]:
                     side, xy = landed.pop(i)
                     placement_rows.append((k, 0 if side == "left" else 1, xy))
-                last_segment, last_timeline = seg, cur.timeline
-                label = ph.support_label
-                single = ph.kind == "single" and ph.swing_side is not None
-            support_planned[k] = label
-            single_planned[k] = single
 
-            # -- physics -------------------------------------------------------------------------
-            if push is not None and abs(t - push.time_s) < dt / 2:
-                dx, dy = PUSH_DIRECTIONS[push.direction]
-                sim.apply_external_force(robot.mj.model.body(robot.mj.trunk_body).name,
-                                         (push.force_n * dx, push.force_n * dy, 0.0), t + push.duration_s)
-                events.append((t, "push", f"{push.force_n:g} N {push.direction} for {push.duration_s:g} s"))
-            i_ramp += 1
-            sim.advance(ctrl0 + i_ramp * dctrl)
-            row = trace.add()
-            k_done = k + 1
-            if (k + 1) % every == 0:  # what the next solve reads
-                zmp_meas = trace.zmp_xy_m(row, DEFAULT_FZ_MIN_N)
-                rot = trace.sole_rot[row]
-                sole_pos = trace.sole_pos_m[row]
-                sole_yaw = np.arctan2(rot[:, 1, 0], rot[:, 0, 0])
-            if progress is not None and k % 50 == 0:
-                progress(trace.t_s[row])
-            fall = sim.check_fall()
-            if fall is not None:
-                fell_reason = fall
-                events.append((sim.time_s, "fall", fall))
+    k_push = None
+    if push is not None:
+        k_push = int(round(push.time_s / dt))
+    trunk_name = robot.mj.model.body(robot.mj.trunk_body).name
+    try:
+        k = 0
+        while k < n_ticks:
+            # -- the whole-body stage: targets of tick kc, the last of this period ------------------
+            kc = min(k + every - 1, n_ticks - 1)
+            tc = kc * dt
+            feed(kc)
+            kkc = min(kc, cur.n - 1)
+            ph = cur.timeline.sample(kkc)
+            if dyn is not None:
+                zmp_ref_c = dyn.zmp_ref[kc]
+                com_ref = dyn.com_ref[kc] + dyn.correction[kc]
+                km_ref = dyn.zmp_ref[max(k - 1, 0)]
+            else:
+                zmp_ref_c = (c_rx[kc], c_ry[kc])
+                com_ref = np.array([c_cx[kc], c_cy[kc]])
+                km_ref = (c_rx[max(k - 1, 0)], c_ry[max(k - 1, 0)])
+            poses, ik_support, swing_u = feet_targets(cur, ph, tc)
+            planned_poses[kc] = poses
+            lpose, rpose = (anchor.apply(j, poses[j], swing_u[j], sole_pos[j], sole_yaw[j]) for j in (0, 1))
+            # the stabilizer compares the latest measured ZMP with the reference of its tick
+            offset = stab.update(km_ref, zmp_meas)
+            offset_xy[kc] = offset
+            com_cmd = com_target(com_ref + offset, tc, com0, z_c)
+            q = ik.solve(BodyTargets(com_m=com_cmd, left_foot=pose_matrix(*lpose), right_foot=pose_matrix(*rpose),
+                                     trunk_yaw_rad=mean_angle(lpose[3], rpose[3]), support=ik_support),
+                         predict=True)
+            q_new = qmap.placo_to_ctrl(q)
+            # weight share of the left foot: from the reference ZMP between the two sole centres
+            if ik_support == "double":
+                ax, ay = lpose[0], lpose[1]
+                abx, aby = rpose[0] - ax, rpose[1] - ay
+                u = ((zmp_ref_c[0] - ax) * abx + (zmp_ref_c[1] - ay) * aby) / max(abx * abx + aby * aby, 1e-9)
+                left_share = 1.0 - min(1.0, max(0.0, u))
+            else:
+                left_share = 1.0 if ik_support == "left" else 0.0
+            qd_ik = np.array(placo_robot.state.qd)
+            qdd_ik = None if qd_ik_prev is None else (qd_ik - qd_ik_prev) / dt_wb
+            qd_ik_prev = qd_ik
+            tau_new = qmap.placo_to_ctrl(np.concatenate([np.zeros(7), ik.feedforward_torques(qdd_ik, left_share)]))
+            if tau_prev is None:
+                tau_prev = tau_new
+            # servo targets ramp from the previous period's to these over the period's ticks
+            m_ticks = kc - k + 1
+            qd_servo = velocity_scale * (q_new - q_prev) / (m_ticks * dt)
+            ctrl0 = sim.servo_ctrl(q_prev, qd_servo, tau_prev)
+            dctrl = (sim.servo_ctrl(q_new, qd_servo, tau_new) - ctrl0) / m_ticks
+            q_prev, tau_prev = q_new, tau_new
+
+            # -- plan bookkeeping of the period's ticks (events only where the phase changes) ------
+            if timeline_of[k] != timeline_of[kc] or segment[k] != segment[kc] or k == 0 \
+                    or segment[k] != segment[k - 1] or timeline_of[k] != timeline_of[k - 1]:
+                phase_events(k, kc)
+
+            # -- physics, tick by tick ---------------------------------------------------------------
+            for i in range(1, m_ticks + 1):
+                if k_push is not None and k + i - 1 == k_push:
+                    dx, dy = PUSH_DIRECTIONS[push.direction]
+                    t = k_push * dt
+                    sim.apply_external_force(trunk_name, (push.force_n * dx, push.force_n * dy, 0.0),
+                                             t + push.duration_s)
+                    events.append((t, "push", f"{push.force_n:g} N {push.direction} for {push.duration_s:g} s"))
+                sim.advance(ctrl0 + i * dctrl, check=i == m_ticks)
+                trace.add()
+                k_done += 1
+                fell_reason = sim.check_fall()
+                if fell_reason is not None:
+                    break
+            if fell_reason is not None:
+                events.append((sim.time_s, "fall", fell_reason))
                 break
+            row = k_done - 1  # what the next solve reads
+            zmp_meas = trace.zmp_xy_m(row, DEFAULT_FZ_MIN_N)
+            sole_pos, sole_yaw = trace.sole_pose(row)
+            if progress is not None and (k // every) % 10 == 0:
+                progress(trace.t_s[row])
+            k = kc + 1
     except RunFailed as exc:
         failure = str(exc)
         events.append((k_done * dt, "failure", failure))
@@ -277,9 +303,15 @@ def run_walk(cfg: RunConfig, scenario: Scenario, robot: Robot,
         progress(k_done * dt)
 
     n = k_done
-    feed(n - 1) if n else None
-    z = measure_zmp_series(trace.foot_force_N(), trace.foot_moment_Nm(), trace.sole_pos_m[:n],
-                           trace.sole_rot[:n], foot)
+    if dyn is not None:  # the samples the loop read (a replan rewrote only the ticks after it)
+        c_cx[:], c_cy[:] = dyn.com_ref.T
+        c_rx[:], c_ry[:] = dyn.zmp_ref.T
+        com_corr[:] = dyn.correction
+    for kc_, poses_ in planned_poses.items():
+        for side, p_ in zip(("left", "right"), poses_):
+            (cols[f"{side}_sole_planned_x"][kc_], cols[f"{side}_sole_planned_y"][kc_],
+             cols[f"{side}_sole_planned_z"][kc_], cols[f"{side}_sole_planned_yaw"][kc_]) = p_
+    z = measure_zmp_series(trace.foot_force_N(), trace.foot_moment_Nm(), trace.sole_pos_m, trace.sole_rot, foot)
     ts = _trace_columns(trace, z)
     ts.update({k_: v[:n] for k_, v in cols.items()})
     _fill_commands(ts, cols, offset_xy[:n], com_corr[:n], com0, z_c, dt, n)
@@ -288,8 +320,9 @@ def run_walk(cfg: RunConfig, scenario: Scenario, robot: Robot,
         for a, axis in enumerate("xyz"):
             ts[f"f_{side}_{axis}"] = f[:, j, a].copy()
     ts["zmp_error_m"] = np.hypot(ts["zmp_measured_x"] - ts["zmp_ref_x"], ts["zmp_measured_y"] - ts["zmp_ref_y"])
-    ts["support_planned"] = support_planned[:n]
-    placement_err = [float(np.hypot(*(trace.sole_pos_m[k_, j, :2] - xy))) for k_, j, xy in placement_rows if k_ < n]
+    ts["support_planned"] = support_planned[:n].tolist()
+    sole_xyz = trace.sole_pos_m
+    placement_err = [float(np.hypot(*(sole_xyz[k_, j, :2] - xy))) for k_, j, xy in placement_rows if k_ < n]
     # feet that landed but were not yet measured: measure at the last tick
     if n and fell_reason is None:
         for side, xy in landed.values():
