@@ -30,10 +30,10 @@ from pathlib import Path
 from types import ModuleType
 from typing import TYPE_CHECKING
 
-import mujoco
 import numpy as np
 
 if TYPE_CHECKING:
+    import mujoco
     import rerun as rr
     import rerun.blueprint as rrb
 else:
@@ -53,6 +53,7 @@ else:
 
     rr = _LazyModule("rerun")
     rrb = _LazyModule("rerun.blueprint")
+    mujoco = _LazyModule("mujoco")  # the recording child needs none of it (~0.14 s of import)
 
 TIMELINE = "sim_time"
 FORCE_SCALE_M_PER_N = 1e-3
