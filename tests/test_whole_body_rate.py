@@ -111,6 +111,9 @@ def test_replan_restart_gives_the_streaming_samples(talos):
     corr = np.array([second.step(-(e_old if k < k0 else f.e_ff)[k:k + L]).com_m for k in range(f.n_ticks)])
     np.testing.assert_allclose(f.correction[k0:], corr[k0:], atol=1e-12)
     assert np.abs(f.com_ref[-1] - before[-1]).max() > 0.1  # the new plan goes elsewhere
+    # the restarted pre-pass continues the old one's IK motion: no start-up jump in the excess
+    # (an IK restarted without its velocity lagged, then caught up: 0.5 m of "excess")
+    assert np.abs(f.e_ff[k0:k0 + 100]).max() < 1.5 * np.abs(e_old).max()
 
 
 def test_coarse_prepass_excess_is_close_to_the_per_tick_one(talos):

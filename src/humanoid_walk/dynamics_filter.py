@@ -88,9 +88,7 @@ class DynamicsFilter:
         r = ik.robot
         before = [k for k in self._q if k < k0]
         if before:
-            q, qd = self._q[max(before)]
-            r.state.q = q.copy()
-            r.state.qd = qd.copy()
+            ik.set_state(*self._q[max(before)])
         com = np.zeros((len(ks), 3))
         ang = np.zeros((len(ks), 3))
         for j, k in enumerate(ks.tolist()):

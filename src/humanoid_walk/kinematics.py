@@ -154,6 +154,13 @@ class WholeBodyIK:
         self._stepped = True
         return q.copy()
 
+    def set_state(self, q: np.ndarray, qd: np.ndarray) -> None:
+        """Continue from configuration q moving at qd (pinocchio order): the next predicted solve
+        extrapolates from them, as if this solver had made that step."""
+        self.robot.state.q = np.array(q, dtype=float)
+        self.robot.state.qd = np.array(qd, dtype=float)
+        self._stepped = True
+
     def feedforward_torques(self, qdd: np.ndarray | None, left_share: float) -> np.ndarray:
         """Inverse-dynamics joint torques (N m, pinocchio joint order) of the IK motion with the
         ground wrenches split between the soles: left carries `left_share` in [0, 1].
