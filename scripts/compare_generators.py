@@ -33,7 +33,7 @@ from matplotlib.patches import Patch  # noqa: E402
 from humanoid_walk.config import METHODS, RunConfig  # noqa: E402
 from humanoid_walk.files import atomic_write_bytes  # noqa: E402
 from humanoid_walk.scenarios import scenario_names  # noqa: E402
-from humanoid_walk.sweep import fmt_mm, markdown_table, run_grid  # noqa: E402
+from humanoid_walk.sweep import fmt_mm, markdown_table, run_grid, stopped  # noqa: E402
 
 LABELS = {"pzcsa": "advanced PZCSA", "pzcsa-basic": "PZCSA", "preview": "preview control",
           "zpetc": "ZPETC", "placo": "PlaCo WPG"}
@@ -104,6 +104,8 @@ def _num(fmt: str):
 def _fell(r: dict) -> str:
     if r.get("error"):
         return "n/a"
+    if r.get("failed"):
+        return f"**failed {r['sim_time_s']:.1f} s**"
     if r.get("fell"):
         return f"**fell {r['fall_time_s']:.1f} s**" if r.get("fall_time_s") is not None else "**fell**"
     return "no"
@@ -136,10 +138,10 @@ def summary_rows(rows: list[dict], robot: str, methods: list[str]) -> list[dict]
         for st in ("on", "off"):
             rs = [r for r in rows if r["robot"] == robot and r["method"] == m and r["stabilizer"] == st]
             ok = [r for r in rs if not r.get("error")]
-            walked = [r for r in ok if not r.get("fell")]
+            walked = [r for r in ok if not stopped(r)]
             out.append({
                 "method": LABELS.get(m, m), "stabilizer": st,
-                "falls": f"{sum(1 for r in ok if r.get('fell'))}/{len(ok)}"
+                "falls": f"{sum(1 for r in ok if stopped(r))}/{len(ok)}"
                          + (f" ({len(rs) - len(ok)} n/a)" if len(rs) > len(ok) else ""),
                 "rms": _mean(r.get("zmp_error_rms_m") for r in walked),
                 "max": max((r["zmp_error_max_m"] for r in walked if r.get("zmp_error_max_m") is not None), default=None),
@@ -169,7 +171,7 @@ def plot_zmp_bars(rows: list[dict], robot: str, scenarios: list[str], methods: l
     width = 0.8 / len(methods)
     x = np.arange(len(scenarios))
     walked = [1000 * r["zmp_error_rms_m"] for r in rows if r["robot"] == robot and not r.get("error")
-              and not r.get("fell") and r.get("zmp_error_rms_m") is not None]
+              and not stopped(r) and r.get("zmp_error_rms_m") is not None]
     top = max(20.0, 1.3 * max(walked, default=0.0))  # falls can diverge: clip them, print the value
     for ax, st in zip(axes, ("on", "off")):
         for j, m in enumerate(methods):
@@ -181,7 +183,7 @@ def plot_zmp_bars(rows: list[dict], robot: str, scenarios: list[str], methods: l
                     ax.text(xi, 0.5, "n/a", rotation=90, ha="center", va="bottom", fontsize=6, color="0.4")
                     continue
                 v = 1000 * r["zmp_error_rms_m"]
-                fell = bool(r.get("fell"))
+                fell = stopped(r)
                 shown = min(v, 0.97 * top)
                 ax.bar(xi, shown, width, color=COLORS[m], hatch="///" if fell else None,
                        edgecolor="#D55E00" if fell else COLORS[m], linewidth=0.8)
@@ -214,8 +216,9 @@ def plot_outcomes(rows: list[dict], robots: list[str], scenarios: list[str], met
                       and r["stabilizer"] == st), None)
             if r is None or r.get("error"):
                 color, text = "0.85", "n/a"
-            elif r.get("fell"):
-                color, text = "#F4A582", f"{r['fall_time_s']:.1f}s" if r.get("fall_time_s") is not None else "fell"
+            elif stopped(r):
+                t_stop = r["fall_time_s"] if r.get("fell") else r.get("sim_time_s")
+                color, text = "#F4A582", (f"{t_stop:.1f}s" if t_stop is not None else "fell") + ("" if r.get("fell") else " IK")
             else:
                 color, text = "#B8E186", f"{1000 * r['zmp_error_rms_m']:.0f}" if r.get("zmp_error_rms_m") is not None else ""
             ax.add_patch(plt.Rectangle((j, i), 1, 1, color=color, ec="white"))
@@ -252,9 +255,9 @@ def plot_summary(rows: list[dict], robots: list[str], methods: list[str], path: 
                     rs = [r for r in rows if r["robot"] == rb and r["method"] == m and r["stabilizer"] == st
                           and not r.get("error")]
                     if key is None:
-                        vals.append(sum(1 for r in rs if r.get("fell")))
+                        vals.append(sum(1 for r in rs if stopped(r)))
                     else:
-                        src = rs if key == "wall_per_tick_us" else [r for r in rs if not r.get("fell")]
+                        src = rs if key == "wall_per_tick_us" else [r for r in rs if not stopped(r)]
                         v = _mean(r.get(key) for r in src)
                         vals.append(np.nan if v is None else (1000 * v if key == "zmp_error_rms_m" else v))
                 ax.bar(x - 0.2 + 0.4 * k, vals, 0.4, color=[COLORS[m] for m in methods],
@@ -291,7 +294,8 @@ def plot_series(results: list[dict], path: Path, stabilizer: bool) -> None:
                 lo, hi = np.nanmin(d), np.nanmax(d)
                 pad = 0.08 + 0.1 * (hi - lo)
                 ax.set_ylim(lo - pad, hi + pad)  # a diverging run would hide the others' scale
-        fell = f", FELL at {m['fall_time_s']:.2f} s" if m.get("fell") else ""
+        fell = (f", FELL at {m['fall_time_s']:.2f} s" if m.get("fell") else
+                f", FAILED at {m['sim_time_s']:.2f} s (IK)" if m.get("failed") else "")
         rms = m.get("zmp_error_rms_m")
         axes[i, 0].set_title(f"{LABELS[meth]}: measured-ZMP error rms "
                              f"{'-' if rms is None else f'{1000 * rms:.1f}'} mm{fell}", fontsize=9, loc="left")

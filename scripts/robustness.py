@@ -34,7 +34,7 @@ from humanoid_walk.files import atomic_write_bytes
 from humanoid_walk.robots import load_robot
 from humanoid_walk.scenarios import load_scenario
 from humanoid_walk.sim import build_robot
-from humanoid_walk.sweep import fmt_mm, markdown_table, run_grid
+from humanoid_walk.sweep import fmt_mm, markdown_table, run_grid, stopped
 
 LABELS = {"pzcsa": "advanced PZCSA", "pzcsa-basic": "PZCSA", "preview": "preview control",
           "zpetc": "ZPETC", "placo": "PlaCo WPG"}
@@ -85,7 +85,7 @@ class Search:
         if row.get("error"):
             self.error, self.done = row["error"], True
             return
-        fell = bool(row.get("fell"))
+        fell = stopped(row)
         self.history.append((force, fell, row.get("fall_time_s")))
         if force == 0.0 and self.unpushed_fell is None:
             self.unpushed_fell = fell
@@ -139,7 +139,7 @@ def push_searches(robots: list[str], methods: list[str], args) -> tuple[list[Sea
                         processes=args.processes, progress=False)
         n_runs += len(rows)
         for (s, f), row in zip(checks, rows):
-            s.check[f] = not row.get("fell") and not row.get("error")
+            s.check[f] = not stopped(row) and not row.get("error")
     return searches, push_time, n_runs
 
 
@@ -149,7 +149,7 @@ def push_table(searches: list[Search], robot: str) -> str:
         if s.error:
             res, imp, brk = "n/a", "-", s.error
         elif s.unpushed_fell:
-            res, imp, brk = "falls without a push", "-", "-"
+            res, imp, brk = "falls (or its IK fails) without a push", "-", "-"
         else:
             res = f"{'>= ' if s.capped else ''}{s.lo:.0f}"
             imp = f"{'>= ' if s.capped else ''}{s.lo * PUSH_DURATION_S:.1f}"
@@ -182,7 +182,7 @@ def push_matrix(searches: list[Search], robot: str, methods: list[str]) -> str:
                 if s is None or s.error:
                     cells.append("n/a")
                 elif s.unpushed_fell:
-                    cells.append("falls unpushed")
+                    cells.append("stops unpushed")
                 else:
                     cells.append(f"{'>=' if s.capped else ''}{s.lo * PUSH_DURATION_S:.1f}")
         lines.append(f"| {LABELS.get(m, m)} | " + " | ".join(cells) + " |")
@@ -223,8 +223,8 @@ def model_error_table(rows: list[dict]) -> str:
         ref = next(x for x in rows if x["_method"] == r["_method"] and x["_stab"] == r["_stab"]
                    and x["case"] == ERROR_CASES[0][0])
         nominal = r is ref
-        g = (lambda k: None) if nominal or ref.get("fell") or ref.get("error") else ref.get  # noqa: E731
-        fell = ("n/a" if r.get("error") else
+        g = (lambda k: None) if nominal or stopped(ref) or ref.get("error") else ref.get  # noqa: E731
+        fell = ("n/a" if r.get("error") else f"**failed {r['sim_time_s']:.2f} s**" if r.get("failed") else
                 (f"**fell {r['fall_time_s']:.2f} s**" if r.get("fell") else "no"))
         jerk = r.get("com_jerk_rms_mps3")
         out.append({

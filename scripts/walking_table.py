@@ -14,7 +14,7 @@ from pathlib import Path
 from humanoid_walk.config import METHODS
 from humanoid_walk.files import atomic_write_bytes
 from humanoid_walk.scenarios import scenario_names
-from humanoid_walk.sweep import fmt_mm, markdown_table, run_grid
+from humanoid_walk.sweep import fmt_mm, markdown_table, outcome, run_grid
 
 
 def main() -> int:
@@ -29,17 +29,19 @@ def main() -> int:
              for m in args.methods.split(",") for st in (True, False)]
     t0 = time.time()
     rows = run_grid(specs)
-    yes = lambda v: "-" if v is None else ("**fell**" if v else "no")  # noqa: E731
+    for r in rows:
+        r["_outcome"] = outcome(r)
+        r["_error"] = r.get("error") or r.get("failure") or ""
     pct = lambda v: "-" if v is None else f"{100 * v:.1f}"  # noqa: E731
     cols = [("scenario", "scenario", str), ("robot", "robot", str), ("method", "method", str),
-            ("stab.", "stabilizer", str), ("fell", "fell", yes),
+            ("stab.", "stabilizer", str), ("fell", "_outcome", str),
             ("steps", "steps_completed", lambda v: "-" if v is None else str(v)),
             ("ZMP err rms mm", "zmp_error_rms_m", fmt_mm), ("ZMP err max mm", "zmp_error_max_m", fmt_mm),
             ("inside % (SS)", "zmp_inside_fraction_single_support", pct),
             ("min margin SS mm", "zmp_margin_min_single_support_m", fmt_mm),
             ("foot place. mm", "foot_placement_error_max_m", fmt_mm),
             ("CoM err rms mm", "com_error_rms_m", fmt_mm),
-            ("error", "error", lambda v: v or "")]
+            ("error", "_error", str)]
     text = "\n".join([
         "# Walking: every scenario x robot x method x stabilizer",
         "",
@@ -48,7 +50,8 @@ def main() -> int:
         f"{platform.python_implementation()} {platform.python_version()}).",
         "Metrics as in metrics.json: ZMP error = measured (contact forces) against the generator's reference",
         "ZMP over ticks with contact; inside % and min margin over planned single-support ticks;",
-        "SS = single support; foot placement = landed against planned.",
+        "SS = single support; foot placement = landed against planned; **failed** = the run stopped",
+        "without a fall (the error column says why, e.g. an infeasible whole-body IK).",
         "",
         markdown_table(rows, cols),
         "",

@@ -331,17 +331,42 @@ def time_execute(cfg: RunConfig, out_dir: Path, repeat: int) -> dict:
     model build, loop, parquet + metrics, recording through the recording process)."""
     from .commands.run import execute
 
+    import resource
+
+    def cpu(who):
+        r = resource.getrusage(who)
+        return r.ru_utime + r.ru_stime
+
     best = None
     for i in range(repeat):
         acc = StageTimes()
         with instrumented(acc, stages=False):
+            c0, k0 = cpu(resource.RUSAGE_SELF), cpu(resource.RUSAGE_CHILDREN)
             t0 = time.perf_counter()
             m = execute(cfg, out_dir / f"execute-{i}")
             wall = time.perf_counter() - t0
+            c1, k1 = cpu(resource.RUSAGE_SELF), cpu(resource.RUSAGE_CHILDREN)
         if best is None or wall < best["wall_s"]:
             best = {"wall_s": wall, "loop_s": acc.loop_s, "record_s": m.get("record_wall_time_s", 0.0),
-                    "sim_time_s": m["sim_time_s"], "ticks": int(m["ticks"])}
+                    "sim_time_s": m["sim_time_s"], "ticks": int(m["ticks"]), "run_walk_s": m["wall_time_s"],
+                    "cpu_s": c1 - c0, "child_cpu_s": k1 - k0}
     return best
+
+
+def long_scenario(out_dir: Path, name: str = "forward", factor: int = 4) -> Path:
+    """A copy of a built-in straight-walk scenario with `factor` times its steps (a scenario file
+    in `out_dir`), to separate the run's fixed cost from its cost per simulated second."""
+    from .files import read_toml
+    from .paths import models_dir
+
+    import tomli_w
+
+    data = read_toml(models_dir() / "scenarios" / f"{name}.toml", "scenario file")
+    data["generator"]["n_steps"] = int(data["generator"]["n_steps"]) * factor
+    data["description"] = f"{name} with {factor}x the steps (benchmark)"
+    path = out_dir / f"{name}-x{factor}.toml"
+    path.write_bytes(tomli_w.dumps(data).encode())
+    return path
 
 
 def time_cli(robot: str, out_dir: Path) -> float:
@@ -599,6 +624,9 @@ def bench_robot(name: str, *, scenario_name: str = "forward", duration_s: float 
         with tempfile.TemporaryDirectory(dir=out_dir) as tmp:
             execute = time_execute(cfg, Path(tmp), repeat)
             cli = time_cli(name, Path(tmp)) if duration_s is None else None
+            if duration_s is None:  # the same walk 4x longer: fixed cost and cost per simulated second
+                long_cfg = dataclasses.replace(cfg, scenario=str(long_scenario(Path(tmp), scenario_name)))
+                execute["long"] = time_execute(long_cfg, Path(tmp) / "long", max(1, repeat - 1))
     patterns = pattern_costs(robot, cfg, sc, repeat)
     in_loop = []
     if all_methods:
@@ -710,6 +738,20 @@ def markdown(results: list[RobotBench], command: str, cpu: int | None, seconds: 
                               e["wall_s"], r.replay_s, n)]
         if r.cli_s:
             out.append(_rtf_line("CLI process", sim_s, r.cli_s, r.replay_s, n))
+        if e:
+            out += ["", f"CPU of the best `execute`: {e['cpu_s']:.2f} s in the process (run_walk {e['run_walk_s']:.2f} s "
+                    f"of it, as the recording child shares the core), {e['child_cpu_s']:.2f} s in the recording child "
+                    "(`import rerun` alone is about 0.3 s of it; then the meshes, the run and the file): on one core "
+                    "the two add up to the wall time."]
+            lg = e.get("long")
+            if lg:
+                c = (lg["wall_s"] - e["wall_s"]) / (lg["sim_time_s"] - e["sim_time_s"])
+                fixed = e["wall_s"] - c * e["sim_time_s"]
+                out += ["", f"The same walk with 4x the steps ({lg['sim_time_s']:.1f} s simulated): `execute` "
+                        f"{lg['wall_s']:.2f} s = **{lg['sim_time_s'] / lg['wall_s']:.1f}x** real time. From the two: "
+                        f"a fixed cost of {fixed:.2f} s per run (model load, PlaCo, imports inside the run, the "
+                        f"recording child's start) and **{1 / c:.1f}x** real time per further simulated second "
+                        f"({1e6 * c * cfg_dt(r):.0f} us per tick, {c * (lg['sim_time_s'] - e['sim_time_s']) / (r.replay_s * (lg['sim_time_s'] - e['sim_time_s']) / sim_s):.2f}x the replay floor's rate)."]
         pre = p["setup_s"].get(SETUP_PREPASS)
         post = p["call_s"] - p["pre_loop_s"] - p["wall_s"]
         out += ["", f"Replay ends in the run's state: {'yes' if r.replay_matches else 'NO'}; "
@@ -807,14 +849,20 @@ def markdown(results: list[RobotBench], command: str, cpu: int | None, seconds: 
         else:
             full, what = p["call_s"], "run_walk, recording not timed"
         rtf, ratio = sim_s / full, full / r.replay_s
-        out += [f"- {r.robot} {r.scenario} ({r.method}): **{rtf:.1f}x** real time ({what}; target >= {TARGET_RTF:g}x: "
-                f"{'met' if rtf >= TARGET_RTF else 'NOT met'}); run_walk + recording {_f(sim_s / (p['call_s'] + e['record_s']) if e else None)}x, "
-                f"the loop alone {p['rtf']:.1f}x. Cost **{ratio:.2f}x** the raw physics of the same motion "
-                f"(target <= {TARGET_RAW_RATIO:g}x: {'met' if ratio <= TARGET_RAW_RATIO else 'NOT met'}; "
-                f"run_walk + recording {_f((p['call_s'] + e['record_s']) / r.replay_s if e else None, '.2f')}x, the loop "
-                f"alone {p['wall_s'] / r.replay_s:.2f}x). 25x real time is {1e6 * cfg_dt(r) / TARGET_RTF:.0f} us per "
-                f"tick in all (now {1e6 * full / n:.0f}); 2.5x the replay floor is "
-                f"{TARGET_RAW_RATIO * 1e6 * r.replay_s / n:.0f} us per tick.",
+        sim_rtf, sim_ratio = sim_s / p["call_s"], p["call_s"] / r.replay_s
+        met = lambda ok: "met" if ok else "NOT met"  # noqa: E731
+        out += [f"- {r.robot} {r.scenario} ({r.method}), the simulation (`run_walk`: set-up, pre-pass, loop, "
+                f"metrics): **{sim_rtf:.1f}x** real time ({met(sim_rtf >= TARGET_RTF)}), **{sim_ratio:.2f}x** the "
+                f"raw physics of the same motion ({met(sim_ratio <= TARGET_RAW_RATIO)}); run_walk + recording "
+                f"{_f(sim_s / (p['call_s'] + e['record_s']) if e else None)}x, "
+                f"{_f((p['call_s'] + e['record_s']) / r.replay_s if e else None, '.2f')}x.",
+                f"- {r.robot} {r.scenario} ({r.method}), the whole default run ({what}): **{rtf:.1f}x** real time "
+                f"(target >= {TARGET_RTF:g}x: {met(rtf >= TARGET_RTF)}), **{ratio:.2f}x** the raw physics (target <= "
+                f"{TARGET_RAW_RATIO:g}x: {met(ratio <= TARGET_RAW_RATIO)})"
+                + (f"; the CLI process {sim_s / r.cli_s:.1f}x" if r.cli_s else "")
+                + (f"; {e['long']['sim_time_s'] / e['long']['wall_s']:.1f}x for the same walk 4x longer" if e and e.get("long") else "")
+                + f". 25x real time is {1e6 * cfg_dt(r) / TARGET_RTF:.0f} us per tick in all (now {1e6 * full / n:.0f}); "
+                f"2.5x the replay floor is {TARGET_RAW_RATIO * 1e6 * r.replay_s / n:.0f} us per tick.",
                 f"- {r.robot}: advanced PZCSA streaming **{adv['us_per_tick']:.2f} us** per tick alone "
                 f"(target <= {TARGET_PZCSA_US:g} us: {'met' if adv['us_per_tick'] <= TARGET_PZCSA_US else 'NOT met'}); "
                 f"{r.stages.per_tick_us['pattern']:.1f} us inside the loop, where the caches are cold."]

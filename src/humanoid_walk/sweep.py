@@ -85,3 +85,17 @@ def markdown_table(rows: list[dict], columns: list[tuple[str, str, callable]]) -
     sep = "|" + "|".join("---" for _ in columns) + "|"
     body = ["| " + " | ".join(f(r.get(k)) for _, k, f in columns) + " |" for r in rows]
     return "\n".join([head, sep, *body])
+
+
+def stopped(row: dict) -> bool:
+    """The run did not walk to its end: it fell, or it failed (infeasible IK, numerical failure)."""
+    return bool(row.get("fell") or row.get("failed"))
+
+
+def outcome(row: dict) -> str:
+    """'no', '**fell**' or '**failed**' (markdown), '-' without metrics."""
+    if row.get("failed"):
+        return "**failed**"
+    if row.get("fell") is None:
+        return "-"
+    return "**fell**" if row["fell"] else "no"
