@@ -140,7 +140,6 @@ def run_walk(cfg: RunConfig, scenario: Scenario, robot: Robot,
     failure = None
     k_done = 0
     k_fed = 0   # ticks whose pattern sample is in `cols`
-    ctrl0 = dctrl = None
     sole_pos, sole_yaw = state.sole_pos_m, state.sole_yaw_rad
     zmp_meas = (math.nan, math.nan)
     c_dx, c_dy = cols["zmp_desired_x"], cols["zmp_desired_y"]
@@ -262,9 +261,11 @@ def run_walk(cfg: RunConfig, scenario: Scenario, robot: Robot,
                 tau_prev = tau_new
             # servo targets ramp from the previous period's to these over the period's ticks
             m_ticks = kc - k + 1
-            qd_servo = velocity_scale * (q_new - q_prev) / (m_ticks * dt)
+            T = m_ticks * dt
+            qd_servo = velocity_scale * (q_new - q_prev) / T
             ctrl0 = sim.servo_ctrl(q_prev, qd_servo, tau_prev)
             dctrl = (sim.servo_ctrl(q_new, qd_servo, tau_new) - ctrl0) / m_ticks
+            ramp = ctrl0 + np.outer(np.arange(1, m_ticks + 1), dctrl)
             q_prev, tau_prev = q_new, tau_new
 
             # -- plan bookkeeping of the period's ticks (events only where the phase changes) ------
@@ -280,7 +281,7 @@ def run_walk(cfg: RunConfig, scenario: Scenario, robot: Robot,
                     sim.apply_external_force(trunk_name, (push.force_n * dx, push.force_n * dy, 0.0),
                                              t + push.duration_s)
                     events.append((t, "push", f"{push.force_n:g} N {push.direction} for {push.duration_s:g} s"))
-                sim.advance(ctrl0 + i * dctrl, check=i == m_ticks)
+                sim.advance(ramp[i - 1], check=i == m_ticks)
                 trace.add()
                 k_done += 1
                 fell_reason = sim.check_fall()
