@@ -65,9 +65,11 @@ def _solve_base_transpose(J_base: np.ndarray, b: np.ndarray) -> np.ndarray:
     R = J_base[3:, 3:]
     f = R @ b[:3]
     D = -J_base[:3, 3:] @ R.T  # [d]x
-    d = np.array([D[2, 1], D[0, 2], D[1, 0]])
-    m = R @ b[3:] - np.cross(d, f)
-    return np.concatenate([f, m])
+    (fx, fy, fz), (dx, dy, dz) = f.tolist(), (D[2, 1], D[0, 2], D[1, 0])
+    out = np.empty(6)
+    out[:3] = f
+    out[3:] = R @ b[3:] - np.array([dy * fz - dz * fy, dz * fx - dx * fz, dx * fy - dy * fx])  # d x f (np.cross: ~15 us)
+    return out
 
 
 class WholeBodyIK:

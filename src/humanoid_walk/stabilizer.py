@@ -131,20 +131,23 @@ class FootAnchor:
         normalised time in [0, 1], None when the foot is on the ground."""
         if self.tau <= 0:
             return tuple(planned_pose)
-        p = np.array(planned_pose, dtype=float)
+        px, py, pz, pyaw = (float(v) for v in planned_pose)
         if swing_u is not None:
             if not self.swinging[j]:
                 self.swinging[j] = True
                 self.lift[j] = self.err[j].copy()
             u = min(1.0, max(0.0, swing_u))
-            corr = self.lift[j] * (1.0 - u ** 3 * (10 + u * (-15 + 6 * u)))
+            fade = 1.0 - u ** 3 * (10 + u * (-15 + 6 * u))
+            cx, cy, cyaw = (float(v) * fade for v in self.lift[j])
         else:
             if self.swinging[j]:
                 self.swinging[j] = False
                 self.err[j][:] = 0.0   # the swing ended on the planned pose
-            e = np.array([sole_xy_m[0] - p[0], sole_xy_m[1] - p[1],
-                          (sole_yaw_rad - p[3] + np.pi) % (2 * np.pi) - np.pi])
-            self.err[j] += (self.dt / self.tau) * (e - self.err[j])
-            corr = self.err[j]
-        p[[0, 1, 3]] += corr
-        return tuple(p)
+            a = self.dt / self.tau
+            ex, ey, eyaw = self.err[j].tolist()
+            ex += a * ((float(sole_xy_m[0]) - px) - ex)
+            ey += a * ((float(sole_xy_m[1]) - py) - ey)
+            eyaw += a * (((float(sole_yaw_rad) - pyaw + math.pi) % (2 * math.pi) - math.pi) - eyaw)
+            self.err[j][:] = (ex, ey, eyaw)
+            cx, cy, cyaw = ex, ey, eyaw
+        return (px + cx, py + cy, pz, pyaw + cyaw)

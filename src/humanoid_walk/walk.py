@@ -148,7 +148,7 @@ def run_walk(cfg: RunConfig, scenario: Scenario, robot: Robot,
     com_corr = np.zeros((n_ticks, 2))
 
     def feed(k_end: int) -> None:
-        """Pattern samples (and the replans learnt by then) for every tick up to k_end."""
+        """Pattern samples (and the replans learnt by then) for every tick up to k_end at least."""
         nonlocal cur, k_fed
         while k_fed <= k_end:
             t = k_fed * dt
@@ -163,8 +163,9 @@ def run_walk(cfg: RunConfig, scenario: Scenario, robot: Robot,
                 if dyn is not None:
                     dyn.compute(cur, k_fed)
                 events.append((t, "replan", f"steps {first_new}.. replaced ({len(new_plan.steps) - first_new} new)"))
-            # ticks up to k_end, or up to the next replan, on the current plan
-            k1 = k_end + 1
+            # every tick up to the next replan (or the run's end) on the current plan: the plan's
+            # samples do not depend on the robot, so one call per plan
+            k1 = n_ticks
             if replans:
                 k1 = min(k1, max(k_fed + 1, int(math.ceil(replans[0][0] / dt - 1e-9))))
             idx = np.minimum(np.arange(k_fed, k1), cur.n - 1)
