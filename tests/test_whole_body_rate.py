@@ -206,3 +206,31 @@ def test_closed_form_base_wrench_equals_the_linear_solve(talos):
             J = r.frame_jacobian(frame, "local_world_aligned")
             b = rng.normal(size=6) * 100
             np.testing.assert_allclose(_solve_base_transpose(J[:, :6], b), np.linalg.solve(J[:, :6].T, b), atol=1e-9)
+
+
+def test_servo_targets_have_no_step_at_the_solves(talos, monkeypatch):
+    """The servo's ctrl (q + kv/kp qd + tau/kp) changes at a whole-body solve by no more than
+    inside a period: the velocity feedforward ramps between solves instead of stepping (a step of
+    kv dv every 20 ms rippled the measured ZMP)."""
+    from humanoid_walk import sim as sim_module
+    from humanoid_walk.walk import run_walk
+
+    sent = []
+    real = sim_module.Simulation.advance
+
+    def spy(self, ctrl, check=True):
+        sent.append(np.array(ctrl))
+        return real(self, ctrl, check)
+
+    monkeypatch.setattr(sim_module.Simulation, "advance", spy)
+    cfg = RunConfig()
+    cfg.sim.duration_s = 3.0
+    sc = load_scenario("forward", talos.desc, cfg.sim.control_dt_s)
+    run_walk(cfg, sc, talos)
+    legs = talos.mj.joint_index(list(talos.desc.leg_joints))
+    step = np.abs(np.diff(np.array(sent)[:, legs], axis=0)).max(axis=1)  # per tick, rad
+    every = round(cfg.sim.whole_body_dt_s / cfg.sim.control_dt_s)
+    k = np.arange(len(step))
+    across = (k + 1) % every == 0  # ctrl of tick k+1 is the first of a new period
+    walking = k > 300  # past the first step's lift-off
+    assert step[across & walking].max() <= 1.5 * step[~across & walking].max()

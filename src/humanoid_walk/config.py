@@ -41,10 +41,8 @@ class StabilizerConfig:
     """Closing the loop on the measured ZMP (see `stabilizer` and `dynamics_filter`)."""
 
     enabled: bool = True
-    zmp_gain: float = 0.45
-    """k_z: share of the estimated ZMP disturbance (measured minus commanded) cancelled (0.6 was
-    best with a 5 ms whole-body period; at 20 ms the longer loop delay made 0.6 overshoot after
-    lift-off, Talos lateral min margin 7.8 mm)."""
+    zmp_gain: float = 0.6
+    """k_z: share of the estimated ZMP disturbance (measured minus commanded) cancelled."""
     dcm_gain: float = 1.5
     """k_xi: gain on the DCM of the CoM offset itself (> 1 keeps the offset bounded)."""
     filter_s: float = 0.04

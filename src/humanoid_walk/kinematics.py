@@ -1,4 +1,4 @@
-"""Whole-body inverse kinematics with PlaCo's `KinematicsSolver`, once per control tick.
+"""Whole-body inverse kinematics with PlaCo's `KinematicsSolver`, once per whole-body period.
 
 Tasks (highest first): the support foot (or both feet in double support) fixed as a hard 6D
 frame task; the swing foot on its trajectory (soft, heavy); the CoM on the pattern generator's

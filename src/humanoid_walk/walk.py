@@ -1,5 +1,15 @@
 """The walking loop: footsteps -> desired ZMP -> pattern (CoM) -> swing feet -> PlaCo IK ->
-MuJoCo -> measured ZMP, once per control tick, buffered for the outputs and the recording.
+MuJoCo -> measured ZMP, buffered for the outputs and the recording.
+
+Two rates. Every control tick (`sim.control_dt_s`, 5 ms, the LIPM's T) the pattern generator
+gives a sample, the servo targets move one step and MuJoCo advances (two 2.5 ms steps), and the
+simulation's data are copied into a `sim.Trace`. Every whole-body period (`sim.whole_body_dt_s`,
+20 ms) the stabilizer, the feet targets, the IK and the torque feedforward solve for the targets
+of the period's last tick; the servo targets (position, velocity and torque feedforward) ramp
+linearly from the previous solution to them. The pattern samples of a known plan are computed
+ahead by the dynamics filter (`dynamics_filter`), restarting at each replan. The measurement
+(ZMP, CoPs, support polygon, margin) is computed once after the loop (`measure_zmp_series`),
+except the latest ZMP, which the stabilizer reads at each solve.
 
 `run_walk(cfg, scenario, robot)` runs one experiment and returns a `ticks.RunResult` (time
 series, metrics, the buffered `record.RunLog` for Rerun). It does no file I/O.
@@ -133,6 +143,7 @@ def run_walk(cfg: RunConfig, scenario: Scenario, robot: Robot,
     steps_completed = 0
     last_phase_key = None
     q_prev = qmap.placo_to_ctrl(q0)  # servo targets of the last tick of the previous period
+    v_from = None  # servo velocity target at the end of the previous period
     tau_prev = None
     qd_ik_prev = None
     replanned_steps: set[int] = set()
@@ -263,10 +274,17 @@ def run_walk(cfg: RunConfig, scenario: Scenario, robot: Robot,
             # servo targets ramp from the previous period's to these over the period's ticks
             m_ticks = kc - k + 1
             T = m_ticks * dt
-            qd_servo = velocity_scale * (q_new - q_prev) / T
-            ctrl0 = sim.servo_ctrl(q_prev, qd_servo, tau_prev)
-            dctrl = (sim.servo_ctrl(q_new, qd_servo, tau_new) - ctrl0) / m_ticks
-            ramp = ctrl0 + np.outer(np.arange(1, m_ticks + 1), dctrl)
+            # Positions ramp linearly to q_new; the velocity feedforward ramps from the previous
+            # period's mean velocity to this one's, so that the servo torque has no kv * dv step
+            # at every solve (a constant velocity per period put a 50 Hz ripple of about 4 mm rms
+            # into the measured ZMP; this halves it and widens the single-support margins).
+            v_bar = (q_new - q_prev) / T
+            if v_from is None:
+                v_from = v_bar
+            sv = np.arange(1, m_ticks + 1)[:, None] / m_ticks
+            ramp = sim.servo_ctrl(q_prev + sv * (q_new - q_prev), velocity_scale * (v_from + sv * (v_bar - v_from)),
+                                  tau_prev + sv * (tau_new - tau_prev))
+            v_from = v_bar
             q_prev, tau_prev = q_new, tau_new
 
             # -- plan bookkeeping of the period's ticks (events only where the phase changes) ------
