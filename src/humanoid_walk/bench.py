@@ -506,7 +506,14 @@ def pattern_costs(robot, cfg: RunConfig, scenario, repeat: int) -> list[dict]:
             t2 = time.perf_counter()
             first = min(first, t1 - t0)
             best = min(best, (t2 - t1) / (n - 1))
-        rows.append({"method": method, "window": L, "us_per_tick": 1e6 * best, "first_tick_ms": 1e3 * first})
+        batch = math.inf
+        for _ in range(repeat):  # the same samples for a known plan, batched (what the walking loop uses)
+            stream.reset()
+            t0 = time.perf_counter()
+            stream.run_profile(zmp, 0, n, 0)
+            batch = min(batch, time.perf_counter() - t0)
+        rows.append({"method": method, "window": L, "us_per_tick": 1e6 * best, "first_tick_ms": 1e3 * first,
+                     "batch_us_per_tick": 1e6 * batch / n})
     rows.append(placo_costs(robot, plan, z_c, dt, n, repeat))
     return rows
 
@@ -806,22 +813,25 @@ def markdown(results: list[RobotBench], command: str, cpu: int | None, seconds: 
                            f"{1e6 * (s.call_s - s.wall_s) / s.ticks:.0f} |")
 
     out += ["", "## Pattern generators alone, streaming on the same footsteps", "",
-            "Each generator ticked as the walking loop ticks it (window `zmp[k:k+L]` of the scenario's "
+            "Each generator ticked one sample at a time (`step`, window `zmp[k:k+L]` of the scenario's "
             "desired ZMP, cut at the plan's end), for the run's number of ticks, in a loop of its own (warm "
-            "caches: the in-loop figures above are higher); best of the repeats. PlaCo's "
+            "caches); best of the repeats. *Batched*: the same samples in one `run_profile` call, which is how "
+            "the walking loop gets them for a known plan (with the stabilizer on, in the dynamics filter's "
+            "set-up; a replan restarts it from the stored state). PlaCo's "
             "`WalkPatternGenerator` sees the whole plan: planned once (a QP), then sampled per tick; "
             "'with replanning' adds a `PlacoPattern.replan` (a QP from the current CoM state) one tick into "
             "every single support it allows (`can_replan_supports`), the plan unchanged, as an online "
             "controller would run it.", "",
-            "| robot | method | window | us/tick | first tick (warm-up) ms | plan ms | replan ms (mean / max) | us/tick with replanning |",
-            "|---|---|---|---|---|---|---|---|"]
+            "| robot | method | window | us/tick | first tick (warm-up) ms | batched on the known plan, us/tick | plan ms | replan ms (mean / max) | us/tick with replanning |",
+            "|---|---|---|---|---|---|---|---|---|"]
     for r in results:
         for row in r.patterns:
             rep = (f"{row['replan_ms_mean']:.1f} / {row['replan_ms_max']:.1f} ({row['replans']} replans"
                    + (f", {row['replans_failed']} failed" if row.get("replans_failed") else "") + ")"
                    if row["method"] == "placo" and row["replans"] else "-")
             out.append(f"| {r.robot} | {row['method']} | {_f(row['window'], 'd')} | {row['us_per_tick']:.2f} | "
-                       f"{_f(row['first_tick_ms'], '.2f')} | {_f(row.get('plan_ms'))} | {rep} | "
+                       f"{_f(row['first_tick_ms'], '.2f')} | {_f(row.get('batch_us_per_tick'), '.2f')} | "
+                       f"{_f(row.get('plan_ms'))} | {rep} | "
                        f"{_f(row.get('us_per_tick_replanning'), '.1f')} |")
 
     out += ["", "## Where the time goes", "",
@@ -865,7 +875,10 @@ def markdown(results: list[RobotBench], command: str, cpu: int | None, seconds: 
                 f"2.5x the replay floor is {TARGET_RAW_RATIO * 1e6 * r.replay_s / n:.0f} us per tick.",
                 f"- {r.robot}: advanced PZCSA streaming **{adv['us_per_tick']:.2f} us** per tick alone "
                 f"(target <= {TARGET_PZCSA_US:g} us: {'met' if adv['us_per_tick'] <= TARGET_PZCSA_US else 'NOT met'}); "
-                f"{r.stages.per_tick_us['pattern']:.1f} us inside the loop, where the caches are cold."]
+                + (f"{r.stages.per_tick_us['pattern']:.1f} us inside the loop, where the caches are cold."
+                   if r.stages.per_tick_us["pattern"] > 0 else
+                   "in the walking loop with the stabilizer on, the dynamics filter computes the plan's samples "
+                   "before the loop in one batch (`StreamingPattern.run_profile`), inside its pre-pass time.")]
 
     for r in results:
         if r.profile_tree:
