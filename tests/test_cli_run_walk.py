@@ -89,7 +89,7 @@ def test_config_toml_repeats_the_run_exactly(first_run, tmp_path, capsys):
     b = json.loads(stdout)
     assert b == json.loads((again / "metrics.json").read_text())
     for key in a:
-        if key not in ("wall_time_s", "loop_wall_time_s", "real_time_factor", "wall_per_tick_us", "record_wall_time_s", "record_overhead_fraction",
+        if key not in ("wall_time_s", "loop_wall_time_s", "execute_wall_time_s", "real_time_factor", "wall_per_tick_us", "record_wall_time_s", "record_overhead_fraction",
                        "parameters"):
             assert a[key] == b[key], key
     ta, tb = read_parquet(out / "timeseries.parquet"), read_parquet(again / "timeseries.parquet")

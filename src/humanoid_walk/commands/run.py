@@ -136,6 +136,7 @@ def execute(cfg: RunConfig, out: Path, *, spawn: bool = False, connect: str | No
     from ..scenarios import load_scenario
     from ..sim import build_robot
 
+    t_start = time.perf_counter()
     desc = load_robot(cfg.robot)
     scenario = load_scenario(cfg.scenario, desc, cfg.sim.control_dt_s)  # checks the plan first
     if out.exists() and not out.is_dir():
@@ -182,6 +183,7 @@ def execute(cfg: RunConfig, out: Path, *, spawn: bool = False, connect: str | No
                 t0 = time.perf_counter()
                 render_video(tmp / "video.mp4", model, result.log.t_s, result.log.qpos)
                 metrics["video_wall_time_s"] = time.perf_counter() - t0
+            metrics["execute_wall_time_s"] = time.perf_counter() - t_start  # model, run, outputs (not the interpreter)
             write_json(tmp / "metrics.json", metrics)
     finally:
         if recorder is not None:
@@ -206,7 +208,9 @@ def summary(metrics: dict, out: Path, rrd: bool) -> str:
     if m.get("foot_placement_error_max_m") is not None:
         lines.append(f"  foot placement error max {m['foot_placement_error_max_m'] * 1000:.1f} mm")
     if m.get("real_time_factor"):
-        lines.append(f"  {m['sim_time_s']:.1f} s simulated in {m['wall_time_s']:.2f} s ({m['real_time_factor']:.0f}x real time)")
+        whole = m.get("execute_wall_time_s")
+        lines.append(f"  {m['sim_time_s']:.1f} s simulated in {m['wall_time_s']:.2f} s ({m['real_time_factor']:.0f}x real time)"
+                     + (f"; {whole:.2f} s with the model and the outputs ({m['sim_time_s'] / whole:.0f}x)" if whole else ""))
     lines.append(f"  -> {out}")
     if rrd:
         lines.append(f"  open the recording: humanoid-walk view {out}")
