@@ -234,3 +234,57 @@ def test_servo_targets_have_no_step_at_the_solves(talos, monkeypatch):
     across = (k + 1) % every == 0  # ctrl of tick k+1 is the first of a new period
     walking = k > 300  # past the first step's lift-off
     assert step[across & walking].max() <= 1.5 * step[~across & walking].max()
+
+
+@pytest.mark.parametrize("how", ["fall", "failure"])
+def test_a_stop_inside_a_period_counts_only_the_simulated_ticks(talos, monkeypatch, how):
+    """A fall (or a numerical failure) in the middle of a whole-body period: the touch-downs of
+    the period's later ticks, never simulated, are not counted as completed steps."""
+    from humanoid_walk import sim as sim_module
+    from humanoid_walk.errors import RunFailed
+    from humanoid_walk.walk import run_walk
+
+    cfg = RunConfig()
+    cfg.sim.whole_body_dt_s = 0.015  # 3 ticks: Talos' touch-downs (multiples of 0.1 s) fall inside periods
+    cfg.sim.duration_s = 4.0
+    sc = load_scenario("forward", talos.desc, cfg.sim.control_dt_s)
+    full = run_walk(cfg, sc, talos)
+    k_td = next(round(t / 0.005) for t, kind, _ in full.log.events if kind == "touchdown" and round(t / 0.005) % 3)
+    k_stop = 3 * (k_td // 3)  # the first tick of the period holding that touch-down
+    real_fall, real_advance = sim_module.Simulation.check_fall, sim_module.Simulation.advance
+
+    def check_fall(self):
+        if how == "fall" and self._ticks - 1 >= k_stop:
+            self.fall_reason = self.fall_reason or "forced"
+            self.fall_time_s = self.fall_time_s or float(self.data.time)
+            return self.fall_reason
+        return real_fall(self)
+
+    def advance(self, ctrl, check=True):
+        if how == "failure" and self._ticks == k_stop:
+            raise RunFailed("forced failure")
+        return real_advance(self, ctrl, check)
+
+    monkeypatch.setattr(sim_module.Simulation, "check_fall", check_fall)
+    monkeypatch.setattr(sim_module.Simulation, "advance", advance)
+    r = run_walk(cfg, sc, talos)
+    n = len(r.columns["t"])
+    assert n <= k_td
+    simulated = sum(1 for t, kind, _ in r.log.events if kind == "touchdown" and round(t / 0.005) < n)
+    assert r.metrics["steps_completed"] == simulated
+    assert all(round(t / 0.005) <= n for t, kind, _ in r.log.events if kind in ("touchdown", "liftoff"))
+
+
+def test_a_replan_to_the_same_plan_changes_nothing(talos):
+    """Restarting the pre-pass at tick k0 on the unchanged plan reproduces the first pass: the
+    generators, the IK and the excess's differences continue across k0 (no end-sample effects)."""
+    cfg = RunConfig()
+    sc = load_scenario("forward", talos.desc, cfg.sim.control_dt_s)
+    f, cur, _ = _filter(talos, sc, cfg, every=8)
+    f.compute(cur, 0)
+    e0, c0 = f.e_ff.copy(), f.correction.copy()
+    for k0 in (1001, 1600):
+        f.compute(cur, k0)
+        np.testing.assert_allclose(f.e_ff, e0, atol=1e-9)
+        np.testing.assert_allclose(f.correction, c0, atol=1e-9)
+    assert np.sqrt(np.mean(e0[200:] ** 2)) > 0.01  # the excess is not trivially zero

@@ -72,6 +72,7 @@ class DynamicsFilter:
         self._z_main = np.full((n, nz, 2), np.nan)  # generator states before each tick (NaN: none yet)
         self._z_corr = np.full((n, nz, 2), np.nan)
         self._q: dict[int, tuple[np.ndarray, np.ndarray]] = {}  # pre-pass IK (q, qd) at solve ticks
+        self._ca: dict[int, tuple[np.ndarray, np.ndarray]] = {}  # and its CoM, angular momentum
 
     def compute(self, cur: PlanState, k0: int = 0) -> None:
         """(Re)compute everything from tick k0 on for the plan `cur`."""
@@ -86,9 +87,10 @@ class DynamicsFilter:
         ks = solve_ticks(k0, n, self.every)
         ik: WholeBodyIK = self.make_ik(self.every * self.dt)
         r = ik.robot
-        before = [k for k in self._q if k < k0]
+        before = sorted(k for k in self._q if k < k0)
         if before:
-            ik.set_state(*self._q[max(before)])
+            ik.set_state(*self._q[before[-1]])
+        prev = before[-2:]  # solves before k0 that the excess's differences reach over
         com = np.zeros((len(ks), 3))
         ang = np.zeros((len(ks), 3))
         for j, k in enumerate(ks.tolist()):
@@ -101,28 +103,36 @@ class DynamicsFilter:
             com[j] = r.com_world()
             ang[j] = (np.asarray(r.centroidal_map()) @ np.asarray(r.state.qd))[3:6]
             self._q[k] = (np.array(r.state.q), np.array(r.state.qd))
+            self._ca[k] = (com[j].copy(), ang[j].copy())
         solved = set(ks.tolist())
         for k in [k for k in self._q if k >= k0 and k not in solved]:
-            del self._q[k]
+            del self._q[k], self._ca[k]
         if len(ks):
             # The excess at the solve ticks (spacing `every` ticks but perhaps the last). The
             # commanded CoM alone has a LIPM ZMP of zmp_ref by construction, but its sampled
             # acceleration is not that of every tick: take that part out at the solve ticks and
             # put it back per tick, so only the smooth rest (the IK CoM's deviation from the
             # command, the angular momentum) is interpolated.
+            # A restart (replan) takes the two solves before k0 along, so that k0 is not an end
+            # sample of the differences (which would copy its neighbour's), then drops them.
             mass = r.total_mass()
-            t_all = np.arange(k0, n) * self.dt
-            cmd = com_targets(self.com_ref[k0:], t_all, self.com0, self.z_c)
-            e = _excess(com, ang, self.zmp_ref[ks], mass, ks * self.dt)
+            ks_all = np.r_[np.array(prev, dtype=int), ks]
+            com_all = np.vstack([np.array([self._ca[k][0] for k in prev]).reshape(-1, 3), com])
+            ang_all = np.vstack([np.array([self._ca[k][1] for k in prev]).reshape(-1, 3), ang])
+            e = _excess(com_all, ang_all, self.zmp_ref[ks_all], mass, ks_all * self.dt)
             if self.every > 1:
-                e -= _excess(cmd[ks - k0], np.zeros_like(ang), self.zmp_ref[ks], mass, ks * self.dt)
+                cmd = com_targets(self.com_ref[ks_all], ks_all * self.dt, self.com0, self.z_c)
+                e -= _excess(cmd, np.zeros_like(cmd), self.zmp_ref[ks_all], mass, ks_all * self.dt)
             settle = math.ceil(SETTLE_TICKS / self.every)
-            if len(e) > settle:
-                e[:settle] = e[settle]  # the IK's first solves carry its start-up transient
+            if not prev and len(e) > settle:
+                e[:settle] = e[settle]  # a fresh IK's first solves carry its start-up transient
+            use = slice(max(0, len(prev) - 1), None)  # the last solve before k0 bounds the interpolation
             t = np.arange(k0, n, dtype=float)
-            e_all = np.c_[np.interp(t, ks, e[:, 0]), np.interp(t, ks, e[:, 1])]
+            e_all = np.c_[np.interp(t, ks_all[use], e[use, 0]), np.interp(t, ks_all[use], e[use, 1])]
             if self.every > 1:
-                e_all += multibody_zmp_excess(cmd, np.zeros_like(cmd), self.zmp_ref[k0:], mass, self.dt)
+                f0 = max(0, k0 - 2)
+                cmd = com_targets(self.com_ref[f0:], np.arange(f0, n) * self.dt, self.com0, self.z_c)
+                e_all += multibody_zmp_excess(cmd, np.zeros_like(cmd), self.zmp_ref[f0:], mass, self.dt)[k0 - f0:]
             self.e_ff[k0:] = self.gain * e_all
 
         # second stage on the excess

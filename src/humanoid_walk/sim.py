@@ -244,7 +244,8 @@ class Simulation:
         `SimState` readout: the fast path of the walking loop, which reads `data` into a
         `Trace`. Same physics as `step`; raises RunFailed on a non-finite target or a numerical
         failure (MuJoCo's warning counters are read only with `check`: a caller may check once
-        every few ticks; a reset state is seen at once). Call `check_fall()` after it."""
+        every few ticks, and a failure is then reported up to that many ticks late, its rows
+        already traced; a reset state is seen at once). Call `check_fall()` after it."""
         m, d = self.model, self.data
         if not math.isfinite(float(ctrl @ ctrl)):
             bad = self.mj.joint_names[int(np.flatnonzero(~np.isfinite(ctrl))[0])]

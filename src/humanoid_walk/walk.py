@@ -178,7 +178,7 @@ def run_walk(cfg: RunConfig, scenario: Scenario, robot: Robot,
             # samples do not depend on the robot, so one call per plan
             k1 = n_ticks
             if replans:
-                k1 = min(k1, max(k_fed + 1, int(math.ceil(replans[0][0] / dt - 1e-9))))
+                k1 = min(k1, max(k_fed + 1, int(math.ceil((replans[0][0] - 1e-9) / dt))))
             idx = np.minimum(np.arange(k_fed, k1), cur.n - 1)
             c_dx[k_fed:k1], c_dy[k_fed:k1] = cur.zmp.zmp_xy_m[idx].T
             tl = cur.timeline
@@ -224,6 +224,12 @@ def run_walk(cfg: RunConfig, scenario: Scenario, robot: Robot,
                 for i in [i for i, (side, _) in landed.items() if ph.support_side == side]:
                     side, xy = landed.pop(i)
                     placement_rows.append((k, 0 if side == "left" else 1, xy))
+
+    def book_events(k_from: int, k_to: int) -> None:
+        """Phase events of the simulated ticks k_from..k_to, looked at only where the phase changes."""
+        if timeline_of[k_from] != timeline_of[k_to] or segment[k_from] != segment[k_to] or k_from == 0 \
+                or segment[k_from] != segment[k_from - 1] or timeline_of[k_from] != timeline_of[k_from - 1]:
+            phase_events(k_from, k_to)
 
     k_push = None
     if push is not None:
@@ -287,11 +293,6 @@ def run_walk(cfg: RunConfig, scenario: Scenario, robot: Robot,
             v_from = v_bar
             q_prev, tau_prev = q_new, tau_new
 
-            # -- plan bookkeeping of the period's ticks (events only where the phase changes) ------
-            if timeline_of[k] != timeline_of[kc] or segment[k] != segment[kc] or k == 0 \
-                    or segment[k] != segment[k - 1] or timeline_of[k] != timeline_of[k - 1]:
-                phase_events(k, kc)
-
             # -- physics, tick by tick ---------------------------------------------------------------
             for i in range(1, m_ticks + 1):
                 if k_push is not None and k + i - 1 == k_push:
@@ -306,6 +307,7 @@ def run_walk(cfg: RunConfig, scenario: Scenario, robot: Robot,
                 fell_reason = sim.check_fall()
                 if fell_reason is not None:
                     break
+            book_events(k, k_done - 1)  # the ticks simulated (a fall ends the period early)
             if fell_reason is not None:
                 events.append((sim.time_s, "fall", fell_reason))
                 break
@@ -316,6 +318,8 @@ def run_walk(cfg: RunConfig, scenario: Scenario, robot: Robot,
                 progress(trace.t_s[row])
             k = kc + 1
     except RunFailed as exc:
+        if k_done > k:
+            book_events(k, k_done - 1)
         failure = str(exc)
         events.append((k_done * dt, "failure", failure))
     wall_loop = time.perf_counter()
@@ -424,12 +428,14 @@ def _fill_commands(ts, cols, offset_xy, com_corr, com0, z_c, dt, n) -> None:
             ts[name] = (out + np.pi) % (2 * np.pi) - np.pi if a == "yaw" else out
 
 
-def _jerk_rms(ts, dt: float) -> float | None:
-    """RMS of the third derivative of the commanded CoM (m/s^3), a smoothness figure."""
-    x, y = ts["com_cmd_x"], ts["com_cmd_y"]
+def _jerk_rms(ts, dt: float, every: int = 1) -> float | None:
+    """RMS of the third derivative of the commanded CoM (m/s^3), a smoothness figure, sampled at
+    the whole-body solves (every `every` ticks, from the period's last tick): between them the
+    stabilizer's offset is linear, and its kinks would measure the period, not the motion."""
+    x, y = ts["com_cmd_x"][every - 1::every], ts["com_cmd_y"][every - 1::every]
     if len(x) < 4:
         return None
-    j = np.hypot(np.diff(x, 3), np.diff(y, 3)) / dt ** 3
+    j = np.hypot(np.diff(x, 3), np.diff(y, 3)) / (every * dt) ** 3
     return float(np.sqrt(np.mean(j ** 2)))
 
 
@@ -473,7 +479,8 @@ def _metrics(cfg, scenario, robot, ts, single, plan, steps_completed, placement_
         "zmp_margin_min_single_support_m": fin(margin[single_c].min()) if single_c.any() else None,
         "zmp_margin_min_m": fin(np.nanmin(margin)) if np.isfinite(margin).any() else None,
         "com_error_rms_m": fin(np.sqrt(np.mean(com_err ** 2))) if com_err.size else None,
-        "com_jerk_rms_mps3": _jerk_rms(ts, cfg.sim.control_dt_s),
+        "com_jerk_rms_mps3": _jerk_rms(ts, cfg.sim.control_dt_s,
+                                       int(round(cfg.sim.whole_body_dt_s / cfg.sim.control_dt_s))),
         "ticks": int(len(ts["t"])),
         "wall_per_tick_us": 1e6 * wall / len(ts["t"]) if len(ts["t"]) else None,
         "parameters": cfg.to_dict(),
