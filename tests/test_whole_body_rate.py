@@ -12,7 +12,7 @@ from humanoid_walk.errors import UserError
 from humanoid_walk.footsteps import replace_steps_after
 from humanoid_walk.kinematics import BodyTargets, WholeBodyIK
 from humanoid_walk.lipm import LipmParams
-from humanoid_walk.measure import DEFAULT_FZ_MIN_N, measure_zmp, measure_zmp_series
+from humanoid_walk.measure import DEFAULT_FZ_MIN_N, measure_zmp, measure_zmp_series, zmp_from_wrenches
 from humanoid_walk.pattern import make_streaming
 from humanoid_walk.scenarios import load_scenario
 from humanoid_walk.sim import Trace, build_robot
@@ -55,7 +55,7 @@ def test_trace_equals_the_state_readout(talos):
     np.testing.assert_allclose(z.zmp_xy_m, want, atol=1e-12)
     assert np.ptp(want[:, 1]) > 0.01  # the sway moved the ZMP by more than a centimetre
     for k in (0, 150, 299):
-        np.testing.assert_allclose(trace.zmp_xy_m(k, DEFAULT_FZ_MIN_N), want[k], atol=1e-12)
+        np.testing.assert_allclose(zmp_from_wrenches(*trace.foot_wrench(k), DEFAULT_FZ_MIN_N), want[k], atol=1e-12)
     assert a.check_fall() is None and b.check_fall() is None
 
 

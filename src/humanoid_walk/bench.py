@@ -44,7 +44,7 @@ STAGES: tuple[tuple[str, str], ...] = (
     ("qmap", "joint mapping (`placo_to_ctrl`, 2 calls)"),
     ("mujoco", "physics: MuJoCo `mj_step2` + `mj_step1` (C), all substeps"),
     ("physics", "physics: the rest of `Simulation.advance`, `servo_ctrl`, `check_fall` (Python)"),
-    ("zmp", "latest ZMP for the stabilizer (`Trace.zmp_xy_m`, once per whole-body period)"),
+    ("zmp", "latest ZMP for the stabilizer (`Trace.foot_wrench`, `zmp_from_wrenches`, once per whole-body period)"),
     ("buffer", "raw trace (`Trace.add`: copies of MuJoCo's data)"),
     ("replan", "replanning (new plan, pattern replan, pre-pass again)"),
 )
@@ -200,7 +200,8 @@ def _targets() -> list[tuple[object, str, str, str | None]]:
         (g(qm, "QMap"), "placo_to_ctrl", "qmap", None),
         (g(sim, "Simulation"), "advance", "physics", None), (g(sim, "Simulation"), "servo_ctrl", "physics", None),
         (g(sim, "Simulation"), "check_fall", "physics", None),
-        (g(sim, "Trace"), "zmp_xy_m", "zmp", None), (g(sim, "Trace"), "add", "buffer", None),
+        (walk, "zmp_from_wrenches", "zmp", None), (g(sim, "Trace"), "foot_wrench", "zmp", None),
+        (g(sim, "Trace"), "add", "buffer", None),
         (walk, "replace_steps_after", "replan", None), (g(walk, "PlanState"), "__init__", "replan", None),
         (g(pw, "PlacoPattern"), "replan", "replan", None),
         (g(dyn, "DynamicsFilter"), "compute", "replan", SETUP_PREPASS),

@@ -212,27 +212,14 @@ class Simulation:
              tau_ff: np.ndarray | None = None) -> SimState:
         """Advance one control tick with joint targets (rad, `joint_names` order), optional target
         velocities (rad/s) and feedforward torques (N m). Raises RunFailed on numerical failure."""
-        m, d = self.model, self.data
         ctrl = np.asarray(q_target, dtype=float)
         if qd_target is not None:
             ctrl = ctrl + self._kv / self._kp * np.asarray(qd_target, dtype=float)
         if tau_ff is not None:
             ctrl = ctrl + np.asarray(tau_ff, dtype=float) / self._kp
-        if ctrl.shape != (m.nu,):
-            raise UserError(f"joint targets must have {m.nu} values (joint_names order), got shape {ctrl.shape}")
-        if not math.isfinite(float(ctrl @ ctrl)):
-            bad = self.mj.joint_names[int(np.flatnonzero(~np.isfinite(ctrl))[0])]
-            raise RunFailed(f"non-finite joint target for {bad!r} at t = {d.time:.4f} s")
-        d.ctrl[:] = ctrl
-        t_end = d.time + self.n_substeps * m.opt.timestep
-        for _ in range(self.n_substeps):
-            if self._pushes:
-                self._update_pushes()
-            mujoco.mj_step2(m, d)
-            mujoco.mj_step1(m, d)
-        self._ticks += 1
-        if self._warn.sum() != self._warnings or abs(d.time - t_end) > 0.5 * m.opt.timestep:
-            self._numerical_failure(t_end)
+        if ctrl.shape != (self.model.nu,):
+            raise UserError(f"joint targets must have {self.model.nu} values (joint_names order), got shape {ctrl.shape}")
+        self.advance(ctrl)
         return self.state()
 
     def servo_ctrl(self, q_target: np.ndarray, qd_target: np.ndarray, tau_ff: np.ndarray) -> np.ndarray:
@@ -384,17 +371,10 @@ class Trace:
         w = self.wrench
         return w[:, :, 4:7] + cross3(w[:, :, 7:10], w[:, :, 1:4])
 
-    def zmp_xy_m(self, k: int, fz_min_N: float) -> tuple[float, float]:
-        """Measured ZMP of row k from both feet's wrenches (NaN with fz <= fz_min_N): the
-        walking loop's feedback, in plain floats."""
-        (_, fx0, fy0, fz0, tx0, ty0, _, px0, py0, pz0), (_, fx1, fy1, fz1, tx1, ty1, _, px1, py1, pz1) = \
-            self.sensordata[k, self._wrench_idx].tolist()
-        fz = fz0 + fz1
-        if not fz > fz_min_N:
-            return math.nan, math.nan
-        mx = tx0 + py0 * fz0 - pz0 * fy0 + tx1 + py1 * fz1 - pz1 * fy1
-        my = ty0 + pz0 * fx0 - px0 * fz0 + ty1 + pz1 * fx1 - px1 * fz1
-        return -my / fz, mx / fz
+    def foot_wrench(self, k: int) -> tuple[np.ndarray, np.ndarray]:
+        """Row k's per-foot ground force (2, 3), N, and moment about the world origin (2, 3), N m."""
+        w = self.sensordata[k, self._wrench_idx]
+        return w[:, 1:4], w[:, 4:7] + cross3(w[:, 7:10], w[:, 1:4])
 
 
 @dataclass

@@ -9,7 +9,7 @@ of the period's last tick; the servo targets (position, velocity and torque feed
 linearly from the previous solution to them. The pattern samples of a known plan are computed
 ahead by the dynamics filter (`dynamics_filter`), restarting at each replan. The measurement
 (ZMP, CoPs, support polygon, margin) is computed once after the loop (`measure_zmp_series`),
-except the latest ZMP, which the stabilizer reads at each solve.
+except the latest ZMP, which the stabilizer reads at each solve (`zmp_from_wrenches`).
 
 `run_walk(cfg, scenario, robot)` runs one experiment and returns a `ticks.RunResult` (time
 series, metrics, the buffered `record.RunLog` for Rerun). It does no file I/O.
@@ -30,7 +30,7 @@ from .dynamics_filter import DynamicsFilter
 from .footsteps import SINGLE, replace_steps_after
 from .kinematics import BodyTargets, WholeBodyIK, pose_matrix
 from .lipm import LipmParams
-from .measure import DEFAULT_FZ_MIN_N, measure_zmp_series
+from .measure import measure_zmp_series, zmp_from_wrenches
 from .pattern import make_streaming
 from .scenarios import Scenario
 from .sim import Robot, Trace
@@ -66,7 +66,7 @@ def run_walk(cfg: RunConfig, scenario: Scenario, robot: Robot,
     (stabilizer, feet targets, IK, torque feedforward) solves for the targets of the period's
     last tick, and the servo targets ramp linearly from the previous solution to it over the n
     ticks (n = 1: one solve per tick). The measurement is computed after the loop from the raw
-    per-tick trace, except the latest ZMP, which the stabilizer reads at each solve.
+    per-tick trace, except the latest ZMP, which the stabilizer reads at each solve (`zmp_from_wrenches`).
     """
     from .record import FootstepMark, RunLog
 
@@ -312,7 +312,7 @@ def run_walk(cfg: RunConfig, scenario: Scenario, robot: Robot,
                 events.append((sim.time_s, "fall", fell_reason))
                 break
             row = k_done - 1  # what the next solve reads
-            zmp_meas = trace.zmp_xy_m(row, DEFAULT_FZ_MIN_N)
+            zmp_meas = zmp_from_wrenches(*trace.foot_wrench(row))
             sole_pos, sole_yaw = trace.sole_pose(row)
             if progress is not None and (k // every) % 10 == 0:
                 progress(trace.t_s[row])
