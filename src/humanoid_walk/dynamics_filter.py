@@ -71,8 +71,7 @@ class DynamicsFilter:
         nz = main_pattern.design.phi.shape[0]
         self._z_main = np.full((n, nz, 2), np.nan)  # generator states before each tick (NaN: none yet)
         self._z_corr = np.full((n, nz, 2), np.nan)
-        self._q: dict[int, tuple[np.ndarray, np.ndarray]] = {}  # pre-pass IK (q, qd) at solve ticks
-        self._ca: dict[int, tuple[np.ndarray, np.ndarray]] = {}  # and its CoM, angular momentum
+        self._solves: dict[int, tuple[np.ndarray, ...]] = {}  # pre-pass IK (q, qd, CoM, angular momentum) by solve tick
 
     def compute(self, cur: PlanState, k0: int = 0) -> None:
         """(Re)compute everything from tick k0 on for the plan `cur`."""
@@ -87,9 +86,9 @@ class DynamicsFilter:
         ks = solve_ticks(k0, n, self.every)
         ik: WholeBodyIK = self.make_ik(self.every * self.dt)
         r = ik.robot
-        before = sorted(k for k in self._q if k < k0)
+        before = sorted(k for k in self._solves if k < k0)
         if before:
-            ik.set_state(*self._q[before[-1]])
+            ik.set_state(*self._solves[before[-1]][:2])
         prev = before[-2:]  # solves before k0 that the excess's differences reach over
         com = np.zeros((len(ks), 3))
         ang = np.zeros((len(ks), 3))
@@ -102,11 +101,10 @@ class DynamicsFilter:
                                  trunk_yaw_rad=mean_angle(lp[3], rp[3]), support=support), predict=True)
             com[j] = r.com_world()
             ang[j] = (np.asarray(r.centroidal_map()) @ np.asarray(r.state.qd))[3:6]
-            self._q[k] = (np.array(r.state.q), np.array(r.state.qd))
-            self._ca[k] = (com[j].copy(), ang[j].copy())
+            self._solves[k] = (np.array(r.state.q), np.array(r.state.qd), com[j].copy(), ang[j].copy())
         solved = set(ks.tolist())
-        for k in [k for k in self._q if k >= k0 and k not in solved]:
-            del self._q[k], self._ca[k]
+        for k in [k for k in self._solves if k >= k0 and k not in solved]:
+            del self._solves[k]
         if len(ks):
             # The excess at the solve ticks (spacing `every` ticks but perhaps the last). The
             # commanded CoM alone has a LIPM ZMP of zmp_ref by construction, but its sampled
@@ -117,8 +115,8 @@ class DynamicsFilter:
             # sample of the differences (which would copy its neighbour's), then drops them.
             mass = r.total_mass()
             ks_all = np.r_[np.array(prev, dtype=int), ks]
-            com_all = np.vstack([np.array([self._ca[k][0] for k in prev]).reshape(-1, 3), com])
-            ang_all = np.vstack([np.array([self._ca[k][1] for k in prev]).reshape(-1, 3), ang])
+            com_all = np.vstack([np.array([self._solves[k][2] for k in prev]).reshape(-1, 3), com])
+            ang_all = np.vstack([np.array([self._solves[k][3] for k in prev]).reshape(-1, 3), ang])
             e = _excess(com_all, ang_all, self.zmp_ref[ks_all], mass, ks_all * self.dt)
             if self.every > 1:
                 cmd = com_targets(self.com_ref[ks_all], ks_all * self.dt, self.com0, self.z_c)
