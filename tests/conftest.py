@@ -33,3 +33,21 @@ def sway_targets(q0, hips, ankles, t_s: float, amplitude_rad: float):
     q[hips] += delta
     q[ankles] -= delta
     return q
+
+
+@pytest.fixture
+def sent_ctrl(monkeypatch):
+    """The servo targets (MuJoCo ctrl) of every control tick the test's runs send, in order."""
+    import numpy as np
+
+    from humanoid_walk import sim as sim_module
+
+    sent = []
+    real = sim_module.Simulation.advance
+
+    def spy(self, ctrl, check=True):
+        sent.append(np.array(ctrl))
+        return real(self, ctrl, check)
+
+    monkeypatch.setattr(sim_module.Simulation, "advance", spy)
+    return sent

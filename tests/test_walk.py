@@ -112,21 +112,12 @@ def test_measured_zmp_is_the_physics(robots):
     assert np.all(dl[left_support] < dr[left_support])
 
 
-def test_replanning_keeps_the_commanded_joints_continuous(robots, monkeypatch):
+def test_replanning_keeps_the_commanded_joints_continuous(robots, sent_ctrl):
     """Sudden change (Fig. 10's idea): the steps ahead are replaced at 3.4 s. The joint targets
     sent to the servos do not jump at the replan: their largest per-tick change around it is
     no larger than during ordinary walking, and neither are the commanded CoM's."""
-    from humanoid_walk import sim as sim_module
-
     robot = robots("talos")
-    sent = []
-    real = sim_module.Simulation.advance
-
-    def spy(self, ctrl, check=True):
-        sent.append(np.array(ctrl))
-        return real(self, ctrl, check)
-
-    monkeypatch.setattr(sim_module.Simulation, "advance", spy)
+    sent = sent_ctrl
     cfg = RunConfig()
     sc = load_scenario("sudden-change", robot.desc, cfg.sim.control_dt_s)
     r = run_walk(cfg, sc, robot)

@@ -208,21 +208,13 @@ def test_closed_form_base_wrench_equals_the_linear_solve(talos):
             np.testing.assert_allclose(_solve_base_transpose(J[:, :6], b), np.linalg.solve(J[:, :6].T, b), atol=1e-9)
 
 
-def test_servo_targets_have_no_step_at_the_solves(talos, monkeypatch):
+def test_servo_targets_have_no_step_at_the_solves(talos, sent_ctrl):
     """The servo's ctrl (q + kv/kp qd + tau/kp) changes at a whole-body solve by no more than
     inside a period: the velocity feedforward ramps between solves instead of stepping (a step of
     kv dv every 20 ms rippled the measured ZMP)."""
-    from humanoid_walk import sim as sim_module
     from humanoid_walk.walk import run_walk
 
-    sent = []
-    real = sim_module.Simulation.advance
-
-    def spy(self, ctrl, check=True):
-        sent.append(np.array(ctrl))
-        return real(self, ctrl, check)
-
-    monkeypatch.setattr(sim_module.Simulation, "advance", spy)
+    sent = sent_ctrl
     cfg = RunConfig()
     cfg.sim.duration_s = 3.0
     sc = load_scenario("forward", talos.desc, cfg.sim.control_dt_s)
