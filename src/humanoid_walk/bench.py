@@ -33,7 +33,7 @@ from pathlib import Path
 
 import numpy as np
 
-from .config import RunConfig
+from humanoid_walk.config import RunConfig
 
 STAGES: tuple[tuple[str, str], ...] = (
     ("pattern", "pattern generator (`step`)"),
@@ -214,9 +214,9 @@ def instrumented(acc: StageTimes, stages: bool = True) -> Iterator[StageTimes]:
     on exit), armed from the creation of the run's Trace on (one run per `acc`). The loop's
     start and end are always marked (Trace created, first measure_zmp_series call) and the
     pre-pass timed; `stages=False` times nothing else (a plain run, two hooks per run)."""
-    from . import sim as sim_module
-    from . import walk as walk_module
-    from .sim import Trace
+    from humanoid_walk import sim as sim_module
+    from humanoid_walk import walk as walk_module
+    from humanoid_walk.sim import Trace
 
     saved = [(Trace, "__init__", Trace.__dict__["__init__"]),
              (walk_module, "measure_zmp_series", walk_module.measure_zmp_series)]
@@ -285,7 +285,7 @@ class StageRun:
 
 def time_stages(robot, cfg: RunConfig, scenario) -> StageRun:
     """Run `scenario` once through the instrumented `run_walk` and split its loop time."""
-    from . import walk
+    from humanoid_walk import walk
 
     acc = StageTimes()
     with instrumented(acc):
@@ -309,7 +309,7 @@ def best_stage_run(robot, cfg: RunConfig, scenario, repeat: int) -> StageRun:
 def time_plain_run(robot, cfg: RunConfig, scenario, repeat: int) -> dict:
     """Best of `repeat` plain run_walk calls: loop wall (metrics, s), the whole call (s), ticks,
     sim time, real-time factors of both."""
-    from . import walk
+    from humanoid_walk import walk
 
     best = None
     for _ in range(repeat):
@@ -330,7 +330,7 @@ def time_plain_run(robot, cfg: RunConfig, scenario, repeat: int) -> dict:
 def time_execute(cfg: RunConfig, out_dir: Path, repeat: int) -> dict:
     """Best of `repeat` `commands.run.execute` calls (what `humanoid-walk run` does after parsing:
     model build, loop, parquet + metrics, recording through the recording process)."""
-    from .commands.run import execute
+    from humanoid_walk.commands.run import execute
 
     import resource
 
@@ -357,8 +357,8 @@ def time_execute(cfg: RunConfig, out_dir: Path, repeat: int) -> dict:
 def long_scenario(out_dir: Path, name: str = "forward", factor: int = 4) -> Path:
     """A copy of a built-in straight-walk scenario with `factor` times its steps (a scenario file
     in `out_dir`), to separate the run's fixed cost from its cost per simulated second."""
-    from .files import read_toml
-    from .paths import models_dir
+    from humanoid_walk.files import read_toml
+    from humanoid_walk.paths import models_dir
 
     import tomli_w
 
@@ -415,8 +415,8 @@ class ServoLog:
 
 def capture_ctrl(robot, cfg: RunConfig, scenario) -> ServoLog:
     """Run run_walk once and log its initial state and servo targets (for the replay floor)."""
-    from .sim import Simulation
-    from .walk import run_walk
+    from humanoid_walk.sim import Simulation
+    from humanoid_walk.walk import run_walk
 
     out: list[np.ndarray] = []
     start: list[tuple[np.ndarray, np.ndarray]] = []
@@ -476,10 +476,10 @@ def pattern_costs(robot, cfg: RunConfig, scenario, repeat: int) -> list[dict]:
     and for placo: plan_ms, replan_ms_mean / replan_ms_max (a replan at each step's lift-off, the
     plan unchanged, as it would run online), replans, us_per_tick_replanning (amortised).
     """
-    from .footsteps import plan_to_zmp
-    from .lipm import LipmParams
-    from .pattern import make_streaming
-    from .walk import planned_duration
+    from humanoid_walk.footsteps import plan_to_zmp
+    from humanoid_walk.lipm import LipmParams
+    from humanoid_walk.pattern import make_streaming
+    from humanoid_walk.walk import planned_duration
 
     desc = robot.desc
     dt = cfg.sim.control_dt_s
@@ -522,8 +522,8 @@ def pattern_costs(robot, cfg: RunConfig, scenario, repeat: int) -> list[dict]:
 def placo_costs(robot, plan, z_c: float, dt: float, n: int, repeat: int) -> dict:
     """PlaCo's WalkPatternGenerator: plan once then sample per tick; and replanning online at each
     step's lift-off (same plan) on top of the sampling."""
-    from .footsteps import PlanTimeline
-    from .placo_wpg import PlacoPattern
+    from humanoid_walk.footsteps import PlanTimeline
+    from humanoid_walk.placo_wpg import PlacoPattern
 
     tl = PlanTimeline(plan, dt)
     # one tick into each single support (PlaCo replans only from a single support that is not
@@ -567,7 +567,7 @@ def profile_text(robot, cfg: RunConfig, scenario, interval_s: float = 0.0005) ->
     """pyinstrument profile of one run_walk: (call tree, flat self-time list)."""
     from pyinstrument import Profiler
 
-    from .walk import run_walk
+    from humanoid_walk.walk import run_walk
 
     prof = Profiler(interval=interval_s)
     prof.start()
@@ -611,8 +611,8 @@ def bench_robot(name: str, *, scenario_name: str = "forward", duration_s: float 
                 whole_run: bool = True, all_methods: bool = True) -> RobotBench:
     """Everything `humanoid-walk bench` measures for one robot (default method and scenario;
     `duration_s` shortens the run, e.g. for tests; `whole_run` times execute() and the CLI)."""
-    from .scenarios import load_scenario
-    from .sim import build_robot
+    from humanoid_walk.scenarios import load_scenario
+    from humanoid_walk.sim import build_robot
 
     cfg = RunConfig(robot=name, scenario=scenario_name)
     cfg.sim.duration_s = duration_s
@@ -638,7 +638,7 @@ def bench_robot(name: str, *, scenario_name: str = "forward", duration_s: float 
     patterns = pattern_costs(robot, cfg, sc, repeat)
     in_loop = []
     if all_methods:
-        from .config import METHODS
+        from humanoid_walk.config import METHODS
 
         for method in METHODS:
             c = dataclasses.replace(cfg, pattern=dataclasses.replace(cfg.pattern, method=method))
@@ -896,7 +896,7 @@ def cfg_dt(r: RobotBench) -> float:
 def run_bench(robots: list[str], out: Path | None, *, repeat: int = 3, duration_s: float | None = None,
               profile: bool = True, command: str = "humanoid-walk bench") -> tuple[list[RobotBench], str]:
     """Pin to one core, bench each robot, write the markdown to `out` (if given)."""
-    from .files import atomic_write_bytes
+    from humanoid_walk.files import atomic_write_bytes
 
     cpu = pin_one_core()
     t0 = time.perf_counter()

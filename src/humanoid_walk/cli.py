@@ -10,8 +10,8 @@ import argparse
 import importlib
 import sys
 
-from . import __version__
-from .errors import RunFailed, UserError
+from humanoid_walk import __version__
+from humanoid_walk.errors import RunFailed, UserError
 
 COMMANDS = {
     "run": "simulate a humanoid (default: Talos walking forward) and record it",

@@ -15,7 +15,7 @@ from dataclasses import dataclass, field
 from pathlib import Path
 from typing import Any
 
-from .errors import UserError
+from humanoid_walk.errors import UserError
 
 METHODS = ("pzcsa", "pzcsa-basic", "preview", "zpetc", "placo")
 
@@ -196,7 +196,7 @@ class RunConfig:
 
     @classmethod
     def from_toml(cls, path: Path | str) -> RunConfig:
-        from .files import read_toml
+        from humanoid_walk.files import read_toml
 
         return cls.from_dict(read_toml(path, "config file"), where=str(path))
 

@@ -22,9 +22,9 @@ import math
 
 import numpy as np
 
-from .kinematics import BodyTargets, WholeBodyIK, pose_matrix
-from .stabilizer import multibody_zmp_excess
-from .targets import PlanState, com_target, com_targets, feet_targets, mean_angle
+from humanoid_walk.kinematics import BodyTargets, WholeBodyIK, pose_matrix
+from humanoid_walk.stabilizer import multibody_zmp_excess
+from humanoid_walk.targets import PlanState, com_target, com_targets, feet_targets, mean_angle
 
 SETTLE_TICKS = 4
 """Ticks at the start of a pre-pass whose excess is replaced by the next one (IK start-up)."""

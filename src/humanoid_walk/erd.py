@@ -14,7 +14,7 @@ import importlib.metadata
 import re
 from pathlib import Path
 
-from .errors import UserError
+from humanoid_walk.errors import UserError
 
 DISTRIBUTION = "example-robot-data"
 _PACKAGE_URI = re.compile(r"package://([^/\"'\s]+)/([^\"'\s<>]*)")

@@ -13,7 +13,7 @@ from pathlib import Path
 
 import numpy as np
 
-from .errors import UserError
+from humanoid_walk.errors import UserError
 
 
 @contextlib.contextmanager

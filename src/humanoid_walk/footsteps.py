@@ -23,10 +23,10 @@ from typing import Any
 
 import numpy as np
 
-from .errors import UserError
-from .files import check_keys, read_toml
-from .robots import FootGeometry, WalkParams
-from .zmp_plan import DesiredZmp, desired_zmp
+from humanoid_walk.errors import UserError
+from humanoid_walk.files import check_keys, read_toml
+from humanoid_walk.robots import FootGeometry, WalkParams
+from humanoid_walk.zmp_plan import DesiredZmp, desired_zmp
 
 SIDES = ("left", "right")
 DOUBLE, SINGLE = 0, 1

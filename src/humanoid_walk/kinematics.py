@@ -18,7 +18,7 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from .errors import RunFailed
+from humanoid_walk.errors import RunFailed
 
 
 @dataclass(frozen=True)

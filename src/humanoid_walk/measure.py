@@ -29,10 +29,10 @@ from dataclasses import dataclass
 import mujoco
 import numpy as np
 
-from .errors import UserError
-from .mjmodel import MjRobotModel
-from .robots import FootGeometry
-from .sim import SimState, cross3
+from humanoid_walk.errors import UserError
+from humanoid_walk.mjmodel import MjRobotModel
+from humanoid_walk.robots import FootGeometry
+from humanoid_walk.sim import SimState, cross3
 
 SUPPORT_LABELS = ("none", "left", "right", "double")
 DEFAULT_FZ_MIN_N = 5.0

@@ -35,10 +35,10 @@ from pathlib import Path
 import mujoco
 import numpy as np
 
-from . import __version__, model_cache, robots
-from .errors import UserError
-from .paths import models_dir
-from .robots import RobotDescription
+from humanoid_walk import __version__, model_cache, robots
+from humanoid_walk.errors import UserError
+from humanoid_walk.paths import models_dir
+from humanoid_walk.robots import RobotDescription
 
 FLOOR_GEOM = "scene/floor"
 KEY_STAND = "stand"

@@ -13,11 +13,10 @@ from pathlib import Path
 
 import numpy as np
 
-from .errors import UserError
-from .lipm import LipmParams
-from .pattern import (DEFAULT_POLES, METHODS, PatternResult, generate, make_streaming,
-                      series_response)
-from .zmp_plan import DesiredZmp, desired_zmp
+from humanoid_walk.errors import UserError
+from humanoid_walk.lipm import LipmParams
+from humanoid_walk.pattern import DEFAULT_POLES, METHODS, PatternResult, generate, make_streaming, series_response
+from humanoid_walk.zmp_plan import DesiredZmp, desired_zmp
 
 COM_HEIGHT_M = 0.814
 DT_S = 0.005
@@ -346,7 +345,7 @@ def run_all(params: LipmParams | None = None, n_order: int = N_ORDER, poles=DEFA
 
 def reproduce(out_dir: Path | str, n_order: int = N_ORDER, poles=DEFAULT_POLES) -> Reproduction:
     """Write fig5/6/8/9/10 PNGs and tracking.md into out_dir (atomically)."""
-    from .files import atomic_dir
+    from humanoid_walk.files import atomic_dir
 
     params = paper_params()
     rep, results = run_all(params, n_order, poles)

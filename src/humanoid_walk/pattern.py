@@ -46,8 +46,8 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from .errors import UserError
-from .lipm import LipmParams, matrices, numerator_gain, output_matrix, stable_zero, unstable_zero
+from humanoid_walk.errors import UserError
+from humanoid_walk.lipm import LipmParams, matrices, numerator_gain, output_matrix, stable_zero, unstable_zero
 
 METHODS = ("pzcsa", "pzcsa-basic", "preview", "zpetc")
 

@@ -18,9 +18,9 @@ import warnings
 
 import numpy as np
 
-from . import model_cache, robots
-from .errors import UserError
-from .robots import AddedFrame, RobotDescription
+from humanoid_walk import model_cache, robots
+from humanoid_walk.errors import UserError
+from humanoid_walk.robots import AddedFrame, RobotDescription
 
 LEFT_FOOT, RIGHT_FOOT, TRUNK = "left_foot", "right_foot", "trunk"
 

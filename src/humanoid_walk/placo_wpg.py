@@ -42,10 +42,10 @@ import time
 
 import numpy as np
 
-from .errors import UserError
-from .footsteps import FootstepPlan, PlanTimeline, Pose2D
-from .pattern import PatternSample
-from .robots import FootGeometry
+from humanoid_walk.errors import UserError
+from humanoid_walk.footsteps import FootstepPlan, PlanTimeline, Pose2D
+from humanoid_walk.pattern import PatternSample
+from humanoid_walk.robots import FootGeometry
 
 G_MPS2 = 9.81
 """The project's gravity (lipm.py, walk.py)."""
@@ -57,7 +57,7 @@ TIME_TOL_S = 1e-9
 
 
 def _import_placo():
-    from .placo_model import _import
+    from humanoid_walk.placo_model import _import
 
     return _import("placo")
 
@@ -302,9 +302,9 @@ def _bench(argv: list[str] | None = None) -> int:
     """Print PlaCo's plan / replan / per-tick costs for the built-in scenarios of one robot."""
     import argparse
 
-    from .footsteps import replace_steps_after
-    from .scenarios import load_scenario, scenario_names
-    from .sim import build_robot
+    from humanoid_walk.footsteps import replace_steps_after
+    from humanoid_walk.scenarios import load_scenario, scenario_names
+    from humanoid_walk.sim import build_robot
 
     ap = argparse.ArgumentParser(prog="python -m humanoid_walk.placo_wpg")
     ap.add_argument("--robot", default="talos")

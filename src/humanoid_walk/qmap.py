@@ -15,7 +15,7 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from .errors import UserError
+from humanoid_walk.errors import UserError
 
 
 def _quat_wxyz_to_matrix(q: np.ndarray) -> np.ndarray:

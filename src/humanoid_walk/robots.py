@@ -12,10 +12,10 @@ import math
 from dataclasses import dataclass, field
 from pathlib import Path
 
-from . import erd
-from .errors import UserError
-from .files import read_toml
-from .paths import models_dir
+from humanoid_walk import erd
+from humanoid_walk.errors import UserError
+from humanoid_walk.files import read_toml
+from humanoid_walk.paths import models_dir
 
 
 @dataclass(frozen=True)

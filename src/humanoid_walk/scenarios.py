@@ -22,13 +22,12 @@ from dataclasses import dataclass
 from pathlib import Path
 from typing import Any
 
-from .config import PushConfig
-from .errors import UserError
-from .files import check_keys, read_toml
-from .footsteps import (Footstep, FootstepPlan, check_plan, plan_from_dict,
-                        replace_steps_after, steps_from_toml)
-from .paths import models_dir
-from .robots import robot_names
+from humanoid_walk.config import PushConfig
+from humanoid_walk.errors import UserError
+from humanoid_walk.files import check_keys, read_toml
+from humanoid_walk.footsteps import Footstep, FootstepPlan, check_plan, plan_from_dict, replace_steps_after, steps_from_toml
+from humanoid_walk.paths import models_dir
+from humanoid_walk.robots import robot_names
 
 _SCENARIO_KEYS = ("name", "description", "replan", "push", "robot")
 _PUSH_DIRECTIONS = ("forward", "backward", "left", "right")

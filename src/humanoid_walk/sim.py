@@ -21,12 +21,12 @@ from dataclasses import dataclass, field
 import mujoco
 import numpy as np
 
-from . import mjmodel, placo_model
-from .config import RunConfig
-from .errors import RunFailed, UserError
-from .mjmodel import MjOptions, MjRobotModel
-from .qmap import QMap
-from .robots import RobotDescription, load_robot
+from humanoid_walk import mjmodel, placo_model
+from humanoid_walk.config import RunConfig
+from humanoid_walk.errors import RunFailed, UserError
+from humanoid_walk.mjmodel import MjOptions, MjRobotModel
+from humanoid_walk.qmap import QMap
+from humanoid_walk.robots import RobotDescription, load_robot
 
 LEFT, RIGHT = 0, 1
 _BAD_TEXT = {

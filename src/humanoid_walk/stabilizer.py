@@ -19,7 +19,7 @@ import math
 
 import numpy as np
 
-from .config import StabilizerConfig
+from humanoid_walk.config import StabilizerConfig
 
 
 class Stabilizer:

@@ -6,12 +6,12 @@ import math
 import time
 import numpy as np
 
-from . import __version__
-from .config import RunConfig
-from .errors import RunFailed
-from .measure import measure_zmp
-from .sim import Robot
-from .ticks import RunResult, TickLog
+from humanoid_walk import __version__
+from humanoid_walk.config import RunConfig
+from humanoid_walk.errors import RunFailed
+from humanoid_walk.measure import measure_zmp
+from humanoid_walk.sim import Robot
+from humanoid_walk.ticks import RunResult, TickLog
 
 DEFAULT_STAND_DURATION_S = 10.0
 SETTLE_S = 1.0
@@ -54,7 +54,7 @@ def run_stand(robot: Robot, cfg: RunConfig, progress=None) -> RunResult:
     wall = time.perf_counter() - t0
     cols = log.columns()
     metrics = _stand_metrics(robot, cfg, cols, sim, wall, failure)
-    from .record import RunLog
+    from humanoid_walk.record import RunLog
 
     events = [(sim.fall_time_s, "fall", sim.fall_reason)] if sim.fall_time_s is not None else []
     run_log = RunLog(t_s=cols["t"], qpos=log.qpos(), series=cols, support_polygons=polygons, events=events,

@@ -11,7 +11,7 @@ import os
 from collections.abc import Iterable
 from concurrent.futures import ProcessPoolExecutor
 
-from .config import RunConfig
+from humanoid_walk.config import RunConfig
 
 _ROBOTS: dict = {}
 
@@ -19,10 +19,10 @@ _ROBOTS: dict = {}
 def run_one(spec: dict) -> dict:
     """Run one configuration: spec has robot, scenario, method, stabilizer (bool) and optional
     `overrides` {section: {key: value}}. Returns the metrics without the parameter block."""
-    from .errors import RunFailed, UserError
-    from .scenarios import load_scenario
-    from .sim import build_robot
-    from .walk import run_walk
+    from humanoid_walk.errors import RunFailed, UserError
+    from humanoid_walk.scenarios import load_scenario
+    from humanoid_walk.sim import build_robot
+    from humanoid_walk.walk import run_walk
 
     cfg = RunConfig(robot=spec["robot"], scenario=spec["scenario"])
     cfg.pattern.method = spec.get("method", "pzcsa")

@@ -20,8 +20,8 @@ from typing import NamedTuple
 
 import numpy as np
 
-from .errors import UserError
-from .footsteps import Pose2D, PlanTimeline
+from humanoid_walk.errors import UserError
+from humanoid_walk.footsteps import Pose2D, PlanTimeline
 
 
 class FootPose(NamedTuple):

@@ -10,8 +10,8 @@ import math
 
 import numpy as np
 
-from .footsteps import PlanTimeline, plan_to_zmp
-from .swing import swing_for_step
+from humanoid_walk.footsteps import PlanTimeline, plan_to_zmp
+from humanoid_walk.swing import swing_for_step
 
 COM_FADE_S = 0.5
 """The CoM target blends from the robot's standing CoM into the pattern over this time (s)."""

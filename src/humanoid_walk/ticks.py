@@ -10,8 +10,8 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from .measure import ZmpMeasurement
-from .sim import SimState
+from humanoid_walk.measure import ZmpMeasurement
+from humanoid_walk.sim import SimState
 
 _FLOAT_COLUMNS = (
     "t", "base_x", "base_y", "base_z", "base_qw", "base_qx", "base_qy", "base_qz",

@@ -20,8 +20,8 @@ from pathlib import Path  # noqa: E402
 import mujoco  # noqa: E402
 import numpy as np  # noqa: E402
 
-from .errors import UserError  # noqa: E402
-from .record import root_body_id, visual_geom_ids  # noqa: E402
+from humanoid_walk.errors import UserError
+from humanoid_walk.record import root_body_id, visual_geom_ids
 
 
 @dataclass

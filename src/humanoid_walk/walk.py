@@ -23,20 +23,20 @@ from collections.abc import Callable
 
 import numpy as np
 
-from . import __version__
-from .config import RunConfig
-from .errors import RunFailed
-from .dynamics_filter import DynamicsFilter
-from .footsteps import SINGLE, replace_steps_after
-from .kinematics import BodyTargets, WholeBodyIK, pose_matrix
-from .lipm import LipmParams
-from .measure import measure_zmp_series, zmp_from_wrenches
-from .pattern import make_streaming
-from .scenarios import Scenario
-from .sim import Robot, Trace
-from .stabilizer import FootAnchor, Stabilizer
-from .targets import COM_FADE_S, PlanState, com_target, feet_targets, mean_angle
-from .ticks import RunResult
+from humanoid_walk import __version__
+from humanoid_walk.config import RunConfig
+from humanoid_walk.errors import RunFailed
+from humanoid_walk.dynamics_filter import DynamicsFilter
+from humanoid_walk.footsteps import SINGLE, replace_steps_after
+from humanoid_walk.kinematics import BodyTargets, WholeBodyIK, pose_matrix
+from humanoid_walk.lipm import LipmParams
+from humanoid_walk.measure import measure_zmp_series, zmp_from_wrenches
+from humanoid_walk.pattern import make_streaming
+from humanoid_walk.scenarios import Scenario
+from humanoid_walk.sim import Robot, Trace
+from humanoid_walk.stabilizer import FootAnchor, Stabilizer
+from humanoid_walk.targets import COM_FADE_S, PlanState, com_target, feet_targets, mean_angle
+from humanoid_walk.ticks import RunResult
 
 PUSH_DIRECTIONS = {"forward": (1.0, 0.0), "backward": (-1.0, 0.0), "left": (0.0, 1.0), "right": (0.0, -1.0)}
 IK_WARM_TICKS = 20
@@ -68,7 +68,7 @@ def run_walk(cfg: RunConfig, scenario: Scenario, robot: Robot,
     ticks (n = 1: one solve per tick). The measurement is computed after the loop from the raw
     per-tick trace, except the latest ZMP, which the stabilizer reads at each solve (`zmp_from_wrenches`).
     """
-    from .record import FootstepMark, RunLog
+    from humanoid_walk.record import FootstepMark, RunLog
 
     cfg.validate()
     wall0 = time.perf_counter()  # the run's cost: set-up, pre-pass and the loop
@@ -92,7 +92,7 @@ def run_walk(cfg: RunConfig, scenario: Scenario, robot: Robot,
                               preview_qe=cfg.pattern.preview_qe, preview_r=cfg.pattern.preview_r)
 
     if cfg.pattern.method == "placo":
-        from .placo_wpg import PlacoPattern
+        from humanoid_walk.placo_wpg import PlacoPattern
 
         pattern = PlacoPattern(robot, cur.plan, cur.timeline, z_c, dt)
     else:

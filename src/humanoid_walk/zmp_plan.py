@@ -11,7 +11,7 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from .errors import UserError
+from humanoid_walk.errors import UserError
 
 
 @dataclass(frozen=True)

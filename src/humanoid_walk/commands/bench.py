@@ -11,7 +11,7 @@ import argparse
 import sys
 from pathlib import Path
 
-from ..errors import UserError
+from humanoid_walk.errors import UserError
 
 
 def add_arguments(parser: argparse.ArgumentParser) -> None:
@@ -25,8 +25,8 @@ def add_arguments(parser: argparse.ArgumentParser) -> None:
 
 
 def main(args: argparse.Namespace) -> int:
-    from ..bench import run_bench
-    from ..robots import robot_names
+    from humanoid_walk.bench import run_bench
+    from humanoid_walk.robots import robot_names
 
     known = robot_names()
     names = sorted(known, key=lambda n: (n != "talos", n)) if args.robot == "all" else [args.robot]

@@ -12,7 +12,7 @@ def add_arguments(parser: argparse.ArgumentParser) -> None:
 
 
 def main(args: argparse.Namespace) -> int:
-    from .. import paper
+    from humanoid_walk import paper
 
     rep = paper.reproduce(args.out)
     out = Path(args.out)

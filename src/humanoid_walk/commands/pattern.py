@@ -13,10 +13,10 @@ from pathlib import Path
 
 import numpy as np
 
-from ..errors import UserError
-from ..files import atomic_dir, write_json
-from ..lipm import LipmParams
-from ..pattern import METHODS, PatternResult, check_poles, design, run_offline
+from humanoid_walk.errors import UserError
+from humanoid_walk.files import atomic_dir, write_json
+from humanoid_walk.lipm import LipmParams
+from humanoid_walk.pattern import METHODS, PatternResult, check_poles, design, run_offline
 
 COLUMNS = ("t", "zmp_desired_x", "zmp_desired_y", "zmp_x", "zmp_y", "com_x", "com_y",
            "com_vx", "com_vy", "com_ax", "com_ay")
@@ -154,7 +154,7 @@ def write_pattern_csv(path: Path, t: np.ndarray, r: PatternResult) -> None:
 
 
 def main(args: argparse.Namespace) -> int:
-    from .. import paper
+    from humanoid_walk import paper
 
     if args.method not in METHODS:
         raise UserError(f"unknown method {args.method!r} (choose from {', '.join(METHODS)})")

@@ -5,8 +5,8 @@ from __future__ import annotations
 import argparse
 import xml.etree.ElementTree as ET
 
-from ..errors import UserError
-from ..robots import load_robot, robot_names
+from humanoid_walk.errors import UserError
+from humanoid_walk.robots import load_robot, robot_names
 
 _MOVING = ("revolute", "continuous", "prismatic")
 

@@ -15,10 +15,10 @@ import sys
 import time
 from pathlib import Path
 
-from ..config import METHODS, RunConfig
-from ..errors import UserError
-from ..files import atomic_dir, write_json, write_parquet
-from ..robots import load_robot
+from humanoid_walk.config import METHODS, RunConfig
+from humanoid_walk.errors import UserError
+from humanoid_walk.files import atomic_dir, write_json, write_parquet
+from humanoid_walk.robots import load_robot
 
 
 def add_arguments(parser: argparse.ArgumentParser) -> None:
@@ -83,13 +83,13 @@ def effective_config(args: argparse.Namespace) -> RunConfig:
 
 
 def _run_stand(robot, cfg: RunConfig, scenario=None, progress=None):
-    from ..standing import run_stand
+    from humanoid_walk.standing import run_stand
 
     return run_stand(robot, cfg, progress=progress)
 
 
 def _run_walk(robot, cfg: RunConfig, scenario, progress=None):
-    from ..walk import run_walk
+    from humanoid_walk.walk import run_walk
 
     return run_walk(cfg, scenario, robot, progress=progress)
 
@@ -133,8 +133,8 @@ class _Progress:
 def execute(cfg: RunConfig, out: Path, *, spawn: bool = False, connect: str | None = None,
             quiet: bool = True) -> dict:
     """Run `cfg` and write its folder at `out`; returns the metrics (a fall is not an exception)."""
-    from ..scenarios import load_scenario
-    from ..sim import build_robot
+    from humanoid_walk.scenarios import load_scenario
+    from humanoid_walk.sim import build_robot
 
     t_start = time.perf_counter()
     desc = load_robot(cfg.robot)
@@ -143,7 +143,7 @@ def execute(cfg: RunConfig, out: Path, *, spawn: bool = False, connect: str | No
         raise UserError(f"output {str(out)!r} exists and is not a folder")
     recorder = None
     if cfg.output.rrd:
-        from ..record import RecordingProcess
+        from humanoid_walk.record import RecordingProcess
 
         recorder = RecordingProcess()  # imports rerun in a child while we simulate
     try:
@@ -152,12 +152,12 @@ def execute(cfg: RunConfig, out: Path, *, spawn: bool = False, connect: str | No
             if recorder is not None:  # the child logs the robot's meshes while we simulate
                 recorder.start(tmp / "recording.rrd", robot.mj.model, spawn=spawn, connect=connect)
             if scenario.name in SCENARIOS and not scenario.plan.steps:
-                from ..standing import stand_duration
+                from humanoid_walk.standing import stand_duration
 
                 progress = _Progress(stand_duration(cfg), f"{desc.name} {scenario.name}", quiet)
                 result = SCENARIOS[scenario.name](robot, cfg, scenario, progress)
             else:
-                from ..walk import planned_duration
+                from humanoid_walk.walk import planned_duration
 
                 progress = _Progress(planned_duration(cfg, scenario), f"{desc.name} {scenario.name}", quiet)
                 result = _run_walk(robot, cfg, scenario, progress)
@@ -174,11 +174,11 @@ def execute(cfg: RunConfig, out: Path, *, spawn: bool = False, connect: str | No
                 metrics["record_wall_time_s"] = time.perf_counter() - t0
                 metrics["record_overhead_fraction"] = metrics["record_wall_time_s"] / metrics["wall_time_s"]
             elif spawn or connect is not None:
-                from ..record import write_recording
+                from humanoid_walk.record import write_recording
 
                 write_recording(None, model, result.log, spawn=spawn, connect=connect)
             if cfg.output.video:
-                from ..video import render_video
+                from humanoid_walk.video import render_video
 
                 t0 = time.perf_counter()
                 render_video(tmp / "video.mp4", model, result.log.t_s, result.log.qpos)
@@ -223,7 +223,7 @@ def main(args: argparse.Namespace) -> int:
     out = Path(args.out) if args.out else default_out_dir(cfg)
     metrics = execute(cfg, out, spawn=args.spawn, connect=args.connect, quiet=quiet)
     if args.json:
-        from ..files import _jsonable
+        from humanoid_walk.files import _jsonable
 
         print(json.dumps(_jsonable(metrics), indent=2))
     elif not args.quiet:

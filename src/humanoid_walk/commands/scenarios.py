@@ -11,8 +11,8 @@ def add_arguments(parser: argparse.ArgumentParser) -> None:
 
 
 def main(args: argparse.Namespace) -> int:
-    from ..robots import load_robot
-    from ..scenarios import list_scenarios, load_scenario
+    from humanoid_walk.robots import load_robot
+    from humanoid_walk.scenarios import list_scenarios, load_scenario
 
     robot = load_robot(args.robot)
     rows = []

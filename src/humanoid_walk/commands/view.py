@@ -11,7 +11,7 @@ import subprocess
 import sys
 from pathlib import Path
 
-from ..errors import UserError
+from humanoid_walk.errors import UserError
 
 
 def add_arguments(parser: argparse.ArgumentParser) -> None:
@@ -28,7 +28,7 @@ def recording_path(target: str) -> Path:
 
 
 def main(args: argparse.Namespace) -> int:
-    from ..record import has_display
+    from humanoid_walk.record import has_display
 
     path = recording_path(args.target)
     viewer = shutil.which("rerun")
