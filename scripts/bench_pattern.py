@@ -20,9 +20,11 @@ from pathlib import Path  # noqa: E402
 import numpy as np  # noqa: E402
 import scipy  # noqa: E402
 
-from humanoid_walk.files import atomic_write_bytes
-from humanoid_walk import paper  # noqa: E402
-from humanoid_walk.pattern import METHODS, design, make_streaming, run_offline  # noqa: E402
+from humanoid_walk.experiments import paper
+from humanoid_walk.output.files import atomic_write_bytes
+from humanoid_walk.pattern.design import METHODS, design
+from humanoid_walk.pattern.offline import run_offline
+from humanoid_walk.pattern.streaming import make_streaming
 
 TARGET_US = 10.0
 TARGET_SPS = 1e6

@@ -22,11 +22,12 @@ from pathlib import Path
 import mujoco
 import numpy as np
 
-from humanoid_walk.files import atomic_write_bytes
 from humanoid_walk.config import RunConfig
-from humanoid_walk.measure import foot_wrenches_from_contacts, measure_zmp
-from humanoid_walk.sim import build_robot
-from humanoid_walk.standing import run_stand
+from humanoid_walk.measure.cross_checks import foot_wrenches_from_contacts
+from humanoid_walk.measure.zmp import measure_zmp
+from humanoid_walk.output.files import atomic_write_bytes
+from humanoid_walk.robot.robot import build_robot
+from humanoid_walk.run.standing import run_stand
 
 
 def best_us(fn, number: int = 2000, repeat: int = 5) -> float:

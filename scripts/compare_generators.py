@@ -31,9 +31,9 @@ import numpy as np  # noqa: E402
 from matplotlib.patches import Patch  # noqa: E402
 
 from humanoid_walk.config import METHODS, RunConfig  # noqa: E402
-from humanoid_walk.files import atomic_write_bytes  # noqa: E402
-from humanoid_walk.scenarios import scenario_names  # noqa: E402
-from humanoid_walk.sweep import fmt_mm, markdown_table, run_grid, stopped  # noqa: E402
+from humanoid_walk.experiments.grid import fmt_mm, markdown_table, run_grid, stopped
+from humanoid_walk.output.files import atomic_write_bytes
+from humanoid_walk.plan.scenarios import scenario_names
 
 LABELS = {"pzcsa": "advanced PZCSA", "pzcsa-basic": "PZCSA", "preview": "preview control",
           "zpetc": "ZPETC", "placo": "PlaCo WPG"}
@@ -44,9 +44,9 @@ SERIES = ("t", "zmp_desired_x", "zmp_desired_y", "zmp_ref_x", "zmp_ref_y", "zmp_
 
 def series_run(spec: dict) -> dict:
     """One run's ZMP time series (for the time-series plot), in a worker process."""
-    from humanoid_walk.scenarios import load_scenario
-    from humanoid_walk.sim import build_robot
-    from humanoid_walk.walk import run_walk
+    from humanoid_walk.plan.scenarios import load_scenario
+    from humanoid_walk.robot.robot import build_robot
+    from humanoid_walk.run.walk import run_walk
 
     cfg = RunConfig(robot=spec["robot"], scenario=spec["scenario"])
     cfg.pattern.method = spec["method"]
@@ -60,12 +60,13 @@ def series_run(spec: dict) -> dict:
 
 def generator_alone(robot_name: str, scenario: str, methods: list[str]) -> list[dict]:
     """Each generator without the robot: its reference ZMP against the desired ZMP over the plan."""
-    from humanoid_walk.footsteps import PlanTimeline, plan_to_zmp
-    from humanoid_walk.lipm import LipmParams
-    from humanoid_walk.pattern import make_streaming, run_streaming
-    from humanoid_walk.placo_wpg import PlacoPattern
-    from humanoid_walk.scenarios import load_scenario
-    from humanoid_walk.sim import build_robot
+    from humanoid_walk.pattern.lipm import LipmParams
+    from humanoid_walk.pattern.placo_adapter import PlacoPattern
+    from humanoid_walk.pattern.streaming import make_streaming, run_streaming
+    from humanoid_walk.plan.desired_zmp import plan_to_zmp
+    from humanoid_walk.plan.scenarios import load_scenario
+    from humanoid_walk.plan.timeline import PlanTimeline
+    from humanoid_walk.robot.robot import build_robot
 
     cfg = RunConfig(robot=robot_name, scenario=scenario)
     robot = build_robot(robot_name, cfg)

@@ -16,10 +16,10 @@ import matplotlib.pyplot as plt  # noqa: E402
 import numpy as np  # noqa: E402
 
 from humanoid_walk.config import RunConfig  # noqa: E402
-from humanoid_walk.scenarios import load_scenario  # noqa: E402
-from humanoid_walk.sim import build_robot  # noqa: E402
-from humanoid_walk.video import CameraSpec, render_frame  # noqa: E402
-from humanoid_walk.walk import run_walk  # noqa: E402
+from humanoid_walk.output.video import CameraSpec, render_frame
+from humanoid_walk.plan.scenarios import load_scenario
+from humanoid_walk.robot.robot import build_robot
+from humanoid_walk.run.walk import run_walk
 
 OUT = Path("results/readme")
 

@@ -10,7 +10,7 @@ import argparse
 import sys
 from pathlib import Path
 
-from humanoid_walk.cli import main
+from humanoid_walk.cli.main import main
 
 if __name__ == "__main__":
     root = Path(__file__).resolve().parents[1]

@@ -30,11 +30,11 @@ from dataclasses import dataclass, field
 from pathlib import Path
 
 from humanoid_walk.config import METHODS, PushConfig, RunConfig
-from humanoid_walk.files import atomic_write_bytes
-from humanoid_walk.robots import load_robot
-from humanoid_walk.scenarios import load_scenario
-from humanoid_walk.sim import build_robot
-from humanoid_walk.sweep import fmt_mm, markdown_table, run_grid, stopped
+from humanoid_walk.experiments.grid import fmt_mm, markdown_table, run_grid, stopped
+from humanoid_walk.output.files import atomic_write_bytes
+from humanoid_walk.plan.scenarios import load_scenario
+from humanoid_walk.robot.description import load_robot
+from humanoid_walk.robot.robot import build_robot
 
 LABELS = {"pzcsa": "advanced PZCSA", "pzcsa-basic": "PZCSA", "preview": "preview control",
           "zpetc": "ZPETC", "placo": "PlaCo WPG"}

@@ -12,9 +12,9 @@ import time
 from pathlib import Path
 
 from humanoid_walk.config import METHODS
-from humanoid_walk.files import atomic_write_bytes
-from humanoid_walk.scenarios import scenario_names
-from humanoid_walk.sweep import fmt_mm, markdown_table, outcome, run_grid
+from humanoid_walk.experiments.grid import fmt_mm, markdown_table, outcome, run_grid
+from humanoid_walk.output.files import atomic_write_bytes
+from humanoid_walk.plan.scenarios import scenario_names
 
 
 def main() -> int:

@@ -40,7 +40,7 @@ def sent_ctrl(monkeypatch):
     """The servo targets (MuJoCo ctrl) of every control tick the test's runs send, in order."""
     import numpy as np
 
-    from humanoid_walk import sim as sim_module
+    from humanoid_walk.sim import simulation as sim_module
 
     sent = []
     real = sim_module.Simulation.advance

@@ -8,11 +8,12 @@ import math
 import numpy as np
 import pytest
 
-from humanoid_walk import bench
 from humanoid_walk.config import RunConfig
-from humanoid_walk.scenarios import load_scenario
-from humanoid_walk.sim import Simulation, build_robot
-from humanoid_walk.walk import run_walk
+from humanoid_walk.experiments import bench
+from humanoid_walk.plan.scenarios import load_scenario
+from humanoid_walk.robot.robot import build_robot
+from humanoid_walk.run.walk import run_walk
+from humanoid_walk.sim.simulation import Simulation
 
 DURATION_S = 1.5  # Talos forward: the first lift-off is inside this
 
@@ -53,8 +54,9 @@ def test_instrumentation_changes_nothing_and_is_removed(setup):
         assert Simulation.__dict__["advance"] is not step_before
         timed = run_walk(cfg, sc, robot)
     assert Simulation.__dict__["advance"] is step_before
-    from humanoid_walk import sim as sim_module
     import mujoco
+
+    from humanoid_walk.sim import simulation as sim_module
 
     assert sim_module.mujoco is mujoco
     plain = run_walk(cfg, sc, robot)

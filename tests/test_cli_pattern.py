@@ -5,9 +5,9 @@ import math
 import numpy as np
 import pytest
 
-from humanoid_walk.cli import main
-from humanoid_walk.commands.pattern import COLUMNS
-from humanoid_walk.lipm import LipmParams
+from humanoid_walk.cli.main import main
+from humanoid_walk.cli.pattern import COLUMNS
+from humanoid_walk.pattern.lipm import LipmParams
 
 P = LipmParams(0.814, 0.005)
 

@@ -9,9 +9,9 @@ from pathlib import Path
 import numpy as np
 import pytest
 
-from humanoid_walk.cli import main
+from humanoid_walk.cli.main import main
 from humanoid_walk.config import RunConfig
-from humanoid_walk.files import read_parquet
+from humanoid_walk.output.files import read_parquet
 from humanoid_walk.paths import models_dir
 
 COLUMNS = {"t", "base_x", "base_y", "base_z", "com_x", "com_y", "com_z", "zmp_measured_x", "zmp_measured_y",
@@ -135,11 +135,11 @@ def test_a_numerical_failure_exits_3_with_the_reason_written(tmp_path, capsys, m
     it flails until MuJoCo reports NaN): metrics.json holds the reason, one line, exit 3."""
     import dataclasses
 
-    from humanoid_walk.commands import run as run_command
-    from humanoid_walk.mjmodel import MjOptions
-    from humanoid_walk.robots import FallBounds
-    from humanoid_walk.sim import build_robot
-    from humanoid_walk.standing import run_stand
+    from humanoid_walk.run import run_folder as run_command
+    from humanoid_walk.robot.description import FallBounds
+    from humanoid_walk.robot.mujoco_model import MjOptions
+    from humanoid_walk.robot.robot import build_robot
+    from humanoid_walk.run.standing import run_stand
 
     def diverging(robot, cfg, scenario=None, progress=None):
         desc = robot.desc

@@ -8,8 +8,8 @@ from pathlib import Path
 import numpy as np
 import pytest
 
-from humanoid_walk.cli import main
-from humanoid_walk.files import read_parquet
+from humanoid_walk.cli.main import main
+from humanoid_walk.output.files import read_parquet
 
 SHORT_PLAN = """
 description = "two steps forward"
@@ -64,8 +64,8 @@ def test_a_plan_file_walks_and_writes_the_folder(first_run, plan_file):
     assert ts["left_sole_x"][-1] == pytest.approx(0.15, abs=0.02)
     assert ts["right_sole_x"][-1] == pytest.approx(0.15, abs=0.02)
     # the recording holds the measured ZMP of timeseries.parquet, the blueprint and the meshes
-    from test_record import read_entities
     from rerun.chunk import RrdReader
+    from test_record import read_entities
 
     assert RrdReader(str(out / "recording.rrd")).blueprints()
     ents = read_entities(out / "recording.rrd")
@@ -135,7 +135,7 @@ def test_bad_flags_are_one_line_exit_2(tmp_path, capsys, argv, word):
 
 def test_an_ik_failure_ends_the_run_with_exit_3_and_the_reason(plan_file, tmp_path, capsys, monkeypatch):
     """An infeasible whole-body IK (placo raises) ends the run: the reason in metrics.json, exit 3."""
-    from humanoid_walk import kinematics
+    from humanoid_walk.control import whole_body_ik as kinematics
 
     calls = {"n": 0}
     real = kinematics.WholeBodyIK.solve

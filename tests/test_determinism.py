@@ -9,7 +9,7 @@ import sys
 import numpy as np
 import pytest
 
-from humanoid_walk.files import read_parquet
+from humanoid_walk.output.files import read_parquet
 
 WALL_KEYS = {"wall_time_s", "loop_wall_time_s", "execute_wall_time_s", "real_time_factor", "wall_per_tick_us", "record_wall_time_s", "video_wall_time_s"}
 

@@ -9,11 +9,20 @@ import numpy as np
 import pytest
 
 from humanoid_walk.errors import UserError
-from humanoid_walk.footsteps import (Footstep, FootstepPlan, PlanTimeline, Pose2D, SINGLE,
-                                     check_plan, curve, lateral, load_plan_toml, plan_to_toml,
-                                     plan_to_zmp, replace_steps_after, stand, straight,
-                                     transform_plan, transform_steps, turn)
-from humanoid_walk.robots import FootGeometry, WalkParams
+from humanoid_walk.plan.desired_zmp import plan_to_zmp
+from humanoid_walk.plan.footsteps import (
+    Footstep,
+    FootstepPlan,
+    Pose2D,
+    transform_plan,
+    transform_steps,
+)
+from humanoid_walk.plan.generators import curve, lateral, stand, straight, turn
+from humanoid_walk.plan.limits import check_plan
+from humanoid_walk.plan.plan_file import load_plan_toml, plan_to_toml
+from humanoid_walk.plan.replan import replace_steps_after
+from humanoid_walk.plan.timeline import SINGLE, PlanTimeline
+from humanoid_walk.robot.description import FootGeometry, WalkParams
 
 FOOT = FootGeometry(length_m=0.205, width_m=0.122)
 WALK = WalkParams(com_height_m=0.87, foot_spacing_m=0.17, step_height_m=0.05,

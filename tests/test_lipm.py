@@ -5,8 +5,18 @@ import pytest
 import scipy.signal
 
 from humanoid_walk.errors import UserError
-from humanoid_walk.lipm import (LipmParams, continuous_matrices, matrices, numerator_gain, poles,
-                                stable_zero, transfer_function, unstable_zero, zeros, zmp_of_state)
+from humanoid_walk.pattern.lipm import (
+    LipmParams,
+    continuous_matrices,
+    matrices,
+    numerator_gain,
+    poles,
+    stable_zero,
+    transfer_function,
+    unstable_zero,
+    zeros,
+    zmp_of_state,
+)
 
 PAPER = LipmParams(com_height_m=0.814, dt_s=0.005)
 

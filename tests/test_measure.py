@@ -7,15 +7,23 @@ import dataclasses
 import mujoco
 import numpy as np
 import pytest
-
-from humanoid_walk import robots
-from humanoid_walk.measure import (convex_hull, cop_from_wrench, foot_wrenches_from_contacts, measure_zmp,
-                                   momentum, signed_margin, support_polygon, zmp_from_momentum)
-from humanoid_walk.mjmodel import build_mj_model
-from humanoid_walk.robots import FootGeometry
-from humanoid_walk.sim import Simulation, SimState
 from conftest import ROLL, sway_targets
 
+from humanoid_walk.measure.cross_checks import (
+    foot_wrenches_from_contacts,
+    momentum,
+    zmp_from_momentum,
+)
+from humanoid_walk.measure.support_polygon import (
+    convex_hull,
+    signed_margin,
+    support_polygon,
+)
+from humanoid_walk.measure.zmp import cop_from_wrench, measure_zmp
+from humanoid_walk.robot import description as robots
+from humanoid_walk.robot.description import FootGeometry
+from humanoid_walk.robot.mujoco_model import build_mj_model
+from humanoid_walk.sim.simulation import SimState, Simulation
 
 
 @pytest.fixture(scope="module", params=["talos", "g1"])

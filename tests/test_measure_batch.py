@@ -6,16 +6,16 @@ import numpy as np
 import pytest
 
 from humanoid_walk.errors import UserError
-from humanoid_walk.measure import (
+from humanoid_walk.measure.support_polygon import signed_margin, support_polygon
+from humanoid_walk.measure.zmp import (
     ZmpSeries,
     measure_zmp,
     measure_zmp_series,
-    signed_margin,
-    support_polygon,
     zmp_from_wrenches,
 )
-from humanoid_walk.robots import FootGeometry
-from humanoid_walk.sim import SimState, build_robot
+from humanoid_walk.robot.description import FootGeometry
+from humanoid_walk.robot.robot import build_robot
+from humanoid_walk.sim.simulation import SimState
 
 FOOT = FootGeometry(length_m=0.2, width_m=0.1, offset_x_m=0.02)
 

@@ -7,13 +7,14 @@ import re
 import mujoco
 import numpy as np
 import pytest
-
-from humanoid_walk import mjmodel, robots
-from humanoid_walk.errors import UserError
-from humanoid_walk.measure import measure_zmp
-from humanoid_walk.mjmodel import MjOptions, build_mj_model
-from humanoid_walk.sim import Simulation
 from conftest import ROLL, sway_targets
+
+from humanoid_walk.errors import UserError
+from humanoid_walk.measure.zmp import measure_zmp
+from humanoid_walk.robot import description as robots
+from humanoid_walk.robot import mujoco_model as mjmodel
+from humanoid_walk.robot.mujoco_model import MjOptions, build_mj_model
+from humanoid_walk.sim.simulation import Simulation
 
 URDF_MASS = {"talos": 90.272192, "g1": 33.34114202}
 

@@ -14,9 +14,11 @@ import mujoco
 import numpy as np
 import pytest
 
-from humanoid_walk import mjmodel, model_cache, placo_model, robots
-from humanoid_walk.mjmodel import MjOptions, build_mj_model
-from humanoid_walk.sim import Simulation
+from humanoid_walk.robot import description as robots
+from humanoid_walk.robot import model_cache, placo_model
+from humanoid_walk.robot import mujoco_model as mjmodel
+from humanoid_walk.robot.mujoco_model import MjOptions, build_mj_model
+from humanoid_walk.sim.simulation import Simulation
 
 ARRAYS = ("body_mass", "body_inertia", "body_subtreemass", "actuator_gainprm", "actuator_biasprm",
           "actuator_forcerange", "dof_armature", "dof_invweight0", "qpos0", "key_qpos", "key_ctrl",
@@ -233,7 +235,7 @@ def test_concurrent_writers_leave_one_whole_file(tmp_path):
 
 
 def test_two_processes_building_at_once(cache, talos):
-    code = ("from humanoid_walk import robots; from humanoid_walk.mjmodel import build_mj_model; "
+    code = ("from humanoid_walk.robot import description as robots; from humanoid_walk.robot.mujoco_model import build_mj_model; "
             "print(build_mj_model(robots.load_robot('talos')).mass_kg)")
     procs = [subprocess.Popen([sys.executable, "-c", code], stdout=subprocess.PIPE, text=True) for _ in range(2)]
     outs = [p.communicate(timeout=120)[0] for p in procs]

@@ -1,9 +1,9 @@
 import numpy as np
 import pytest
 
-from humanoid_walk import paper
-from humanoid_walk.pattern import generate
 from humanoid_walk.errors import UserError
+from humanoid_walk.experiments import paper
+from humanoid_walk.pattern.offline import generate
 
 P = paper.paper_params()
 

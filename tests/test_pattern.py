@@ -3,9 +3,17 @@ import pytest
 import scipy.signal
 
 from humanoid_walk.errors import UserError
-from humanoid_walk.lipm import LipmParams, matrices, numerator_gain
-from humanoid_walk.pattern import (METHODS, ackermann, design, feedback_gain, generate, make_streaming,
-                                   preview_gains, run_offline, run_streaming, series_response)
+from humanoid_walk.pattern.design import (
+    METHODS,
+    ackermann,
+    design,
+    feedback_gain,
+    preview_gains,
+    series_response,
+)
+from humanoid_walk.pattern.lipm import LipmParams, matrices, numerator_gain
+from humanoid_walk.pattern.offline import generate, run_offline
+from humanoid_walk.pattern.streaming import make_streaming, run_streaming
 
 P = LipmParams(com_height_m=0.814, dt_s=0.005)
 N = 320

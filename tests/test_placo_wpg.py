@@ -6,11 +6,18 @@ import numpy as np
 import pytest
 
 from humanoid_walk.errors import UserError
-from humanoid_walk.footsteps import (Footstep, FootstepPlan, PlanTimeline, Pose2D, plan_to_zmp,
-                                     replace_steps_after)
-from humanoid_walk.placo_wpg import (G_MPS2, G_PLACO_MPS2, PlacoPattern, placo_support_durations_s)
-from humanoid_walk.scenarios import load_scenario
-from humanoid_walk.sim import build_robot
+from humanoid_walk.pattern.placo_adapter import (
+    G_MPS2,
+    G_PLACO_MPS2,
+    PlacoPattern,
+    placo_support_durations_s,
+)
+from humanoid_walk.plan.desired_zmp import plan_to_zmp
+from humanoid_walk.plan.footsteps import Footstep, FootstepPlan, Pose2D
+from humanoid_walk.plan.replan import replace_steps_after
+from humanoid_walk.plan.scenarios import load_scenario
+from humanoid_walk.plan.timeline import PlanTimeline
+from humanoid_walk.robot.robot import build_robot
 
 DT = 0.005
 

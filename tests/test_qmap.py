@@ -6,10 +6,10 @@ import mujoco
 import numpy as np
 import pytest
 
-from humanoid_walk import placo_model
 from humanoid_walk.errors import UserError
-from humanoid_walk.qmap import QMap
-from humanoid_walk.sim import build_robot
+from humanoid_walk.robot import placo_model
+from humanoid_walk.robot.joint_map import QMap
+from humanoid_walk.robot.robot import build_robot
 
 
 @pytest.fixture(scope="module", params=["talos", "g1"])

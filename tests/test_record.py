@@ -13,8 +13,14 @@ import pytest
 import rerun as rr
 from rerun.chunk import RrdReader
 
-from humanoid_walk.record import (FootstepMark, RecordingProcess, RunLog, body_poses, mesh_in_body_frame,
-                                  viewer_url, visual_geom_ids, write_recording)
+from humanoid_walk.output.recording import viewer_url, write_recording
+from humanoid_walk.output.recording_process import RecordingProcess
+from humanoid_walk.output.robot_scene import (
+    body_poses,
+    mesh_in_body_frame,
+    visual_geom_ids,
+)
+from humanoid_walk.output.run_log import FootstepMark, RunLog
 
 TORSO_VERTS = np.array([[0.1, 0.08, -0.05], [-0.1, 0.08, -0.05], [-0.1, -0.08, -0.05], [0.1, -0.08, -0.05],
                         [0.07, 0.05, 0.12], [-0.07, 0.05, 0.12], [-0.07, -0.05, 0.12], [0.07, -0.05, 0.12]])

@@ -7,11 +7,11 @@ from pathlib import Path
 
 import pytest
 
-from humanoid_walk import erd
-from humanoid_walk.commands.robots import urdf_summary
+from humanoid_walk.cli.robots import urdf_summary
 from humanoid_walk.errors import UserError
 from humanoid_walk.paths import models_dir
-from humanoid_walk.robots import load_robot, robot_names, urdf_text
+from humanoid_walk.robot import robot_data_files as erd
+from humanoid_walk.robot.description import load_robot, robot_names, urdf_text
 
 
 def test_both_robots_are_described():

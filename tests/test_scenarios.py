@@ -8,11 +8,14 @@ from types import SimpleNamespace
 import numpy as np
 import pytest
 
-from humanoid_walk import cli
+from humanoid_walk.cli import main as cli
 from humanoid_walk.errors import UserError
-from humanoid_walk.footsteps import (PlanTimeline, check_plan, plan_to_zmp, replace_steps_after)
-from humanoid_walk.robots import FootGeometry, WalkParams, robot_names
-from humanoid_walk.scenarios import list_scenarios, load_scenario
+from humanoid_walk.plan.desired_zmp import plan_to_zmp
+from humanoid_walk.plan.limits import check_plan
+from humanoid_walk.plan.replan import replace_steps_after
+from humanoid_walk.plan.scenarios import list_scenarios, load_scenario
+from humanoid_walk.plan.timeline import PlanTimeline
+from humanoid_walk.robot.description import FootGeometry, WalkParams, robot_names
 
 TALOS = SimpleNamespace(
     name="talos", foot=FootGeometry(0.205, 0.122),
@@ -151,7 +154,7 @@ def test_scenarios_command_lists_steps_and_durations(capsys):
 
 @pytest.mark.skipif(not HAVE_ROBOTS, reason="robot descriptions not written yet")
 def test_builtin_scenarios_fit_the_real_robot_descriptions():
-    from humanoid_walk.robots import load_robot
+    from humanoid_walk.robot.description import load_robot
 
     for name in ("talos", "g1"):
         robot = load_robot(name)

@@ -8,10 +8,11 @@ import mujoco
 import numpy as np
 import pytest
 
-from humanoid_walk import robots
 from humanoid_walk.errors import RunFailed, UserError
-from humanoid_walk.mjmodel import MjOptions, build_mj_model
-from humanoid_walk.sim import Simulation, build_robot
+from humanoid_walk.robot import description as robots
+from humanoid_walk.robot.mujoco_model import MjOptions, build_mj_model
+from humanoid_walk.robot.robot import build_robot
+from humanoid_walk.sim.simulation import Simulation
 
 
 @pytest.fixture(scope="module", params=["talos", "g1"])

@@ -8,9 +8,11 @@ import numpy as np
 import pytest
 
 from humanoid_walk.errors import UserError
-from humanoid_walk.footsteps import PlanTimeline, Pose2D, straight, turn
-from humanoid_walk.robots import WalkParams
-from humanoid_walk.swing import FootPose, SwingTrajectory, swing_for_step
+from humanoid_walk.plan.footsteps import Pose2D
+from humanoid_walk.plan.generators import straight, turn
+from humanoid_walk.plan.swing import FootPose, SwingTrajectory, swing_for_step
+from humanoid_walk.plan.timeline import PlanTimeline
+from humanoid_walk.robot.description import WalkParams
 
 WALK = WalkParams(com_height_m=0.87, foot_spacing_m=0.17, step_height_m=0.05,
                   single_support_s=0.7, double_support_s=0.1, step_length_max_m=0.3,

@@ -14,11 +14,11 @@ import numpy as np
 import pytest
 
 from humanoid_walk.config import RunConfig
-from humanoid_walk.footsteps import lateral, straight, turn
-from humanoid_walk.robots import load_robot
-from humanoid_walk.scenarios import Scenario, load_scenario, scenario_names
-from humanoid_walk.sim import build_robot
-from humanoid_walk.walk import run_walk
+from humanoid_walk.plan.generators import lateral, straight, turn
+from humanoid_walk.plan.scenarios import Scenario, load_scenario, scenario_names
+from humanoid_walk.robot.description import load_robot
+from humanoid_walk.robot.robot import build_robot
+from humanoid_walk.run.walk import run_walk
 
 # The contract of issue 4 for short walks.
 INSIDE_MIN = 0.99

@@ -5,20 +5,25 @@ from __future__ import annotations
 
 import numpy as np
 import pytest
+from conftest import ROLL, sway_targets
 
 from humanoid_walk.config import RunConfig
-from humanoid_walk.dynamics_filter import DynamicsFilter, solve_ticks
+from humanoid_walk.control.dynamics_filter import DynamicsFilter, solve_ticks
+from humanoid_walk.control.whole_body_ik import BodyTargets, WholeBodyIK
 from humanoid_walk.errors import UserError
-from humanoid_walk.footsteps import replace_steps_after
-from humanoid_walk.kinematics import BodyTargets, WholeBodyIK
-from humanoid_walk.lipm import LipmParams
-from humanoid_walk.measure import DEFAULT_FZ_MIN_N, measure_zmp, measure_zmp_series, zmp_from_wrenches
-from humanoid_walk.pattern import make_streaming
-from humanoid_walk.scenarios import load_scenario
-from humanoid_walk.sim import Trace, build_robot
-from humanoid_walk.targets import PlanState
-
-from conftest import ROLL, sway_targets
+from humanoid_walk.measure.zmp import (
+    DEFAULT_FZ_MIN_N,
+    measure_zmp,
+    measure_zmp_series,
+    zmp_from_wrenches,
+)
+from humanoid_walk.pattern.lipm import LipmParams
+from humanoid_walk.pattern.streaming import make_streaming
+from humanoid_walk.plan.plan_state import PlanState
+from humanoid_walk.plan.replan import replace_steps_after
+from humanoid_walk.plan.scenarios import load_scenario
+from humanoid_walk.robot.robot import build_robot
+from humanoid_walk.sim.trace import Trace
 
 
 @pytest.fixture(scope="module")
@@ -188,7 +193,7 @@ def test_batched_pattern_equals_streaming(method):
 def test_closed_form_base_wrench_equals_the_linear_solve(talos):
     """The single-support wrench of the torque feedforward without a linear solve: equal to
     numpy's solve of J_base^T w = b for random configurations and base orientations."""
-    from humanoid_walk.kinematics import _solve_base_transpose
+    from humanoid_walk.control.whole_body_ik import _solve_base_transpose
 
     desc = talos.desc
     ik = WholeBodyIK(talos.make_placo(), desc.left_sole, desc.right_sole, desc.trunk_link, desc.posture, 0.02)
@@ -212,7 +217,7 @@ def test_servo_targets_have_no_step_at_the_solves(talos, sent_ctrl):
     """The servo's ctrl (q + kv/kp qd + tau/kp) changes at a whole-body solve by no more than
     inside a period: the velocity feedforward ramps between solves instead of stepping (a step of
     kv dv every 20 ms rippled the measured ZMP)."""
-    from humanoid_walk.walk import run_walk
+    from humanoid_walk.run.walk import run_walk
 
     sent = sent_ctrl
     cfg = RunConfig()
@@ -232,9 +237,9 @@ def test_servo_targets_have_no_step_at_the_solves(talos, sent_ctrl):
 def test_a_stop_inside_a_period_counts_only_the_simulated_ticks(talos, monkeypatch, how):
     """A fall (or a numerical failure) in the middle of a whole-body period: the touch-downs of
     the period's later ticks, never simulated, are not counted as completed steps."""
-    from humanoid_walk import sim as sim_module
     from humanoid_walk.errors import RunFailed
-    from humanoid_walk.walk import run_walk
+    from humanoid_walk.run.walk import run_walk
+    from humanoid_walk.sim import simulation as sim_module
 
     cfg = RunConfig()
     cfg.sim.whole_body_dt_s = 0.015  # 3 ticks: Talos' touch-downs (multiples of 0.1 s) fall inside periods

@@ -2,7 +2,7 @@ import numpy as np
 import pytest
 
 from humanoid_walk.errors import UserError
-from humanoid_walk.zmp_plan import desired_zmp
+from humanoid_walk.plan.desired_zmp import desired_zmp
 
 DT = 0.005
 

@@ -196,7 +196,7 @@ class RunConfig:
 
     @classmethod
     def from_toml(cls, path: Path | str) -> RunConfig:
-        from humanoid_walk.files import read_toml
+        from humanoid_walk.toml_tables import read_toml
 
         return cls.from_dict(read_toml(path, "config file"), where=str(path))
 

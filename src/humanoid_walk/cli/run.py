@@ -1,0 +1,138 @@
+"""`humanoid-walk run`: simulate a scenario and write a run folder.
+
+DIR/timeseries.parquet (one row per control tick), DIR/metrics.json, DIR/config.toml (the
+effective configuration: `--config DIR/config.toml` repeats the run), DIR/recording.rrd (Rerun,
+unless --no-rrd) and DIR/video.mp4 (with --video). The folder appears whole or not at all.
+Exit code 0 on success, 3 when the robot fell or the run failed (files still written), 2 for bad
+input (nothing written).
+"""
+
+from __future__ import annotations
+
+import argparse
+import json
+import sys
+import time
+from pathlib import Path
+
+from humanoid_walk.config import METHODS, RunConfig
+from humanoid_walk.errors import UserError
+from humanoid_walk.run.run_folder import execute
+
+
+def add_arguments(parser: argparse.ArgumentParser) -> None:
+    parser.add_argument("--robot", help="robot name (talos, g1) or description TOML (default: talos)")
+    parser.add_argument("--scenario", metavar="NAME|PATH.toml",
+                        help="built-in scenario (see `humanoid-walk scenarios`) or a plan file (default: forward)")
+    parser.add_argument("--method", help=f"pattern generator: {', '.join(METHODS)} (default: pzcsa)")
+    parser.add_argument("--stabilizer", choices=("on", "off"), help="dynamics-filter feedforward and measured-ZMP feedback; off runs the pattern "
+                        "open loop (default: on)")
+    parser.add_argument("--duration", type=float, metavar="S",
+                        help="simulated seconds (default: the plan's length + 1 s; stand: 10 s)")
+    parser.add_argument("--n-order", type=int, metavar="N", help="forthcoming samples N_order (default: 320)")
+    parser.add_argument("--poles", metavar="P2,P3", help="the two free closed-loop poles (default: 0.9,0.9)")
+    parser.add_argument("--com-height", type=float, metavar="M", help="LIPM CoM height (default: the robot's)")
+    parser.add_argument("--out", metavar="DIR", help="output folder (default: a new folder under runs/)")
+    parser.add_argument("--config", metavar="FILE.toml", help="run configuration; flags override it")
+    parser.add_argument("--no-rrd", action="store_true", help="do not write recording.rrd")
+    parser.add_argument("--video", action="store_true", help="also render DIR/video.mp4 (offscreen, slow)")
+    parser.add_argument("--spawn", action="store_true", help="stream to a new Rerun viewer as well")
+    parser.add_argument("--connect", nargs="?", const="", metavar="ADDR",
+                        help="stream to a running Rerun viewer (default 127.0.0.1:9876) as well")
+    parser.add_argument("--quiet", action="store_true", help="no progress bar and no summary")
+    parser.add_argument("--json", action="store_true", help="print metrics.json on stdout (implies --quiet)")
+
+
+def _poles(text: str) -> tuple[float, float]:
+    try:
+        values = tuple(float(v) for v in text.split(","))
+    except ValueError:
+        raise UserError(f"--poles must be two numbers like 0.9,0.9, got {text!r}") from None
+    if len(values) != 2:
+        raise UserError(f"--poles must be two numbers like 0.9,0.9, got {text!r}")
+    return values  # type: ignore[return-value]
+
+
+def effective_config(args: argparse.Namespace) -> RunConfig:
+    """The configuration file (if any), then the flags on top; validated."""
+    cfg = RunConfig.from_toml(args.config) if getattr(args, "config", None) else RunConfig()
+    a = vars(args)
+    if a.get("robot"):
+        cfg.robot = args.robot
+    if a.get("scenario"):
+        cfg.scenario = args.scenario
+    if a.get("method"):
+        cfg.pattern.method = args.method
+    if a.get("stabilizer"):
+        cfg.stabilizer.enabled = args.stabilizer == "on"
+    if a.get("duration") is not None:
+        cfg.sim.duration_s = args.duration
+    if a.get("n_order") is not None:
+        cfg.pattern.n_order = args.n_order
+    if a.get("poles"):
+        cfg.pattern.poles = _poles(args.poles)
+    if a.get("com_height") is not None:
+        cfg.pattern.com_height_m = args.com_height
+    if a.get("no_rrd"):
+        cfg.output.rrd = False
+    if a.get("video"):
+        cfg.output.video = True
+    cfg.validate()
+    return cfg
+
+
+def default_out_dir(cfg: RunConfig, root: Path = Path("runs")) -> Path:
+    robot = Path(cfg.robot).stem
+    scenario = Path(cfg.scenario).stem
+    base = root / f"{time.strftime('%Y%m%d-%H%M%S')}-{robot}-{scenario}"
+    out, i = base, 2
+    while out.exists():
+        out, i = base.with_name(f"{base.name}-{i}"), i + 1
+    return out
+
+
+def summary(metrics: dict, out: Path, rrd: bool) -> str:
+    m = metrics
+    lines = [f"{m['robot']} {m['scenario']}"
+             + (f" ({m['method']}, stabilizer {m['stabilizer']})" if "method" in m else "")
+             + f": {'FELL at %.2f s' % m['fall_time_s'] if m.get('fell') else 'no fall'}"]
+    if m.get("steps_planned") is not None:
+        lines.append(f"  steps {m['steps_completed']}/{m['steps_planned']}, distance {m['distance_m']:.2f} m")
+    if m.get("zmp_error_rms_m") is not None:
+        lines.append(f"  ZMP error rms {m['zmp_error_rms_m'] * 1000:.1f} mm (max {m['zmp_error_max_m'] * 1000:.0f} mm),"
+                     f" inside polygon {100 * (m.get('zmp_inside_fraction') or 0):.1f} %")
+    margin = m.get("zmp_margin_min_single_support_m", m.get("zmp_margin_min_m"))
+    if margin is not None:
+        lines.append(f"  min ZMP margin {'(single support) ' if 'zmp_margin_min_single_support_m' in m else ''}"
+                     f"{margin * 1000:.1f} mm")
+    if m.get("foot_placement_error_max_m") is not None:
+        lines.append(f"  foot placement error max {m['foot_placement_error_max_m'] * 1000:.1f} mm")
+    if m.get("real_time_factor"):
+        whole = m.get("execute_wall_time_s")
+        lines.append(f"  {m['sim_time_s']:.1f} s simulated in {m['wall_time_s']:.2f} s ({m['real_time_factor']:.0f}x real time)"
+                     + (f"; {whole:.2f} s with the model and the outputs ({m['sim_time_s'] / whole:.0f}x)" if whole else ""))
+    lines.append(f"  -> {out}")
+    if rrd:
+        lines.append(f"  open the recording: humanoid-walk view {out}")
+    return "\n".join(lines)
+
+
+def main(args: argparse.Namespace) -> int:
+    cfg = effective_config(args)
+    quiet = args.quiet or args.json
+    out = Path(args.out) if args.out else default_out_dir(cfg)
+    metrics = execute(cfg, out, spawn=args.spawn, connect=args.connect, quiet=quiet)
+    if args.json:
+        from humanoid_walk.output.files import _jsonable
+
+        print(json.dumps(_jsonable(metrics), indent=2))
+    elif not args.quiet:
+        print(summary(metrics, out, cfg.output.rrd))
+    if metrics.get("failure"):
+        print(f"humanoid-walk: run failed: {metrics['failure']} (files in {out})", file=sys.stderr)
+        return 3
+    if metrics.get("fell"):
+        print(f"humanoid-walk: run failed: the robot fell at t = {metrics['fall_time_s']:.3f} s "
+              f"({metrics.get('fall_reason')}); files in {out}", file=sys.stderr)
+        return 3
+    return 0

@@ -1,0 +1,547 @@
+"""Rerun recording (.rrd) of a finished run, sent in columns (one `send_columns` call per entity).
+
+The walking loop buffers a `RunLog` and calls `write_recording` once at the end (or hands it to a
+`RecordingProcess` started with the run, which hides the cost of `import rerun`). Layout:
+
+- `world/robot/<body>`: a Transform3D per tick (world pose from `mj_kinematics` on the logged qpos);
+  its visual geoms are static children `world/robot/<body>/<geom>` (Mesh3D, Boxes3D, Ellipsoids3D,
+  Capsules3D, Cylinders3D) in the body frame, logged once.
+- `world/ground`, `world/footsteps/{left,right}` (static), `world/support_polygon`,
+  `world/zmp/{desired,reference,measured}/{point,trail}`, `world/com/...`, `world/forces/{left,right}`.
+- `plots/<plot>/<series>`: Scalars on the `sim_time` timeline (a duration, seconds), styled once with
+  SeriesLines; events as SeriesPoints in `plots/forces/events/<kind>` and a TextLog at `events`.
+- Metadata as a recording property (`__properties/metadata`, AnyValues) and a static TextDocument
+  at `metadata`; the default blueprint is stored in the file.
+"""
+
+from __future__ import annotations
+
+import json
+import math
+import os
+import sys
+import warnings
+from collections.abc import Mapping, Sequence
+from pathlib import Path
+
+import numpy as np
+
+from humanoid_walk.output.lazy_modules import mujoco, rr, rrb
+from humanoid_walk.output.robot_scene import (
+    RobotScene,
+    _path_part,
+    _quat_xyzw,
+    _vertex_normals,
+    log_body_poses,
+    robot_scene,
+)
+from humanoid_walk.output.run_log import FootstepMark, RunLog
+
+TIMELINE = "sim_time"
+
+
+FORCE_SCALE_M_PER_N = 1e-3
+
+
+"""Length of a contact-force arrow: 1 mm per newton (Talos standing: about 0.9 m in total)."""
+
+
+SPAWN_PORT = 9876
+
+
+TRAIL_WINDOW_S = 0.5
+
+
+TRAIL_POINTS = 16
+
+
+Z_LIFT_M = 0.002
+
+
+"""Height above the ground at which ground-plane markings are drawn, so the floor does not hide them."""
+
+
+SUPPORT_CODES = {"none": 0.0, "left": 1.0, "right": 2.0, "double": 3.0}
+
+
+_GREEN = (0, 158, 115)
+
+
+_ORANGE = (230, 159, 0)
+
+
+_RED = (213, 30, 60)
+
+
+_BLUE = (0, 114, 178)
+
+
+_PURPLE = (150, 80, 190)
+
+
+_GREY = (90, 90, 90)
+
+
+_BLACK = (30, 30, 30)
+
+
+_SIDE_COLOR = {"left": _BLUE, "right": _PURPLE}
+
+
+_SIDE_COLOR_REPLANNED = {"left": (86, 180, 233), "right": (220, 150, 240)}
+
+
+# plot name -> [(series column, legend name, colour)]
+_PLOTS: dict[str, list[tuple[str, str, tuple[int, int, int]]]] = {
+    "zmp_x": [("zmp_desired_x", "desired", _GREEN), ("zmp_ref_x", "reference", _ORANGE),
+              ("zmp_measured_x", "measured", _RED)],
+    "zmp_y": [("zmp_desired_y", "desired", _GREEN), ("zmp_ref_y", "reference", _ORANGE),
+              ("zmp_measured_y", "measured", _RED)],
+    "com_x": [("com_ref_x", "reference", _ORANGE), ("com_x", "simulated", _BLUE)],
+    "com_y": [("com_ref_y", "reference", _ORANGE), ("com_y", "simulated", _BLUE)],
+    "com_z": [("com_ref_z", "reference", _ORANGE), ("com_z", "simulated", _BLUE)],
+    "forces": [("fz_left", "fz left", _SIDE_COLOR["left"]), ("fz_right", "fz right", _SIDE_COLOR["right"])],
+    "margin": [("zmp_margin_m", "ZMP margin", _GREEN)],
+    "error": [("zmp_error_m", "ZMP tracking error", _RED)],
+}
+
+
+_EVENT_MARKERS = {"liftoff": "Up", "touchdown": "Down", "replan": "Diamond", "fall": "Cross"}
+
+
+_EVENT_LEVELS = {"liftoff": "INFO", "touchdown": "INFO", "replan": "WARN", "fall": "ERROR"}
+
+
+_EVENT_COLORS = {"liftoff": (0, 150, 0), "touchdown": (0, 90, 200), "replan": (230, 120, 0),
+                 "fall": (220, 0, 0)}
+
+
+_ZMP_KINDS = [("desired", "zmp_desired", _GREEN), ("reference", "zmp_ref", _ORANGE),
+              ("measured", "zmp_measured", _RED)]
+
+
+# ----------------------------------------------------------------------------------------------
+# helpers for columns
+
+
+def _time(t_s: np.ndarray) -> rr.TimeColumn:
+    return rr.TimeColumn(TIMELINE, duration=np.asarray(t_s, dtype=float))
+
+
+def _finite_rows(a: np.ndarray) -> np.ndarray:
+    return np.isfinite(a.reshape(len(a), -1)).all(axis=1)
+
+
+def _xyz(series: Mapping[str, np.ndarray], prefix: str, z: float | str = Z_LIFT_M) -> np.ndarray | None:
+    """Stack `prefix_x`, `prefix_y` and a z (constant or the `prefix_z` column) into (T, 3)."""
+    if f"{prefix}_x" not in series or f"{prefix}_y" not in series:
+        return None
+    x = np.asarray(series[f"{prefix}_x"], dtype=float)
+    y = np.asarray(series[f"{prefix}_y"], dtype=float)
+    if isinstance(z, str):
+        if z not in series:
+            return None
+        zz = np.asarray(series[z], dtype=float)
+    else:
+        zz = np.full_like(x, z)
+    return np.stack([x, y, zz], axis=1)
+
+
+def _send_per_tick(rec: rr.RecordingStream, path: str, t_s: np.ndarray, data: np.ndarray, archetype,
+                   field: str, color: Sequence[int], radius: float) -> None:
+    """One `archetype` item per tick (Points3D positions (T, 3) or LineStrips3D strips (T, K, 3));
+    ticks with a non-finite value show nothing."""
+    ok = _finite_rows(data)
+    columns = archetype.columns(**{field: data[ok].astype(np.float32)}).partition(ok.astype(np.int32))
+    rec.send_columns(path, indexes=[_time(t_s)], columns=columns)
+    rec.log(path, archetype.from_fields(colors=[color], radii=[radius]), static=True)
+
+
+def _send_points(rec: rr.RecordingStream, path: str, t_s: np.ndarray, pos: np.ndarray,
+                 color: Sequence[int], radius: float) -> None:
+    _send_per_tick(rec, path, t_s, pos, rr.Points3D, "positions", color, radius)
+
+
+def _trail_indices(t_s: np.ndarray) -> np.ndarray:
+    """(T, K) tick indices of a trail of the last TRAIL_WINDOW_S seconds, newest first."""
+    dt = float(np.median(np.diff(t_s))) if len(t_s) > 1 else 1.0
+    stride = max(1, int(round(TRAIL_WINDOW_S / max(dt, 1e-9) / (TRAIL_POINTS - 1))))
+    idx = np.arange(len(t_s))[:, None] - stride * np.arange(TRAIL_POINTS)[None, :]
+    return np.clip(idx, 0, None)
+
+
+def _send_strips(rec: rr.RecordingStream, path: str, t_s: np.ndarray, strips: np.ndarray,
+                 color: Sequence[int], radius: float) -> None:
+    _send_per_tick(rec, path, t_s, strips, rr.LineStrips3D, "strips", color, radius)
+
+
+def _closed_strip(poly: np.ndarray, z: float) -> np.ndarray:
+    poly = np.asarray(poly, dtype=float).reshape(-1, 2)
+    closed = np.vstack([poly, poly[:1]])
+    return np.column_stack([closed, np.full(len(closed), z)]).astype(np.float32)
+
+
+def _rectangle(step: FootstepMark, z: float) -> np.ndarray:
+    c, s = math.cos(step.yaw_rad), math.sin(step.yaw_rad)
+    hl, hw = step.length_m / 2, step.width_m / 2
+    local = np.array([[hl, hw], [-hl, hw], [-hl, -hw], [hl, -hw]])
+    world = local @ np.array([[c, s], [-s, c]]) + [step.x_m, step.y_m]
+    return _closed_strip(world, z)
+
+
+def _metadata_values(meta: Mapping[str, object], prefix: str = "") -> dict[str, object]:
+    """Flatten nested metadata to `a.b` keys with str/int/float/bool values (others as JSON text)."""
+    out: dict[str, object] = {}
+    for key, value in meta.items():
+        name = f"{prefix}{key}"
+        if isinstance(value, Mapping):
+            out.update(_metadata_values(value, prefix=f"{name}."))
+            continue
+        if isinstance(value, np.generic):
+            value = value.item()
+        if isinstance(value, (bool, int, float, str)):
+            out[name] = value
+        else:
+            out[name] = json.dumps(value, default=_json_default)
+    return out
+
+
+def _json_default(value: object) -> object:
+    if isinstance(value, np.ndarray):
+        return value.tolist()
+    if isinstance(value, np.generic):
+        return value.item()
+    return str(value)
+
+
+def has_display() -> bool:
+    """Whether a native viewer window can open here (always true outside Linux)."""
+    if not sys.platform.startswith("linux"):
+        return True
+    return bool(os.environ.get("DISPLAY") or os.environ.get("WAYLAND_DISPLAY") or os.environ.get("WAYLAND_SOCKET"))
+
+
+def viewer_url(address: str) -> str:
+    """A gRPC URL for `--connect ADDR`: `host:port` becomes `rerun+http://host:port/proxy`;
+    full `rerun://`, `rerun+http://` or `rerun+https://` URLs are kept; empty means the local default."""
+    address = address.strip()
+    if not address:
+        return "rerun+http://127.0.0.1:9876/proxy"
+    if address.startswith(("rerun://", "rerun+http://", "rerun+https://")):
+        return address
+    return f"rerun+http://{address}/proxy"
+
+
+# ----------------------------------------------------------------------------------------------
+# blueprint
+
+
+def default_blueprint(root_entity: str | None = None) -> rrb.Blueprint:
+    """3D view beside ZMP x, ZMP y, vertical forces and margin; CoM, error, support, events in tabs."""
+    eye = rrb.EyeControls3D(kind=rrb.Eye3DKind.Orbital, tracking_entity=root_entity) if root_entity else None
+    return rrb.Blueprint(
+        rrb.Horizontal(
+            rrb.Spatial3DView(name="3D", origin="world", eye_controls=eye, line_grid=rrb.LineGrid3D(visible=False)),
+            rrb.Vertical(
+                rrb.TimeSeriesView(name="ZMP x (m)", origin="plots/zmp_x"),
+                rrb.TimeSeriesView(name="ZMP y (m)", origin="plots/zmp_y"),
+                rrb.TimeSeriesView(name="Vertical force (N)", origin="plots/forces"),
+                rrb.TimeSeriesView(name="ZMP margin (m)", origin="plots/margin"),
+                rrb.Tabs(
+                    rrb.TimeSeriesView(name="CoM x (m)", origin="plots/com_x"),
+                    rrb.TimeSeriesView(name="CoM y (m)", origin="plots/com_y"),
+                    rrb.TimeSeriesView(name="ZMP error (m)", origin="plots/error"),
+                    rrb.TimeSeriesView(name="Support", origin="plots/support"),
+                    rrb.TextLogView(name="Events", origin="events"),
+                    rrb.TextDocumentView(name="Metadata", origin="metadata"),
+                ),
+                row_shares=[1, 1, 1, 1, 1],
+            ),
+            column_shares=[3, 2],
+        ),
+        rrb.BlueprintPanel(state="collapsed"),
+        rrb.SelectionPanel(state="collapsed"),
+        rrb.TimePanel(timeline=TIMELINE, state="expanded"),
+    )
+
+
+# ----------------------------------------------------------------------------------------------
+# the recording
+
+
+def _validate(model: mujoco.MjModel, log: RunLog) -> np.ndarray:
+    t_s = np.asarray(log.t_s, dtype=float).reshape(-1)
+    n = len(t_s)
+    if np.asarray(log.qpos).shape != (n, model.nq):
+        raise ValueError(f"RunLog.qpos has shape {np.asarray(log.qpos).shape}, expected ({n}, {model.nq})")
+    for name, col in log.series.items():
+        if len(col) != n:
+            raise ValueError(f"RunLog.series[{name!r}] has {len(col)} rows, expected {n}")
+    if log.support_polygons and len(log.support_polygons) != n:
+        raise ValueError(f"RunLog.support_polygons has {len(log.support_polygons)} entries, expected {n}")
+    if n and not np.all(np.diff(t_s) >= 0):
+        raise ValueError("RunLog.t_s is not non-decreasing")
+    return t_s
+
+
+def _log_robot_geoms(rec: rr.RecordingStream, scene: RobotScene) -> None:
+    """The robot's drawn geoms, static, each in its body's frame."""
+    solid = rr.components.FillMode.Solid
+    for shape in scene.geoms:
+        fields = dict(shape.fields)
+        if shape.archetype == "Mesh3D":
+            fields["vertex_normals"] = _vertex_normals(fields["vertex_positions"].astype(float),
+                                                       fields["triangle_indices"]).astype(np.float32)
+        else:
+            fields["fill_mode"] = solid
+        rec.log(shape.entity, getattr(rr, shape.archetype)(**fields), static=True)
+
+
+def _log_robot_transforms(rec: rr.RecordingStream, scene: RobotScene, t_s: np.ndarray, pos: np.ndarray,
+                          quat: np.ndarray) -> None:
+    """One Transform3D column per body (pos (T, B, 3) m, quat (T, B, 4) wxyz)."""
+    tcol = _time(t_s)
+    for k, entity in enumerate(scene.body_entities):
+        rec.send_columns(entity, indexes=[tcol],
+                         columns=rr.Transform3D.columns(translation=pos[:, k].astype(np.float32),
+                                                        quaternion=_quat_xyzw(quat[:, k]).astype(np.float32)))
+
+
+def _log_ground(rec: rr.RecordingStream, log: RunLog, base_xy: np.ndarray) -> None:
+    """A grey floor quad 1 m beyond the base track and the footsteps."""
+    pts = np.vstack([np.asarray(base_xy, dtype=float).reshape(-1, 2), np.zeros((1, 2))]
+                    + [[[f.x_m, f.y_m]] for f in log.footsteps])
+    pts = pts[np.isfinite(pts).all(axis=1)]
+    (x0, y0), (x1, y1) = pts.min(axis=0) - 1.0, pts.max(axis=0) + 1.0
+    quad = np.array([[x0, y0, 0], [x1, y0, 0], [x1, y1, 0], [x0, y1, 0]], dtype=np.float32)
+    rec.log("world/ground", rr.Mesh3D(vertex_positions=quad, triangle_indices=[[0, 1, 2], [0, 2, 3]],
+                                      vertex_normals=[[0, 0, 1]] * 4, albedo_factor=[200, 200, 195, 255]),
+            static=True)
+
+
+def _log_footsteps(rec: rr.RecordingStream, steps: Sequence[FootstepMark]) -> None:
+    for side in ("left", "right"):
+        mine = [s for s in steps if s.side == side]
+        if not mine:
+            continue
+        rec.log(f"world/footsteps/{side}", rr.LineStrips3D(
+            [_rectangle(s, Z_LIFT_M) for s in mine],
+            colors=[_SIDE_COLOR_REPLANNED[side] if s.replanned else _SIDE_COLOR[side] for s in mine],
+            radii=[0.006 if s.replanned else 0.004 for s in mine],
+            labels=[f"{side[0].upper()}{i}{' replanned' if s.replanned else ''} t={s.t_land_s:.2f}s"
+                    for i, s in enumerate(mine)],
+            show_labels=False), static=True)
+
+
+def _padded_polygons(polys: Sequence[np.ndarray]) -> tuple[np.ndarray, np.ndarray]:
+    """Closed polygons as one (T, K, 2) array, each padded by repeating its first vertex (which
+    draws the same strip), and the vertex counts (T,)."""
+    counts = np.array([len(p) for p in polys], dtype=int)
+    k = int(counts.max()) + 1 if len(counts) else 1
+    out = np.zeros((len(polys), k, 2))
+    for i, p in enumerate(polys):
+        if len(p):
+            out[i, :len(p)] = p
+            out[i, len(p):] = p[0]
+    return out, counts
+
+
+def _log_support_polygons(rec: rr.RecordingStream, t_s: np.ndarray, polys: Sequence[np.ndarray]) -> None:
+    """Log the polygon only on the ticks where it changes (latest-at shows it in between)."""
+    closed, counts = _padded_polygons([np.asarray(p, dtype=float).reshape(-1, 2) for p in polys])
+    changed = np.ones(len(closed), dtype=bool)
+    changed[1:] = (counts[1:] != counts[:-1]) | np.any(closed[1:] != closed[:-1], axis=(1, 2))
+    rows = np.flatnonzero(changed)
+    shown = (counts[rows] > 0) & np.isfinite(closed[rows]).all(axis=(1, 2))
+    strips = np.concatenate([closed[rows[shown]], np.full((*closed[rows[shown]].shape[:2], 1), Z_LIFT_M)], axis=2)
+    columns = rr.LineStrips3D.columns(strips=strips.astype(np.float32)).partition(shown.astype(np.int32))
+    rec.send_columns("world/support_polygon", indexes=[_time(t_s[rows])], columns=columns)
+    rec.log("world/support_polygon", rr.LineStrips3D.from_fields(colors=[_BLACK], radii=[0.003]), static=True)
+
+
+def _log_scene_series(rec: rr.RecordingStream, t_s: np.ndarray, series: Mapping[str, np.ndarray]) -> None:
+    for name, prefix, color in _ZMP_KINDS:
+        pos = _xyz(series, prefix, z=2 * Z_LIFT_M)
+        if pos is None:
+            continue
+        _send_points(rec, f"world/zmp/{name}/point", t_s, pos, color, 0.012)
+        _send_strips(rec, f"world/zmp/{name}/trail", t_s, pos[_trail_indices(t_s)], color, 0.003)
+    for name, prefix, color in (("simulated", "com", _BLUE), ("reference", "com_ref", _ORANGE)):
+        com = _xyz(series, prefix, z=f"{prefix}_z")
+        if com is None:
+            continue
+        ground = com.copy()
+        ground[:, 2] = 2 * Z_LIFT_M
+        _send_points(rec, f"world/com/{name}/point", t_s, com, color, 0.02)
+        _send_points(rec, f"world/com/{name}/ground", t_s, ground, color, 0.012)
+        if name == "simulated":
+            _send_strips(rec, f"world/com/{name}/plumb", t_s, np.stack([com, ground], axis=1), color, 0.002)
+    for side in ("left", "right"):
+        cop = _xyz(series, f"cop_{side}", z=0.0)
+        fz = series.get(f"fz_{side}", series.get(f"f_{side}_z"))
+        if cop is None or fz is None:
+            continue
+        fz = np.asarray(fz, dtype=float)
+        fx = np.asarray(series.get(f"f_{side}_x", np.zeros_like(fz)), dtype=float)
+        fy = np.asarray(series.get(f"f_{side}_y", np.zeros_like(fz)), dtype=float)
+        vec = np.stack([fx, fy, fz], axis=1) * FORCE_SCALE_M_PER_N
+        ok = _finite_rows(cop) & _finite_rows(vec) & (fz > 1.0)  # no arrow for a foot in the air
+        columns = rr.Arrows3D.columns(origins=cop[ok].astype(np.float32), vectors=vec[ok].astype(np.float32))
+        rec.send_columns(f"world/forces/{side}", indexes=[_time(t_s)], columns=columns.partition(ok.astype(np.int32)))
+        rec.log(f"world/forces/{side}", rr.Arrows3D.from_fields(colors=[_SIDE_COLOR[side]], radii=[0.008]),
+                static=True)
+
+
+def _log_plots(rec: rr.RecordingStream, t_s: np.ndarray, series: Mapping[str, np.ndarray]) -> None:
+    tcol = _time(t_s)
+    used: set[str] = set()
+    for plot, lines in _PLOTS.items():
+        for column, label, color in lines:
+            if column not in series:
+                continue
+            used.add(column)
+            path = f"plots/{plot}/{_path_part(label)}"
+            rec.send_columns(path, indexes=[tcol],
+                             columns=rr.Scalars.columns(scalars=np.asarray(series[column], dtype=np.float64)))
+            rec.log(path, rr.SeriesLines(colors=[color], names=[label], widths=[1.5]), static=True)
+    for column, label in (("support", "measured"), ("support_planned", "planned")):
+        if column not in series:
+            continue
+        used.add(column)
+        codes = np.array([SUPPORT_CODES.get(str(s), np.nan) for s in series[column]])
+        path = f"plots/support/{label}"
+        rec.send_columns(path, indexes=[tcol], columns=rr.Scalars.columns(scalars=codes))
+        rec.log(path, rr.SeriesLines(names=[f"{label} (0 none, 1 left, 2 right, 3 double)"],
+                                     colors=[_RED if label == "measured" else _ORANGE],
+                                     interpolation_mode=rr.components.InterpolationMode.StepAfter), static=True)
+    for column, values in series.items():
+        if column in used or column in ("t", "t_s"):  # the time itself is the timeline
+            continue
+        arr = np.asarray(values)
+        if arr.dtype.kind in "fiub":
+            rec.send_columns(f"plots/other/{_path_part(column)}", indexes=[tcol],
+                             columns=rr.Scalars.columns(scalars=arr.astype(np.float64)))
+        else:  # text column: log its changes
+            text = [str(v) for v in arr]
+            rows = [i for i in range(len(text)) if i == 0 or text[i] != text[i - 1]]
+            rec.send_columns(f"events/{_path_part(column)}", indexes=[_time(t_s[rows])],
+                             columns=rr.TextLog.columns(text=[f"{column}: {text[i]}" for i in rows],
+                                                        level=["DEBUG"] * len(rows)))
+
+
+def _log_events(rec: rr.RecordingStream, events: Sequence[tuple[float, str, str]]) -> None:
+    if not events:
+        return
+    ev = sorted(events, key=lambda e: float(e[0]))
+    times = np.array([float(e[0]) for e in ev])
+    rec.send_columns("events", indexes=[_time(times)],
+                     columns=rr.TextLog.columns(text=[f"{kind}: {text}" if text else kind for _, kind, text in ev],
+                                                level=[_EVENT_LEVELS.get(kind, "INFO") for _, kind, _ in ev]))
+    for kind in sorted({e[1] for e in ev}):
+        sel = np.array([e[1] == kind for e in ev])
+        path = f"plots/forces/events/{_path_part(kind)}"
+        rec.send_columns(path, indexes=[_time(times[sel])], columns=rr.Scalars.columns(scalars=np.zeros(sel.sum())))
+        rec.log(path, rr.SeriesPoints(names=[kind], markers=[_EVENT_MARKERS.get(kind, "Circle")],
+                                      colors=[_EVENT_COLORS.get(kind, _GREY)], marker_sizes=[6.0]), static=True)
+
+
+def _log_metadata(rec: rr.RecordingStream, meta: Mapping[str, object]) -> None:
+    values = _metadata_values(meta)
+    if values:
+        rec.send_property("metadata", rr.AnyValues(**values))
+    text = "# Run metadata\n\n```json\n" + json.dumps(meta, indent=2, default=_json_default) + "\n```\n"
+    rec.log("metadata", rr.TextDocument(text, media_type=rr.MediaType.MARKDOWN), static=True)
+    name = " / ".join(str(meta[k]) for k in ("robot", "scenario", "method") if k in meta)
+    if name:
+        rec.send_recording_name(name)
+
+
+def _open(path: Path | None, scene: RobotScene, *, spawn: bool, connect: str | None, application_id: str,
+          recording_id: str | None) -> tuple[rr.RecordingStream | None, list[str]]:
+    """A recording stream with its sinks (file and/or live) and the static robot meshes logged;
+    None when there is nowhere to send."""
+    rec = rr.RecordingStream(application_id, recording_id=recording_id)
+    urls: list[str] = []
+    if spawn:
+        if not has_display():
+            warnings.warn("no display (DISPLAY / WAYLAND_DISPLAY unset): not spawning a Rerun viewer; "
+                          + (f"open the file later with `rerun {path}`" if path else "nothing is written"),
+                          RuntimeWarning, stacklevel=3)
+        else:
+            try:
+                rec.spawn(port=SPAWN_PORT, connect=False)
+                urls.append(viewer_url(f"127.0.0.1:{SPAWN_PORT}"))
+            except Exception as exc:  # no viewer executable, ...
+                warnings.warn(f"could not spawn a Rerun viewer: {exc}", RuntimeWarning, stacklevel=3)
+    if connect is not None and viewer_url(connect) not in urls:
+        urls.append(viewer_url(connect))
+    sinks = ([rr.FileSink(str(path))] if path is not None else []) + [rr.GrpcSink(u) for u in urls]
+    if not sinks:
+        rec.disconnect()
+        return None, urls
+    rec.set_sinks(*sinks, default_blueprint=default_blueprint(scene.root_entity))
+    rec.log("world", rr.ViewCoordinates.RIGHT_HAND_Z_UP, static=True)
+    _log_robot_geoms(rec, scene)
+    return rec, urls
+
+
+def _finish(rec: rr.RecordingStream | None, urls: list[str], scene: RobotScene, log: RunLog, pose_rows: np.ndarray,
+            pos: np.ndarray, quat: np.ndarray) -> None:
+    """Everything of the run itself (transforms, scene, series, events, metadata), then flush."""
+    if rec is None:
+        return
+    t_s = np.asarray(log.t_s, dtype=float).reshape(-1)
+    try:
+        _log_metadata(rec, log.metadata)
+        if len(t_s):
+            _log_robot_transforms(rec, scene, t_s[pose_rows], pos, quat)
+            root = scene.root_index
+            _log_ground(rec, log, pos[:, root, :2] if root is not None else np.zeros((0, 2)))
+            _log_footsteps(rec, log.footsteps)
+            if log.support_polygons:
+                _log_support_polygons(rec, t_s, log.support_polygons)
+            _log_scene_series(rec, t_s, log.series)
+            _log_plots(rec, t_s, log.series)
+        _log_events(rec, log.events)
+        try:
+            rec.flush(timeout_sec=10.0 if urls else 1e38)
+        except RuntimeError as exc:
+            warnings.warn(f"live Rerun stream failed ({', '.join(urls)}): {exc}; the file is complete",
+                          RuntimeWarning, stacklevel=3)
+    finally:
+        rec.disconnect()
+
+
+def _write(path: Path | None, scene: RobotScene, log: RunLog, pose_rows: np.ndarray, pos: np.ndarray, quat: np.ndarray,
+           *, spawn: bool, connect: str | None, application_id: str, recording_id: str | None) -> None:
+    """Send everything to the file sink and/or live sinks. pose_rows: ticks with a finite qpos."""
+    rec, urls = _open(path, scene, spawn=spawn, connect=connect, application_id=application_id,
+                      recording_id=recording_id)
+    _finish(rec, urls, scene, log, pose_rows, pos, quat)
+
+
+def _prepare(model: mujoco.MjModel, log: RunLog) -> tuple[RobotScene, np.ndarray, np.ndarray, np.ndarray]:
+    """The model-dependent part: scene, ticks with a finite qpos, body poses at those ticks."""
+    _validate(model, log)
+    qpos = np.asarray(log.qpos, dtype=float)
+    scene = robot_scene(model)
+    rows = np.flatnonzero(_finite_rows(qpos)) if len(qpos) else np.zeros(0, dtype=int)
+    pos, quat = log_body_poses(model, log, rows, scene.bodies)
+    return scene, rows, pos, quat
+
+
+def write_recording(path: Path | None, model: mujoco.MjModel, log: RunLog, *, spawn: bool = False,
+                    connect: str | None = None, application_id: str = "humanoid-walk",
+                    recording_id: str | None = None) -> None:
+    """Write `log` as a Rerun recording at `path` (default blueprint included).
+
+    With `spawn` a local viewer is started and the same data streamed to it; with `connect` (an
+    address, see `viewer_url`) the data is also streamed to a running viewer; `path` None streams
+    only. The file is always complete; a viewer that cannot be reached gives a RuntimeWarning,
+    not an error.
+    `recording_id` None gives a fresh random id (two runs never merge in a viewer).
+    See `RecordingProcess` for the same work in a child process.
+    """
+    scene, rows, pos, quat = _prepare(model, log)
+    _write(None if path is None else Path(path), scene, log, rows, pos, quat, spawn=spawn, connect=connect,
+           application_id=application_id, recording_id=recording_id)

@@ -1,0 +1,47 @@
+"""What a run leaves for its outputs: the per-tick series, the MuJoCo qpos and body poses, the
+footsteps, support polygons, events and metadata that the recording and the video show.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass, field
+
+import numpy as np
+
+
+@dataclass
+class FootstepMark:
+    """A planned footstep: sole centre (m), yaw (rad), sole size (m), landing time (s)."""
+
+    side: str  # 'left' | 'right'
+    x_m: float
+    y_m: float
+    yaw_rad: float
+    length_m: float
+    width_m: float
+    t_land_s: float
+    replanned: bool = False
+
+
+@dataclass
+class RunLog:
+    """Everything a run buffers for the recording; T control ticks.
+
+    t_s: (T,) simulated time of each tick, s. qpos: (T, nq) MuJoCo qpos per tick.
+    series: timeseries columns (names as in timeseries.parquet), each (T,); any may be missing.
+    support_polygons: per tick an (M_i, 2) array of ground-plane vertices, m (M_i may be 0).
+    events: (t_s, kind, text) with kind in liftoff, touchdown, replan, fall.
+    """
+
+    t_s: np.ndarray
+    qpos: np.ndarray
+    series: dict[str, np.ndarray] = field(default_factory=dict)
+    footsteps: list[FootstepMark] = field(default_factory=list)
+    support_polygons: list[np.ndarray] = field(default_factory=list)
+    events: list[tuple[float, str, str]] = field(default_factory=list)
+    metadata: dict[str, object] = field(default_factory=dict)
+    body_pos_m: np.ndarray | None = None
+    """Optional (T, nbody, 3) world position of every MuJoCo body per tick (data.xpos), m: when
+    given, the recording uses it instead of recomputing the kinematics from qpos."""
+    body_quat_wxyz: np.ndarray | None = None
+    """Optional (T, nbody, 4) world orientation of every body per tick (data.xquat)."""

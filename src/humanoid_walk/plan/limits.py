@@ -1,0 +1,96 @@
+"""Checks of a plan against the robot's step limits (length, width, yaw, no crossing, no foot
+overlap) and its durations, before anything runs.
+"""
+
+from __future__ import annotations
+
+import math
+
+import numpy as np
+
+from humanoid_walk.errors import UserError
+from humanoid_walk.geometry import wrap_angle
+from humanoid_walk.plan.footsteps import FootstepPlan, Pose2D, other_side
+from humanoid_walk.robot.description import FootGeometry, WalkParams
+
+# ---- validation -------------------------------------------------------------------------------
+
+
+def _rect(pose: Pose2D, foot: FootGeometry) -> np.ndarray:
+    cx, cy = pose.sole_centre(foot)
+    c, s = math.cos(pose.yaw_rad), math.sin(pose.yaw_rad)
+    hx, hy = foot.length_m / 2, foot.width_m / 2
+    local = np.array([[hx, hy], [-hx, hy], [-hx, -hy], [hx, -hy]])
+    return local @ np.array([[c, s], [-s, c]]) + (cx, cy)
+
+
+def rectangles_overlap(a: np.ndarray, b: np.ndarray) -> bool:
+    """Separating-axis test of two convex quadrilaterals (4, 2); touching counts as apart."""
+    for poly in (a, b):
+        for i in range(4):
+            e = poly[(i + 1) % 4] - poly[i]
+            axis = np.array([-e[1], e[0]])
+            pa, pb = a @ axis, b @ axis
+            if pa.max() <= pb.min() + 1e-12 or pb.max() <= pa.min() + 1e-12:
+                return False
+    return True
+
+
+def _check_pair(what: str, swing_side: str, swing: Pose2D, support: Pose2D, walk: WalkParams,
+                foot: FootGeometry, check_length: bool = True) -> None:
+    sx, sy = swing.sole_centre(foot)
+    px, py = support.sole_centre(foot)
+    c, s = math.cos(support.yaw_rad), math.sin(support.yaw_rad)
+    dx, dy = c * (sx - px) + s * (sy - py), -s * (sx - px) + c * (sy - py)
+    lat = dy if swing_side == "left" else -dy
+    dyaw = wrap_angle(swing.yaw_rad - support.yaw_rad)
+    tol = 1e-9
+    if check_length and abs(dx) > walk.step_length_max_m + tol:
+        raise UserError(f"{what}: step length {dx:.4g} m in the support foot's frame exceeds "
+                        f"step_length_max_m {walk.step_length_max_m:g}")
+    if lat <= 0:
+        raise UserError(f"{what}: feet cross: the {swing_side} foot lands {abs(dy):.4g} m on the "
+                        f"wrong side of the {other_side(swing_side)} foot")
+    if lat < walk.step_width_min_m - tol:
+        raise UserError(f"{what}: lateral distance {lat:.4g} m is under step_width_min_m "
+                        f"{walk.step_width_min_m:g}")
+    if lat > walk.step_width_max_m + tol:
+        raise UserError(f"{what}: lateral distance {lat:.4g} m is over step_width_max_m "
+                        f"{walk.step_width_max_m:g}")
+    if abs(dyaw) > walk.step_yaw_max_rad + tol:
+        raise UserError(f"{what}: yaw change {dyaw:.4g} rad between the feet exceeds "
+                        f"step_yaw_max_rad {walk.step_yaw_max_rad:g}")
+    if rectangles_overlap(_rect(swing, foot), _rect(support, foot)):
+        raise UserError(f"{what}: the foot rectangles overlap (lateral distance {lat:.4g} m, "
+                        f"yaw {dyaw:.4g} rad)")
+
+
+def _duration(what: str, name: str, v: float, allow_zero: bool) -> None:
+    ok = math.isfinite(v) and (v >= 0 if allow_zero else v > 0)
+    if not ok:
+        raise UserError(f"{what}: {name} must be {'>= 0' if allow_zero else '> 0'}, got {v}")
+
+
+def check_plan(plan: FootstepPlan, walk: WalkParams, foot: FootGeometry) -> None:
+    """Raise UserError naming the first step the robot cannot make (and the bad value).
+
+    Checks, with the support foot's frame and sole centres: |step length| <= step_length_max_m,
+    step_width_min_m <= lateral distance <= step_width_max_m, the swing foot on its own side (no
+    crossing), |yaw between the feet| <= step_yaw_max_rad, no overlap of the foot rectangles;
+    durations > 0 (holds >= 0) and finite; poses finite.
+    """
+    for name in ("left_start", "right_start"):
+        if not getattr(plan, name).is_finite():
+            raise UserError(f"plan {name} pose {getattr(plan, name)} is not finite")
+    _duration("plan", "start_hold_s", plan.start_hold_s, True)
+    _duration("plan", "end_double_support_s", plan.end_double_support_s, False)
+    _duration("plan", "end_hold_s", plan.end_hold_s, True)
+    _check_pair("start stance", "left", plan.left_start, plan.right_start, walk, foot,
+                check_length=True)
+    for i, st in enumerate(plan.steps):
+        what = f"step {i} ({st.side} foot)"
+        if not st.pose.is_finite():
+            raise UserError(f"{what}: pose {st.pose.as_tuple()} is not finite")
+        _duration(what, "single_support_s", st.single_support_s, False)
+        _duration(what, "double_support_s", st.double_support_s, False)
+        _check_pair(what, st.side, st.pose, plan.support_pose(i), walk, foot)

@@ -1,0 +1,197 @@
+"""Footstep plans as TOML: explicit `[[steps]]` or a `[generator]` table, read with errors naming
+the bad key, and written back (`plan_to_toml`).
+"""
+
+from __future__ import annotations
+
+import inspect
+import math
+from pathlib import Path
+from typing import Any
+
+from humanoid_walk.errors import UserError
+from humanoid_walk.plan.footsteps import (
+    DEFAULT_END_HOLD_S,
+    DEFAULT_START_HOLD_S,
+    SIDES,
+    Footstep,
+    FootstepPlan,
+    Pose2D,
+)
+from humanoid_walk.plan.generators import GENERATORS, _stance
+from humanoid_walk.plan.limits import check_plan
+from humanoid_walk.robot.description import FootGeometry, WalkParams
+from humanoid_walk.toml_tables import check_keys, read_toml
+
+# ---- TOML -------------------------------------------------------------------------------------
+
+_STEP_KEYS = ("side", "x_m", "y_m", "yaw_rad", "single_support_s", "double_support_s")
+
+
+_PLAN_KEYS = ("left_start", "right_start", "start_hold_s", "end_double_support_s", "end_hold_s",
+              "single_support_s", "double_support_s", "steps", "generator")
+
+
+def _number(v: Any, where: str) -> float:
+    if isinstance(v, bool) or not isinstance(v, (int, float)):
+        raise UserError(f"{where} must be a number, got {v!r}")
+    if not math.isfinite(v):
+        raise UserError(f"{where} must be finite, got {v!r}")
+    return float(v)
+
+
+def _positive(v: Any, where: str, allow_zero: bool = False) -> float:
+    x = _number(v, where)
+    if x < 0 or (x == 0 and not allow_zero):
+        raise UserError(f"{where} must be {'>= 0' if allow_zero else '> 0'}, got {v!r}")
+    return x
+
+
+def _pose(table: Any, where: str) -> Pose2D:
+    if not isinstance(table, dict):
+        raise UserError(f"{where} must be a table with x_m, y_m, yaw_rad, got {table!r}")
+    check_keys(table, ("x_m", "y_m", "yaw_rad"), where)
+    for key in ("x_m", "y_m"):
+        if key not in table:
+            raise UserError(f"{where}: missing key {key!r}")
+    return Pose2D(_number(table["x_m"], f"{where}.x_m"), _number(table["y_m"], f"{where}.y_m"),
+                  _number(table.get("yaw_rad", 0.0), f"{where}.yaw_rad"))
+
+
+def steps_from_toml(items: Any, where: str, single_support_s: float,
+                    double_support_s: float) -> list[Footstep]:
+    """Parse an array of step tables (side, x_m, y_m required; yaw_rad 0 and durations default)."""
+    if not isinstance(items, list):
+        raise UserError(f"{where} must be an array of tables ([[steps]]), got {items!r}")
+    steps = []
+    for i, item in enumerate(items):
+        w = f"{where}[{i}] (step {i})"
+        if not isinstance(item, dict):
+            raise UserError(f"{w} must be a table, got {item!r}")
+        check_keys(item, _STEP_KEYS, w)
+        for key in ("side", "x_m", "y_m"):
+            if key not in item:
+                raise UserError(f"{w}: missing key {key!r}")
+        if item["side"] not in SIDES:
+            raise UserError(f"{w}.side must be 'left' or 'right', got {item['side']!r}")
+        pose = Pose2D(_number(item["x_m"], f"{w}.x_m"), _number(item["y_m"], f"{w}.y_m"),
+                      _number(item.get("yaw_rad", 0.0), f"{w}.yaw_rad"))
+        ss = _positive(item.get("single_support_s", single_support_s), f"{w}.single_support_s")
+        ds = _positive(item.get("double_support_s", double_support_s), f"{w}.double_support_s")
+        steps.append(Footstep(item["side"], pose, ss, ds))
+    return steps
+
+
+def _generator_from_toml(table: Any, walk: WalkParams, where: str) -> FootstepPlan:
+    if not isinstance(table, dict):
+        raise UserError(f"{where} must be a table, got {table!r}")
+    table = dict(table)
+    kind = table.pop("kind", None)
+    if kind not in GENERATORS:
+        raise UserError(f"{where}.kind must be one of {', '.join(GENERATORS)}, got {kind!r}")
+    fn = GENERATORS[kind]
+    params = inspect.signature(fn).parameters
+    known = [p for p in params if p not in ("walk", "start")]
+    known += ["start_x_m", "start_y_m", "start_yaw_rad"]
+    if "total_yaw_rad" in params:
+        known.append("total_yaw_deg")
+    if "total_yaw_deg" in table:
+        if "total_yaw_rad" in table:
+            raise UserError(f"{where}: give total_yaw_rad or total_yaw_deg, not both")
+        table["total_yaw_rad"] = math.radians(_number(table.pop("total_yaw_deg"), f"{where}.total_yaw_deg"))
+    check_keys(table, known, f"{where} (kind {kind!r})")
+    kwargs: dict[str, Any] = {}
+    start = [table.pop(k, 0.0) for k in ("start_x_m", "start_y_m", "start_yaw_rad")]
+    kwargs["start"] = Pose2D(*(_number(v, f"{where}.start") for v in start))
+    for key, value in table.items():
+        w = f"{where}.{key}"
+        if key in ("first_side",):
+            if value not in SIDES:
+                raise UserError(f"{w} must be 'left' or 'right', got {value!r}")
+        elif key == "close":
+            if not isinstance(value, bool):
+                raise UserError(f"{w} must be true or false, got {value!r}")
+        elif key == "n_steps":
+            if isinstance(value, bool) or not isinstance(value, int) or value < 1:
+                raise UserError(f"{w} must be an integer >= 1, got {value!r}")
+        elif isinstance(value, list):
+            value = [_number(v, f"{w}[{j}]") for j, v in enumerate(value)]
+            if key.endswith("_s"):
+                for j, v in enumerate(value):
+                    _positive(v, f"{w}[{j}] (step {j})")
+        else:
+            value = _number(value, w)
+            if key.endswith("_s"):
+                _positive(value, w, allow_zero=key in ("start_hold_s", "end_hold_s"))
+        kwargs[key] = value
+    required = [p.name for p in params.values()
+                if p.default is inspect.Parameter.empty and p.name != "walk"]
+    for name in required:
+        if name not in kwargs:
+            raise UserError(f"{where} (kind {kind!r}): missing key {name!r}")
+    return fn(walk=walk, **kwargs)
+
+
+def plan_from_dict(data: dict, walk: WalkParams, foot: FootGeometry, where: str = "plan",
+                   check: bool = True) -> FootstepPlan:
+    """A plan from a parsed TOML table: either a `[generator]` table or explicit `[[steps]]`.
+
+    Explicit form: optional `left_start`/`right_start` tables (default: the nominal stance about
+    the origin), `start_hold_s`, `end_double_support_s`, `end_hold_s`, default per-step
+    `single_support_s`/`double_support_s` (default: the robot's), and `[[steps]]` with side, x_m,
+    y_m (required), yaw_rad, single_support_s, double_support_s. Checked with `check_plan`.
+    """
+    check_keys(data, _PLAN_KEYS, where)
+    if "generator" in data:
+        extra = sorted(set(data) - {"generator"})
+        if extra:
+            raise UserError(f"{where}: {extra[0]!r} cannot be combined with [generator] "
+                            "(put it inside the generator table)")
+        plan = _generator_from_toml(data["generator"], walk, f"{where}: generator")
+    else:
+        if "steps" not in data:
+            raise UserError(f"{where}: missing [[steps]] (or a [generator] table)")
+        w = f"{where}:"
+        ss = _positive(data.get("single_support_s", walk.single_support_s), f"{w} single_support_s")
+        ds = _positive(data.get("double_support_s", walk.double_support_s), f"{w} double_support_s")
+        left0, right0 = _stance(Pose2D(0.0, 0.0, 0.0), walk.foot_spacing_m)
+        left = _pose(data["left_start"], f"{w} left_start") if "left_start" in data else left0
+        right = _pose(data["right_start"], f"{w} right_start") if "right_start" in data else right0
+        plan = FootstepPlan(
+            left, right, steps_from_toml(data["steps"], f"{w} steps", ss, ds),
+            _positive(data.get("start_hold_s", DEFAULT_START_HOLD_S), f"{w} start_hold_s", True),
+            _positive(data.get("end_double_support_s", walk.double_support_s),
+                      f"{w} end_double_support_s"),
+            _positive(data.get("end_hold_s", DEFAULT_END_HOLD_S), f"{w} end_hold_s", True),
+        )
+    if check:
+        try:
+            check_plan(plan, walk, foot)
+        except UserError as exc:
+            raise UserError(f"{where}: {exc}") from None
+    return plan
+
+
+def load_plan_toml(path: Path | str, walk: WalkParams, foot: FootGeometry) -> FootstepPlan:
+    """Load and check a plan file (see `plan_from_dict` for the format)."""
+    return plan_from_dict(read_toml(path, "plan file"), walk, foot, where=str(path))
+
+
+def _pose_dict(p: Pose2D) -> dict:
+    return {"x_m": p.x_m, "y_m": p.y_m, "yaw_rad": p.yaw_rad}
+
+
+def step_to_dict(st: Footstep) -> dict:
+    return {"side": st.side, **_pose_dict(st.pose), "single_support_s": st.single_support_s,
+            "double_support_s": st.double_support_s}
+
+
+def plan_to_toml(plan: FootstepPlan) -> str:
+    """The plan in the explicit TOML form (every value written; `load_plan_toml` reads it back)."""
+    import tomli_w
+
+    data = {"start_hold_s": plan.start_hold_s, "end_double_support_s": plan.end_double_support_s,
+            "end_hold_s": plan.end_hold_s, "left_start": _pose_dict(plan.left_start),
+            "right_start": _pose_dict(plan.right_start),
+            "steps": [step_to_dict(st) for st in plan.steps]}
+    return tomli_w.dumps(data)

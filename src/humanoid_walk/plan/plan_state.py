@@ -1,0 +1,20 @@
+"""The plan in force and everything derived from it (timeline, desired ZMP, swing trajectories),
+rebuilt on a replan.
+"""
+
+from __future__ import annotations
+
+from humanoid_walk.plan.desired_zmp import plan_to_zmp
+from humanoid_walk.plan.swing import swing_for_step
+from humanoid_walk.plan.timeline import PlanTimeline
+
+
+class PlanState:
+    """The current plan and everything derived from it (rebuilt on a replan)."""
+
+    def __init__(self, plan, foot, dt_s: float, step_height_m: float):
+        self.plan = plan
+        self.timeline = PlanTimeline(plan, dt_s)
+        self.zmp = plan_to_zmp(plan, foot, dt_s)
+        self.swings = [swing_for_step(self.timeline, i, step_height_m) for i in range(len(plan.steps))]
+        self.n = len(self.zmp.t_s)

@@ -1,0 +1,183 @@
+"""Built-in walking scenarios: data files `models/scenarios/NAME.toml`.
+
+A scenario file is a plan file (a `[generator]` table or explicit `[[steps]]`, see
+`footsteps.plan_from_dict`) plus:
+
+- `description` (one line) and optionally `name` (default: the file stem);
+- `[[replan]]` tables: `t_s` and `[[replan.steps]]` (explicit world poses; missing durations take
+  `replan.single_support_s` / `replan.double_support_s`, else the robot's): at t the steps whose
+  swing has not started are replaced (`footsteps.replace_steps_after`);
+- `[push]`: `force_n`, `duration_s`, `time_s`, `direction` (forward|backward|left|right), applied
+  to the trunk by the walking loop;
+- `[robot.NAME]`: values for robot NAME, merged over the file (tables merge key by key, arrays and
+  values replace). Lengths are absolute metres: the file's top level carries the Talos numbers
+  (the paper's), and other robots get their own table where Talos's would not fit. A robot with no
+  table uses the top level, and the plan is checked against its limits when loaded.
+"""
+
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass
+from pathlib import Path
+from typing import Any
+
+from humanoid_walk.config import PushConfig
+from humanoid_walk.errors import UserError
+from humanoid_walk.paths import models_dir
+from humanoid_walk.plan.footsteps import Footstep, FootstepPlan
+from humanoid_walk.plan.limits import check_plan
+from humanoid_walk.plan.plan_file import plan_from_dict, steps_from_toml
+from humanoid_walk.plan.replan import replace_steps_after
+from humanoid_walk.robot.description import robot_names
+from humanoid_walk.toml_tables import check_keys, read_toml
+
+_SCENARIO_KEYS = ("name", "description", "replan", "push", "robot")
+
+
+_PUSH_DIRECTIONS = ("forward", "backward", "left", "right")
+
+
+@dataclass(frozen=True)
+class Scenario:
+    name: str
+    description: str
+    plan: FootstepPlan
+    """The initial plan (before any replan)."""
+    replans: tuple[tuple[float, tuple[Footstep, ...]], ...]
+    """(t_s, new steps) in time order: at t_s call replace_steps_after(plan, t_s, steps, dt)."""
+    push: PushConfig | None
+    duration_hint_s: float
+    """Duration of the plan once every replan is applied, seconds."""
+    final_plan: FootstepPlan
+    """The plan with every replan applied (checked against the robot's limits)."""
+    path: Path
+
+
+def scenario_dir() -> Path:
+    return models_dir() / "scenarios"
+
+
+def scenario_names() -> list[str]:
+    return sorted(p.stem for p in scenario_dir().glob("*.toml"))
+
+
+def list_scenarios() -> list[tuple[str, str]]:
+    """(name, one-line description) of every built-in scenario."""
+    out = []
+    for name in scenario_names():
+        data = read_toml(scenario_dir() / f"{name}.toml", "scenario file")
+        out.append((name, str(data.get("description", ""))))
+    return out
+
+
+def _merge(base: dict, over: dict) -> dict:
+    out = dict(base)
+    for k, v in over.items():
+        out[k] = _merge(out[k], v) if isinstance(v, dict) and isinstance(out.get(k), dict) else v
+    return out
+
+
+def _resolve(name_or_path: str | Path) -> Path:
+    p = Path(name_or_path)
+    if p.suffix == ".toml":
+        if not p.is_file():
+            raise UserError(f"scenario file not found: {str(p)!r}")
+        return p
+    p = scenario_dir() / f"{name_or_path}.toml"
+    if not p.is_file():
+        raise UserError(f"unknown scenario {str(name_or_path)!r} "
+                        f"(choose from {', '.join(scenario_names())}, or give a PATH.toml)")
+    return p
+
+
+def _push(table: Any, where: str) -> PushConfig:
+    keys = ("force_n", "duration_s", "time_s", "direction")
+    check_keys(table, keys, where)
+    for k in keys:
+        if k not in table:
+            raise UserError(f"{where}: missing key {k!r}")
+    vals = {}
+    for k in ("force_n", "duration_s", "time_s"):
+        v = table[k]
+        if isinstance(v, bool) or not isinstance(v, (int, float)) or not math.isfinite(v):
+            raise UserError(f"{where}.{k} must be a finite number, got {v!r}")
+        if v < 0 or (v == 0 and k != "time_s"):
+            raise UserError(f"{where}.{k} must be {'>= 0' if k == 'time_s' else '> 0'}, got {v!r}")
+        vals[k] = float(v)
+    if table["direction"] not in _PUSH_DIRECTIONS:
+        raise UserError(f"{where}.direction must be one of {', '.join(_PUSH_DIRECTIONS)}, "
+                        f"got {table['direction']!r}")
+    return PushConfig(direction=table["direction"], **vals)
+
+
+def load_scenario(name_or_path: str | Path, robot_desc, dt_s: float = 0.005) -> Scenario:
+    """Load a built-in scenario by name, or a scenario/plan file by path, for a robot.
+
+    `robot_desc` needs `.name`, `.walk` (WalkParams) and `.foot` (FootGeometry), as
+    `robots.RobotDescription`. The plan and every replanned plan are checked against the robot's
+    limits; `dt_s` is the control period on which replan times are decided.
+    """
+    path = _resolve(name_or_path)
+    where = str(path) if Path(name_or_path).suffix == ".toml" else f"scenario {path.stem!r}"
+    data = read_toml(path, "scenario file")
+    overrides = data.pop("robot", {})
+    if not isinstance(overrides, dict):
+        raise UserError(f"{where}: [robot] must hold one table per robot name")
+    known_robots = set(robot_names()) | {robot_desc.name}
+    for other in overrides:
+        if other not in known_robots:
+            raise UserError(f"{where}: [robot.{other}]: unknown robot (known: "
+                            f"{', '.join(sorted(known_robots))})")
+    if robot_desc.name in overrides:
+        if not isinstance(overrides[robot_desc.name], dict):
+            raise UserError(f"{where}: robot.{robot_desc.name} must be a table")
+        data = _merge(data, overrides[robot_desc.name])
+    walk, foot = robot_desc.walk, robot_desc.foot
+    name = data.pop("name", path.stem)
+    description = data.pop("description", "")
+    if not isinstance(name, str) or not isinstance(description, str):
+        raise UserError(f"{where}: name and description must be strings")
+    replan_tables = data.pop("replan", [])
+    push_table = data.pop("push", None)
+    plan = plan_from_dict(data, walk, foot, where=where)
+
+    if not isinstance(replan_tables, list):
+        raise UserError(f"{where}: replan must be an array of tables ([[replan]])")
+    replans = []
+    current = plan
+    last_t = -math.inf
+    for j, tab in enumerate(replan_tables):
+        w = f"{where}: replan[{j}]"
+        check_keys(tab, ("t_s", "steps", "single_support_s", "double_support_s"), w)
+        for k in ("t_s", "steps"):
+            if k not in tab:
+                raise UserError(f"{w}: missing key {k!r}")
+        t = tab["t_s"]
+        if isinstance(t, bool) or not isinstance(t, (int, float)) or not math.isfinite(t) or t < 0:
+            raise UserError(f"{w}.t_s must be a finite number >= 0, got {t!r}")
+        if t <= last_t:
+            raise UserError(f"{w}.t_s {t} must be later than the previous replan ({last_t})")
+        last_t = float(t)
+        ss = tab.get("single_support_s", walk.single_support_s)
+        ds = tab.get("double_support_s", walk.double_support_s)
+        for k, v in (("single_support_s", ss), ("double_support_s", ds)):
+            if isinstance(v, bool) or not isinstance(v, (int, float)) or not (v > 0 and math.isfinite(v)):
+                raise UserError(f"{w}.{k} must be > 0, got {v!r}")
+        steps = steps_from_toml(tab["steps"], f"{w}.steps", float(ss), float(ds))
+        current = replace_steps_after(current, float(t), steps, dt_s)
+        try:
+            check_plan(current, walk, foot)
+        except UserError as exc:
+            raise UserError(f"{w} (t_s {t}): {exc}") from None
+        # Keep the steps as replace_steps_after adjusted them (double support in progress).
+        replans.append((float(t), tuple(current.steps[len(current.steps) - len(steps):])))
+
+    push = None
+    if push_table is not None:
+        push = _push(push_table, f"{where}: push")
+        if push.time_s + push.duration_s > current.duration_s:
+            raise UserError(f"{where}: push at {push.time_s} s for {push.duration_s} s ends after "
+                            f"the plan ({current.duration_s:g} s)")
+    return Scenario(name=name, description=description, plan=plan, replans=tuple(replans),
+                    push=push, duration_hint_s=current.duration_s, final_plan=current, path=path)

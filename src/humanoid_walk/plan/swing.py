@@ -1,0 +1,117 @@
+"""Swing-foot trajectories: lift-off at rest, apex at a set height, touch-down at rest on target.
+
+Horizontal position and yaw follow the minimum-jerk time scaling s(u) = 10u^3 - 15u^4 + 6u^5
+(Flash & Hogan, J. Neurosci. 1985), u = (t - t_start) / (t_end - t_start): zero velocity and
+acceleration at both ends. Height is the degree-7 polynomial
+
+    z(u) = z0 (1 - s(u)) + z1 s(u) + u^3 (1 - u)^3 (a + b (u - 1/2)),
+
+which keeps zero velocity and acceleration at both ends (the u^3 (1-u)^3 factor) and passes through
+the apex z(1/2) = max(z0, z1) + height with dz/du(1/2) = 0: a = 64 (apex - (z0 + z1) / 2),
+b = -120 (z1 - z0). Yaw moves along the shortest angle. The blend form x0 (1 - s) + x1 s returns the
+target exactly at u = 1. Per tick: a few dozen flops.
+"""
+
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass
+from typing import NamedTuple
+
+import numpy as np
+
+from humanoid_walk.errors import UserError
+from humanoid_walk.plan.footsteps import Pose2D
+from humanoid_walk.plan.timeline import PlanTimeline
+
+
+class FootPose(NamedTuple):
+    """A foot pose for the swing: position (metres) and yaw (radians), world frame."""
+
+    x_m: float
+    y_m: float
+    z_m: float
+    yaw_rad: float
+
+
+def _as_pose(p, where: str) -> FootPose:
+    if isinstance(p, Pose2D):
+        return FootPose(p.x_m, p.y_m, 0.0, p.yaw_rad)
+    vals = tuple(float(v) for v in p)
+    if len(vals) != 4 or not all(math.isfinite(v) for v in vals):
+        raise UserError(f"swing {where} pose must be 4 finite numbers (x, y, z, yaw), got {p!r}")
+    return FootPose(*vals)
+
+
+@dataclass(frozen=True, init=False)
+class SwingTrajectory:
+    start: FootPose
+    end: FootPose
+    t_start_s: float
+    t_end_s: float
+    height_m: float
+
+    def __init__(self, start, end, t_start_s: float, t_end_s: float, height_m: float):
+        s0, s1 = _as_pose(start, "start"), _as_pose(end, "end")
+        if not (math.isfinite(t_start_s) and math.isfinite(t_end_s) and t_end_s > t_start_s):
+            raise UserError(f"swing times must satisfy t_start < t_end, got {t_start_s}, {t_end_s}")
+        if not (height_m >= 0 and math.isfinite(height_m)):
+            raise UserError(f"swing height_m must be >= 0, got {height_m}")
+        object.__setattr__(self, "start", s0)
+        object.__setattr__(self, "end", s1)
+        object.__setattr__(self, "t_start_s", float(t_start_s))
+        object.__setattr__(self, "t_end_s", float(t_end_s))
+        object.__setattr__(self, "height_m", float(height_m))
+        # Shortest-angle target yaw, equal to end.yaw when no wrap is needed.
+        d = math.remainder(s1.yaw_rad - s0.yaw_rad, 2.0 * math.pi)
+        yaw1 = s1.yaw_rad if abs((s1.yaw_rad - s0.yaw_rad) - d) < 1e-12 else s0.yaw_rad + d
+        object.__setattr__(self, "_yaw1", yaw1)
+        apex = max(s0.z_m, s1.z_m) + height_m
+        object.__setattr__(self, "_a", 64.0 * (apex - 0.5 * (s0.z_m + s1.z_m)))
+        object.__setattr__(self, "_b", -120.0 * (s1.z_m - s0.z_m))
+        object.__setattr__(self, "_T", self.t_end_s - self.t_start_s)
+
+    @property
+    def apex_z_m(self) -> float:
+        return max(self.start.z_m, self.end.z_m) + self.height_m
+
+    def sample(self, t_s: float) -> tuple[np.ndarray, np.ndarray, float, float]:
+        """(position (3,) m, velocity (3,) m/s, yaw rad, yaw rate rad/s) at time t (clamped)."""
+        T = self._T
+        u = (t_s - self.t_start_s) / T
+        p0, p1 = self.start, self.end
+        if u <= 0.0:
+            return np.array([p0.x_m, p0.y_m, p0.z_m]), np.zeros(3), p0.yaw_rad, 0.0
+        if u >= 1.0:
+            return np.array([p1.x_m, p1.y_m, p1.z_m]), np.zeros(3), self._yaw1, 0.0
+        u2 = u * u
+        u3 = u2 * u
+        v = 1.0 - u
+        s = u3 * (10.0 + u * (-15.0 + 6.0 * u))
+        ds = 30.0 * u2 * v * v / T  # ds/dt
+        r = 1.0 - s
+        w3 = u3 * v * v * v  # u^3 (1-u)^3
+        q = self._a + self._b * (u - 0.5)
+        dw3 = 3.0 * u2 * v * v * (1.0 - 2.0 * u)  # d/du u^3 (1-u)^3
+        z = p0.z_m * r + p1.z_m * s + w3 * q
+        dz = (p1.z_m - p0.z_m) * ds + (dw3 * q + w3 * self._b) / T
+        pos = np.array([p0.x_m * r + p1.x_m * s, p0.y_m * r + p1.y_m * s, z])
+        vel = np.array([(p1.x_m - p0.x_m) * ds, (p1.y_m - p0.y_m) * ds, dz])
+        return pos, vel, p0.yaw_rad * r + self._yaw1 * s, (self._yaw1 - p0.yaw_rad) * ds
+
+
+def swing_for_step(timeline: PlanTimeline, i: int, height_m: float, z_start_m: float = 0.0,
+                   z_end_m: float = 0.0) -> SwingTrajectory:
+    """The swing of step i over its single support: from the foot's pose before the step to the
+    planned footstep (soles at the given heights)."""
+    plan = timeline.plan
+    if not 0 <= i < len(plan.steps):
+        raise UserError(f"step index {i} out of range (plan has {len(plan.steps)} steps)")
+    step = plan.steps[i]
+    left, right = plan.feet_before(i)
+    p0 = left if step.side == "left" else right
+    p1 = step.pose
+    return SwingTrajectory(FootPose(p0.x_m, p0.y_m, z_start_m, p0.yaw_rad),
+                           FootPose(p1.x_m, p1.y_m, z_end_m, p1.yaw_rad),
+                           float(timeline.single_start_s[i]), float(timeline.single_end_s[i]),
+                           height_m)

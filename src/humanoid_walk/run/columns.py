@@ -1,0 +1,89 @@
+"""The columns of timeseries.parquet: their names (the file's schema) and how they are computed
+from the simulation's trace and the loop's planned values.
+"""
+
+from __future__ import annotations
+
+import numpy as np
+
+from humanoid_walk.control.references import COM_FADE_S
+from humanoid_walk.sim.trace import Trace
+
+_FLOAT_COLUMNS = (
+    "t", "base_x", "base_y", "base_z", "base_qw", "base_qx", "base_qy", "base_qz",
+    "com_x", "com_y", "com_z", "com_vx", "com_vy", "com_vz",
+    "zmp_measured_x", "zmp_measured_y", "zmp_margin_m", "fz_left", "fz_right",
+    "cop_left_x", "cop_left_y", "cop_right_x", "cop_right_y",
+    "left_sole_x", "left_sole_y", "left_sole_z", "left_sole_yaw",
+    "right_sole_x", "right_sole_y", "right_sole_z", "right_sole_yaw",
+    "trunk_tilt_rad",
+)
+
+
+EXTRA_COLUMNS = (
+    "zmp_desired_x", "zmp_desired_y", "zmp_ref_x", "zmp_ref_y", "com_ref_x", "com_ref_y", "com_ref_z",
+    "com_cmd_x", "com_cmd_y",
+    "left_sole_planned_x", "left_sole_planned_y", "left_sole_planned_z", "left_sole_planned_yaw",
+    "right_sole_planned_x", "right_sole_planned_y", "right_sole_planned_z", "right_sole_planned_yaw",
+    "f_left_x", "f_left_y", "f_left_z", "f_right_x", "f_right_y", "f_right_z", "zmp_error_m")
+
+
+"""Columns of timeseries.parquet that walking adds to the common ones of `ticks.TickLog`."""
+
+
+def _trace_columns(trace: Trace, z) -> dict:
+    """The common columns of timeseries.parquet (`ticks.FLOAT_COLUMNS`) from the raw trace."""
+    n = trace.n
+    q = trace.qpos[:n]
+    rot = trace.sole_rot[:n]
+    yaw = np.arctan2(rot[:, :, 1, 0], rot[:, :, 0, 0])
+    sole = trace.sole_pos_m[:n]
+    out = {
+        "t": trace.t_s[:n].copy(),
+        "base_x": q[:, 0], "base_y": q[:, 1], "base_z": q[:, 2],
+        "base_qw": q[:, 3], "base_qx": q[:, 4], "base_qy": q[:, 5], "base_qz": q[:, 6],
+        "com_x": trace.com_m[:n, 0], "com_y": trace.com_m[:n, 1], "com_z": trace.com_m[:n, 2],
+        "com_vx": trace.com_vel_m_s[:n, 0], "com_vy": trace.com_vel_m_s[:n, 1], "com_vz": trace.com_vel_m_s[:n, 2],
+        "zmp_measured_x": z.zmp_xy_m[:, 0], "zmp_measured_y": z.zmp_xy_m[:, 1], "zmp_margin_m": z.margin_m,
+        "fz_left": z.fz_N[:, 0], "fz_right": z.fz_N[:, 1],
+        "cop_left_x": z.cop_xy_m[:, 0, 0], "cop_left_y": z.cop_xy_m[:, 0, 1],
+        "cop_right_x": z.cop_xy_m[:, 1, 0], "cop_right_y": z.cop_xy_m[:, 1, 1],
+        "left_sole_x": sole[:, 0, 0], "left_sole_y": sole[:, 0, 1], "left_sole_z": sole[:, 0, 2],
+        "left_sole_yaw": yaw[:, 0],
+        "right_sole_x": sole[:, 1, 0], "right_sole_y": sole[:, 1, 1], "right_sole_z": sole[:, 1, 2],
+        "right_sole_yaw": yaw[:, 1],
+        "trunk_tilt_rad": np.arccos(np.clip(trace.trunk_z_axis_z[:n], -1.0, 1.0)),
+    }
+    out = {k: np.array(v, dtype=float) for k, v in out.items()}
+    out["support"] = list(z.support)
+    return out
+
+
+def _fill_commands(ts, cols, offset_xy, com_corr, com0, z_c, dt, n) -> None:
+    """Per-tick commanded CoM: pattern + second stage + the stabilizer offset (held between its
+    solves, as the servo targets ramp), blended in from the standing CoM like `com_target`."""
+    have = np.flatnonzero(np.isfinite(offset_xy[:, 0]))
+    off = np.zeros((n, 2))
+    if len(have):
+        t_all = np.arange(n, dtype=float)
+        for a in (0, 1):
+            off[:, a] = np.interp(t_all, have, offset_xy[have, a], left=0.0)
+    ref = np.c_[ts["com_ref_x"], ts["com_ref_y"]] + com_corr + off
+    t = np.arange(n) * dt
+    fade = np.clip(1.0 - t / COM_FADE_S, 0.0, None)
+    fade = fade * fade * (3 - 2 * fade)
+    xy = ref + fade[:, None] * (com0[:2] - ref)
+    ts["com_cmd_x"], ts["com_cmd_y"] = xy[:, 0].copy(), xy[:, 1].copy()
+    ts["com_ref_z"] = np.full(n, z_c)
+    # planned sole poses: exact at the solves, linear in between (yaw unwrapped)
+    for side in ("left", "right"):
+        for a in ("x", "y", "z", "yaw"):
+            name = f"{side}_sole_planned_{a}"
+            v = cols[name][:n]
+            have = np.flatnonzero(np.isfinite(v))
+            if len(have) == 0:
+                ts[name] = v.copy()
+                continue
+            known = np.unwrap(v[have]) if a == "yaw" else v[have]
+            out = np.interp(np.arange(n, dtype=float), have, known)
+            ts[name] = (out + np.pi) % (2 * np.pi) - np.pi if a == "yaw" else out

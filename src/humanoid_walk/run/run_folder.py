@@ -1,0 +1,115 @@
+"""Run one configuration and write its folder (timeseries.parquet, metrics.json, config.toml,
+recording.rrd, video.mp4): the folder appears whole or not at all.
+"""
+
+from __future__ import annotations
+
+import sys
+import time
+from pathlib import Path
+
+from humanoid_walk.config import RunConfig
+from humanoid_walk.errors import UserError
+from humanoid_walk.output.files import atomic_dir, write_json, write_parquet
+from humanoid_walk.robot.description import load_robot
+
+
+def _run_stand(robot, cfg: RunConfig, scenario=None, progress=None):
+    from humanoid_walk.run.standing import run_stand
+
+    return run_stand(robot, cfg, progress=progress)
+
+
+def _run_walk(robot, cfg: RunConfig, scenario, progress=None):
+    from humanoid_walk.run.walk import run_walk
+
+    return run_walk(cfg, scenario, robot, progress=progress)
+
+
+SCENARIOS = {"stand": _run_stand}
+
+
+"""Scenarios with a runner of their own (robot, cfg, scenario, progress) -> RunResult; every
+other scenario is a footstep plan run by `walk.run_walk`."""
+
+
+class _Progress:
+    """A progress bar over simulated time; silent when not on a terminal or when quiet."""
+
+    def __init__(self, total_s: float, label: str, quiet: bool):
+        self.bar = None
+        if not quiet and sys.stderr.isatty():
+            from tqdm import tqdm
+
+            self.bar = tqdm(total=round(total_s, 2), desc=label, unit="s", leave=False,
+                            bar_format="{desc} {bar} {n:.1f}/{total:.1f} s sim [{elapsed}<{remaining}]")
+
+    def __call__(self, t_s: float) -> None:
+        if self.bar is not None:
+            self.bar.n = round(min(t_s, self.bar.total), 2)
+            self.bar.refresh()
+
+    def close(self) -> None:
+        if self.bar is not None:
+            self.bar.close()
+
+
+def execute(cfg: RunConfig, out: Path, *, spawn: bool = False, connect: str | None = None,
+            quiet: bool = True) -> dict:
+    """Run `cfg` and write its folder at `out`; returns the metrics (a fall is not an exception)."""
+    from humanoid_walk.plan.scenarios import load_scenario
+    from humanoid_walk.robot.robot import build_robot
+
+    t_start = time.perf_counter()
+    desc = load_robot(cfg.robot)
+    scenario = load_scenario(cfg.scenario, desc, cfg.sim.control_dt_s)  # checks the plan first
+    if out.exists() and not out.is_dir():
+        raise UserError(f"output {str(out)!r} exists and is not a folder")
+    recorder = None
+    if cfg.output.rrd:
+        from humanoid_walk.output.recording_process import RecordingProcess
+
+        recorder = RecordingProcess()  # imports rerun in a child while we simulate
+    try:
+        with atomic_dir(out) as tmp:
+            robot = build_robot(desc, cfg)
+            if recorder is not None:  # the child logs the robot's meshes while we simulate
+                recorder.start(tmp / "recording.rrd", robot.mj.model, spawn=spawn, connect=connect)
+            if scenario.name in SCENARIOS and not scenario.plan.steps:
+                from humanoid_walk.run.standing import stand_duration
+
+                progress = _Progress(stand_duration(cfg), f"{desc.name} {scenario.name}", quiet)
+                result = SCENARIOS[scenario.name](robot, cfg, scenario, progress)
+            else:
+                from humanoid_walk.run.walk import planned_duration
+
+                progress = _Progress(planned_duration(cfg, scenario), f"{desc.name} {scenario.name}", quiet)
+                result = _run_walk(robot, cfg, scenario, progress)
+            progress.close()
+            model = result.mj_model
+            t0 = time.perf_counter()
+            if recorder is not None:
+                recorder.finish(result.log)
+            write_parquet(tmp / "timeseries.parquet", result.columns)
+            (tmp / "config.toml").write_text(cfg.to_toml())
+            metrics = dict(result.metrics)
+            if recorder is not None:
+                recorder.wait()
+                metrics["record_wall_time_s"] = time.perf_counter() - t0
+                metrics["record_overhead_fraction"] = metrics["record_wall_time_s"] / metrics["wall_time_s"]
+            elif spawn or connect is not None:
+                from humanoid_walk.output.recording import write_recording
+
+                write_recording(None, model, result.log, spawn=spawn, connect=connect)
+            if cfg.output.video:
+                from humanoid_walk.output.video import render_video
+
+                t0 = time.perf_counter()
+                render_video(tmp / "video.mp4", model, result.log.t_s, result.log.qpos)
+                metrics["video_wall_time_s"] = time.perf_counter() - t0
+            metrics["execute_wall_time_s"] = time.perf_counter() - t_start  # model, run, outputs (not the interpreter)
+            write_json(tmp / "metrics.json", metrics)
+    finally:
+        if recorder is not None:
+            recorder.close()
+    return metrics
