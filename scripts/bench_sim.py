@@ -28,6 +28,7 @@ from humanoid_walk.measure.zmp import measure_zmp
 from humanoid_walk.output.files import atomic_write_bytes
 from humanoid_walk.robot.robot import build_robot
 from humanoid_walk.run.standing import run_stand
+from humanoid_walk.sim.simulation import Simulation
 
 
 def best_us(fn, number: int = 2000, repeat: int = 5) -> float:
@@ -61,7 +62,7 @@ def bench(name: str, seconds: float) -> dict:
     raw = raw_rate(robot, seconds)
     stand = max(run_stand(robot, cfg).metrics["real_time_factor"] for _ in range(3))
 
-    sim = robot.simulation(cfg.sim.control_dt_s)
+    sim = Simulation(robot.mj, cfg.sim.control_dt_s)
     hold = sim.data.ctrl.copy()
     for _ in range(400):
         st = sim.step(hold)

@@ -15,7 +15,7 @@ from humanoid_walk.measure.zmp import (
 )
 from humanoid_walk.robot.description import FootGeometry
 from humanoid_walk.robot.robot import build_robot
-from humanoid_walk.sim.simulation import SimState
+from humanoid_walk.sim.simulation import SimState, Simulation
 
 FOOT = FootGeometry(length_m=0.2, width_m=0.1, offset_x_m=0.02)
 
@@ -209,7 +209,7 @@ def test_bad_shapes_raise_user_error():
 
 def test_simulated_ticks_match_measure_zmp():
     robot = build_robot("talos")
-    sim = robot.simulation(0.005)
+    sim = Simulation(robot.mj, 0.005)
     hold = robot.mj.nominal_ctrl
     states = [sim.step(hold) for _ in range(200)]
     s = measure_zmp_series(np.array([st.foot_force_N for st in states]),

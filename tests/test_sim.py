@@ -21,7 +21,7 @@ def robot(request):
 
 
 def test_stands_ten_seconds_with_the_com_still(robot):
-    sim = robot.simulation(0.005)
+    sim = Simulation(robot.mj, 0.005)
     hold = sim.data.ctrl.copy()
     com, fz = [], []
     for _ in range(2000):
@@ -42,7 +42,7 @@ def test_stands_ten_seconds_with_the_com_still(robot):
 def test_state_kinematics_belong_to_the_reported_qpos(robot):
     """FIELD-NOTES: after mj_step, xpos / subtree_com lag one step behind qpos. The tick uses
     mj_step2 + mj_step1, so the state's CoM, soles and trunk are those of its qpos."""
-    sim = robot.simulation(0.005)
+    sim = Simulation(robot.mj, 0.005)
     m = sim.model
     q = sim.data.ctrl.copy()
     q[robot.mj.joint_index(robot.desc.leg_joints[:1])] += 0.05  # move, so that lagging shows
@@ -64,7 +64,7 @@ def test_state_kinematics_belong_to_the_reported_qpos(robot):
 
 
 def test_tick_timing_and_determinism(robot):
-    sim = robot.simulation(0.005)
+    sim = Simulation(robot.mj, 0.005)
     assert sim.n_substeps == 2
     q = sim.data.ctrl.copy()
     a = [sim.step(q).qpos for _ in range(50)]
@@ -74,11 +74,11 @@ def test_tick_timing_and_determinism(robot):
     b = [sim.step(q).qpos for _ in range(50)]
     assert all(np.array_equal(x, y) for x, y in zip(a, b))
     with pytest.raises(UserError, match="whole multiple"):
-        robot.simulation(0.004)
+        Simulation(robot.mj, 0.004)
 
 
 def test_reset_to_a_given_configuration(robot):
-    sim = robot.simulation(0.005)
+    sim = Simulation(robot.mj, 0.005)
     qpos = robot.mj.nominal_qpos
     qpos[0] += 0.3
     st = sim.reset(qpos)
@@ -90,7 +90,7 @@ def test_reset_to_a_given_configuration(robot):
 
 
 def test_velocity_and_torque_feedforward_enter_the_servo_target(robot):
-    sim = robot.simulation(0.005)
+    sim = Simulation(robot.mj, 0.005)
     n = len(robot.mj.joint_names)
     q = sim.data.ctrl.copy()
     qd = np.linspace(-0.1, 0.1, n)
@@ -104,7 +104,7 @@ def test_velocity_and_torque_feedforward_enter_the_servo_target(robot):
 
 
 def test_vertical_force_on_the_root_unloads_the_feet(robot):
-    sim = robot.simulation(0.005)
+    sim = Simulation(robot.mj, 0.005)
     hold = sim.data.ctrl.copy()
     for _ in range(200):
         sim.step(hold)
@@ -121,7 +121,7 @@ def test_vertical_force_on_the_root_unloads_the_feet(robot):
 
 
 def test_a_hard_push_makes_it_fall_and_the_fall_is_timed(robot):
-    sim = robot.simulation(0.005)
+    sim = Simulation(robot.mj, 0.005)
     hold = sim.data.ctrl.copy()
     for _ in range(100):
         sim.step(hold)
@@ -143,7 +143,7 @@ def test_a_hard_push_makes_it_fall_and_the_fall_is_timed(robot):
 
 
 def test_non_finite_target_is_a_clean_failure(robot):
-    sim = robot.simulation(0.005)
+    sim = Simulation(robot.mj, 0.005)
     q = sim.data.ctrl.copy()
     q[3] = math.nan
     with pytest.raises(RunFailed, match=f"non-finite joint target for '{robot.mj.joint_names[3]}'"):

@@ -23,6 +23,7 @@ from humanoid_walk.plan.plan_state import PlanState
 from humanoid_walk.plan.replan import replace_steps_after
 from humanoid_walk.plan.scenarios import load_scenario
 from humanoid_walk.robot.robot import build_robot
+from humanoid_walk.sim.simulation import Simulation
 from humanoid_walk.sim.trace import Trace
 
 
@@ -35,7 +36,7 @@ def test_trace_equals_the_state_readout(talos):
     """advance(servo_ctrl(q, qd, tau)) + Trace is step(q, qd, tau) + SimState, bit for bit, and
     the trace's wrenches give measure_zmp's ZMP (swaying, so the ZMP moves)."""
     robot = talos
-    a, b = robot.simulation(0.005), robot.simulation(0.005)
+    a, b = Simulation(robot.mj, 0.005), Simulation(robot.mj, 0.005)
     q0 = robot.mj.nominal_ctrl.copy()
     (hl, hr), (al, ar) = ROLL["talos"]
     hips, ankles = robot.mj.joint_index([hl, hr]), robot.mj.joint_index([al, ar])

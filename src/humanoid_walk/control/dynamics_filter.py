@@ -58,8 +58,6 @@ def multibody_zmp_excess(com_m: np.ndarray, ang_mom: np.ndarray, zmp_lipm_m: np.
 
 
 SETTLE_TICKS = 4
-
-
 """Ticks at the start of a pre-pass whose excess is replaced by the next one (IK start-up)."""
 
 

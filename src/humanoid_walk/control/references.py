@@ -11,8 +11,6 @@ import numpy as np
 from humanoid_walk.plan.plan_state import PlanState
 
 COM_FADE_S = 0.5
-
-
 """The CoM target blends from the robot's standing CoM into the pattern over this time (s)."""
 
 

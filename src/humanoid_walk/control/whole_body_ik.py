@@ -19,6 +19,7 @@ import numpy as np
 
 from humanoid_walk.errors import RunFailed
 from humanoid_walk.geometry import yaw_rotation
+from humanoid_walk.robot.robot import Robot
 
 
 @dataclass(frozen=True)
@@ -188,3 +189,9 @@ class WholeBodyIK:
     def sole_pose(self, side: str) -> np.ndarray:
         """Current (4, 4) pose of a sole frame in the IK model."""
         return self.robot.get_T_world_frame(self._feet_names[side])
+
+
+def make_whole_body_ik(robot: Robot, dt_s: float) -> WholeBodyIK:
+    """A fresh `WholeBodyIK` on a fresh PlaCo model of `robot`, solving steps of dt_s seconds."""
+    d = robot.desc
+    return WholeBodyIK(robot.make_placo(), d.left_sole, d.right_sole, d.trunk_link, d.posture, dt_s)

@@ -48,8 +48,6 @@ STAGES: tuple[tuple[str, str], ...] = (
     ("buffer", "raw trace (`Trace.add`: copies of MuJoCo's data)"),
     ("replan", "replanning (new plan, pattern replan, pre-pass again)"),
 )
-
-
 """(key, label) of the per-tick stages timed inside run_walk, in loop order. Each is self time:
 a timed call inside another (the state readout inside Simulation.step) counts for its own stage
 only; inside an *opaque* stage (OPAQUE) nothing else is timed apart."""

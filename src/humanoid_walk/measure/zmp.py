@@ -42,8 +42,6 @@ SUPPORT_LABELS = ("none", "left", "right", "double")
 
 
 DEFAULT_FZ_MIN_N = 5.0
-
-
 """A foot is in contact (support label, support polygon) when its normal force exceeds this."""
 
 

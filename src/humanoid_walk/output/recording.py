@@ -41,8 +41,6 @@ TIMELINE = "sim_time"
 
 
 FORCE_SCALE_M_PER_N = 1e-3
-
-
 """Length of a contact-force arrow: 1 mm per newton (Talos standing: about 0.9 m in total)."""
 
 
@@ -56,8 +54,6 @@ TRAIL_POINTS = 16
 
 
 Z_LIFT_M = 0.002
-
-
 """Height above the ground at which ground-plane markings are drawn, so the floor does not hide them."""
 
 

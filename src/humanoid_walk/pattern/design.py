@@ -75,8 +75,6 @@ def _linalg():
 
 
 DEFAULT_POLES = (0.9, 0.9)
-
-
 """Free closed-loop poles: a double pole at 0.9 (time constant -T/ln 0.9 = 47 ms at T = 5 ms,
 2 % settling of the double pole about 0.3 s), fast against a 1 s step yet smooth; see
 results/paper/tracking.md for the effect on the sudden-change scenario."""

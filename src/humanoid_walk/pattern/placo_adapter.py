@@ -49,14 +49,10 @@ from humanoid_walk.plan.timeline import PlanTimeline
 from humanoid_walk.robot.description import FootGeometry
 
 G_MPS2 = 9.81
-
-
 """The project's gravity (lipm.py, walk.py)."""
 
 
 G_PLACO_MPS2 = 9.80665
-
-
 """PlaCo's gravity (`LIPM::compute_omega`)."""
 
 
@@ -270,6 +266,17 @@ class PlacoPattern:
         s = self.sample_at(self.k * self.dt_s)
         self.k += 1
         return s
+
+    def run_profile(self, profile_xy_m=None, k_from: int = 0, k_to: int = 0, first_row: int = 0):
+        """`step` for samples k_from .. k_to - 1 (the profile is ignored, as `step` ignores its
+        window): CoM (K, 2), reference ZMP (K, 2) and, as states, the CoM velocity and
+        acceleration (K, 2, 2)."""
+        self.k = int(k_from)
+        samples = [self.step(None) for _ in range(int(k_to) - int(k_from))]
+        com = np.array([s.com_m for s in samples]).reshape(-1, 2)
+        zmp = np.array([s.zmp_ref_m for s in samples]).reshape(-1, 2)
+        states = np.array([[s.com_vel_mps, s.com_acc_mps2] for s in samples]).reshape(-1, 2, 2)
+        return com, zmp, states
 
     def part_times_s(self) -> np.ndarray:
         """(m, 2) start and end of each of PlaCo's supports in the current trajectory, seconds,

@@ -171,6 +171,12 @@ class StreamingPattern:
         self.k += K
         return com, zmp, states
 
+    def replan(self, plan, timeline, t_s: float) -> None:
+        """Nothing to do: a streaming generator sees new footsteps through its window of
+        forthcoming desired-ZMP samples, which the caller cuts from the new plan (eq. 13 with the
+        new samples)."""
+        return None
+
     def restore(self, state: np.ndarray | None, k: int) -> None:
         """Back to a `state()` taken before sample k (None: before the first step)."""
         self._z = None if state is None else np.array(state, dtype=float)

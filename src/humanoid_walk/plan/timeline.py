@@ -13,8 +13,6 @@ from humanoid_walk.errors import UserError
 from humanoid_walk.plan.footsteps import FootstepPlan, Pose2D, other_side
 
 DOUBLE, SINGLE = 0, 1
-
-
 """Phase codes of `PlanTimeline.phase_code`."""
 
 

@@ -32,14 +32,10 @@ _OFF = {"", "off", "0", "no", "false", "none"}
 
 
 MAX_BYTES = 1 << 30
-
-
 """Size budget of the folder's entries (Talos' compiled model is 28 MB, G1's 54 MB)."""
 
 
 _TMP_MAX_AGE_S = 3600.0
-
-
 """A temporary file older than this is a writer's leftover (killed mid-write): pruned."""
 
 

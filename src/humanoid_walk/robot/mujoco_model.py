@@ -193,8 +193,6 @@ def build_mj_model(desc: RobotDescription, options: MjOptions | None = None,
 
 
 CACHE_SCHEMA = 1
-
-
 """Bump when `_compile` / `_set_stand_key` change what they produce (this file's text is part of
 the key as well, so an edit here without a bump still misses)."""
 

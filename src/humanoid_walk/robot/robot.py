@@ -14,7 +14,6 @@ from humanoid_walk.robot import placo_model
 from humanoid_walk.robot.description import RobotDescription, load_robot
 from humanoid_walk.robot.joint_map import QMap
 from humanoid_walk.robot.mujoco_model import MjOptions, MjRobotModel
-from humanoid_walk.sim.simulation import Simulation
 
 
 @dataclass
@@ -31,8 +30,6 @@ class Robot:
         """A fresh `placo.HumanoidRobot` at the nominal configuration (about 5-80 ms)."""
         return placo_model.make_placo_robot(self.desc)
 
-    def simulation(self, control_dt_s: float = 0.005) -> Simulation:
-        return Simulation(self.mj, control_dt_s)
 
 
 def build_robot(desc: RobotDescription | str, cfg: RunConfig | None = None,

@@ -26,8 +26,6 @@ EXTRA_COLUMNS = (
     "left_sole_planned_x", "left_sole_planned_y", "left_sole_planned_z", "left_sole_planned_yaw",
     "right_sole_planned_x", "right_sole_planned_y", "right_sole_planned_z", "right_sole_planned_yaw",
     "f_left_x", "f_left_y", "f_left_z", "f_right_x", "f_right_y", "f_right_z", "zmp_error_m")
-
-
 """Columns of timeseries.parquet that walking adds to the common ones of `ticks.TickLog`."""
 
 

@@ -27,8 +27,6 @@ def _run_walk(robot, cfg: RunConfig, scenario, progress=None):
 
 
 SCENARIOS = {"stand": _run_stand}
-
-
 """Scenarios with a runner of their own (robot, cfg, scenario, progress) -> RunResult; every
 other scenario is a footstep plan run by `walk.run_walk`."""
 

@@ -13,13 +13,12 @@ from humanoid_walk.errors import RunFailed
 from humanoid_walk.measure.zmp import measure_zmp
 from humanoid_walk.robot.robot import Robot
 from humanoid_walk.run.result import RunResult, TickLog
+from humanoid_walk.sim.simulation import Simulation
 
 DEFAULT_STAND_DURATION_S = 10.0
 
 
 SETTLE_S = 1.0
-
-
 """Metrics of the standing still are taken after this time (the servos settle the posture)."""
 
 
@@ -33,7 +32,7 @@ def run_stand(robot: Robot, cfg: RunConfig, progress=None) -> RunResult:
     Stops at a fall (SimState.fall) or a numerical failure; both still give a RunResult.
     progress: optional callable(t_s) called every 100 ticks.
     """
-    sim = robot.simulation(cfg.sim.control_dt_s)
+    sim = Simulation(robot.mj, cfg.sim.control_dt_s)
     duration = stand_duration(cfg)
     n_ticks = int(round(duration / sim.control_dt_s))
     log = TickLog(n_ticks + 1, robot.mj.model.nq)

@@ -39,8 +39,6 @@ _BAD_TEXT = {
 
 
 _MJ_WARNINGS: collections.deque[str] = collections.deque(maxlen=8)
-
-
 """MuJoCo's last warning texts (its default handler prints them and writes MUJOCO_LOG.TXT)."""
 
 

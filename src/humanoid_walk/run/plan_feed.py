@@ -1,0 +1,116 @@
+"""The plan's side of the walking loop: per-tick planned values and pattern samples, and replans.
+
+`PlanFeed.feed(k)` makes sure every tick up to k has its desired ZMP, planned support, phase
+segment and (without a dynamics filter) its pattern sample; a replan whose time has come is
+applied first: the new plan goes to the pattern generator (`PatternGenerator.replan`) and to the
+dynamics filter, which restart from that tick (the paper's sudden change of footsteps, Fig. 10).
+The plan's samples do not depend on the robot, so they are filled a plan at a time.
+"""
+
+from __future__ import annotations
+
+import math
+from collections.abc import Sequence
+
+import numpy as np
+
+from humanoid_walk.control.dynamics_filter import DynamicsFilter
+from humanoid_walk.pattern.protocol import PatternGenerator
+from humanoid_walk.plan.footsteps import Footstep
+from humanoid_walk.plan.plan_state import PlanState
+from humanoid_walk.plan.replan import replace_steps_after
+from humanoid_walk.plan.timeline import SINGLE, PlanTimeline
+from humanoid_walk.robot.description import FootGeometry
+
+Replan = tuple[float, Sequence[Footstep]]
+"""(time s, the new steps after it)."""
+
+
+class PlanFeed:
+    """Planned values per tick for `n_ticks` ticks, the plan in force (`cur`) and its replans."""
+
+    def __init__(self, cur: PlanState, replans: Sequence[Replan], pattern: PatternGenerator,
+                 dyn: DynamicsFilter | None, n_ticks: int, foot: FootGeometry, step_height_m: float,
+                 dt_s: float, events: list[tuple[float, str, str]]):
+        self.cur = cur
+        self.replans = list(replans)
+        self.pattern = pattern
+        self.dyn = dyn
+        self.n_ticks = int(n_ticks)
+        self.foot = foot
+        self.step_height_m = float(step_height_m)
+        self.dt_s = float(dt_s)
+        self.events = events
+        n = self.n_ticks
+        self.zmp_desired_xy = np.full((n, 2), np.nan)
+        """(n, 2) desired ZMP from the footsteps, metres."""
+        self.com_ref_xy = np.full((n, 2), np.nan)
+        """(n, 2) the pattern's CoM (filled here only without a dynamics filter), metres."""
+        self.zmp_ref_xy = np.full((n, 2), np.nan)
+        """(n, 2) the pattern's reference ZMP (likewise), metres."""
+        self.support_planned = np.full(n, "", dtype="<U6")
+        self.single_planned = np.zeros(n, bool)
+        """(n,) the tick is in the single support of a planned step."""
+        self.segment = np.zeros(n, np.int32)
+        """(n,) the phase segment of each tick, in the timeline `timelines[timeline_of[k]]`."""
+        self.timeline_of = np.zeros(n, np.int32)
+        self.timelines: list[PlanTimeline] = []
+        self.replanned_steps: set[int] = set()
+        self.k_fed = 0
+        """Ticks before this one have their planned values."""
+
+    def feed(self, k_end: int) -> None:
+        """Planned values (and the replans due by then) for every tick up to k_end at least."""
+        while self.k_fed <= k_end:
+            t = self.k_fed * self.dt_s
+            while self.replans and t >= self.replans[0][0] - 1e-9:
+                self._replan(*self.replans.pop(0), t)
+            k1 = self.n_ticks  # every tick up to the next replan (or the run's end) on this plan
+            if self.replans:
+                k1 = min(k1, max(self.k_fed + 1, int(math.ceil((self.replans[0][0] - 1e-9) / self.dt_s))))
+            self._fill(self.k_fed, k1)
+            self.k_fed = k1
+
+    def reference(self, k: int, kc: int) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+        """For a whole-body solve at tick kc of the period starting at k: the reference ZMP at kc,
+        the reference CoM at kc (with the dynamics filter's correction) and the reference ZMP of
+        the latest simulated tick (what the stabilizer compares the measured ZMP with)."""
+        if self.dyn is not None:
+            d = self.dyn
+            return d.zmp_ref[kc], d.com_ref[kc] + d.correction[kc], d.zmp_ref[max(k - 1, 0)]
+        return self.zmp_ref_xy[kc], self.com_ref_xy[kc].copy(), self.zmp_ref_xy[max(k - 1, 0)]
+
+    def phase_at(self, k: int):
+        """The planned phase of tick k (held at the plan's end)."""
+        return self.cur.timeline.sample(min(k, self.cur.n - 1))
+
+    def _replan(self, t_re: float, new_steps: Sequence[Footstep], t: float) -> None:
+        cur = self.cur
+        new_plan = replace_steps_after(cur.plan, t_re, list(new_steps), self.dt_s)
+        first_new = sum(1 for a, b in zip(cur.plan.steps, new_plan.steps) if a == b)  # steps kept
+        self.cur = PlanState(new_plan, self.foot, self.dt_s, self.step_height_m)
+        self.replanned_steps.update(range(first_new, len(new_plan.steps)))
+        self.pattern.replan(self.cur.plan, self.cur.timeline, t)
+        if self.dyn is not None:
+            self.dyn.compute(self.cur, self.k_fed)
+        self.events.append((t, "replan", f"steps {first_new}.. replaced ({len(new_plan.steps) - first_new} new)"))
+
+    def _fill(self, k0: int, k1: int) -> None:
+        cur = self.cur
+        tl = cur.timeline
+        idx = np.minimum(np.arange(k0, k1), cur.n - 1)
+        self.zmp_desired_xy[k0:k1] = cur.zmp.zmp_xy_m[idx]
+        self.support_planned[k0:k1] = tl.support_planned[idx]
+        step = tl.step_index[idx]
+        self.single_planned[k0:k1] = (tl.phase_code[idx] == SINGLE) & (step >= 0) & (step < len(cur.plan.steps))
+        self.segment[k0:k1] = tl.segment[idx]
+        if not self.timelines or self.timelines[-1] is not tl:
+            self.timelines.append(tl)
+        self.timeline_of[k0:k1] = len(self.timelines) - 1
+        if self.dyn is None:
+            L = self.pattern.window_length
+            for k in range(k0, k1):
+                kk = min(k, cur.n - 1)
+                s = self.pattern.step(cur.zmp.zmp_xy_m[kk:kk + L])
+                self.com_ref_xy[k] = s.com_m
+                self.zmp_ref_xy[k] = s.zmp_ref_m

@@ -1,0 +1,95 @@
+"""What a walk gives after its loop: the time-series columns, the metrics and the `RunLog` for the
+recording, from the trace, the planned values and the stages' records.
+"""
+
+from __future__ import annotations
+
+import time
+from dataclasses import dataclass
+from typing import TYPE_CHECKING
+
+import numpy as np
+
+from humanoid_walk import __version__
+from humanoid_walk.config import RunConfig
+from humanoid_walk.measure.zmp import ZmpSeries, measure_zmp_series
+from humanoid_walk.output.run_log import FootstepMark, RunLog
+from humanoid_walk.plan.scenarios import Scenario
+from humanoid_walk.robot.robot import Robot
+from humanoid_walk.run.columns import EXTRA_COLUMNS, _fill_commands, _trace_columns
+from humanoid_walk.run.metrics import _metrics
+from humanoid_walk.run.result import RunResult
+
+if TYPE_CHECKING:
+    from humanoid_walk.run.walk import Walk
+
+
+@dataclass(frozen=True)
+class LoopOutcome:
+    """How the loop ended: at the run's end (both None), at a fall or at a failure."""
+
+    fell_reason: str | None = None
+    failure: str | None = None
+
+
+def walk_result(cfg: RunConfig, scenario: Scenario, robot: Robot, w: Walk, outcome: LoopOutcome,
+                wall0: float, wall_loop: float) -> RunResult:
+    """The run's columns, metrics and log; `wall0` / `wall_loop` are `time.perf_counter` at the
+    run's start and at the loop's end."""
+    n = w.trace.n
+    foot = robot.desc.foot
+    trace = w.trace
+    z = measure_zmp_series(trace.foot_force_N(), trace.foot_moment_Nm(), trace.sole_pos_m, trace.sole_rot, foot)
+    ts = walking_columns(w, z)
+    sole_xy = trace.sole_pos_m[:, :, :2]
+    placement_err = w.steps.placement_errors(sole_xy, fell=outcome.fell_reason is not None)
+    wall = time.perf_counter() - wall0
+    cur = w.feed.cur
+    metrics = _metrics(cfg, scenario, robot, ts, w.feed.single_planned[:n], cur.plan, w.steps.steps_completed,
+                       placement_err, outcome.fell_reason, outcome.failure, n * w.dt_s, wall, w.sim)
+    metrics["loop_wall_time_s"] = wall_loop - wall0
+    log = RunLog(t_s=ts["t"], qpos=trace.qpos[:n].copy(), series=ts, footsteps=footstep_marks(w, robot),
+                 support_polygons=[z.polygon(i) for i in range(n)], events=w.events,
+                 metadata={"robot": robot.desc.name, "scenario": scenario.name, "method": cfg.pattern.method,
+                           "stabilizer": "on" if cfg.stabilizer.enabled else "off",
+                           "package_version": __version__, "config": cfg.to_dict()},
+                 body_pos_m=trace.body_pos_m[:n], body_quat_wxyz=trace.body_quat_wxyz[:n])
+    return RunResult(columns=ts, metrics=metrics, fell=outcome.fell_reason is not None, failure=outcome.failure,
+                     log=log, mj_model=robot.mj.model)
+
+
+def walking_columns(w: Walk, z: ZmpSeries) -> dict:
+    """timeseries.parquet's columns of a walk, in the file's order."""
+    n = w.trace.n
+    feed = w.feed
+    cols = {name: np.full(w.n_ticks, np.nan) for name in EXTRA_COLUMNS}
+    com_ref, zmp_ref = feed.com_ref_xy, feed.zmp_ref_xy
+    com_corr = np.zeros((w.n_ticks, 2))
+    if feed.dyn is not None:  # the samples the loop read (a replan rewrote only the ticks after it)
+        com_ref, zmp_ref, com_corr = feed.dyn.com_ref, feed.dyn.zmp_ref, feed.dyn.correction
+    for name, xy in (("zmp_desired", feed.zmp_desired_xy), ("zmp_ref", zmp_ref), ("com_ref", com_ref)):
+        cols[f"{name}_x"][:], cols[f"{name}_y"][:] = xy.T
+    for kc, poses in w.planned_poses.items():
+        for side, p in zip(("left", "right"), poses):
+            (cols[f"{side}_sole_planned_x"][kc], cols[f"{side}_sole_planned_y"][kc],
+             cols[f"{side}_sole_planned_z"][kc], cols[f"{side}_sole_planned_yaw"][kc]) = p
+    ts = _trace_columns(w.trace, z)
+    ts.update({k: v[:n] for k, v in cols.items()})
+    _fill_commands(ts, cols, w.offsets_xy_m[:n], com_corr[:n], w.com0_m, w.com_height_m, w.dt_s, n)
+    f = w.trace.foot_force_N()
+    for j, side in enumerate(("left", "right")):
+        for a, axis in enumerate("xyz"):
+            ts[f"f_{side}_{axis}"] = f[:, j, a].copy()
+    ts["zmp_error_m"] = np.hypot(ts["zmp_measured_x"] - ts["zmp_ref_x"], ts["zmp_measured_y"] - ts["zmp_ref_y"])
+    ts["support_planned"] = feed.support_planned[:n].tolist()
+    return ts
+
+
+def footstep_marks(w: Walk, robot: Robot) -> list[FootstepMark]:
+    """The final plan's footsteps for the recording (replanned ones flagged)."""
+    foot = robot.desc.foot
+    cur = w.feed.cur
+    return [FootstepMark(side=s.side, x_m=cx, y_m=cy, yaw_rad=s.pose.yaw_rad, length_m=foot.length_m,
+                         width_m=foot.width_m, t_land_s=float(cur.timeline.single_end_s[i]),
+                         replanned=i in w.feed.replanned_steps)
+            for i, s in enumerate(cur.plan.steps) for cx, cy in [s.pose.sole_centre(foot)]]
