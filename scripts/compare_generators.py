@@ -145,7 +145,8 @@ def summary_rows(rows: list[dict], robot: str, methods: list[str]) -> list[dict]
                 "falls": f"{sum(1 for r in ok if stopped(r))}/{len(ok)}"
                          + (f" ({len(rs) - len(ok)} n/a)" if len(rs) > len(ok) else ""),
                 "rms": _mean(r.get("zmp_error_rms_m") for r in walked),
-                "max": max((r["zmp_error_max_m"] for r in walked if r.get("zmp_error_max_m") is not None), default=None),
+                "max": max((r["zmp_error_max_m"] for r in walked if r.get("zmp_error_max_m") is not None),
+                           default=None),
                 "margin": min((r["zmp_margin_min_single_support_m"] for r in walked
                                if r.get("zmp_margin_min_single_support_m") is not None), default=None),
                 "jerk": _mean(r.get("com_jerk_rms_mps3") for r in walked),
@@ -199,7 +200,8 @@ def plot_zmp_bars(rows: list[dict], robot: str, scenarios: list[str], methods: l
     axes[1].set_xticks(x, scenarios, rotation=20)
     axes[0].set_ylim(0, top)
     handles = [Patch(color=COLORS[m], label=LABELS[m]) for m in methods]
-    handles.append(Patch(facecolor="white", edgecolor="#D55E00", hatch="///", label="fell (x; rms until the fall, clipped: value printed)"))
+    handles.append(Patch(facecolor="white", edgecolor="#D55E00", hatch="///",
+                         label="fell (x; rms until the fall, clipped: value printed)"))
     axes[0].legend(handles=handles, fontsize=8, ncol=3, loc="upper left")
     fig.tight_layout()
     fig.savefig(path, dpi=110)
@@ -219,9 +221,11 @@ def plot_outcomes(rows: list[dict], robots: list[str], scenarios: list[str], met
                 color, text = "0.85", "n/a"
             elif stopped(r):
                 t_stop = r["fall_time_s"] if r.get("fell") else r.get("sim_time_s")
-                color, text = "#F4A582", (f"{t_stop:.1f}s" if t_stop is not None else "fell") + ("" if r.get("fell") else " IK")
+                text = (f"{t_stop:.1f}s" if t_stop is not None else "fell") + ("" if r.get("fell") else " IK")
+                color = "#F4A582"
             else:
-                color, text = "#B8E186", f"{1000 * r['zmp_error_rms_m']:.0f}" if r.get("zmp_error_rms_m") is not None else ""
+                rms = r.get("zmp_error_rms_m")
+                color, text = "#B8E186", f"{1000 * rms:.0f}" if rms is not None else ""
             ax.add_patch(plt.Rectangle((j, i), 1, 1, color=color, ec="white"))
             ax.text(j + 0.5, i + 0.5, text, ha="center", va="center", fontsize=6.5)
     ax.set_xlim(0, len(cols))
@@ -244,7 +248,8 @@ def plot_summary(rows: list[dict], robots: list[str], methods: list[str], path: 
     """Per robot and method (bars: stabilizer on solid, off hatched): falls, mean ZMP rms, mean
     CoM jerk, mean cost per tick."""
     panels = [("falls (scenarios)", None), ("ZMP error rms, mean over walked runs [mm]", "zmp_error_rms_m"),
-              ("CoM jerk rms, mean [m/s^3]", "com_jerk_rms_mps3"), ("run cost per tick (wall_per_tick_us), mean [us]", "wall_per_tick_us")]
+              ("CoM jerk rms, mean [m/s^3]", "com_jerk_rms_mps3"),
+              ("run cost per tick (wall_per_tick_us), mean [us]", "wall_per_tick_us")]
     fig, axes = plt.subplots(len(robots), len(panels), figsize=(14, 3.2 * len(robots)), squeeze=False)
     x = np.arange(len(methods))
     for a, rb in enumerate(robots):
@@ -398,7 +403,8 @@ def main() -> int:
     if alone:
         lines += ["## The generators alone (no robot)", "",
                   "Reference ZMP of each generator against the desired ZMP of Talos `forward` (streamed as in the "
-                  "walking loop, no simulation; for the LIPM methods the reference ZMP is c - c''/omega^2 of their CoM):",
+                  "walking loop, no simulation; for the LIPM methods the reference ZMP is c - c''/omega^2 of "
+                  "their CoM):",
                   "", markdown_table(alone, [("method", "method", str), ("rms mm", "rms", fmt_mm),
                                              ("max mm", "max", fmt_mm),
                                              ("largest CoM acceleration m/s^2", "acc", _num(".2f"))]), ""]

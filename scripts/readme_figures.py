@@ -38,7 +38,8 @@ def main() -> int:
     for t_pick in (4.45, 4.85, 5.25):
         k = int(np.argmin(np.abs(t - t_pick)))
         frames.append(render_frame(robot.mj.model, r.log.qpos[k], width=480, height=600,
-                                   camera=CameraSpec(azimuth_deg=120, elevation_deg=-8, distance_m=3.4, lookat_height_m=0.55)))
+                                   camera=CameraSpec(azimuth_deg=120, elevation_deg=-8, distance_m=3.4,
+                                                     lookat_height_m=0.55)))
     plt.imsave(OUT / "talos_walking.png", np.concatenate(frames, axis=1))
 
     fig, axes = plt.subplots(2, 1, figsize=(10, 6), sharex=True)

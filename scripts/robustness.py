@@ -267,7 +267,8 @@ def main() -> int:
             ap.error(f"{name} must be > 0, got {v}")
     t0 = time.time()
     lines = ["# Robustness: pushes and model error", "",
-             f"Regenerate: `python scripts/robustness.py{'' if robots == ['talos', 'g1'] else ' --robots ' + args.robots}` "
+             "Regenerate: `python scripts/robustness.py"
+             f"{'' if robots == ['talos', 'g1'] else ' --robots ' + args.robots}` "
              f"({time.strftime('%Y-%m-%d')}, {platform.processor() or platform.machine()}, "
              f"{args.processes or os.cpu_count()} worker processes, Python {platform.python_version()}; "
              "TOTAL_TIME).", ""]

@@ -140,7 +140,8 @@ class RunConfig:
                 f"sim.control_dt_s {s.control_dt_s} must be a whole multiple of sim.timestep_s {s.timestep_s}"
             )
         wb = s.whole_body_dt_s / s.control_dt_s
-        if not (math.isfinite(s.whole_body_dt_s) and s.whole_body_dt_s > 0) or abs(wb - round(wb)) > 1e-9 or round(wb) < 1:
+        if not (math.isfinite(s.whole_body_dt_s) and s.whole_body_dt_s > 0) \
+                or abs(wb - round(wb)) > 1e-9 or round(wb) < 1:
             raise UserError(
                 f"sim.whole_body_dt_s {s.whole_body_dt_s} must be a whole multiple of sim.control_dt_s {s.control_dt_s}"
             )

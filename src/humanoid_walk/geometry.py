@@ -1,5 +1,7 @@
-"""Plane and 3-D geometry that several stages share: angle wrapping, the mean of two angles, pose
-matrices, the 3-vector cross product, and standard gravity.
+"""Geometry that several stages share: angle wrapping, the mean of two angles, pose matrices,
+foot-rectangle corners, the 3-vector cross product; and gravity, from this one place.
+
+Frames: world z up, the floor is z = 0; a sole frame has x forward and z up; yaw is about z.
 """
 
 from __future__ import annotations
@@ -36,3 +38,19 @@ def cross3(a: np.ndarray, b: np.ndarray) -> np.ndarray:
     out[..., 1] = a[..., 2] * b[..., 0] - a[..., 0] * b[..., 2]
     out[..., 2] = a[..., 0] * b[..., 1] - a[..., 1] * b[..., 0]
     return out
+
+
+GRAVITY_MPS2 = 9.81
+"""Standard gravity used by every stage (the LIPM, the multibody ZMP, the momentum check); the
+MuJoCo scene's gravity is MuJoCo's default of the same value."""
+
+
+def rectangle_corners(length_m: float, width_m: float, offset_x_m: float = 0.0,
+                      offset_y_m: float = 0.0) -> np.ndarray:
+    """(4, 3) corners of a length x width rectangle centred at (offset_x, offset_y) in its own
+    frame (z = 0), counter-clockwise seen from above, starting at the front left."""
+    hx, hy = length_m / 2, width_m / 2
+    c = np.array([[hx, hy, 0.0], [-hx, hy, 0.0], [-hx, -hy, 0.0], [hx, -hy, 0.0]])
+    c[:, 0] += offset_x_m
+    c[:, 1] += offset_y_m
+    return c

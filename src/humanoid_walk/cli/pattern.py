@@ -14,6 +14,7 @@ from pathlib import Path
 import numpy as np
 
 from humanoid_walk.errors import UserError
+from humanoid_walk.geometry import GRAVITY_MPS2
 from humanoid_walk.output.files import atomic_dir, write_json
 from humanoid_walk.pattern.design import METHODS, check_poles, design
 from humanoid_walk.pattern.lipm import LipmParams
@@ -37,7 +38,7 @@ def add_arguments(parser: argparse.ArgumentParser) -> None:
                         help="forthcoming samples N_order (preview length for preview control)")
     parser.add_argument("--poles", default="0.9,0.9", metavar="P2,P3",
                         help="the two free closed-loop poles (the third cancels the stable zero)")
-    parser.add_argument("--gravity", type=float, default=9.81, metavar="G", help="m/s^2")
+    parser.add_argument("--gravity", type=float, default=GRAVITY_MPS2, metavar="G", help="m/s^2")
     parser.add_argument("--preview-qe", type=float, default=1.0, help="preview control: weight Qe")
     parser.add_argument("--preview-r", type=float, default=1e-6, help="preview control: weight R")
 

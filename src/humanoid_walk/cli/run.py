@@ -25,7 +25,8 @@ def add_arguments(parser: argparse.ArgumentParser) -> None:
     parser.add_argument("--scenario", metavar="NAME|PATH.toml",
                         help="built-in scenario (see `humanoid-walk scenarios`) or a plan file (default: forward)")
     parser.add_argument("--method", help=f"pattern generator: {', '.join(METHODS)} (default: pzcsa)")
-    parser.add_argument("--stabilizer", choices=("on", "off"), help="dynamics-filter feedforward and measured-ZMP feedback; off runs the pattern "
+    parser.add_argument("--stabilizer", choices=("on", "off"),
+                        help="dynamics-filter feedforward and measured-ZMP feedback; off runs the pattern "
                         "open loop (default: on)")
     parser.add_argument("--duration", type=float, metavar="S",
                         help="simulated seconds (default: the plan's length + 1 s; stand: 10 s)")
@@ -95,7 +96,7 @@ def summary(metrics: dict, out: Path, rrd: bool) -> str:
     m = metrics
     lines = [f"{m['robot']} {m['scenario']}"
              + (f" ({m['method']}, stabilizer {m['stabilizer']})" if "method" in m else "")
-             + f": {'FELL at %.2f s' % m['fall_time_s'] if m.get('fell') else 'no fall'}"]
+             + (f": FELL at {m['fall_time_s']:.2f} s" if m.get("fell") else ": no fall")]
     if m.get("steps_planned") is not None:
         lines.append(f"  steps {m['steps_completed']}/{m['steps_planned']}, distance {m['distance_m']:.2f} m")
     if m.get("zmp_error_rms_m") is not None:
@@ -109,8 +110,10 @@ def summary(metrics: dict, out: Path, rrd: bool) -> str:
         lines.append(f"  foot placement error max {m['foot_placement_error_max_m'] * 1000:.1f} mm")
     if m.get("real_time_factor"):
         whole = m.get("execute_wall_time_s")
-        lines.append(f"  {m['sim_time_s']:.1f} s simulated in {m['wall_time_s']:.2f} s ({m['real_time_factor']:.0f}x real time)"
-                     + (f"; {whole:.2f} s with the model and the outputs ({m['sim_time_s'] / whole:.0f}x)" if whole else ""))
+        lines.append(f"  {m['sim_time_s']:.1f} s simulated in {m['wall_time_s']:.2f} s "
+                     f"({m['real_time_factor']:.0f}x real time)"
+                     + (f"; {whole:.2f} s with the model and the outputs ({m['sim_time_s'] / whole:.0f}x)"
+                        if whole else ""))
     lines.append(f"  -> {out}")
     if rrd:
         lines.append(f"  open the recording: humanoid-walk view {out}")

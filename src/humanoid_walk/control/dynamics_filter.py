@@ -24,12 +24,12 @@ import numpy as np
 
 from humanoid_walk.control.references import com_target, com_targets, feet_targets
 from humanoid_walk.control.whole_body_ik import BodyTargets, WholeBodyIK
-from humanoid_walk.geometry import mean_angle, pose_matrix
+from humanoid_walk.geometry import GRAVITY_MPS2, mean_angle, pose_matrix
 from humanoid_walk.plan.plan_state import PlanState
 
 
 def multibody_zmp_excess(com_m: np.ndarray, ang_mom: np.ndarray, zmp_lipm_m: np.ndarray,
-                         mass_kg: float, dt_s: float, g: float = 9.81,
+                         mass_kg: float, dt_s: float, g: float = GRAVITY_MPS2,
                          ang_mom_half_step_late: bool = False) -> np.ndarray:
     """(n, 2) multibody ZMP minus the LIPM ZMP, from sampled CoM (n, 3, metres) and centroidal
     angular momentum (n, 3, kg m^2/s), by central differences (end samples copy their neighbours):

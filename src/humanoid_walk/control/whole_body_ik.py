@@ -58,7 +58,8 @@ def _solve_base_transpose(J_base: np.ndarray, b: np.ndarray) -> np.ndarray:
     (fx, fy, fz), (dx, dy, dz) = f.tolist(), (D[2, 1], D[0, 2], D[1, 0])
     out = np.empty(6)
     out[:3] = f
-    out[3:] = R @ b[3:] - np.array([dy * fz - dz * fy, dz * fx - dx * fz, dx * fy - dy * fx])  # d x f (np.cross: ~15 us)
+    # d x f written out (np.cross costs several times more per call)
+    out[3:] = R @ b[3:] - np.array([dy * fz - dz * fy, dz * fx - dx * fz, dx * fy - dy * fx])
     return out
 
 

@@ -9,7 +9,7 @@ from dataclasses import dataclass
 import mujoco
 import numpy as np
 
-from humanoid_walk.geometry import cross3
+from humanoid_walk.geometry import GRAVITY_MPS2, cross3
 from humanoid_walk.measure.zmp import cop_from_wrench
 from humanoid_walk.robot.mujoco_model import MjRobotModel
 
@@ -83,7 +83,7 @@ def momentum(mj: MjRobotModel, data: mujoco.MjData) -> Momentum:
     return Momentum(mass, c, p, data.subtree_angmom[b] + cross3(c, p))
 
 
-def zmp_from_momentum(before: Momentum, after: Momentum, dt_s: float, gravity=(0.0, 0.0, -9.81)):
+def zmp_from_momentum(before: Momentum, after: Momentum, dt_s: float, gravity=(0.0, 0.0, -GRAVITY_MPS2)):
     """The second, independent ZMP: the ground wrench from Newton-Euler on the whole robot,
     F = dP/dt - m g and M_O = dL_O/dt - c x m g (finite difference over one physics step
     `before` -> `after`, gravity moment at `before`), then p = (-M_y / F_z, M_x / F_z).

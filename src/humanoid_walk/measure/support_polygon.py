@@ -9,22 +9,14 @@ import math
 
 import numpy as np
 
+from humanoid_walk.geometry import rectangle_corners
 from humanoid_walk.robot.description import FootGeometry
 
 
 @functools.lru_cache(maxsize=32)
-def _local_corners(foot: FootGeometry) -> np.ndarray:
-    hx, hy = foot.length_m / 2, foot.width_m / 2
-    c = np.array([[hx, hy, 0.0], [-hx, hy, 0.0], [-hx, -hy, 0.0], [hx, -hy, 0.0]])
-    c[:, 0] += foot.offset_x_m
-    c[:, 1] += foot.offset_y_m
-    return c
-
-
-def foot_corners(sole_pos_m: np.ndarray, sole_rot: np.ndarray, foot: FootGeometry) -> np.ndarray:
-    """(4, 2) ground projection of a foot rectangle's corners (sole frame -> world), CCW seen
-    from above when the sole is not upside down."""
-    return (sole_pos_m + _local_corners(foot) @ sole_rot.T)[:, :2]
+def local_corners(foot: FootGeometry) -> np.ndarray:
+    """(4, 3) corners of the foot rectangle in the sole frame (cached per foot)."""
+    return rectangle_corners(foot.length_m, foot.width_m, foot.offset_x_m, foot.offset_y_m)
 
 
 def convex_hull(points) -> np.ndarray:
@@ -57,7 +49,7 @@ def support_polygon(sole_pos_m: np.ndarray, sole_rot: np.ndarray, foot: FootGeom
     if not (left or right):
         return np.zeros((0, 2))
     # corners of both feet at once: (2, 3, 4) = R @ local.T + p
-    world = sole_rot @ _local_corners(foot).T + sole_pos_m[:, :, None]
+    world = sole_rot @ local_corners(foot).T + sole_pos_m[:, :, None]
     if left and right:
         return convex_hull(np.concatenate([world[0, :2].T, world[1, :2].T]))
     return np.ascontiguousarray(world[0 if left else 1, :2].T)

@@ -30,8 +30,8 @@ import numpy as np
 from humanoid_walk.errors import UserError
 from humanoid_walk.measure.support_polygon import (
     _hull_of_points,
-    _local_corners,
     _margins,
+    local_corners,
     signed_margin,
     support_polygon,
 )
@@ -177,7 +177,7 @@ def measure_zmp_series(force_N, moment_Nm, sole_pos_m, sole_rot, foot: FootGeome
     labels = np.array(SUPPORT_LABELS, dtype=object)[code].tolist()
 
     # corners, the same float operations as support_polygon: (T, 2, 3, 4) -> x, y (T, 2, 4)
-    world = rot @ _local_corners(foot).T
+    world = rot @ local_corners(foot).T
     cx, cy = world[:, :, 0, :] + pos[:, :, 0, None], world[:, :, 1, :] + pos[:, :, 1, None]
     vx = np.full((8, t_count), np.nan)  # vertex-major while computing
     vy = np.full((8, t_count), np.nan)

@@ -21,6 +21,7 @@ from dataclasses import dataclass
 import numpy as np
 
 from humanoid_walk.errors import UserError
+from humanoid_walk.geometry import GRAVITY_MPS2
 
 
 @dataclass(frozen=True)
@@ -31,7 +32,7 @@ class LipmParams:
     """z_c = Z_CoM - Z_ZMP, metres (> 0)."""
     dt_s: float
     """Sampling time T, seconds (> 0)."""
-    gravity_mps2: float = 9.81
+    gravity_mps2: float = GRAVITY_MPS2
 
     def __post_init__(self) -> None:
         for name, value in (("com height", self.com_height_m), ("dt", self.dt_s),

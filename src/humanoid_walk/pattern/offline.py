@@ -73,9 +73,9 @@ def run_offline(d: PatternDesign, zmp_desired_xy_m) -> PatternResult:
     zeta = np.zeros((nz, n + L, 2), dtype=T.dtype)  # zeta[:, j]: state at time j - L
     for i in reversed(range(nz)):
         drive = wq[i, :-1]
-        for l in range(i + 1, nz):
-            if T[i, l] != 0.0:
-                drive = drive + T[i, l] * zeta[l, :-1]
+        for j in range(i + 1, nz):
+            if T[i, j] != 0.0:
+                drive = drive + T[i, j] * zeta[j, :-1]
         zeta[i, 1:] = _signal().lfilter([1.0], [1.0, -T[i, i]], drive, axis=0)
     states = (Q[:3] @ zeta[:, L:].reshape(nz, -1)).real.reshape(3, n, 2)
     states += d.rest_state(y0)[:3, None, :]

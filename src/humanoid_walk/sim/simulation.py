@@ -207,7 +207,8 @@ class Simulation:
         if tau_ff is not None:
             ctrl = ctrl + np.asarray(tau_ff, dtype=float) / self._kp
         if ctrl.shape != (self.model.nu,):
-            raise UserError(f"joint targets must have {self.model.nu} values (joint_names order), got shape {ctrl.shape}")
+            raise UserError(f"joint targets must have {self.model.nu} values (joint_names order), "
+                            f"got shape {ctrl.shape}")
         self.advance(ctrl)
         return self.state()
 
