@@ -1,0 +1,84 @@
+"""Metrics of every built-in scenario x robot x method x stabilizer, for before/after comparisons.
+
+    python scripts/metrics_snapshot.py --out runs/before.json          # before a change
+    python scripts/metrics_snapshot.py --out runs/after.json --compare runs/before.json
+    python scripts/metrics_snapshot.py --reference                     # tests/data/reference_metrics.json
+
+A change that is not meant to change behaviour must leave every metric identical (timing fields
+aside): `--compare` lists each difference and exits 1 if there is any. `--reference` rewrites
+the small committed subset that tests/run/test_reference_metrics.py checks.
+"""
+
+from __future__ import annotations
+
+import argparse
+import json
+import sys
+from pathlib import Path
+
+from humanoid_walk.config import METHODS
+from humanoid_walk.experiments.grid import run_grid
+from humanoid_walk.output.files import atomic_write_bytes
+from humanoid_walk.plan.scenarios import scenario_names
+
+TIMING = frozenset({"wall_time_s", "real_time_factor", "wall_per_tick_us", "loop_wall_time_s"})
+"""Metrics that measure the machine, not the walk."""
+REFERENCE_SPECS = (
+    {"robot": "talos", "scenario": "forward", "method": "pzcsa", "stabilizer": True},
+    {"robot": "g1", "scenario": "push", "method": "preview", "stabilizer": True},
+    {"robot": "talos", "scenario": "sudden-change", "method": "pzcsa", "stabilizer": False},
+    {"robot": "g1", "scenario": "turn", "method": "placo", "stabilizer": True},
+)
+"""The runs of the committed reference: both robots, a replan, a push, open loop, PlaCo."""
+REFERENCE = Path(__file__).resolve().parents[1] / "tests" / "data" / "reference_metrics.json"
+
+
+def all_specs() -> list[dict]:
+    return [dict(robot=r, scenario=s, method=m, stabilizer=st)
+            for s in scenario_names() if s != "stand" for r in ("talos", "g1")
+            for m in METHODS for st in (True, False)]
+
+
+def snapshot(specs: list[dict], processes: int | None = None) -> list[dict]:
+    """Each run's metrics without the timing fields, in the order of `specs`."""
+    rows = run_grid(specs, processes=processes, progress=sys.stderr.isatty())
+    return [{k: v for k, v in r.items() if k not in TIMING} for r in rows]
+
+
+def differences(old: list[dict], new: list[dict]) -> list[str]:
+    if len(old) != len(new):
+        return [f"{len(old)} runs before, {len(new)} after"]
+    out = []
+    for a, b in zip(old, new):
+        for key in sorted(set(a) | set(b)):
+            if a.get(key) != b.get(key):
+                out.append(f"{a.get('spec')}: {key}: {a.get(key)!r} -> {b.get(key)!r}")
+    return out
+
+
+def main() -> int:
+    ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    ap.add_argument("--out", type=Path, help="write the snapshot here (JSON)")
+    ap.add_argument("--compare", type=Path, help="an earlier snapshot: list every difference")
+    ap.add_argument("--reference", action="store_true", help=f"write the reference subset to {REFERENCE}")
+    ap.add_argument("--processes", type=int, help="worker processes (default: the CPU count)")
+    args = ap.parse_args()
+    if args.compare is not None and not args.compare.is_file():
+        print(f"metrics_snapshot: no such file {str(args.compare)!r}", file=sys.stderr)
+        return 2
+    specs = list(REFERENCE_SPECS) if args.reference else all_specs()
+    rows = snapshot(specs, args.processes)
+    text = (json.dumps(rows, indent=1, sort_keys=True) + "\n").encode()
+    if args.reference:
+        atomic_write_bytes(REFERENCE, text)
+    if args.out is not None:
+        atomic_write_bytes(args.out, text)
+    if args.compare is not None:
+        diff = differences(json.loads(args.compare.read_text()), rows)
+        print("\n".join(diff) if diff else f"{len(rows)} runs: every metric identical (timing fields aside)")
+        return 1 if diff else 0
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())
