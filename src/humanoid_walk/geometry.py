@@ -32,7 +32,7 @@ def pose_matrix(x_m: float, y_m: float, z_m: float, yaw_rad: float) -> np.ndarra
 
 
 def cross3(a: np.ndarray, b: np.ndarray) -> np.ndarray:
-    """a x b along the last axis (np.cross costs ~15 us per call on this machine, this ~3 us)."""
+    """a x b along the last axis, written out: several times cheaper per call than np.cross."""
     out = np.empty(np.broadcast_shapes(np.shape(a), np.shape(b)))
     out[..., 0] = a[..., 1] * b[..., 2] - a[..., 2] * b[..., 1]
     out[..., 1] = a[..., 2] * b[..., 0] - a[..., 0] * b[..., 2]

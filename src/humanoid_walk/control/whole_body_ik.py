@@ -51,7 +51,7 @@ class BodyTargets:
 def _solve_base_transpose(J_base: np.ndarray, b: np.ndarray) -> np.ndarray:
     """w with J_base^T w = b, for the free-flyer block of a frame Jacobian in world-aligned axes
     at the frame: J_base = [[R, -[d]x R], [0, R]] (R the base orientation, d the frame's offset
-    from the base origin), so f = R b_lin and m = R b_ang - d x f: no linear solve (~15 us)."""
+    from the base origin), so f = R b_lin and m = R b_ang - d x f: no linear solve."""
     R = J_base[3:, 3:]
     f = R @ b[:3]
     D = -J_base[:3, 3:] @ R.T  # [d]x

@@ -59,8 +59,8 @@ METHODS = ("pzcsa", "pzcsa-basic", "preview", "zpetc")
 
 
 def _signal():
-    """scipy.signal, imported on first use by the offline generator (its import costs ~0.45 s,
-    which the walking loop's streaming generators do not need)."""
+    """scipy.signal, imported on first use by the offline generator (a slow import
+    that the walking loop's streaming generators do not need)."""
     import scipy.signal
 
     return scipy.signal
@@ -68,7 +68,7 @@ def _signal():
 
 def _linalg():
     """scipy.linalg, imported on first use (DARE of the preview design, Schur form of the offline
-    generator): ~0.15 s of import the default walking run does not need."""
+    generator): an import the default walking run does not need."""
     import scipy.linalg
 
     return scipy.linalg

@@ -19,7 +19,7 @@ What `build_mj_model` does to the URDF (see FIELD-NOTES for why):
 
 The physics options (`MjOptions`) and the mass scaling are applied to the compiled model; the
 compiled model before them is cached on disk (`model_cache`, keyed by `cache_key`), since the
-compile (the visual meshes) costs ~200 ms for Talos and a cached load ~30 ms.
+compile (the visual meshes) costs several times a cached load (results/bench.md).
 """
 
 from __future__ import annotations
@@ -162,7 +162,7 @@ def build_mj_model(desc: RobotDescription, options: MjOptions | None = None,
 
     The compiled model before the options and the mass scaling (which do not change what the
     compiler produces) is kept in `model_cache` under a digest of its inputs (`cache_key`); a hit
-    costs a file load (Talos ~30 ms) instead of the compile (~200 ms). Both ways end in the same
+    costs a file load instead of the compile. Both ways end in the same
     `_apply_options` + `_robot_model`, and the cached file is the freshly compiled model itself,
     so a hit gives the identical model. `cache=False` neither reads nor writes the cache.
     """

@@ -119,7 +119,7 @@ def placo_joint_names(desc: RobotDescription, *, cache: bool = True) -> tuple[st
     (PlaCo builds its model with pinocchio's URDF parser and a free flyer).
 
     The list is kept in `model_cache` under a digest of the URDF text and the installed
-    pinocchio's files, so a hit neither imports pinocchio (~50 ms) nor parses (~3 ms)."""
+    pinocchio's files, so a hit neither imports pinocchio nor parses the URDF."""
     text = placo_urdf_text(desc)
     path = None
     if cache:
