@@ -391,7 +391,7 @@ def tracking_markdown(rep: Reproduction) -> str:
     lines = [
         "# Tracking errors of the paper's three simulations",
         "",
-        "Written by `humanoid-walk paper` (`scripts/reproduce_paper.py`). Frontal plane (y), "
+        "Written by `humanoid-walk paper`. Frontal plane (y), "
         "errors |y - y_d| of the reference ZMP y against the desired ZMP y_d, in mm unless marked m.",
         "",
         f"Parameters (paper): z_c = {p.com_height_m} m, T = {p.dt_s} s, g = {p.gravity_mps2} m/s^2, "
