@@ -7,7 +7,6 @@ import re
 import mujoco
 import numpy as np
 import pytest
-from conftest import ROLL, sway_targets
 
 from humanoid_walk.errors import UserError
 from humanoid_walk.measure.zmp import measure_zmp
@@ -15,6 +14,7 @@ from humanoid_walk.robot import description as robots
 from humanoid_walk.robot import mujoco_model as mjmodel
 from humanoid_walk.robot.mujoco_model import MjOptions, build_mj_model
 from humanoid_walk.sim.simulation import Simulation
+from tests.sway import ROLL, sway_targets
 
 URDF_MASS = {"talos": 90.272192, "g1": 33.34114202}
 

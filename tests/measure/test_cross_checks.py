@@ -7,7 +7,6 @@ import dataclasses
 import mujoco
 import numpy as np
 import pytest
-from conftest import ROLL, sway_targets
 
 from humanoid_walk.measure.cross_checks import (
     foot_wrenches_from_contacts,
@@ -24,6 +23,7 @@ from humanoid_walk.robot import description as robots
 from humanoid_walk.robot.description import FootGeometry
 from humanoid_walk.robot.mujoco_model import build_mj_model
 from humanoid_walk.sim.simulation import SimState, Simulation
+from tests.sway import ROLL, sway_targets
 
 
 @pytest.fixture(scope="module", params=["talos", "g1"])

@@ -5,7 +5,6 @@ from __future__ import annotations
 
 import numpy as np
 import pytest
-from conftest import ROLL, sway_targets
 
 from humanoid_walk.config import RunConfig
 from humanoid_walk.control.dynamics_filter import DynamicsFilter, solve_ticks
@@ -25,6 +24,7 @@ from humanoid_walk.plan.scenarios import load_scenario
 from humanoid_walk.robot.robot import build_robot
 from humanoid_walk.sim.simulation import Simulation
 from humanoid_walk.sim.trace import Trace
+from tests.sway import ROLL, sway_targets
 
 
 @pytest.fixture(scope="module")
