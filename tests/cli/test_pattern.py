@@ -95,12 +95,15 @@ def test_scenario(tmp_path, capsys):
 def _bad_csvs(tmp_path):
     t, zmp, _ = profile(50)
     cases = {}
-    t2 = t.copy(); t2[10], t2[11] = t2[11], t2[10]
+    t2 = t.copy()
+    t2[10], t2[11] = t2[11], t2[10]
     cases["non-monotonic"] = (dict(t=t2, zmp=zmp), [], "not increasing")
-    t3 = t.copy(); t3[20:] += 0.002
+    t3 = t.copy()
+    t3[20:] += 0.002
     cases["uneven"] = (dict(t=t3, zmp=zmp), [], "not evenly spaced")
     cases["dt mismatch"] = (dict(t=t * 2, zmp=zmp), [], "does not match --dt 0.005")
-    z4 = zmp.copy(); z4[7, 1] = np.nan
+    z4 = zmp.copy()
+    z4[7, 1] = np.nan
     cases["nan"] = (dict(t=t, zmp=z4), [], "zmp_y = 'nan' is not finite")
     cases["missing column"] = (dict(t=t, zmp=zmp, header=["t", "zmp_x", "zmp_z"]), [], "no column 'zmp_y'")
     cases["n-order"] = (dict(t=t, zmp=zmp), ["--n-order", "0"], "n_order")
@@ -137,11 +140,3 @@ def test_missing_value_and_unknown_scenario(tmp_path, capsys):
     assert main(["pattern", "--zmp-csv", str(tmp_path / "nope.csv"), "--out", str(tmp_path / "o")]) == 2
     assert "not found" in capsys.readouterr().err
     assert not (tmp_path / "o").exists()
-
-
-def test_paper_command(tmp_path, capsys):
-    out = tmp_path / "paper"
-    assert main(["paper", "--out", str(out)]) == 0
-    assert (out / "tracking.md").exists() and (out / "fig10.png").exists()
-    printed = capsys.readouterr().out
-    assert printed.count("within the paper's") >= 6

@@ -65,7 +65,8 @@ def test_a_plan_file_walks_and_writes_the_folder(first_run, plan_file):
     assert ts["right_sole_x"][-1] == pytest.approx(0.15, abs=0.02)
     # the recording holds the measured ZMP of timeseries.parquet, the blueprint and the meshes
     from rerun.chunk import RrdReader
-    from tests.output.test_recording import read_entities
+
+    from tests.output.small_scene import read_entities
 
     assert RrdReader(str(out / "recording.rrd")).blueprints()
     ents = read_entities(out / "recording.rrd")
@@ -89,8 +90,8 @@ def test_config_toml_repeats_the_run_exactly(first_run, tmp_path, capsys):
     b = json.loads(stdout)
     assert b == json.loads((again / "metrics.json").read_text())
     for key in a:
-        if key not in ("wall_time_s", "loop_wall_time_s", "execute_wall_time_s", "real_time_factor", "wall_per_tick_us", "record_wall_time_s", "record_overhead_fraction",
-                       "parameters"):
+        if key not in ("wall_time_s", "loop_wall_time_s", "execute_wall_time_s", "real_time_factor",
+                       "wall_per_tick_us", "record_wall_time_s", "record_overhead_fraction", "parameters"):
             assert a[key] == b[key], key
     ta, tb = read_parquet(out / "timeseries.parquet"), read_parquet(again / "timeseries.parquet")
     np.testing.assert_array_equal(ta["zmp_measured_x"], tb["zmp_measured_x"])

@@ -1,4 +1,5 @@
-"""The vectorised ZMP series against the per-tick `measure_zmp` / `support_polygon` / `signed_margin`."""
+"""The measured ZMP: the CoP of a wrench, per tick (`measure_zmp`) on known wrenches and on a standing
+robot, and the vectorised series against the per-tick functions."""
 
 from __future__ import annotations
 
@@ -9,15 +10,24 @@ from humanoid_walk.errors import UserError
 from humanoid_walk.measure.support_polygon import signed_margin, support_polygon
 from humanoid_walk.measure.zmp import (
     ZmpSeries,
+    cop_from_wrench,
     measure_zmp,
     measure_zmp_series,
     zmp_from_wrenches,
 )
+from humanoid_walk.robot import description as robots
 from humanoid_walk.robot.description import FootGeometry
+from humanoid_walk.robot.mujoco_model import build_mj_model
 from humanoid_walk.robot.robot import build_robot
 from humanoid_walk.sim.simulation import SimState, Simulation
+from tests.sway import ROLL
 
 FOOT = FootGeometry(length_m=0.2, width_m=0.1, offset_x_m=0.02)
+
+
+@pytest.fixture(scope="module", params=["talos", "g1"])
+def mj(request):
+    return build_mj_model(robots.load_robot(request.param))
 
 
 def _rot(yaw, roll=0.0, pitch=0.0):
@@ -227,3 +237,91 @@ def test_simulated_ticks_match_measure_zmp():
         _same_nan(s.margin_m[i], signed_margin(z.zmp_xy_m, z.polygon_xy_m), tol=1e-12)
         _same_nan(zmp_from_wrenches(st.foot_force_N, st.foot_moment_Nm), z.zmp_xy_m)
     assert s.support[-1] == "double" and s.margin_m[-1] > 0.02  # standing: ZMP well inside
+
+
+def test_cop_of_a_known_wrench_includes_tangential_forces():
+    f = np.array([30.0, -20.0, 500.0])
+    for p in (np.array([0.1, -0.05, 0.0]), np.array([0.1, -0.05, 0.02])):
+        moment = np.cross(p, f) + np.array([0, 0, 3.0])  # a yaw torque does not move the CoP
+        cop = cop_from_wrench(f, moment)
+        # the line of action pierces z = 0 at p - p_z f / f_z
+        assert cop == pytest.approx(p[:2] - p[2] * f[:2] / f[2], abs=1e-12)
+    assert np.isnan(cop_from_wrench(np.array([1.0, 0, 0]), np.zeros(3))).all()
+
+
+def test_margin_changes_sign_when_the_zmp_leaves_the_polygon():
+    foot = FootGeometry(length_m=0.2, width_m=0.1)
+    pos = np.array([[0.0, 0.1, 0.0], [0.0, -0.1, 0.0]])
+    rot = np.stack([np.eye(3), np.eye(3)])
+    margins, labels = [], []
+    for x in np.linspace(0.0, 0.2, 21):  # move the left foot's CoP forward past its toe
+        f = np.array([[0, 0, 400.0], [0, 0, 0.0]])
+        p = np.array([x, 0.1, 0.0])
+        m = np.stack([np.cross(p, f[0]), np.zeros(3)])
+        z = measure_zmp(_state(f, m, pos, rot), foot)
+        assert z.zmp_xy_m == pytest.approx([x, 0.1])
+        margins.append(z.margin_m)
+        labels.append(z.support)
+    assert set(labels) == {"left"}
+    margins = np.array(margins)
+    assert margins[0] == pytest.approx(0.05) and margins[-1] == pytest.approx(-0.1)
+    assert np.all(np.diff(margins[5:]) < 0)
+    assert margins[9] > 0 > margins[11] and abs(margins[10]) < 1e-12  # the toe is at x = 0.1
+    none = measure_zmp(_state(np.zeros((2, 3)), np.zeros((2, 3)), pos, rot), foot)
+    assert none.support == "none" and np.isnan(none.zmp_xy_m).all() and np.isnan(none.margin_m)
+
+
+def test_standing_still_zmp_is_the_com_projection(mj):
+    sim = Simulation(mj, 0.005)
+    hold = sim.data.ctrl.copy()
+    for _ in range(400):
+        st = sim.step(hold)
+    for _ in range(200):  # t in [2, 3] s
+        st = sim.step(hold)
+        z = measure_zmp(st, mj.desc.foot)
+        assert np.abs(z.zmp_xy_m - st.com_m[:2]).max() < 0.002
+        assert (z.fz_left_N + z.fz_right_N) == pytest.approx(mj.mass_kg * 9.81, rel=0.005)
+        assert z.support == "double" and z.margin_m > 0.02
+        for i in (0, 1):  # each foot's CoP lies on its own sole
+            own = support_polygon(st.sole_pos_m, st.sole_rot, mj.desc.foot, [i == 0, i == 1])
+            assert signed_margin(z.cop_xy_m[i], own) > 0
+
+
+def test_shifting_the_com_over_one_foot_moves_the_zmp_there(mj):
+    """Roll hips and ankles until the simulated CoM is over the left foot (closed loop on the
+    measured CoM, slowly), hold, and check the measured ZMP: on the left sole, under the CoM;
+    its margin to the left foot's rectangle goes from negative (between the feet) to positive."""
+    sim = Simulation(mj, 0.005)
+    foot = mj.desc.foot
+    hips, ankles = ROLL[mj.desc.name]
+    ih, ia = mj.joint_index(hips), mj.joint_index(ankles)
+    hold = sim.data.ctrl.copy()
+    for _ in range(200):
+        st = sim.step(hold)
+
+    def left_margin(state, z):
+        return signed_margin(z.zmp_xy_m, support_polygon(state.sole_pos_m, state.sole_rot, foot, [True, False]))
+
+    z = measure_zmp(st, foot)
+    start_margin = left_margin(st, z)
+    inside = {"talos": 0.03, "g1": 0.015}[mj.desc.name]
+    target = st.sole_pos_m[0, 1] - foot.width_m / 2 + inside
+    delta, margins = 0.0, [start_margin]
+    while st.com_m[1] < target and st.t_s < 8.0:
+        delta -= 0.0004  # rad per tick
+        q = hold.copy()
+        q[ih] += delta
+        q[ia] -= delta
+        st = sim.step(q)
+        margins.append(left_margin(st, measure_zmp(st, foot)))
+    assert st.com_m[1] >= target
+    for _ in range(400):  # hold 2 s
+        st = sim.step(q)
+    z = measure_zmp(st, foot)
+    assert st.fall is None
+    assert start_margin < -0.01 < 0.005 < left_margin(st, z)
+    assert np.abs(z.zmp_xy_m - st.com_m[:2]).max() < 0.002
+    assert z.fz_left_N > 1.3 * z.fz_right_N  # (the split between two flat feet is not the lever rule)
+    margins = np.array(margins)
+    crossing = np.flatnonzero(np.diff(np.sign(margins)) > 0)
+    assert len(crossing) >= 1  # the sign change is observed on the way

@@ -4,113 +4,19 @@ from __future__ import annotations
 
 import warnings
 from collections import defaultdict
-from pathlib import Path
 
 import mujoco
 import numpy as np
-import pyarrow as pa
 import pytest
 import rerun as rr
 from rerun.chunk import RrdReader
 
 from humanoid_walk.output.recording import viewer_url, write_recording
-from humanoid_walk.output.recording_process import RecordingProcess
 from humanoid_walk.output.robot_scene import (
-    body_poses,
     mesh_in_body_frame,
     visual_geom_ids,
 )
-from humanoid_walk.output.run_log import FootstepMark, RunLog
-
-TORSO_VERTS = np.array([[0.1, 0.08, -0.05], [-0.1, 0.08, -0.05], [-0.1, -0.08, -0.05], [0.1, -0.08, -0.05],
-                        [0.07, 0.05, 0.12], [-0.07, 0.05, 0.12], [-0.07, -0.05, 0.12], [0.07, -0.05, 0.12]])
-TORSO_FACES = np.array([[0, 2, 1], [0, 3, 2], [4, 5, 6], [4, 6, 7], [0, 1, 5], [0, 5, 4], [1, 2, 6], [1, 6, 5],
-                        [2, 3, 7], [2, 7, 6], [3, 0, 4], [3, 4, 7]])
-
-
-def small_model(visual_feet: bool = False) -> mujoco.MjModel:
-    """Floating mesh torso, a capsule leg on a hinge, a foot (box + sphere) on a second hinge.
-
-    With `visual_feet`, the foot also gets a visual-only cylinder (contype = conaffinity = 0).
-    """
-    spec = mujoco.MjSpec()
-    spec.worldbody.add_geom(type=mujoco.mjtGeom.mjGEOM_PLANE, size=[3, 3, 0.1])
-    spec.add_mesh(name="torso_mesh", uservert=TORSO_VERTS.ravel().tolist(), userface=TORSO_FACES.ravel().tolist())
-    base = spec.worldbody.add_body(name="base", pos=[0, 0, 0.6])
-    base.add_freejoint()
-    base.add_geom(type=mujoco.mjtGeom.mjGEOM_MESH, meshname="torso_mesh", pos=[0, 0, 0.02], rgba=[0.2, 0.4, 0.8, 1])
-    leg = base.add_body(name="leg", pos=[0, 0.05, -0.05])
-    leg.add_joint(name="hip", type=mujoco.mjtJoint.mjJNT_HINGE, axis=[0, 1, 0])
-    leg.add_geom(type=mujoco.mjtGeom.mjGEOM_CAPSULE, fromto=[0, 0, 0, 0, 0, -0.3], size=[0.03, 0, 0])
-    foot = leg.add_body(name="foot", pos=[0, 0, -0.33])
-    foot.add_joint(name="ankle", type=mujoco.mjtJoint.mjJNT_HINGE, axis=[0, 1, 0])
-    foot.add_geom(type=mujoco.mjtGeom.mjGEOM_BOX, size=[0.08, 0.04, 0.01], pos=[0.03, 0, 0])
-    foot.add_geom(type=mujoco.mjtGeom.mjGEOM_SPHERE, size=[0.02, 0, 0], pos=[-0.04, 0, 0.02])
-    if visual_feet:
-        foot.add_geom(type=mujoco.mjtGeom.mjGEOM_CYLINDER, size=[0.03, 0.02, 0], contype=0, conaffinity=0)
-    return spec.compile()
-
-
-def fabricated_log(model: mujoco.MjModel, n: int = 200, dt: float = 0.005, with_desired: bool = True) -> RunLog:
-    t = np.arange(n) * dt
-    qpos = np.tile(model.qpos0, (n, 1))
-    qpos[:, 0] = 0.1 * t
-    qpos[:, 1] = 0.02 * np.sin(3 * t)
-    yaw = 0.3 * t
-    qpos[:, 3], qpos[:, 6] = np.cos(yaw / 2), np.sin(yaw / 2)
-    qpos[:, 7] = 0.4 * np.sin(4 * t)
-    qpos[:, 8] = -0.2 * np.sin(4 * t)
-    zmp_x = 0.1 * t + 0.01 * np.sin(20 * t)
-    zmp_y = 0.05 * np.sin(2 * np.pi * t)
-    series = {
-        "zmp_ref_x": 0.1 * t, "zmp_ref_y": 0.05 * np.sin(2 * np.pi * t + 0.1),
-        "zmp_measured_x": zmp_x, "zmp_measured_y": zmp_y,
-        "com_x": 0.1 * t, "com_y": 0.02 * np.sin(3 * t), "com_z": np.full(n, 0.55),
-        "com_ref_x": 0.1 * t, "com_ref_y": 0.02 * np.sin(3 * t), "com_ref_z": np.full(n, 0.55),
-        "fz_left": 40 + 10 * np.sin(t), "fz_right": 40 - 10 * np.sin(t),
-        "cop_left_x": zmp_x, "cop_left_y": zmp_y + 0.1, "cop_right_x": zmp_x, "cop_right_y": zmp_y - 0.1,
-        "f_left_x": np.zeros(n), "f_left_y": np.zeros(n), "f_left_z": 40 + 10 * np.sin(t),
-        "zmp_margin_m": 0.04 + 0.01 * np.cos(t), "zmp_error_m": np.abs(0.01 * np.sin(20 * t)),
-        "support": np.where(t < 0.5, "double", "left"),
-        "lateral_gain": np.linspace(0, 1, n),
-    }
-    if with_desired:
-        series["zmp_desired_x"] = 0.1 * np.round(t)
-        series["zmp_desired_y"] = np.zeros(n)
-    series["zmp_measured_x"][50:55] = np.nan  # no contact: no measured ZMP
-    square = np.array([[0.1, 0.1], [-0.1, 0.1], [-0.1, -0.1], [0.1, -0.1]])
-    polys = [square if i < 100 else (square[:3] if i < 150 else np.zeros((0, 2))) for i in range(n)]
-    steps = [FootstepMark("left", 0.0, 0.1, 0.0, 0.2, 0.1, 0.0),
-             FootstepMark("right", 0.15, -0.1, 0.1, 0.2, 0.1, 0.6),
-             FootstepMark("left", 0.30, 0.1, 0.0, 0.2, 0.1, 1.2, replanned=True)]
-    events = [(0.5, "liftoff", "right"), (0.8, "touchdown", "right"), (0.9, "replan", "push at 0.9 s")]
-    meta = {"robot": "tiny", "scenario": "forward", "method": "advanced", "parameters": {"kp": 3000.0, "dt": dt},
-            "version": "0.1.0"}
-    return RunLog(t, qpos, series, steps, polys, events, meta)
-
-
-def read_entities(path: Path) -> dict[str, dict[str, list]]:
-    """entity path -> component column name -> values (python lists, rows in file order)."""
-    out: dict[str, dict[str, list]] = defaultdict(lambda: defaultdict(list))
-    for chunk in RrdReader(path).stream():
-        batch = chunk.to_record_batch()
-        for name in batch.schema.names:
-            if name == "rerun.controls.RowId":
-                continue
-            col = batch.column(name)
-            if pa.types.is_duration(col.type):  # to_pylist would round to microseconds
-                col = col.cast(pa.int64())
-            out[chunk.entity_path][name].extend(col.to_pylist())
-    return out
-
-
-@pytest.fixture(scope="module")
-def recorded(tmp_path_factory):
-    model = small_model()
-    log = fabricated_log(model)
-    path = tmp_path_factory.mktemp("rec") / "recording.rrd"
-    write_recording(path, model, log)
-    return model, log, path, read_entities(path)
+from tests.output.small_scene import TORSO_FACES, TORSO_VERTS, fabricated_log, read_entities, small_model
 
 
 def test_blueprint_is_stored(recorded):
@@ -318,51 +224,10 @@ def test_unreachable_viewer_warns_but_writes_the_file(tmp_path):
     assert len(read_entities(path)["/plots/zmp_x/measured"]["Scalars:scalars"]) == 30
 
 
-def test_recording_process_writes_the_same_file(tmp_path, recorded):
-    model, log, _, ents = recorded
-    path = tmp_path / "child.rrd"
-    with RecordingProcess() as proc:
-        proc.submit(path, model, log)
-        proc.wait(timeout_s=120)
-    child = read_entities(path)
-    assert set(child) == set(ents)
-    for entity in ("/plots/zmp_x/measured", "/world/robot/foot", "/world/support_polygon"):
-        for component, values in ents[entity].items():
-            if component != "sim_time":
-                assert repr(child[entity][component]) == repr(values), (entity, component)  # nan == nan
-    assert RrdReader(path).blueprints()
-
-
-def test_recording_process_relays_warnings_and_failures(tmp_path, monkeypatch):
-    for var in ("DISPLAY", "WAYLAND_DISPLAY", "WAYLAND_SOCKET"):
-        monkeypatch.delenv(var, raising=False)
-    model = small_model()
-    with RecordingProcess() as proc:
-        proc.submit(tmp_path / "w.rrd", model, fabricated_log(model, n=10), spawn=True)
-        with pytest.warns(RuntimeWarning, match="no display"):
-            proc.wait(timeout_s=120)
-    assert (tmp_path / "w.rrd").stat().st_size > 0
-    with RecordingProcess() as proc:
-        proc.submit(tmp_path / "no-such-dir" / "x.rrd", model, fabricated_log(model, n=10))
-        with pytest.raises(RuntimeError, match="writing the recording failed"):
-            proc.wait(timeout_s=120)
-    idle = RecordingProcess()
-    idle.close()
-    assert idle._proc.poll() is not None
-
-
 def test_viewer_url():
     assert viewer_url("") == "rerun+http://127.0.0.1:9876/proxy"
     assert viewer_url("10.0.0.2:9000") == "rerun+http://10.0.0.2:9000/proxy"
     assert viewer_url("rerun+https://host/proxy") == "rerun+https://host/proxy"
-
-
-def test_body_poses_shape():
-    model = small_model()
-    log = fabricated_log(model, n=5)
-    pos, quat = body_poses(model, log.qpos, [1, 3])
-    assert pos.shape == (5, 2, 3) and quat.shape == (5, 2, 4)
-    np.testing.assert_allclose(pos[:, 0, 0], log.qpos[:, 0])
 
 
 def _free_port() -> int:

@@ -51,8 +51,8 @@ def _margin(p_xy, pose: Pose2D, foot) -> float:
 
 
 def _final_mid(plan, foot) -> np.ndarray:
-    l, r = plan.final_feet
-    return (np.array(l.sole_centre(foot)) + np.array(r.sole_centre(foot))) / 2
+    left, right = plan.final_feet
+    return (np.array(left.sole_centre(foot)) + np.array(right.sole_centre(foot))) / 2
 
 
 def test_placo_support_times_equal_the_timeline(forward):

@@ -1,10 +1,18 @@
+"""The desired ZMP: holds and transfers between points, and a footstep plan's ZMP at known times."""
+
+from __future__ import annotations
+
+import math
+
 import numpy as np
 import pytest
 
 from humanoid_walk.errors import UserError
-from humanoid_walk.plan.desired_zmp import desired_zmp
-
-DT = 0.005
+from humanoid_walk.plan.desired_zmp import desired_zmp, plan_to_zmp
+from humanoid_walk.plan.footsteps import Footstep, FootstepPlan, Pose2D
+from humanoid_walk.plan.generators import straight
+from humanoid_walk.robot.description import FootGeometry
+from tests.plan.talos_like import DT, FOOT, WALK
 
 
 def test_holds_and_linear_transfers():
@@ -80,3 +88,35 @@ def test_bad_dt_and_flags():
         desired_zmp([[0, 0]], [1.0], [], 0.0)
     with pytest.raises(UserError, match="flags"):
         desired_zmp([[0, 0], [1, 0]], [1.0, 1.0], [0.1], DT, single_support=[True])
+
+
+def zmp_at(dz, t):
+    return dz.zmp_xy_m[int(round(t / dz.dt_s))]
+
+
+def test_plan_to_zmp_values_at_known_times():
+    plan = straight(4, 0.2, WALK)  # left 0.2, right 0.4, left 0.6, right closes at 0.6
+    dz = plan_to_zmp(plan, FOOT, DT)
+    assert dz.t_s[-1] == pytest.approx(1.0 + 4 * 0.8 + 0.1 + 1.0)
+    np.testing.assert_allclose(zmp_at(dz, 0.5), [0.0, 0.0], atol=1e-12)  # start hold: middle
+    np.testing.assert_allclose(zmp_at(dz, 1.05), [0.0, -0.0425], atol=1e-12)  # half-way to right
+    np.testing.assert_allclose(zmp_at(dz, 1.1), [0.0, -0.085], atol=1e-12)
+    np.testing.assert_allclose(zmp_at(dz, 1.5), [0.0, -0.085], atol=1e-12)  # step 0: right supports
+    np.testing.assert_allclose(zmp_at(dz, 1.85), [0.1, 0.0], atol=1e-12)  # transfer to left (0.2)
+    np.testing.assert_allclose(zmp_at(dz, 2.3), [0.2, 0.085], atol=1e-12)
+    np.testing.assert_allclose(zmp_at(dz, 3.1), [0.4, -0.085], atol=1e-12)
+    np.testing.assert_allclose(zmp_at(dz, 3.9), [0.6, 0.085], atol=1e-12)  # step 3: left supports
+    np.testing.assert_allclose(zmp_at(dz, 4.6), [0.6, 0.0], atol=1e-12)  # final middle
+    np.testing.assert_allclose(dz.zmp_xy_m[-1], [0.6, 0.0], atol=1e-12)
+    assert dz.single_support[int(round(1.5 / DT))] and not dz.single_support[int(round(1.05 / DT))]
+
+
+def test_zmp_uses_sole_centre_offset_rotated_by_yaw():
+    foot = FootGeometry(0.205, 0.122, offset_x_m=0.02, offset_y_m=0.0)
+    # facing +y, the right foot is on the +x side; step the left foot 0.2 m ahead (+y)
+    left, right = Pose2D(-0.1, 0.0, math.pi / 2), Pose2D(0.1, 0.0, math.pi / 2)
+    plan = FootstepPlan(left, right, [Footstep("left", Pose2D(-0.1, 0.2, math.pi / 2), 0.7, 0.1)])
+    dz = plan_to_zmp(plan, foot, DT)
+    np.testing.assert_allclose(zmp_at(dz, 0.5), [0.0, 0.02], atol=1e-12)
+    np.testing.assert_allclose(zmp_at(dz, 1.4), [0.1, 0.02], atol=1e-12)  # right sole centre
+    np.testing.assert_allclose(dz.zmp_xy_m[-1], [0.0, 0.12], atol=1e-12)

@@ -1,4 +1,4 @@
-"""Built-in scenarios: every file loads and fits the robot, key scenario numbers, errors, CLI."""
+"""Built-in scenarios: every file loads and fits the robot, key scenario numbers, errors."""
 
 from __future__ import annotations
 
@@ -8,14 +8,13 @@ from types import SimpleNamespace
 import numpy as np
 import pytest
 
-from humanoid_walk.cli import main as cli
 from humanoid_walk.errors import UserError
 from humanoid_walk.plan.desired_zmp import plan_to_zmp
 from humanoid_walk.plan.limits import check_plan
 from humanoid_walk.plan.replan import replace_steps_after
 from humanoid_walk.plan.scenarios import list_scenarios, load_scenario
 from humanoid_walk.plan.timeline import PlanTimeline
-from humanoid_walk.robot.description import FootGeometry, WalkParams, robot_names
+from humanoid_walk.robot.description import FootGeometry, WalkParams
 
 TALOS = SimpleNamespace(
     name="talos", foot=FootGeometry(0.205, 0.122),
@@ -136,23 +135,6 @@ def test_unknown_and_user_scenarios(tmp_path):
         load_scenario(p, TALOS)
 
 
-HAVE_ROBOTS = {"talos", "g1"} <= set(robot_names())
-
-
-@pytest.mark.skipif(not HAVE_ROBOTS, reason="robot descriptions not written yet")
-def test_scenarios_command_lists_steps_and_durations(capsys):
-    assert cli.main(["scenarios", "--robot", "talos"]) == 0
-    out = capsys.readouterr().out.splitlines()
-    assert out[0].split()[:3] == ["scenario", "steps", "duration_s"]
-    rows = {line.split()[0]: line.split() for line in out[1:]}
-    assert REQUIRED <= set(rows)
-    assert rows["forward"][1:3] == ["16", "14.9"]  # 1 + 16 * 0.8 + 0.1 + 1
-    assert rows["stand"][1:3] == ["0", "5.0"]
-    assert "replans at 3.4 s" in " ".join(rows["sudden-change"])
-    assert cli.main(["scenarios", "--robot", "nobody"]) == 2
-
-
-@pytest.mark.skipif(not HAVE_ROBOTS, reason="robot descriptions not written yet")
 def test_builtin_scenarios_fit_the_real_robot_descriptions():
     from humanoid_walk.robot.description import load_robot
 

@@ -138,7 +138,8 @@ def test_a_changed_description_misses(cache, talos):
 def test_the_key_follows_the_mesh_files_and_the_versions(talos, tmp_path, monkeypatch):
     mesh = tmp_path / "foot.stl"
     mesh.write_bytes(b"solid x\nendsolid x\n")
-    text = f'<robot name="r"><link name="a"><visual><geometry><mesh filename="{mesh}"/></geometry></visual></link></robot>'
+    text = (f'<robot name="r"><link name="a"><visual><geometry><mesh filename="{mesh}"/></geometry></visual>'
+            '</link></robot>')
     k0 = mjmodel.cache_key(talos, text)
     assert mjmodel.cache_key(talos, text) == k0
     st = mesh.stat()
@@ -235,7 +236,8 @@ def test_concurrent_writers_leave_one_whole_file(tmp_path):
 
 
 def test_two_processes_building_at_once(cache, talos):
-    code = ("from humanoid_walk.robot import description as robots; from humanoid_walk.robot.mujoco_model import build_mj_model; "
+    code = ("from humanoid_walk.robot import description as robots; "
+            "from humanoid_walk.robot.mujoco_model import build_mj_model; "
             "print(build_mj_model(robots.load_robot('talos')).mass_kg)")
     procs = [subprocess.Popen([sys.executable, "-c", code], stdout=subprocess.PIPE, text=True) for _ in range(2)]
     outs = [p.communicate(timeout=120)[0] for p in procs]

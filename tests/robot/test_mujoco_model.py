@@ -42,7 +42,7 @@ def test_only_the_foot_boxes_and_the_floor_collide(robot):
     m = robot.model
     colliding = {m.geom(i).name for i in range(m.ngeom) if m.geom_contype[i] or m.geom_conaffinity[i]}
     assert colliding == {"scene/floor", "left_foot", "right_foot"}
-    for side, g in zip(("left", "right"), robot.foot_geoms):
+    for g in robot.foot_geoms:
         assert m.geom_type[g] == mujoco.mjtGeom.mjGEOM_BOX
         f = robot.desc.foot
         assert m.geom_size[g][:2] == pytest.approx([f.length_m / 2, f.width_m / 2])

@@ -20,7 +20,7 @@ from humanoid_walk.robot.description import load_robot
 from humanoid_walk.robot.robot import build_robot
 from humanoid_walk.run.walk import run_walk
 
-# The contract of issue 4 for short walks.
+# What a short walk must achieve to count as stable.
 INSIDE_MIN = 0.99
 ZMP_RMS_MAX_M = 0.03
 PLACEMENT_MAX_M = 0.02
@@ -36,6 +36,11 @@ def robots():
         return cache[name]
 
     return get
+
+
+@pytest.fixture(scope="module")
+def talos(robots):
+    return robots("talos")
 
 
 def short_plan(kind: str, desc):
@@ -193,3 +198,62 @@ def test_every_scenario_walks_without_falling(robots, robot_name, scenario):
     m = run_walk(cfg, sc, robot).metrics
     assert not m["fell"], f"fell at {m['fall_time_s']} s: {m['fall_reason']}"
     assert m["steps_completed"] == m["steps_planned"]
+
+
+def test_servo_targets_have_no_step_at_the_solves(talos, sent_ctrl):
+    """The servo's ctrl (q + kv/kp qd + tau/kp) changes at a whole-body solve by no more than
+    inside a period: the velocity feedforward ramps between solves instead of stepping (a step of
+    kv dv every 20 ms rippled the measured ZMP)."""
+    from humanoid_walk.run.walk import run_walk
+
+    sent = sent_ctrl
+    cfg = RunConfig()
+    cfg.sim.duration_s = 3.0
+    sc = load_scenario("forward", talos.desc, cfg.sim.control_dt_s)
+    run_walk(cfg, sc, talos)
+    legs = talos.mj.joint_index(list(talos.desc.leg_joints))
+    step = np.abs(np.diff(np.array(sent)[:, legs], axis=0)).max(axis=1)  # per tick, rad
+    every = round(cfg.sim.whole_body_dt_s / cfg.sim.control_dt_s)
+    k = np.arange(len(step))
+    across = (k + 1) % every == 0  # ctrl of tick k+1 is the first of a new period
+    walking = k > 300  # past the first step's lift-off
+    assert step[across & walking].max() <= 1.5 * step[~across & walking].max()
+
+
+@pytest.mark.parametrize("how", ["fall", "failure"])
+def test_a_stop_inside_a_period_counts_only_the_simulated_ticks(talos, monkeypatch, how):
+    """A fall (or a numerical failure) in the middle of a whole-body period: the touch-downs of
+    the period's later ticks, never simulated, are not counted as completed steps."""
+    from humanoid_walk.errors import RunFailed
+    from humanoid_walk.run.walk import run_walk
+    from humanoid_walk.sim import simulation as sim_module
+
+    cfg = RunConfig()
+    cfg.sim.whole_body_dt_s = 0.015  # 3 ticks: Talos' touch-downs (multiples of 0.1 s) fall inside periods
+    cfg.sim.duration_s = 4.0
+    sc = load_scenario("forward", talos.desc, cfg.sim.control_dt_s)
+    full = run_walk(cfg, sc, talos)
+    k_td = next(round(t / 0.005) for t, kind, _ in full.log.events if kind == "touchdown" and round(t / 0.005) % 3)
+    k_stop = 3 * (k_td // 3)  # the first tick of the period holding that touch-down
+    real_fall, real_advance = sim_module.Simulation.check_fall, sim_module.Simulation.advance
+
+    def check_fall(self):
+        if how == "fall" and self._ticks - 1 >= k_stop:
+            self.fall_reason = self.fall_reason or "forced"
+            self.fall_time_s = self.fall_time_s or float(self.data.time)
+            return self.fall_reason
+        return real_fall(self)
+
+    def advance(self, ctrl, check=True):
+        if how == "failure" and self._ticks == k_stop:
+            raise RunFailed("forced failure")
+        return real_advance(self, ctrl, check)
+
+    monkeypatch.setattr(sim_module.Simulation, "check_fall", check_fall)
+    monkeypatch.setattr(sim_module.Simulation, "advance", advance)
+    r = run_walk(cfg, sc, talos)
+    n = len(r.columns["t"])
+    assert n <= k_td
+    simulated = sum(1 for t, kind, _ in r.log.events if kind == "touchdown" and round(t / 0.005) < n)
+    assert r.metrics["steps_completed"] == simulated
+    assert all(round(t / 0.005) <= n for t, kind, _ in r.log.events if kind in ("touchdown", "liftoff"))
