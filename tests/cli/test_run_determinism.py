@@ -11,6 +11,8 @@ import pytest
 
 from humanoid_walk.output.files import read_parquet
 
+pytestmark = pytest.mark.sim
+
 WALL_KEYS = {"wall_time_s", "loop_wall_time_s", "execute_wall_time_s", "real_time_factor", "wall_per_tick_us",
              "record_wall_time_s", "video_wall_time_s"}
 

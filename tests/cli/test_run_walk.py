@@ -11,6 +11,8 @@ import pytest
 from humanoid_walk.cli.main import main
 from humanoid_walk.output.files import read_parquet
 
+pytestmark = pytest.mark.sim
+
 SHORT_PLAN = """
 description = "two steps forward"
 start_hold_s = 1.0

@@ -19,6 +19,8 @@ from humanoid_walk.robot.mujoco_model import build_mj_model
 from humanoid_walk.sim.simulation import Simulation
 from tests.sway import ROLL, sway_targets
 
+pytestmark = pytest.mark.sim
+
 
 @pytest.fixture(scope="module", params=["talos", "g1"])
 def mj(request):

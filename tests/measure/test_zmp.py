@@ -217,6 +217,7 @@ def test_bad_shapes_raise_user_error():
         measure_zmp_series(force, moment[:-1], pos, rot, FOOT)
 
 
+@pytest.mark.sim
 def test_simulated_ticks_match_measure_zmp():
     robot = build_robot("talos")
     sim = Simulation(robot.mj, 0.005)
@@ -271,6 +272,7 @@ def test_margin_changes_sign_when_the_zmp_leaves_the_polygon():
     assert none.support == "none" and np.isnan(none.zmp_xy_m).all() and np.isnan(none.margin_m)
 
 
+@pytest.mark.sim
 def test_standing_still_zmp_is_the_com_projection(mj):
     sim = Simulation(mj, 0.005)
     hold = sim.data.ctrl.copy()
@@ -287,6 +289,7 @@ def test_standing_still_zmp_is_the_com_projection(mj):
             assert signed_margin(z.cop_xy_m[i], own) > 0
 
 
+@pytest.mark.sim
 def test_shifting_the_com_over_one_foot_moves_the_zmp_there(mj):
     """Roll hips and ankles until the simulated CoM is over the left foot (closed loop on the
     measured CoM, slowly), hold, and check the measured ZMP: on the left sole, under the CoM;

@@ -85,6 +85,7 @@ def test_cache_folder_from_the_environment(monkeypatch, tmp_path):
     assert model_cache.entry_path("../we ird", "k", ".mjb") == tmp_path / "x" / "_we_ird-k.mjb"
 
 
+@pytest.mark.sim
 def test_a_hit_gives_the_identical_model(cache, talos, monkeypatch):
     fresh = build_mj_model(talos, cache=False)
     assert _files(cache) == []
@@ -102,6 +103,7 @@ def test_a_hit_gives_the_identical_model(cache, talos, monkeypatch):
     assert np.array_equal(_stand_qpos(hit), _stand_qpos(fresh))
 
 
+@pytest.mark.sim
 def test_options_and_mass_scale_are_applied_after_the_cache(cache, talos, monkeypatch):
     """The file holds the model before the options and the mass scaling, so one file serves
     every timestep and mass scale, and the result equals a fresh build with those inputs."""

@@ -20,6 +20,8 @@ from humanoid_walk.robot.description import load_robot
 from humanoid_walk.robot.robot import build_robot
 from humanoid_walk.run.walk import run_walk
 
+pytestmark = pytest.mark.sim
+
 # What a short walk must achieve to count as stable.
 INSIDE_MIN = 0.99
 ZMP_RMS_MAX_M = 0.03

@@ -14,6 +14,8 @@ from humanoid_walk.robot.mujoco_model import MjOptions, build_mj_model
 from humanoid_walk.robot.robot import build_robot
 from humanoid_walk.sim.simulation import Simulation
 
+pytestmark = pytest.mark.sim
+
 
 @pytest.fixture(scope="module", params=["talos", "g1"])
 def robot(request):

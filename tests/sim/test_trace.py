@@ -11,6 +11,8 @@ from humanoid_walk.sim.simulation import Simulation
 from humanoid_walk.sim.trace import Trace
 from tests.sway import ROLL, sway_targets
 
+pytestmark = pytest.mark.sim
+
 
 @pytest.fixture(scope="module")
 def talos():
