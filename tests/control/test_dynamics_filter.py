@@ -1,5 +1,5 @@
-"""The dynamics filter: the pre-pass schedule, its replan restart, the coarse pre-pass against a
-per-tick one."""
+"""The dynamics filter: the multibody ZMP excess formula, the pre-pass schedule, its replan
+restart, the coarse pre-pass against a per-tick one."""
 
 from __future__ import annotations
 
@@ -7,7 +7,7 @@ import numpy as np
 import pytest
 
 from humanoid_walk.config import RunConfig
-from humanoid_walk.control.dynamics_filter import DynamicsFilter, solve_ticks
+from humanoid_walk.control.dynamics_filter import DynamicsFilter, multibody_zmp_excess, solve_ticks
 from humanoid_walk.control.whole_body_ik import WholeBodyIK
 from humanoid_walk.pattern.lipm import LipmParams
 from humanoid_walk.pattern.streaming import make_streaming
@@ -20,6 +20,59 @@ from humanoid_walk.robot.robot import build_robot
 @pytest.fixture(scope="module")
 def talos():
     return build_robot("talos")
+
+
+G = 9.81
+MASS = 90.0
+DT = 0.005
+
+
+def test_the_excess_of_a_lipm_motion_is_zero():
+    """c'' = omega^2 (c - p) at constant height, no angular momentum: the multibody ZMP is the
+    LIPM's p, but for the central difference's error on exponentials, exactly (c - p) (1 - f) with
+    f = 2 (cosh(omega dt) - 1) / (omega dt)^2 (about (omega dt)^2 / 12 of c - p)."""
+    z_c = 0.87
+    omega = np.sqrt(G / z_c)
+    t = np.arange(-1.0, 1.0, DT)
+    p = np.array([0.2, -0.05])
+    com = np.c_[p[0] + 0.01 * np.cosh(omega * t), p[1] + 0.02 * np.sinh(omega * t) - 0.01 * np.exp(-omega * t),
+                np.full(len(t), z_c)]
+    e = multibody_zmp_excess(com, np.zeros_like(com), np.tile(p, (len(t), 1)), MASS, DT)
+    assert np.abs(com[:, :2] - p).max() > 0.1  # far from the ZMP: a real test of the c'' term
+    f = 2 * (np.cosh(omega * DT) - 1) / (omega * DT) ** 2
+    np.testing.assert_allclose(e[1:-1], (com[1:-1, :2] - p) * (1 - f), atol=1e-12)
+    assert np.abs(e).max() < 2e-5
+    # not zero for a CoM that is not a LIPM's: the same path at twice the speed
+    fast = com.copy()
+    fast[:, 0] = p[0] + 0.01 * np.cosh(2 * omega * t)
+    assert np.abs(multibody_zmp_excess(fast, np.zeros_like(com), np.tile(p, (len(t), 1)), MASS, DT)).max() > 0.1
+
+
+def test_angular_momentum_moves_the_zmp_by_its_rate_over_the_weight():
+    """A still CoM, L_y rising at 10 N m and L_x at -4 N m: p_x moves by -L'_y / (m g) (-11.3 mm),
+    p_y by +L'_x / (m g) (-4.5 mm); the end samples copy their neighbours."""
+    n = 50
+    t = np.arange(n) * DT
+    com = np.tile([0.1, -0.05, 0.8], (n, 1))
+    ang = np.c_[-4.0 * t, 10.0 * t, np.zeros(n)]
+    e = multibody_zmp_excess(com, ang, np.tile([0.1, -0.05], (n, 1)), MASS, DT)
+    np.testing.assert_allclose(e, np.tile([-10.0 / (MASS * G), -4.0 / (MASS * G)], (n, 1)), atol=1e-12)
+    assert e[0, 0] == pytest.approx(-0.0113, abs=1e-4)
+
+
+def test_half_step_late_momentum_takes_the_forward_difference():
+    """L[k] of a quadratic L_y = a t^2 / 2 sampled at t_k - dt / 2: with the flag the forward
+    difference gives L'(t_k) = a t_k exactly; without it the central one is half a step late."""
+    a = 40.0
+    n = 60
+    t = np.arange(n) * DT
+    com = np.tile([0.0, 0.0, 0.8], (n, 1))
+    ang = np.c_[np.zeros(n), a * (t - DT / 2) ** 2 / 2, np.zeros(n)]
+    zmp = np.zeros((n, 2))
+    late = multibody_zmp_excess(com, ang, zmp, MASS, DT, ang_mom_half_step_late=True)
+    np.testing.assert_allclose(late[1:-1, 0], -a * t[1:-1] / (MASS * G), atol=1e-12)
+    central = multibody_zmp_excess(com, ang, zmp, MASS, DT)
+    np.testing.assert_allclose(central[1:-1, 0], -a * (t[1:-1] - DT / 2) / (MASS * G), atol=1e-12)
 
 
 def test_solve_ticks_end_each_period_and_the_run():

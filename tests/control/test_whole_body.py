@@ -1,0 +1,36 @@
+"""The whole-body stage's weight split between the soles (`left_share`), which the torque
+feedforward uses to share the ground wrench."""
+
+from __future__ import annotations
+
+import pytest
+
+from humanoid_walk.control.whole_body import left_share
+
+# (x, y, z, yaw) of the sole frames (the sole centres too: no sole offset), the left foot a step
+# behind the right one
+LEFT = (0.1, 0.1, 0.0, 0.0)
+RIGHT = (0.3, -0.1, 0.0, 0.0)
+
+
+@pytest.mark.parametrize("support, share", [("left", 1.0), ("right", 0.0)])
+def test_single_support_puts_all_the_weight_on_the_support_foot(support, share):
+    for zmp in ((0.1, 0.1), (0.3, -0.1), (5.0, -5.0)):
+        assert left_share(support, LEFT, RIGHT, zmp) == share
+
+
+@pytest.mark.parametrize("zmp, share", [
+    ((0.1, 0.1), 1.0),            # on the left sole
+    ((0.3, -0.1), 0.0),           # on the right sole
+    ((0.2, 0.0), 0.5),            # midway
+    ((0.15, 0.05), 0.75),         # a quarter of the way to the right foot
+    ((0.25, 0.05), 0.5),          # beside the midpoint: only the projection on the segment counts
+    ((0.0, 0.2), 1.0),            # beyond the left foot: clamped
+    ((0.5, -0.3), 0.0),           # beyond the right foot
+])
+def test_double_support_shares_by_where_the_zmp_projects_between_the_soles(zmp, share):
+    assert left_share("double", LEFT, RIGHT, zmp) == pytest.approx(share, abs=1e-12)
+
+
+def test_coincident_feet_give_a_finite_share():
+    assert left_share("double", LEFT, LEFT, (0.2, 0.0)) == 1.0
