@@ -1,0 +1,145 @@
+"""The plan's side of the walking loop: planned values and pattern samples per tick, replans."""
+
+from __future__ import annotations
+
+import numpy as np
+import pytest
+
+from humanoid_walk.pattern.lipm import LipmParams
+from humanoid_walk.pattern.streaming import make_streaming
+from humanoid_walk.plan.footsteps import Footstep, Pose2D
+from humanoid_walk.plan.generators import straight
+from humanoid_walk.plan.plan_state import PlanState
+from humanoid_walk.plan.timeline import SINGLE
+from humanoid_walk.run.plan_feed import PlanFeed
+from tests.plan.talos_like import DT, FOOT, WALK
+
+LIPM = LipmParams(com_height_m=WALK.com_height_m, dt_s=DT)
+N_ORDER = 120  # a shorter window than the default 320: the same code, a faster test
+PLAN = straight(4, 0.2, WALK)  # left 0.2, right 0.4, left 0.6, right closes at 0.6; 5.3 s
+T_REPLAN = 3.4  # step 2 lands: steps 0-2 are kept, step 3 on is replaced
+NEW_STEPS = [Footstep("right", Pose2D(0.8, -0.085), 0.7, 0.1), Footstep("left", Pose2D(0.8, 0.085), 0.7, 0.1)]
+
+
+class RecordingPattern:
+    """A streaming generator that records the replans it is told of."""
+
+    def __init__(self):
+        self.inner = make_streaming("pzcsa", LIPM, n_order=N_ORDER)
+        self.window_length = self.inner.window_length
+        self.replans = []
+
+    def step(self, window):
+        return self.inner.step(window)
+
+    def replan(self, plan, timeline, t_s):
+        self.replans.append((plan, timeline, t_s))
+        self.inner.replan(plan, timeline, t_s)
+
+
+def _feed(replans=(), extra_ticks=100):
+    cur = PlanState(PLAN, FOOT, DT, WALK.step_height_m)
+    events = []
+    feed = PlanFeed(cur, replans, RecordingPattern(), None, cur.n + extra_ticks, FOOT, WALK.step_height_m, DT,
+                    events)
+    return feed, events
+
+
+def _streamed(plans_from_tick):
+    """A fresh generator stepped on windows of the plan in force at each tick (plans_from_tick:
+    [(first tick, PlanState), ...]), held at each plan's end, for `n` ticks."""
+    stream = make_streaming("pzcsa", LIPM, n_order=N_ORDER)
+    L = stream.window_length
+
+    def run(n):
+        out = np.empty((n, 2, 2))
+        for k in range(n):
+            cur = [p for k0, p in plans_from_tick if k >= k0][-1]
+            kk = min(k, cur.n - 1)
+            s = stream.step(cur.zmp.zmp_xy_m[kk:kk + L])
+            out[k] = s.com_m, s.zmp_ref_m
+        return out
+
+    return run
+
+
+def test_without_a_replan_one_feed_fills_the_whole_run_with_the_plans_values():
+    feed, events = _feed()
+    cur, n = feed.cur, feed.n_ticks
+    assert np.isnan(feed.zmp_desired_xy).all() and feed.k_fed == 0
+    feed.feed(10)
+    assert feed.k_fed == n  # the plan's samples do not depend on the robot: filled a plan at a time
+    held = np.minimum(np.arange(n), cur.n - 1)  # past the plan's end its last sample is held
+    np.testing.assert_array_equal(feed.zmp_desired_xy, cur.zmp.zmp_xy_m[held])
+    np.testing.assert_array_equal(feed.support_planned, cur.timeline.support_planned[held])
+    np.testing.assert_array_equal(feed.segment, cur.timeline.segment[held])
+    np.testing.assert_array_equal(feed.single_planned, cur.timeline.phase_code[held] == SINGLE)
+    assert feed.single_planned.sum() == round(4 * 0.7 / DT)
+    assert feed.timelines == [cur.timeline] and not feed.timeline_of.any()
+    got = _streamed([(0, cur)])(n)
+    np.testing.assert_array_equal(feed.com_ref_xy, got[:, 0])
+    np.testing.assert_array_equal(feed.zmp_ref_xy, got[:, 1])
+    assert np.abs(feed.com_ref_xy[-1] - [0.6, 0.0]).max() < 1e-3  # the CoM ends between the final feet
+    assert events == [] and feed.pattern.replans == [] and feed.replanned_steps == set()
+    assert feed.phase_at(n - 1) is cur.timeline.phases[-1]
+
+
+def test_reference_is_the_solve_ticks_pattern_and_the_latest_simulated_ticks_zmp():
+    feed, _ = _feed()
+    feed.feed(feed.n_ticks - 1)
+    zmp_ref, com_ref, zmp_measured_ref = feed.reference(400, 403)
+    np.testing.assert_array_equal(zmp_ref, feed.zmp_ref_xy[403])
+    np.testing.assert_array_equal(com_ref, feed.com_ref_xy[403])
+    np.testing.assert_array_equal(zmp_measured_ref, feed.zmp_ref_xy[399])
+    com_ref += 1.0  # a copy: the caller adds the stabilizer's offset to it
+    assert not np.array_equal(com_ref, feed.com_ref_xy[403])
+    np.testing.assert_array_equal(feed.reference(0, 3)[2], feed.zmp_ref_xy[0])
+
+
+def test_a_replan_waits_for_its_tick():
+    feed, events = _feed([(T_REPLAN, NEW_STEPS)])
+    feed.feed(10)
+    k_re = round(T_REPLAN / DT)
+    assert feed.k_fed == k_re  # filled up to the replan, not beyond
+    assert np.isfinite(feed.zmp_desired_xy[:k_re]).all() and np.isnan(feed.zmp_desired_xy[k_re:]).all()
+    assert events == [] and feed.pattern.replans == [] and feed.cur.plan is PLAN
+
+
+def test_a_replan_replaces_the_later_steps_and_is_recorded():
+    old = PlanState(PLAN, FOOT, DT, WALK.step_height_m)
+    feed, events = _feed([(T_REPLAN, NEW_STEPS)])
+    feed.feed(feed.n_ticks - 1)
+    k_re = round(T_REPLAN / DT)
+    new = feed.cur
+    assert new.plan.steps[:3] == PLAN.steps[:3] and list(new.plan.steps[3:]) == NEW_STEPS
+    assert feed.replanned_steps == {3, 4}
+    assert events == [(pytest.approx(T_REPLAN), "replan", "steps 3.. replaced (2 new)")]
+    (plan, timeline, t), = feed.pattern.replans
+    assert plan is new.plan and timeline is new.timeline and t == pytest.approx(T_REPLAN)
+    # the planned values: the old plan's before the replan's tick, the new plan's from it on
+    np.testing.assert_array_equal(feed.zmp_desired_xy[:k_re], old.zmp.zmp_xy_m[:k_re])
+    held = np.minimum(np.arange(k_re, feed.n_ticks), new.n - 1)
+    np.testing.assert_array_equal(feed.zmp_desired_xy[k_re:], new.zmp.zmp_xy_m[held])
+    np.testing.assert_allclose(feed.zmp_desired_xy[-1], [0.8, 0.0], atol=1e-12)  # it walks on to 0.8 m
+    assert len(feed.timelines) == 2 and feed.timelines[0].plan is PLAN and feed.timelines[1] is new.timeline
+    assert (feed.timeline_of[:k_re] == 0).all() and (feed.timeline_of[k_re:] == 1).all()
+    # the pattern learns of the new steps only through its windows from the replan's tick on
+    got = _streamed([(0, old), (k_re, new)])(feed.n_ticks)
+    np.testing.assert_array_equal(feed.com_ref_xy, got[:, 0])
+    assert feed.phase_at(feed.n_ticks - 1) is new.timeline.phases[-1]
+
+
+@pytest.mark.xfail(strict=True, reason="PlanFeed counts every step equal to the old plan's, not the common "
+                                       "prefix: a new step equal to a later old one hides the steps before it")
+def test_replanned_steps_are_all_those_after_the_first_change():
+    """Replace step 3 only (the steps after it equal the old ones): steps 3, 4, 5 are replanned."""
+    plan = straight(6, 0.2, WALK)  # ... right 0.8 (step 3), left 1.0, right closes at 1.0
+    cur = PlanState(plan, FOOT, DT, WALK.step_height_m)
+    new_steps = [Footstep("right", Pose2D(0.75, -0.085), 0.7, 0.1), *plan.steps[4:]]
+    events = []
+    feed = PlanFeed(cur, [(T_REPLAN, new_steps)], RecordingPattern(), None, cur.n, FOOT, WALK.step_height_m, DT,
+                    events)
+    feed.feed(cur.n - 1)
+    assert feed.cur.plan.steps[3] != plan.steps[3]
+    assert events[0][2] == "steps 3.. replaced (3 new)"
+    assert feed.replanned_steps == {3, 4, 5}
