@@ -1,4 +1,5 @@
-"""The same configuration gives bit-identical metrics and time series, each run in a fresh process."""
+"""The same configuration gives bit-identical metrics and time series, each run in a fresh process
+(the two at once), and the runs are whole walks: exit 0, no fall, every planned step completed."""
 
 from __future__ import annotations
 
@@ -13,30 +14,33 @@ from humanoid_walk.output.files import read_parquet
 
 pytestmark = pytest.mark.sim
 
-WALL_KEYS = {"wall_time_s", "loop_wall_time_s", "execute_wall_time_s", "real_time_factor", "wall_per_tick_us",
-             "record_wall_time_s", "video_wall_time_s"}
+TIMING = {"wall_time_s", "loop_wall_time_s", "execute_wall_time_s", "real_time_factor", "wall_per_tick_us"}
+"""The metrics that measure the computer, not the walk."""
 
 
-def _run(tmp_path, name: str, args: list[str]) -> tuple[dict, dict]:
-    out = tmp_path / name
-    proc = subprocess.run([sys.executable, "-m", "humanoid_walk.cli", "run", *args, "--json", "--no-rrd",
-                           "--out", str(out)], capture_output=True, text=True, timeout=300)
-    assert proc.returncode in (0, 3), proc.stderr
-    return json.loads(proc.stdout), read_parquet(out / "timeseries.parquet")
+def _start(out, args: list[str]) -> subprocess.Popen:
+    return subprocess.Popen([sys.executable, "-m", "humanoid_walk.cli", "run", *args, "--json", "--no-rrd",
+                             "--out", str(out)], stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True)
 
 
-@pytest.mark.parametrize("args", [
-    ["--robot", "talos", "--scenario", "forward", "--duration", "1.6"],
-    ["--robot", "g1", "--scenario", "forward", "--method", "placo", "--duration", "1.6"],
+@pytest.mark.parametrize("args, ticks", [
+    # holds of 1 s, 16 steps (0.7 / 0.6 s single + 0.1 s double support), 0.1 s transfer, 1 s settling
+    (["--robot", "talos", "--scenario", "forward"], 3180),
+    (["--robot", "g1", "--scenario", "forward", "--method", "placo"], 2860),
 ], ids=["talos-pzcsa", "g1-placo"])
-def test_same_config_same_metrics(tmp_path, args):
-    m1, ts1 = _run(tmp_path, "a", args)
-    m2, ts2 = _run(tmp_path, "b", args)
-    assert m1["ticks"] == 320 and m1["steps_completed"] >= 0
-    assert set(m1) == set(m2)
-    for key in sorted(set(m1) - WALL_KEYS):
+def test_same_config_same_metrics(tmp_path, args, ticks):
+    procs = [_start(tmp_path / name, args) for name in ("a", "b")]
+    outs = [p.communicate(timeout=300) for p in procs]
+    for p, (_, err) in zip(procs, outs):
+        assert p.returncode == 0, err
+    m1, m2 = (json.loads(out) for out, _ in outs)
+    assert not m1["fell"] and m1["failure"] is None
+    assert m1["ticks"] == ticks and m1["steps_planned"] == 16 and m1["steps_completed"] == 16
+    assert TIMING <= set(m1) and set(m1) == set(m2)
+    for key in sorted(set(m1) - TIMING):
         assert m1[key] == m2[key], key  # JSON floats round-trip exactly: equal means bit-identical
-    assert set(ts1) == set(ts2)
+    ts1, ts2 = (read_parquet(tmp_path / name / "timeseries.parquet") for name in ("a", "b"))
+    assert set(ts1) == set(ts2) and len(ts1["t"]) == ticks
     for name in ts1:
         a, b = np.asarray(ts1[name]), np.asarray(ts2[name])
         if a.dtype.kind == "f":

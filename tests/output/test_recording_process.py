@@ -32,11 +32,11 @@ def test_recording_process_relays_warnings_and_failures(tmp_path, monkeypatch):
         proc.submit(tmp_path / "w.rrd", model, fabricated_log(model, n=10), spawn=True)
         with pytest.warns(RuntimeWarning, match="no display"):
             proc.wait(timeout_s=120)
-    assert (tmp_path / "w.rrd").stat().st_size > 0
+    assert len(read_entities(tmp_path / "w.rrd")["/plots/zmp_x/measured"]["Scalars:scalars"]) == 10
     with RecordingProcess() as proc:
         proc.submit(tmp_path / "no-such-dir" / "x.rrd", model, fabricated_log(model, n=10))
         with pytest.raises(RuntimeError, match="writing the recording failed"):
             proc.wait(timeout_s=120)
     idle = RecordingProcess()
     idle.close()
-    assert idle._proc.poll() is not None
+    assert idle._proc.poll() == 0  # an idle child exits by itself once its stdin closes, not killed

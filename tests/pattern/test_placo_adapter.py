@@ -224,7 +224,7 @@ def test_standing_plan_moves_the_com_to_the_middle_of_the_feet(talos):
 def test_g1_sole_offset_centres_the_zmp_on_the_sole():
     g1 = build_robot("g1")
     foot = g1.desc.foot
-    assert foot.offset_x_m > 0.03
+    assert foot.offset_x_m == 0.035  # the sole centre is 3.5 cm ahead of the sole frame
     sc = load_scenario("forward", g1.desc, DT)
     tl = PlanTimeline(sc.plan, DT)
     pat = PlacoPattern(g1, sc.plan, tl, g1.desc.walk.com_height_m, DT)

@@ -99,7 +99,8 @@ def test_push_falls_in_single_support():
         tl = PlanTimeline(sc.plan, DT)
         for t in (sc.push.time_s, sc.push.time_s + sc.push.duration_s):
             assert tl.at(t).kind == "single" and tl.at(t).support_side == "left"
-        assert sc.push.direction == "left" and sc.push.force_n > 0
+        push = (sc.push.direction, sc.push.force_n, sc.push.duration_s)
+        assert push == ("left", {"talos": 80.0, "g1": 30.0}[robot.name], 0.1)  # the same 0.09 m/s for both
 
 
 def test_unknown_and_user_scenarios(tmp_path):
@@ -142,7 +143,9 @@ def test_builtin_scenarios_fit_the_real_robot_descriptions():
         robot = load_robot(name)
         for sc_name, _ in list_scenarios():
             sc = load_scenario(sc_name, robot)  # checked against the description's limits
-            assert sc.final_plan.duration_s > 0
+            p = sc.final_plan  # its duration is that of its holds and steps
+            assert p.duration_s == pytest.approx(p.start_hold_s + p.end_double_support_s + p.end_hold_s + sum(
+                s.single_support_s + s.double_support_s for s in p.steps)) == sc.duration_hint_s
             # the plan starts from the robot's nominal stance
             left, right = sc.plan.left_start, sc.plan.right_start
             assert left.y_m - right.y_m == pytest.approx(robot.walk.foot_spacing_m)

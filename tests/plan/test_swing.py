@@ -73,7 +73,7 @@ def test_yaw_along_the_shortest_angle():
     tr = SwingTrajectory((0, 0, 0, 3.0), (0.1, 0, 0, -3.0), 0.0, 1.0, 0.05)
     _, _, yaw_mid, rate_mid = tr.sample(0.5)
     assert yaw_mid == pytest.approx(3.0 + (2 * math.pi - 6.0) / 2)  # through pi, not through 0
-    assert rate_mid > 0
+    assert rate_mid == pytest.approx(1.875 * (2 * math.pi - 6.0))  # the minimum-jerk peak rate, through pi
     yaw_end = tr.sample(1.0)[2]
     assert math.remainder(yaw_end - (-3.0), 2 * math.pi) == pytest.approx(0.0, abs=1e-12)
     for t in (0.1, 0.5, 0.9):

@@ -17,11 +17,11 @@ def test_both_robots_are_described():
     assert {"talos", "g1"} <= set(robot_names())
 
 
-@pytest.mark.parametrize("name, dof, mass, foot", [
-    ("talos", 32, 90.272192, (0.205, 0.122)),
-    ("g1", 29, 33.34114202, (0.18, 0.07)),
+@pytest.mark.parametrize("name, dof, mass, foot, phases", [
+    ("talos", 32, 90.272192, (0.205, 0.122), (0.7, 0.1, 0.30)),
+    ("g1", 29, 33.34114202, (0.18, 0.07), (0.6, 0.1, 0.25)),
 ])
-def test_description_matches_its_urdf(name, dof, mass, foot):
+def test_description_matches_its_urdf(name, dof, mass, foot, phases):
     desc = load_robot(name)
     assert desc.name == name
     assert (desc.foot.length_m, desc.foot.width_m) == foot
@@ -31,7 +31,8 @@ def test_description_matches_its_urdf(name, dof, mass, foot):
     assert n == dof
     assert m == pytest.approx(mass, abs=1e-6)
     assert len(desc.leg_joints) == 12
-    assert desc.walk.single_support_s > 0 and desc.walk.step_length_max_m > 0
+    w = desc.walk
+    assert (w.single_support_s, w.double_support_s, w.step_length_max_m) == phases
     # every mesh the text names is an existing absolute path
     meshes = [piece.split('"')[0] for piece in text.split('<mesh filename="')[1:]]
     assert len(meshes) > 20

@@ -182,12 +182,16 @@ def test_stabilizer_off_runs_the_pattern_open_loop(robots):
 
 
 def test_same_configuration_gives_identical_metrics(robots):
+    """Every metric but those timing the computer, in one process (the CLI's test repeats whole
+    runs in fresh processes)."""
     robot = robots("talos")
     a = walk(robot, "turn").metrics
     b = walk(robot, "turn").metrics
-    for key in ("zmp_error_rms_m", "zmp_error_max_m", "foot_placement_error_max_m", "com_error_rms_m",
-                "zmp_margin_min_single_support_m", "distance_m"):
+    timing = {"wall_time_s", "loop_wall_time_s", "real_time_factor", "wall_per_tick_us"}
+    assert timing <= set(a) and set(a) == set(b)
+    for key in sorted(set(a) - timing):
         assert a[key] == b[key], key
+    assert_stable(a)
 
 
 @pytest.mark.slow
