@@ -205,9 +205,10 @@ class PlacoPattern:
     def _initial_com(self, plan: FootstepPlan, com0_xy: np.ndarray) -> np.ndarray:
         """The robot's standing CoM (nominal posture, soles' midpoint at the origin, yaw 0) moved
         to the plan's start stance (midpoint of the start sole frames, mean yaw)."""
-        l, r = plan.left_start, plan.right_start
-        yaw = math.atan2(math.sin(l.yaw_rad) + math.sin(r.yaw_rad), math.cos(l.yaw_rad) + math.cos(r.yaw_rad))
-        mid = Pose2D((l.x_m + r.x_m) / 2, (l.y_m + r.y_m) / 2, yaw)
+        left, right = plan.left_start, plan.right_start
+        yaw = math.atan2(math.sin(left.yaw_rad) + math.sin(right.yaw_rad),
+                         math.cos(left.yaw_rad) + math.cos(right.yaw_rad))
+        mid = Pose2D((left.x_m + right.x_m) / 2, (left.y_m + right.y_m) / 2, yaw)
         return np.array(mid.point(float(com0_xy[0]), float(com0_xy[1])))
 
     def _footstep(self, side: str, pose: Pose2D):
