@@ -37,6 +37,7 @@ from humanoid_walk.measure.support_polygon import (
 )
 from humanoid_walk.robot.description import FootGeometry
 from humanoid_walk.sim.simulation import SimState
+from humanoid_walk.sim.trace import Trace
 
 SUPPORT_LABELS = ("none", "left", "right", "double")
 
@@ -192,3 +193,10 @@ def measure_zmp_series(force_N, moment_Nm, sole_pos_m, sole_rot, foot: FootGeome
     return ZmpSeries(zmp_xy_m=zmp, cop_xy_m=cop, fz_N=fz.copy(), in_contact=contact, support=labels,
                      polygon_xy_m=np.stack([vx.T, vy.T], axis=-1), polygon_count=count,
                      margin_m=_margins(zmp[:, 0], zmp[:, 1], vx, vy, count))
+
+
+def measure_trace(trace: Trace, foot: FootGeometry, fz_min_N: float = DEFAULT_FZ_MIN_N) -> ZmpSeries:
+    """`measure_zmp_series` of every row of a run's `Trace`: the measurement of every run, standing
+    or walking, taken once after its loop."""
+    return measure_zmp_series(trace.foot_force_N(), trace.foot_moment_Nm(), trace.sole_pos_m, trace.sole_rot,
+                              foot, fz_min_N)

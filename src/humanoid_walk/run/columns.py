@@ -9,17 +9,6 @@ import numpy as np
 from humanoid_walk.control.references import COM_FADE_S
 from humanoid_walk.sim.trace import Trace
 
-_FLOAT_COLUMNS = (
-    "t", "base_x", "base_y", "base_z", "base_qw", "base_qx", "base_qy", "base_qz",
-    "com_x", "com_y", "com_z", "com_vx", "com_vy", "com_vz",
-    "zmp_measured_x", "zmp_measured_y", "zmp_margin_m", "fz_left", "fz_right",
-    "cop_left_x", "cop_left_y", "cop_right_x", "cop_right_y",
-    "left_sole_x", "left_sole_y", "left_sole_z", "left_sole_yaw",
-    "right_sole_x", "right_sole_y", "right_sole_z", "right_sole_yaw",
-    "trunk_tilt_rad",
-)
-
-
 EXTRA_COLUMNS = (
     "zmp_desired_x", "zmp_desired_y", "zmp_ref_x", "zmp_ref_y", "com_ref_x", "com_ref_y", "com_ref_z",
     "com_cmd_x", "com_cmd_y",

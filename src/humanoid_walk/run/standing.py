@@ -1,19 +1,28 @@
-"""The `stand` scenario: hold the nominal posture under the servos (no IK) and measure every tick."""
+"""The `stand` scenario: hold the nominal posture under the servos (no IK) and measure the run.
+
+The same measurement path as walking: the loop only advances MuJoCo and copies its data into a
+`Trace`; the ZMP, CoPs, support polygons and margins of the whole run come after the loop from
+`measure_trace`, and the columns of timeseries.parquet from `trace_columns`.
+"""
 
 from __future__ import annotations
 
 import math
 import time
+from collections.abc import Callable
 
 import numpy as np
 
 from humanoid_walk import __version__
 from humanoid_walk.config import RunConfig
 from humanoid_walk.errors import RunFailed
-from humanoid_walk.measure.zmp import measure_zmp
+from humanoid_walk.measure.zmp import measure_trace
+from humanoid_walk.output.run_log import RunLog
 from humanoid_walk.robot.robot import Robot
-from humanoid_walk.run.result import RunResult, TickLog
+from humanoid_walk.run.columns import _trace_columns
+from humanoid_walk.run.result import RunResult
 from humanoid_walk.sim.simulation import Simulation
+from humanoid_walk.sim.trace import Trace
 
 DEFAULT_STAND_DURATION_S = 10.0
 
@@ -23,53 +32,53 @@ SETTLE_S = 1.0
 
 
 def stand_duration(cfg: RunConfig) -> float:
+    """Simulated seconds of a stand run: --duration, or `DEFAULT_STAND_DURATION_S`."""
     return DEFAULT_STAND_DURATION_S if cfg.sim.duration_s is None else float(cfg.sim.duration_s)
 
 
-def run_stand(robot: Robot, cfg: RunConfig, progress=None) -> RunResult:
+def run_stand(robot: Robot, cfg: RunConfig, progress: Callable[[float], None] | None = None) -> RunResult:
     """Simulate `stand_duration(cfg)` seconds holding the nominal posture.
 
-    Stops at a fall (SimState.fall) or a numerical failure; both still give a RunResult.
-    progress: optional callable(t_s) called every 100 ticks.
+    Stops at a fall (`Simulation.check_fall`) or a numerical failure (`RunFailed`, reported in
+    the metrics' `failure`); both still give a RunResult with the ticks simulated so far.
+    `progress(t_s)` is called every 100 ticks.
     """
-    sim = Simulation(robot.mj, cfg.sim.control_dt_s)
-    duration = stand_duration(cfg)
-    n_ticks = int(round(duration / sim.control_dt_s))
-    log = TickLog(n_ticks + 1, robot.mj.model.nq)
-    foot = robot.desc.foot
-    targets = sim.data.ctrl.copy()
-    st = sim.state()
-    z = measure_zmp(st, foot)
-    log.add(st, z)
-    polygons = [z.polygon_xy_m]
+    sim = Simulation(robot.mj, cfg.sim.control_dt_s)  # at the `stand` keyframe; its reset checks the fall
+    n_ticks = int(round(stand_duration(cfg) / sim.control_dt_s))
+    trace = Trace(sim, n_ticks + 1)
+    targets = sim.data.ctrl.copy()  # the keyframe's joint angles: hold still
+    trace.add()  # row 0: t = 0
     failure = None
     t0 = time.perf_counter()
     try:
         for k in range(n_ticks):
-            st = sim.step(targets)
-            z = measure_zmp(st, foot)
-            log.add(st, z)
-            polygons.append(z.polygon_xy_m)
-            if st.fall is not None:
+            sim.advance(targets)
+            trace.add()
+            if sim.check_fall() is not None:
                 break
             if progress is not None and k % 100 == 99:
-                progress(st.t_s)
-    except RunFailed as exc:
+                progress(sim.time_s)
+    except RunFailed as exc:  # the failing tick is not traced: the rows are the ticks that finished
         failure = str(exc)
+    n = trace.n
+    z = measure_trace(trace, robot.desc.foot)
+    cols = _trace_columns(trace, z)
     wall = time.perf_counter() - t0
-    cols = log.columns()
     metrics = _stand_metrics(robot, cfg, cols, sim, wall, failure)
-    from humanoid_walk.output.run_log import RunLog
-
     events = [(sim.fall_time_s, "fall", sim.fall_reason)] if sim.fall_time_s is not None else []
-    run_log = RunLog(t_s=cols["t"], qpos=log.qpos(), series=cols, support_polygons=polygons, events=events,
+    run_log = RunLog(t_s=cols["t"], qpos=trace.qpos[:n].copy(), series=cols,
+                     support_polygons=[z.polygon(i) for i in range(n)], events=events,
                      metadata={"robot": robot.desc.name, "scenario": "stand", "package_version": __version__,
-                               "config": cfg.to_dict()})
+                               "config": cfg.to_dict()},
+                     body_pos_m=trace.body_pos_m[:n], body_quat_wxyz=trace.body_quat_wxyz[:n])
     return RunResult(columns=cols, metrics=metrics, fell=sim.fall_time_s is not None, failure=failure,
                      log=run_log, mj_model=robot.mj.model)
 
 
-def _stand_metrics(robot: Robot, cfg: RunConfig, cols: dict, sim, wall_s: float, failure: str | None) -> dict:
+def _stand_metrics(robot: Robot, cfg: RunConfig, cols: dict, sim: Simulation, wall_s: float,
+                   failure: str | None) -> dict:
+    """metrics.json of a stand run: how still it stood after `SETTLE_S` (CoM drift, ZMP under the
+    CoM, total normal force against the weight, ZMP margin)."""
     t = cols["t"]
     sim_time = float(t[-1]) if len(t) else 0.0
     after = t >= SETTLE_S - 1e-9

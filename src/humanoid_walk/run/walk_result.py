@@ -12,7 +12,7 @@ import numpy as np
 
 from humanoid_walk import __version__
 from humanoid_walk.config import RunConfig
-from humanoid_walk.measure.zmp import ZmpSeries, measure_zmp_series
+from humanoid_walk.measure.zmp import ZmpSeries, measure_trace
 from humanoid_walk.output.run_log import FootstepMark, RunLog
 from humanoid_walk.plan.scenarios import Scenario
 from humanoid_walk.robot.robot import Robot
@@ -37,9 +37,8 @@ def walk_result(cfg: RunConfig, scenario: Scenario, robot: Robot, w: Walk, outco
     """The run's columns, metrics and log; `wall0` / `wall_loop` are `time.perf_counter` at the
     run's start and at the loop's end."""
     n = w.trace.n
-    foot = robot.desc.foot
     trace = w.trace
-    z = measure_zmp_series(trace.foot_force_N(), trace.foot_moment_Nm(), trace.sole_pos_m, trace.sole_rot, foot)
+    z = measure_trace(trace, robot.desc.foot)
     ts = walking_columns(w, z)
     sole_xy = trace.sole_pos_m[:, :, :2]
     placement_err = w.steps.placement_errors(sole_xy, fell=outcome.fell_reason is not None)
