@@ -1,5 +1,8 @@
 """The columns of timeseries.parquet: their names (the file's schema) and how they are computed
-from the simulation's trace and the loop's planned values.
+from a run's trace, its measurement and, for a walk, the loop's planned values.
+
+Every run has the columns of `trace_columns` (a stand has only those); a walk adds
+`EXTRA_COLUMNS` and `support_planned` after them.
 """
 
 from __future__ import annotations
@@ -7,6 +10,7 @@ from __future__ import annotations
 import numpy as np
 
 from humanoid_walk.control.references import COM_FADE_S
+from humanoid_walk.measure.zmp import ZmpSeries
 from humanoid_walk.sim.trace import Trace
 
 EXTRA_COLUMNS = (
@@ -15,11 +19,13 @@ EXTRA_COLUMNS = (
     "left_sole_planned_x", "left_sole_planned_y", "left_sole_planned_z", "left_sole_planned_yaw",
     "right_sole_planned_x", "right_sole_planned_y", "right_sole_planned_z", "right_sole_planned_yaw",
     "f_left_x", "f_left_y", "f_left_z", "f_right_x", "f_right_y", "f_right_z", "zmp_error_m")
-"""Columns of timeseries.parquet that walking adds to the common ones of `ticks.TickLog`."""
+"""Float columns of timeseries.parquet that a walk adds after the common ones of `trace_columns`."""
 
 
-def _trace_columns(trace: Trace, z) -> dict:
-    """The common columns of timeseries.parquet (`ticks.FLOAT_COLUMNS`) from the raw trace."""
+def trace_columns(trace: Trace, z: ZmpSeries) -> dict[str, np.ndarray | list[str]]:
+    """The columns of timeseries.parquet that every run has, in the file's order: time, base pose,
+    CoM, measured ZMP, margin, normal forces and CoPs (from `z`, the trace's measurement), sole
+    poses and trunk tilt (from the trace), then the `support` label column (SI units: s, m, rad, N)."""
     n = trace.n
     q = trace.qpos[:n]
     rot = trace.sole_rot[:n]
@@ -46,9 +52,15 @@ def _trace_columns(trace: Trace, z) -> dict:
     return out
 
 
-def _fill_commands(ts, cols, offset_xy, com_corr, com0, z_c, dt, n) -> None:
-    """Per-tick commanded CoM: pattern + second stage + the stabilizer offset (held between its
-    solves, as the servo targets ramp), blended in from the standing CoM like `com_target`."""
+def fill_commands(ts: dict[str, np.ndarray], cols: dict[str, np.ndarray], offset_xy: np.ndarray,
+                  com_corr: np.ndarray, com0: np.ndarray, z_c: float, dt: float, n: int) -> None:
+    """Write a walk's commanded columns of its first `n` ticks into `ts`.
+
+    com_cmd_x/y: the pattern's CoM reference (`ts`) + the dynamics filter's correction `com_corr`
+    (n, 2) + the stabilizer's offset `offset_xy` (n, 2, NaN between its solves, interpolated there
+    as the servo targets ramp), blended in from the standing CoM `com0` like `com_target`;
+    com_ref_z: the CoM height `z_c`; the planned sole poses: `cols`' values at the solves, linear
+    in between (yaw unwrapped). `dt` is the control period, s."""
     have = np.flatnonzero(np.isfinite(offset_xy[:, 0]))
     off = np.zeros((n, 2))
     if len(have):

@@ -4,10 +4,20 @@ margins, placement, CoM error and smoothness, computed from the time-series colu
 
 from __future__ import annotations
 
+from collections.abc import Mapping
+from typing import TYPE_CHECKING
+
 import numpy as np
 
+if TYPE_CHECKING:
+    from humanoid_walk.config import RunConfig
+    from humanoid_walk.plan.footsteps import FootstepPlan
+    from humanoid_walk.plan.scenarios import Scenario
+    from humanoid_walk.robot.robot import Robot
+    from humanoid_walk.sim.simulation import Simulation
 
-def _jerk_rms(ts, dt: float, every: int = 1) -> float | None:
+
+def jerk_rms(ts: Mapping[str, np.ndarray], dt: float, every: int = 1) -> float | None:
     """RMS of the third derivative of the commanded CoM (m/s^3), a smoothness figure, sampled at
     the whole-body solves (every `every` ticks, from the period's last tick): between them the
     stabilizer's offset is linear, and its kinks would measure the period, not the motion."""
@@ -18,8 +28,14 @@ def _jerk_rms(ts, dt: float, every: int = 1) -> float | None:
     return float(np.sqrt(np.mean(j ** 2)))
 
 
-def _metrics(cfg, scenario, robot, ts, single, plan, steps_completed, placement_err, fell_reason,
-             failure, sim_time, wall, sim) -> dict:
+def walking_metrics(cfg: RunConfig, scenario: Scenario, robot: Robot, ts: Mapping[str, np.ndarray],
+                    single: np.ndarray, plan: FootstepPlan, steps_completed: int, placement_err: list[float],
+                    fell_reason: str | None, failure: str | None, sim_time: float, wall: float,
+                    sim: Simulation) -> dict:
+    """metrics.json of a walk, from its columns `ts`: `single` (n) bool marks the planned single
+    support ticks, `plan` is the final footstep plan, `placement_err` the landed feet's distances
+    to their plan (m), `sim_time` / `wall` the simulated and the wall seconds of the run. NaN
+    figures are written as None."""
     zx, zy = ts["zmp_measured_x"], ts["zmp_measured_y"]
     contact = np.isfinite(zx) & np.isfinite(zy)
     err = np.hypot(zx - ts["zmp_ref_x"], zy - ts["zmp_ref_y"])[contact]
@@ -58,8 +74,8 @@ def _metrics(cfg, scenario, robot, ts, single, plan, steps_completed, placement_
         "zmp_margin_min_single_support_m": fin(margin[single_c].min()) if single_c.any() else None,
         "zmp_margin_min_m": fin(np.nanmin(margin)) if np.isfinite(margin).any() else None,
         "com_error_rms_m": fin(np.sqrt(np.mean(com_err ** 2))) if com_err.size else None,
-        "com_jerk_rms_mps3": _jerk_rms(ts, cfg.sim.control_dt_s,
-                                       int(round(cfg.sim.whole_body_dt_s / cfg.sim.control_dt_s))),
+        "com_jerk_rms_mps3": jerk_rms(ts, cfg.sim.control_dt_s,
+                                      int(round(cfg.sim.whole_body_dt_s / cfg.sim.control_dt_s))),
         "ticks": int(len(ts["t"])),
         "wall_per_tick_us": 1e6 * wall / len(ts["t"]) if len(ts["t"]) else None,
         "parameters": cfg.to_dict(),

@@ -19,7 +19,7 @@ from humanoid_walk.errors import RunFailed
 from humanoid_walk.measure.zmp import measure_trace
 from humanoid_walk.output.run_log import RunLog
 from humanoid_walk.robot.robot import Robot
-from humanoid_walk.run.columns import _trace_columns
+from humanoid_walk.run.columns import trace_columns
 from humanoid_walk.run.result import RunResult
 from humanoid_walk.sim.simulation import Simulation
 from humanoid_walk.sim.trace import Trace
@@ -62,7 +62,7 @@ def run_stand(robot: Robot, cfg: RunConfig, progress: Callable[[float], None] | 
         failure = str(exc)
     n = trace.n
     z = measure_trace(trace, robot.desc.foot)
-    cols = _trace_columns(trace, z)
+    cols = trace_columns(trace, z)
     wall = time.perf_counter() - t0
     metrics = _stand_metrics(robot, cfg, cols, sim, wall, failure)
     events = [(sim.fall_time_s, "fall", sim.fall_reason)] if sim.fall_time_s is not None else []

@@ -16,8 +16,8 @@ from humanoid_walk.measure.zmp import ZmpSeries, measure_trace
 from humanoid_walk.output.run_log import FootstepMark, RunLog
 from humanoid_walk.plan.scenarios import Scenario
 from humanoid_walk.robot.robot import Robot
-from humanoid_walk.run.columns import EXTRA_COLUMNS, _fill_commands, _trace_columns
-from humanoid_walk.run.metrics import _metrics
+from humanoid_walk.run.columns import EXTRA_COLUMNS, fill_commands, trace_columns
+from humanoid_walk.run.metrics import walking_metrics
 from humanoid_walk.run.result import RunResult
 
 if TYPE_CHECKING:
@@ -44,8 +44,9 @@ def walk_result(cfg: RunConfig, scenario: Scenario, robot: Robot, w: Walk, outco
     placement_err = w.steps.placement_errors(sole_xy, fell=outcome.fell_reason is not None)
     wall = time.perf_counter() - wall0
     cur = w.feed.cur
-    metrics = _metrics(cfg, scenario, robot, ts, w.feed.single_planned[:n], cur.plan, w.steps.steps_completed,
-                       placement_err, outcome.fell_reason, outcome.failure, n * w.dt_s, wall, w.sim)
+    metrics = walking_metrics(cfg, scenario, robot, ts, w.feed.single_planned[:n], cur.plan,
+                              w.steps.steps_completed, placement_err, outcome.fell_reason, outcome.failure,
+                              n * w.dt_s, wall, w.sim)
     metrics["loop_wall_time_s"] = wall_loop - wall0
     log = RunLog(t_s=ts["t"], qpos=trace.qpos[:n].copy(), series=ts, footsteps=footstep_marks(w, robot),
                  support_polygons=[z.polygon(i) for i in range(n)], events=w.events,
@@ -72,9 +73,9 @@ def walking_columns(w: Walk, z: ZmpSeries) -> dict:
         for side, p in zip(("left", "right"), poses):
             (cols[f"{side}_sole_planned_x"][kc], cols[f"{side}_sole_planned_y"][kc],
              cols[f"{side}_sole_planned_z"][kc], cols[f"{side}_sole_planned_yaw"][kc]) = p
-    ts = _trace_columns(w.trace, z)
+    ts = trace_columns(w.trace, z)
     ts.update({k: v[:n] for k, v in cols.items()})
-    _fill_commands(ts, cols, w.offsets_xy_m[:n], com_corr[:n], w.com0_m, w.com_height_m, w.dt_s, n)
+    fill_commands(ts, cols, w.offsets_xy_m[:n], com_corr[:n], w.com0_m, w.com_height_m, w.dt_s, n)
     f = w.trace.foot_force_N()
     for j, side in enumerate(("left", "right")):
         for a, axis in enumerate("xyz"):
