@@ -10,14 +10,16 @@ moment (M - p x f has zero x and y components) is
 the centre of pressure (CoP) of that foot, and, for the sum of both feet's wrenches, the ZMP.
 
 Two independent ways to get the wrenches:
-- fast (used every tick): the per-foot MuJoCo contact sensors of `mjmodel` (floor vs. foot box,
-  `reduce="netforce"`), read by `sim.Simulation.state()` into `SimState.foot_force_N/moment_Nm`;
-- cross-check (tests): the contact loop `foot_wrenches_from_contacts`, summing
-  `mj_contactForce` over `data.contact` with each contact frame and sign handled here.
+- the one every run uses: the per-foot MuJoCo contact sensors of the robot's MuJoCo model (floor
+  vs. foot box, `reduce="netforce"`), copied each tick into the run's `sim.trace.Trace` (and read
+  by `Simulation.state()` into `SimState.foot_force_N/moment_Nm` for a single state);
+- cross-check (tests): `cross_checks.foot_wrenches_from_contacts`, summing `mj_contactForce`
+  over `data.contact` with each contact frame and sign handled there.
 
-Per tick `measure_zmp(state)` (~20-30 us); for a whole run, `measure_zmp_series` on the buffered
-wrenches and sole poses gives the same numbers in one vectorised call, and `zmp_from_wrenches`
-the ZMP alone for the loop's feedback (~1 us).
+A run, standing or walking, is measured once after its loop: `measure_trace` gives, vectorised
+over the trace, what `measure_zmp` gives for each tick's `SimState`, to rounding (the trace and
+`Simulation.state()` add up the moment about the origin in a different order). During the
+walking loop, `zmp_from_wrenches` computes the ZMP alone for the stabilizer's feedback.
 """
 
 from __future__ import annotations
@@ -107,8 +109,8 @@ def measure_zmp(state: SimState, foot: FootGeometry, fz_min_N: float = DEFAULT_F
 
 def zmp_from_wrenches(force_N, moment_Nm, fz_min_N: float = DEFAULT_FZ_MIN_N) -> np.ndarray:
     """(2) ZMP of one tick from the two feet's wrenches ((2, 3) forces, (2, 3) moments about the
-    origin), as in `measure_zmp`: NaN when the total f_z <= fz_min_N. Plain float arithmetic
-    (about 1-2 us), for the walking loop's feedback."""
+    origin), as in `measure_zmp`: NaN when the total f_z <= fz_min_N. Plain float arithmetic,
+    cheap enough for the walking loop's feedback at every solve."""
     (_, _, fzl), (_, _, fzr) = np.asarray(force_N, dtype=float).tolist()
     (mxl, myl, _), (mxr, myr, _) = np.asarray(moment_Nm, dtype=float).tolist()
     fz_total = fzl + fzr

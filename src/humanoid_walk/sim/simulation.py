@@ -217,8 +217,8 @@ class Simulation:
 
     def advance(self, ctrl: np.ndarray, check: bool = True) -> None:
         """One control tick with the final servo targets `ctrl` (from `servo_ctrl`), without the
-        `SimState` readout: the fast path of the walking loop, which reads `data` into a
-        `Trace`. Same physics as `step`; raises RunFailed on a non-finite target or a numerical
+        `SimState` readout: the fast path of the run loops (walking, standing), which read `data`
+        into a `Trace`. Same physics as `step`; raises RunFailed on a non-finite target or a numerical
         failure (MuJoCo's warning counters are read only with `check`: a caller may check once
         every few ticks, and a failure is then reported up to that many ticks late, its rows
         already traced; a reset state is seen at once). Call `check_fall()` after it."""

@@ -1,5 +1,5 @@
-"""Raw per-tick copies of the simulation's data, kept by the walking loop so that the measurement
-and the time-series columns are computed once, vectorised, after the loop.
+"""Raw per-tick copies of the simulation's data, kept by a run's loop (walking or standing) so that
+the measurement and the time-series columns are computed once, vectorised, after the loop.
 """
 
 from __future__ import annotations
@@ -11,9 +11,13 @@ from humanoid_walk.sim.simulation import Simulation
 
 
 class Trace:
-    """Raw per-tick copies of the simulation's data, preallocated for `capacity` ticks: what the
-    walking loop keeps (a few microseconds per tick) so that the measurement and the columns are
-    computed once, vectorised, after the loop. Index 0 = left sole, 1 = right sole.
+    """Raw per-tick copies of the simulation's data, preallocated for `capacity` ticks: what a
+    run's loop keeps (plain array copies) so that the measurement and the columns are computed
+    once, vectorised, after the loop. Index 0 = left sole, 1 = right sole.
+
+    Call `add()` after `Simulation.reset` or `advance`: a row holds the same instant as
+    `Simulation.state()` would then (kinematics at t_s, the contact wrenches of the last physics
+    step).
 
     Rows 0..n-1 of: t_s (T,); qpos (T, nq); com_m (T, 3) whole-robot CoM; sensordata (T, ns);
     site_xpos (T, nsite, 3), site_xmat (T, nsite, 9); body_pos_m (T, nbody, 3), body_quat_wxyz
