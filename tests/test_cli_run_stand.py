@@ -156,3 +156,72 @@ def test_a_numerical_failure_exits_3_with_the_reason_written(tmp_path, capsys, m
     metrics = json.loads((out / "metrics.json").read_text())
     assert metrics["failure"].startswith("numerical failure") and metrics["sim_time_s"] < 10
     assert (out / "timeseries.parquet").is_file()
+
+
+@pytest.fixture(scope="module")
+def short_stand():
+    """A 0.5 s stand of G1 through `run_stand`, and its robot and configuration."""
+    from humanoid_walk.robot.robot import build_robot
+    from humanoid_walk.run.standing import run_stand
+
+    cfg = RunConfig(robot="g1", scenario="stand")
+    cfg.sim.duration_s = 0.5
+    robot = build_robot("g1", cfg)
+    return robot, cfg, run_stand(robot, cfg)
+
+
+def test_stand_columns_are_the_walking_column_builder_on_the_same_trace(short_stand):
+    """The stand's columns are, to the bit and in the same order, what the walking path's
+    measurement and column builder give for a trace of the same ticks, stepped here."""
+    from humanoid_walk.measure.zmp import measure_trace
+    from humanoid_walk.run.columns import EXTRA_COLUMNS, trace_columns
+    from humanoid_walk.sim.simulation import Simulation
+    from humanoid_walk.sim.trace import Trace
+
+    robot, cfg, result = short_stand
+    sim = Simulation(robot.mj, cfg.sim.control_dt_s)
+    n = round(0.5 / sim.control_dt_s)
+    trace = Trace(sim, n + 1)
+    trace.add()
+    hold = sim.data.ctrl.copy()
+    for _ in range(n):
+        sim.advance(hold)
+        trace.add()
+    want = trace_columns(trace, measure_trace(trace, robot.desc.foot))
+    got = result.columns
+    assert list(got) == list(want)
+    assert not set(got) & set(EXTRA_COLUMNS)  # a walk's own columns come after these
+    for name, col in want.items():
+        if name == "support":
+            assert got[name] == col
+        else:
+            assert np.array_equal(got[name], col, equal_nan=True), name
+
+
+def test_stand_measures_what_measure_zmp_gives_per_tick(short_stand):
+    """The stand's after-the-loop measurement against `measure_zmp` of each tick's `SimState`
+    (the per-tick path): equal to rounding, polygons and labels exactly."""
+    from humanoid_walk.measure.zmp import measure_zmp
+    from humanoid_walk.sim.simulation import Simulation
+
+    robot, cfg, result = short_stand
+    sim = Simulation(robot.mj, cfg.sim.control_dt_s)
+    hold = sim.data.ctrl.copy()
+    states = [sim.state()] + [sim.step(hold) for _ in range(len(result.columns["t"]) - 1)]
+    z = [measure_zmp(st, robot.desc.foot) for st in states]
+    ts = result.columns
+    per_tick = {
+        "t": [st.t_s for st in states], "base_z": [st.qpos[2] for st in states],
+        "com_x": [st.com_m[0] for st in states], "com_vy": [st.com_vel_m_s[1] for st in states],
+        "left_sole_yaw": [st.sole_yaw_rad[0] for st in states], "trunk_tilt_rad": [st.trunk_tilt_rad for st in states],
+        "fz_left": [m.fz_left_N for m in z], "fz_right": [m.fz_right_N for m in z],
+        "zmp_measured_x": [m.zmp_xy_m[0] for m in z], "zmp_measured_y": [m.zmp_xy_m[1] for m in z],
+        "cop_left_x": [m.cop_xy_m[0, 0] for m in z], "cop_right_y": [m.cop_xy_m[1, 1] for m in z],
+        "zmp_margin_m": [m.margin_m for m in z],
+    }
+    for name, want in per_tick.items():
+        np.testing.assert_allclose(ts[name], want, rtol=0, atol=1e-12, err_msg=name)
+    assert ts["support"] == [m.support for m in z]
+    assert len(result.log.support_polygons) == len(z)
+    for poly, m in zip(result.log.support_polygons, z):
+        assert np.array_equal(poly, m.polygon_xy_m)
