@@ -111,8 +111,7 @@ def main(argv=None) -> int:
         f"({time.strftime('%Y-%m-%d')}). Best of 3 runs / 5 repeats; one thread.",
         "",
         "Standing = `humanoid-walk run --scenario stand` without the file writing: per 5 ms control tick, "
-        "2 physics steps (mj_step2 + mj_step1) and the copy into the trace; after the loop, the "
-        "vectorised measurement (`measure_trace`) and the columns.",
+        "2 physics steps (mj_step2 + mj_step1), the state readout, `measure_zmp` and the per-tick log.",
         "",
         "| robot | DOF | mass kg | timestep | raw mj_step (sim s / wall s) | standing (sim s / wall s) | standing / raw |",
         "|---|---|---|---|---|---|---|",
