@@ -176,7 +176,7 @@ class RunConfig:
 
     # ---- TOML ---------------------------------------------------------------------------------
     def to_dict(self) -> dict[str, Any]:
-        def clean(obj):
+        def clean(obj: Any) -> Any:
             if dataclasses.is_dataclass(obj):
                 return {f.name: clean(getattr(obj, f.name)) for f in dataclasses.fields(obj)
                         if getattr(obj, f.name) is not None}
@@ -202,7 +202,7 @@ class RunConfig:
         return cls.from_dict(read_toml(path, "config file"), where=str(path))
 
 
-def _build(cls, data: Any, where: str):
+def _build(cls: type, data: Any, where: str) -> Any:
     if not isinstance(data, dict):
         raise UserError(f"{where}: expected a table, got {data!r}")
     hints = typing.get_type_hints(cls)
@@ -216,7 +216,7 @@ def _build(cls, data: Any, where: str):
     return cls(**kwargs)
 
 
-def _coerce(tp, value, where: str):
+def _coerce(tp: Any, value: Any, where: str) -> Any:
     origin = typing.get_origin(tp)
     if dataclasses.is_dataclass(tp):
         return _build(tp, value, where)

@@ -4,6 +4,7 @@ scenarios, plans and run configurations all go through it).
 
 from __future__ import annotations
 
+from collections.abc import Sequence
 from pathlib import Path
 
 from humanoid_walk.errors import UserError
@@ -24,7 +25,7 @@ def read_toml(path: Path | str, what: str = "file") -> dict:
         raise UserError(f"{what} {str(path)!r} is not valid TOML: {exc}") from None
 
 
-def check_keys(table, known, where: str) -> None:
+def check_keys(table: object, known: Sequence[str], where: str) -> None:
     """UserError unless `table` is a dict whose keys are all in `known` (names the first bad one)."""
     if not isinstance(table, dict):
         raise UserError(f"{where} must be a table, got {table!r}")

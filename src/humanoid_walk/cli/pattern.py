@@ -9,6 +9,7 @@ from __future__ import annotations
 import argparse
 import csv
 import math
+from collections.abc import Sequence
 from pathlib import Path
 
 import numpy as np
@@ -120,7 +121,7 @@ def check_times(t: np.ndarray, dt_s: float, where: str) -> None:
         raise UserError(f"{where}: t is not evenly spaced by {dt_s:g} s (line {k + 2}: t = {t[k]:g})")
 
 
-def metrics(result: PatternResult, params: LipmParams, method: str, n_order: int, poles,
+def metrics(result: PatternResult, params: LipmParams, method: str, n_order: int, poles: Sequence[float],
             single: np.ndarray | None, source: str) -> dict:
     err = result.zmp_ref_m - result.zmp_desired_m
     norm = np.linalg.norm(err, axis=1)

@@ -19,6 +19,8 @@ there, so the samples are those a generator streaming in the loop would give.
 from __future__ import annotations
 
 import math
+from collections.abc import Callable, Sequence
+from typing import TYPE_CHECKING
 
 import numpy as np
 
@@ -26,6 +28,9 @@ from humanoid_walk.control.references import com_target, com_targets, feet_targe
 from humanoid_walk.control.whole_body_ik import BodyTargets, WholeBodyIK
 from humanoid_walk.geometry import GRAVITY_MPS2, mean_angle, pose_matrix
 from humanoid_walk.plan.plan_state import PlanState
+
+if TYPE_CHECKING:
+    from humanoid_walk.pattern.streaming import StreamingPattern
 
 
 def multibody_zmp_excess(com_m: np.ndarray, ang_mom: np.ndarray, zmp_lipm_m: np.ndarray,
@@ -79,8 +84,9 @@ class DynamicsFilter:
     excess per axis; `every` is the whole-body period in ticks.
     """
 
-    def __init__(self, make_ik, main_pattern, correction_pattern, gain_xy, n_ticks: int, com0_m,
-                 z_c_m: float, dt_s: float, every: int = 1):
+    def __init__(self, make_ik: Callable[[float], WholeBodyIK], main_pattern: StreamingPattern,
+                 correction_pattern: StreamingPattern, gain_xy: Sequence[float], n_ticks: int, com0_m: np.ndarray,
+                 z_c_m: float, dt_s: float, every: int = 1) -> None:
         self.make_ik = make_ik
         self.main = main_pattern
         self.pattern = correction_pattern
@@ -169,12 +175,12 @@ class DynamicsFilter:
         self.correction[k0:], _, self._z_corr[k0:] = self.pattern.run_profile(-self.e_ff, k0, n, k0)
 
     @staticmethod
-    def _restore(pattern, states: np.ndarray, k0: int) -> None:
+    def _restore(pattern: StreamingPattern, states: np.ndarray, k0: int) -> None:
         z = states[k0]
         pattern.restore(None if np.isnan(z).any() else z, k0)
 
 
-def _excess(com, ang, zmp_ref, mass, t_s) -> np.ndarray:
+def _excess(com: np.ndarray, ang: np.ndarray, zmp_ref: np.ndarray, mass: float, t_s: np.ndarray) -> np.ndarray:
     """`multibody_zmp_excess` on samples at times t_s: uniform spacing but for a shorter last
     interval, which is handled by interpolating the last sample onto the uniform grid."""
     late = {"ang_mom_half_step_late": True}

@@ -5,6 +5,7 @@ accumulate into the placement error (the stabilizer's second part).
 from __future__ import annotations
 
 import math
+from collections.abc import Sequence
 
 import numpy as np
 
@@ -18,14 +19,15 @@ class FootAnchor:
     exactly on the plan. tau_s <= 0 disables the anchor (targets as planned).
     """
 
-    def __init__(self, tau_s: float, dt_s: float):
+    def __init__(self, tau_s: float, dt_s: float) -> None:
         self.tau = float(tau_s)
         self.dt = float(dt_s)
         self.err = [np.zeros(3), np.zeros(3)]    # (x, y, yaw) measured - planned, per side
         self.lift = [np.zeros(3), np.zeros(3)]   # err at lift-off
         self.swinging = [False, False]
 
-    def apply(self, j: int, planned_pose, swing_u: float | None, sole_xy_m, sole_yaw_rad: float):
+    def apply(self, j: int, planned_pose: Sequence[float], swing_u: float | None, sole_xy_m: np.ndarray,
+              sole_yaw_rad: float) -> tuple[float, ...]:
         """Corrected (x, y, z, yaw) target of foot j (0 left, 1 right). swing_u: the swing's
         normalised time in [0, 1], None when the foot is on the ground."""
         if self.tau <= 0:

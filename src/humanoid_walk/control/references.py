@@ -6,15 +6,21 @@ the same motion.
 
 from __future__ import annotations
 
+from typing import TYPE_CHECKING
+
 import numpy as np
 
 from humanoid_walk.plan.plan_state import PlanState
+
+if TYPE_CHECKING:
+    from humanoid_walk.plan.timeline import Phase
 
 COM_FADE_S = 0.5
 """The CoM target blends from the robot's standing CoM into the pattern over this time (s)."""
 
 
-def feet_targets(cur: PlanState, ph, t_s: float):
+def feet_targets(cur: PlanState, ph: Phase, t_s: float
+                 ) -> tuple[list[tuple[float, float, float, float]], str, list[float | None]]:
     """Planned (x, y, z, yaw) of [left, right] at time t (metres, radians), the IK support label
     ('double', 'left', 'right') and each foot's normalised swing time (None on the ground)."""
     left, right = ph.left_start, ph.right_start
@@ -30,7 +36,7 @@ def feet_targets(cur: PlanState, ph, t_s: float):
     return poses, "double", swing_u
 
 
-def com_target(com_ref_xy_m, t_s: float, com0_m, z_c_m: float) -> np.ndarray:
+def com_target(com_ref_xy_m: np.ndarray, t_s: float, com0_m: np.ndarray, z_c_m: float) -> np.ndarray:
     """(3,) CoM target: the reference at height z_c, blended in from the standing CoM com0 over
     the first COM_FADE_S seconds (smoothstep)."""
     fade = max(0.0, 1.0 - t_s / COM_FADE_S)
@@ -39,7 +45,7 @@ def com_target(com_ref_xy_m, t_s: float, com0_m, z_c_m: float) -> np.ndarray:
     return np.array([xy[0], xy[1], z_c_m + fade * (com0_m[2] - z_c_m)])
 
 
-def com_targets(com_ref_xy_m: np.ndarray, t_s: np.ndarray, com0_m, z_c_m: float) -> np.ndarray:
+def com_targets(com_ref_xy_m: np.ndarray, t_s: np.ndarray, com0_m: np.ndarray, z_c_m: float) -> np.ndarray:
     """`com_target` for (n, 2) references at times (n,): (n, 3)."""
     fade = np.clip(1.0 - np.asarray(t_s, dtype=float) / COM_FADE_S, 0.0, None)
     fade = fade * fade * (3 - 2 * fade)

@@ -36,7 +36,7 @@ class Stabilizer:
     robot does not diverge like a LIPM, and doing so made G1 fall for every gain tried.
     """
 
-    def __init__(self, cfg: StabilizerConfig, omega_rad_s: float, dt_s: float):
+    def __init__(self, cfg: StabilizerConfig, omega_rad_s: float, dt_s: float) -> None:
         self.cfg = cfg
         self.omega = float(omega_rad_s)
         self.dt = float(dt_s)
@@ -48,7 +48,7 @@ class Stabilizer:
         self.d_hat = np.zeros(2)
         self.p_off = np.zeros(2)
 
-    def update(self, zmp_ref_m, zmp_meas_m) -> np.ndarray:
+    def update(self, zmp_ref_m: np.ndarray, zmp_meas_m: np.ndarray) -> np.ndarray:
         """Advance one tick; returns delta (2,) to add to the reference CoM.
 
         zmp_meas_m NaN (no ground contact) holds d_hat.

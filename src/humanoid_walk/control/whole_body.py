@@ -11,7 +11,9 @@ soles by the reference ZMP.
 
 from __future__ import annotations
 
+from collections.abc import Sequence
 from dataclasses import dataclass
+from typing import TYPE_CHECKING
 
 import numpy as np
 
@@ -22,6 +24,10 @@ from humanoid_walk.control.whole_body_ik import BodyTargets, WholeBodyIK
 from humanoid_walk.geometry import mean_angle, pose_matrix
 from humanoid_walk.plan.plan_state import PlanState
 from humanoid_walk.robot.joint_map import QMap
+
+if TYPE_CHECKING:
+    from humanoid_walk.plan.timeline import Phase
+    from humanoid_walk.stage_clock import Clock
 
 
 @dataclass
@@ -51,7 +57,7 @@ class WholeBodyCommand:
     """(2,) the stabilizer's CoM offset."""
 
 
-def left_share(support: str, left_pose, right_pose, zmp_ref_xy) -> float:
+def left_share(support: str, left_pose: Sequence[float], right_pose: Sequence[float], zmp_ref_xy: np.ndarray) -> float:
     """Share of the weight on the left foot: 1 or 0 in single support; in double support, from
     where the reference ZMP projects onto the segment between the two sole centres."""
     if support != "double":
@@ -66,7 +72,7 @@ class WholeBodyStage:
     """Stabilizer + feet targets + IK + torque feedforward for one robot and one run."""
 
     def __init__(self, ik: WholeBodyIK, stabilizer: Stabilizer, anchor: FootAnchor, qmap: QMap,
-                 com0_m: np.ndarray, com_height_m: float, period_s: float):
+                 com0_m: np.ndarray, com_height_m: float, period_s: float) -> None:
         self.ik = ik
         self.stabilizer = stabilizer
         self.anchor = anchor
@@ -76,7 +82,8 @@ class WholeBodyStage:
         self.period_s = float(period_s)
         self._qd_prev: np.ndarray | None = None  # the IK's joint velocity at the previous solve
 
-    def solve(self, cur: PlanState, phase, t_s: float, reference, feedback: Feedback, clock) -> WholeBodyCommand:
+    def solve(self, cur: PlanState, phase: Phase, t_s: float, reference: tuple[np.ndarray, np.ndarray, np.ndarray],
+              feedback: Feedback, clock: Clock) -> WholeBodyCommand:
         """Targets for time t_s (the period's last tick) in `phase` of the plan `cur`; `reference`
         is `PlanFeed.reference`'s (ZMP at t_s, CoM at t_s, ZMP of the latest simulated tick)."""
         zmp_ref, com_ref, zmp_ref_measured = reference

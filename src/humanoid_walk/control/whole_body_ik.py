@@ -14,12 +14,17 @@ of the motion (`WholeBodyIK.feedforward_torques`). Stabilisation acts on the CoM
 from __future__ import annotations
 
 from dataclasses import dataclass
+from typing import TYPE_CHECKING
 
 import numpy as np
 
 from humanoid_walk.errors import RunFailed
 from humanoid_walk.geometry import yaw_rotation
 from humanoid_walk.robot.robot import Robot
+
+if TYPE_CHECKING:
+    import pinocchio
+    import placo
 
 
 @dataclass(frozen=True)
@@ -70,8 +75,8 @@ class WholeBodyIK:
     joint angles (radians) every joint is regularised towards.
     """
 
-    def __init__(self, robot, left_sole: str, right_sole: str, trunk: str,
-                 posture: dict[str, float], dt_s: float, weights: IKWeights | None = None):
+    def __init__(self, robot: placo.RobotWrapper, left_sole: str, right_sole: str, trunk: str,
+                 posture: dict[str, float], dt_s: float, weights: IKWeights | None = None) -> None:
         import placo
 
         self.robot = robot
@@ -99,7 +104,8 @@ class WholeBodyIK:
         self.solver.add_regularization_task(w.regularization)
         self._support: str | None = None
         self._configure_support("double")
-        self._pin = None  # (pinocchio model, data) for the inverse dynamics, made on first use
+        # (pinocchio model, data) for the inverse dynamics, made on first use
+        self._pin: tuple[pinocchio.Model, pinocchio.Data] | None = None
         self._stepped = False  # a velocity to predict with (after the first solve)
 
     def _configure_support(self, support: str) -> None:

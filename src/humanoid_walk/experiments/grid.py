@@ -8,8 +8,9 @@ from __future__ import annotations
 
 import dataclasses
 import os
-from collections.abc import Iterable
+from collections.abc import Callable, Iterable
 from concurrent.futures import ProcessPoolExecutor
+from typing import Any
 
 from humanoid_walk.config import RunConfig
 
@@ -75,11 +76,11 @@ def run_grid(specs: Iterable[dict], processes: int | None = None, progress: bool
     return rows
 
 
-def fmt_mm(v) -> str:
+def fmt_mm(v: float | None) -> str:
     return "-" if v is None else f"{1000 * v:.1f}"
 
 
-def markdown_table(rows: list[dict], columns: list[tuple[str, str, callable]]) -> str:
+def markdown_table(rows: list[dict], columns: list[tuple[str, str, Callable[[Any], str]]]) -> str:
     """A markdown table: columns are (header, metrics key, formatter)."""
     head = "| " + " | ".join(h for h, _, _ in columns) + " |"
     sep = "|" + "|".join("---" for _ in columns) + "|"

@@ -8,8 +8,10 @@ the scenario descriptions below and in results/paper/tracking.md. All scenarios 
 
 from __future__ import annotations
 
+from collections.abc import Sequence
 from dataclasses import dataclass, field
 from pathlib import Path
+from typing import TYPE_CHECKING
 
 import numpy as np
 
@@ -19,6 +21,11 @@ from humanoid_walk.pattern.lipm import LipmParams
 from humanoid_walk.pattern.offline import PatternResult, generate
 from humanoid_walk.pattern.streaming import make_streaming
 from humanoid_walk.plan.desired_zmp import DesiredZmp, desired_zmp
+
+if TYPE_CHECKING:
+    import numpy.typing as npt
+    from matplotlib.axes import Axes
+    from matplotlib.figure import Figure
 
 COM_HEIGHT_M = 0.814
 
@@ -76,8 +83,8 @@ class Scenario:
                           dt_s=self.dt_s)
 
 
-def walking_plan(footsteps_y_m, transfer_s, single_s, dt_s: float, start_hold_s: float = 1.6,
-                 end_transfer_s: float = 0.2, end_hold_s: float = 2.0,
+def walking_plan(footsteps_y_m: npt.ArrayLike, transfer_s: npt.ArrayLike, single_s: npt.ArrayLike, dt_s: float,
+                 start_hold_s: float = 1.6, end_transfer_s: float = 0.2, end_hold_s: float = 2.0,
                  end_y_m: float | None = None) -> DesiredZmp:
     """Stand at (0, 0), then one support point per footstep (x += 0.1 m, y given), then stop.
 
@@ -160,7 +167,7 @@ def scenario(name: str, dt_s: float = DT_S) -> Scenario:
 
 
 def simulate(sc: Scenario, method: str, params: LipmParams, n_order: int = N_ORDER,
-             poles=DEFAULT_POLES, preview_qe: float = 1.0, preview_r: float = 1e-6) -> PatternResult:
+             poles: Sequence[float] = DEFAULT_POLES, preview_qe: float = 1.0, preview_r: float = 1e-6) -> PatternResult:
     """Run one method on a scenario: offline for a fixed plan, streaming when the plan changes."""
     if abs(params.dt_s - sc.dt_s) > 1e-12:
         raise UserError(f"scenario {sc.name} is sampled at {sc.dt_s} s, not {params.dt_s} s")
@@ -227,7 +234,7 @@ def eq14_prediction(sc: Scenario, params: LipmParams, n_order: int = N_ORDER) ->
 
 
 # ---- figures -------------------------------------------------------------------------------------
-def _figure(width: float, height: float):
+def _figure(width: float, height: float) -> Figure:
     from matplotlib.backends.backend_agg import FigureCanvasAgg
     from matplotlib.figure import Figure
 
@@ -236,7 +243,8 @@ def _figure(width: float, height: float):
     return fig
 
 
-def bode_data(z_u: float, n_order: int, dt_s: float, n_points: int = 20000):
+def bode_data(z_u: float, n_order: int, dt_s: float,
+              n_points: int = 20000) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
     """(f_hz, exact, approx): 1/(z - z_u) and PZCSA's S_N(z) on z = exp(j 2 pi f T), f up to Nyquist."""
     f = np.logspace(-3, np.log10(0.5 / dt_s), n_points)
     z = np.exp(1j * 2 * np.pi * f * dt_s)
@@ -319,7 +327,7 @@ def plot_scenario(path: Path, sc: Scenario, results: dict[str, PatternResult], f
     fig.savefig(path)
 
 
-def _shade_single_support(ax, t: np.ndarray, flag: np.ndarray) -> None:
+def _shade_single_support(ax: Axes, t: np.ndarray, flag: np.ndarray) -> None:
     edges = np.flatnonzero(np.diff(np.concatenate([[0], flag.astype(int), [0]])))
     for a, b in zip(edges[0::2], edges[1::2]):
         ax.axvspan(t[a], t[b - 1], color="0.92", lw=0, zorder=0)
@@ -344,8 +352,8 @@ FIGURE_FILES = {"fig5": "fig5.png", "fig6": "fig6.png", "paper-fig8": "fig8.png"
 SWEEP_POLES = ((0.7, 0.7), (0.8, 0.8), (0.9, 0.9), (0.95, 0.95), (0.97, 0.97), (0.99, 0.99))
 
 
-def run_all(params: LipmParams | None = None, n_order: int = N_ORDER, poles=DEFAULT_POLES,
-            methods=METHODS) -> tuple[Reproduction, dict[str, dict[str, PatternResult]]]:
+def run_all(params: LipmParams | None = None, n_order: int = N_ORDER, poles: Sequence[float] = DEFAULT_POLES,
+            methods: Sequence[str] = METHODS) -> tuple[Reproduction, dict[str, dict[str, PatternResult]]]:
     """Every scenario with every method, the eq. (14) predictions and the Fig. 10 pole sweep."""
     params = params or paper_params()
     rep = Reproduction(params, n_order, tuple(poles))
@@ -363,7 +371,7 @@ def run_all(params: LipmParams | None = None, n_order: int = N_ORDER, poles=DEFA
     return rep, results
 
 
-def reproduce(out_dir: Path | str, n_order: int = N_ORDER, poles=DEFAULT_POLES) -> Reproduction:
+def reproduce(out_dir: Path | str, n_order: int = N_ORDER, poles: Sequence[float] = DEFAULT_POLES) -> Reproduction:
     """Write fig5/6/8/9/10 PNGs and tracking.md into out_dir (atomically)."""
     from humanoid_walk.output.files import atomic_dir
 

@@ -4,6 +4,7 @@
 
 from __future__ import annotations
 
+from collections.abc import Sequence
 from dataclasses import dataclass
 
 import mujoco
@@ -14,7 +15,7 @@ from humanoid_walk.measure.zmp import cop_from_wrench
 from humanoid_walk.robot.mujoco_model import MjRobotModel
 
 
-def foot_wrenches_from_contacts(mj: MjRobotModel, data: mujoco.MjData):
+def foot_wrenches_from_contacts(mj: MjRobotModel, data: mujoco.MjData) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
     """The cross-check: per-foot ground wrenches from the contact loop.
 
     For each contact between the floor and a foot box, `mj_contactForce` gives
@@ -83,7 +84,9 @@ def momentum(mj: MjRobotModel, data: mujoco.MjData) -> Momentum:
     return Momentum(mass, c, p, data.subtree_angmom[b] + cross3(c, p))
 
 
-def zmp_from_momentum(before: Momentum, after: Momentum, dt_s: float, gravity=(0.0, 0.0, -GRAVITY_MPS2)):
+def zmp_from_momentum(before: Momentum, after: Momentum, dt_s: float,
+                      gravity: Sequence[float] = (0.0, 0.0, -GRAVITY_MPS2),
+                      ) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
     """The second, independent ZMP: the ground wrench from Newton-Euler on the whole robot,
     F = dP/dt - m g and M_O = dL_O/dt - c x m g (finite difference over one physics step
     `before` -> `after`, gravity moment at `before`), then p = (-M_y / F_z, M_x / F_z).

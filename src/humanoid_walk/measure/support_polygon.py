@@ -6,11 +6,16 @@ from __future__ import annotations
 
 import functools
 import math
+from collections.abc import Sequence
+from typing import TYPE_CHECKING
 
 import numpy as np
 
 from humanoid_walk.geometry import rectangle_corners
 from humanoid_walk.robot.description import FootGeometry
+
+if TYPE_CHECKING:
+    import numpy.typing as npt
 
 
 @functools.lru_cache(maxsize=32)
@@ -19,13 +24,13 @@ def local_corners(foot: FootGeometry) -> np.ndarray:
     return rectangle_corners(foot.length_m, foot.width_m, foot.offset_x_m, foot.offset_y_m)
 
 
-def convex_hull(points) -> np.ndarray:
+def convex_hull(points: npt.ArrayLike) -> np.ndarray:
     """Counter-clockwise convex hull (Andrew's monotone chain) of (N, 2) points."""
     pts = sorted(map(tuple, np.asarray(points, dtype=float).tolist()))
     if len(pts) <= 2:
         return np.array(pts, dtype=float).reshape(-1, 2)
 
-    def cross(o, a, b):
+    def cross(o: Sequence[float], a: Sequence[float], b: Sequence[float]) -> float:
         return (a[0] - o[0]) * (b[1] - o[1]) - (a[1] - o[1]) * (b[0] - o[0])
 
     lower: list = []
@@ -42,7 +47,7 @@ def convex_hull(points) -> np.ndarray:
 
 
 def support_polygon(sole_pos_m: np.ndarray, sole_rot: np.ndarray, foot: FootGeometry,
-                    in_contact) -> np.ndarray:
+                    in_contact: Sequence[bool] | np.ndarray) -> np.ndarray:
     """(M, 2) convex hull of the rectangles of the feet flagged in `in_contact` ((2,) bool), from
     the sole poses ((2, 3) positions, (2, 3, 3) rotations). Empty (0, 2) without contact."""
     left, right = bool(in_contact[0]), bool(in_contact[1])
@@ -55,7 +60,7 @@ def support_polygon(sole_pos_m: np.ndarray, sole_rot: np.ndarray, foot: FootGeom
     return np.ascontiguousarray(world[0 if left else 1, :2].T)
 
 
-def signed_margin(point_xy, polygon_xy) -> float:
+def signed_margin(point_xy: Sequence[float] | np.ndarray, polygon_xy: npt.ArrayLike) -> float:
     """Signed distance from a point to the boundary of a convex CCW polygon, positive inside."""
     poly = np.asarray(polygon_xy, dtype=float).tolist()
     px, py = float(point_xy[0]), float(point_xy[1])
@@ -91,7 +96,7 @@ def _hull_of_points(x: np.ndarray, y: np.ndarray) -> tuple[np.ndarray, np.ndarra
     xf, yf = xs.ravel(), ys.ravel()  # point k of set r at k * d + r
     rows = np.arange(d)
 
-    def chain(seq):
+    def chain(seq: Sequence[int]) -> tuple[np.ndarray, np.ndarray]:
         """Stack (K + 1, D) of point numbers (sorted order) and lengths (D,) after pushing `seq`."""
         stack = np.zeros((n_pts + 1, d), dtype=np.intp)
         flat = stack.ravel()  # entry j of stack r at j * d + r

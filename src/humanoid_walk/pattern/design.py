@@ -42,7 +42,9 @@ sample the desired ZMP is held at its last value.
 from __future__ import annotations
 
 import math
+from collections.abc import Sequence
 from dataclasses import dataclass
+from typing import TYPE_CHECKING
 
 import numpy as np
 
@@ -55,10 +57,13 @@ from humanoid_walk.pattern.lipm import (
     unstable_zero,
 )
 
+if TYPE_CHECKING:
+    from types import ModuleType
+
 METHODS = ("pzcsa", "pzcsa-basic", "preview", "zpetc")
 
 
-def _signal():
+def _signal() -> ModuleType:
     """scipy.signal, imported on first use by the offline generator (a slow import
     that the walking loop's streaming generators do not need)."""
     import scipy.signal
@@ -66,7 +71,7 @@ def _signal():
     return scipy.signal
 
 
-def _linalg():
+def _linalg() -> ModuleType:
     """scipy.linalg, imported on first use (DARE of the preview design, Schur form of the offline
     generator): an import the default walking run does not need."""
     import scipy.linalg
@@ -81,7 +86,7 @@ results/paper/tracking.md for the effect on the sudden-change scenario."""
 
 
 # ---- feedback ----------------------------------------------------------------------------------
-def ackermann(A: np.ndarray, B: np.ndarray, desired_poles) -> np.ndarray:
+def ackermann(A: np.ndarray, B: np.ndarray, desired_poles: Sequence[complex]) -> np.ndarray:
     """State feedback K (1, n) with eig(A - B K) = desired_poles, by Ackermann's formula.
 
     K = [0 ... 0 1] [B, AB, ..., A^{n-1} B]^-1 phi(A), phi the desired characteristic polynomial.
@@ -99,7 +104,7 @@ def ackermann(A: np.ndarray, B: np.ndarray, desired_poles) -> np.ndarray:
     return np.linalg.solve(ctrb, phi)[-1:, :]
 
 
-def check_poles(poles) -> tuple[float, float]:
+def check_poles(poles: Sequence[float]) -> tuple[float, float]:
     """The two free poles as floats; UserError unless real, finite and strictly inside |z| < 1."""
     try:
         values = tuple(float(p) for p in poles)
@@ -113,7 +118,7 @@ def check_poles(poles) -> tuple[float, float]:
     return values  # type: ignore[return-value]
 
 
-def feedback_gain(params: LipmParams, poles=DEFAULT_POLES) -> np.ndarray:
+def feedback_gain(params: LipmParams, poles: Sequence[float] = DEFAULT_POLES) -> np.ndarray:
     """K (1, 3) placing the closed-loop poles on {z_s, p2, p3} (Sec. III-B)."""
     p2, p3 = check_poles(poles)
     A, B, _ = matrices(params)
@@ -201,7 +206,7 @@ class PatternDesign:
         return np.outer(unit, np.asarray(y0, dtype=float))
 
 
-def design(method: str, params: LipmParams, n_order: int = 320, poles=DEFAULT_POLES,
+def design(method: str, params: LipmParams, n_order: int = 320, poles: Sequence[float] = DEFAULT_POLES,
            preview_qe: float = 1.0, preview_r: float = 1e-6) -> PatternDesign:
     """Build the linear system of one method (validates every argument, UserError)."""
     if method not in METHODS:

@@ -17,11 +17,15 @@ from __future__ import annotations
 
 import math
 from dataclasses import dataclass
+from typing import TYPE_CHECKING
 
 import numpy as np
 
 from humanoid_walk.errors import UserError
 from humanoid_walk.geometry import GRAVITY_MPS2
+
+if TYPE_CHECKING:
+    import numpy.typing as npt
 
 
 @dataclass(frozen=True)
@@ -125,6 +129,6 @@ def numerator_gain(params: LipmParams) -> float:
     return float((C @ B)[0, 0])
 
 
-def zmp_of_state(params: LipmParams, com_m, com_acc_mps2):
+def zmp_of_state(params: LipmParams, com_m: npt.ArrayLike, com_acc_mps2: npt.ArrayLike) -> np.ndarray:
     """Eq. (1): p = c - c''/omega^2 (arrays of any matching shape)."""
     return np.asarray(com_m) - np.asarray(com_acc_mps2) / params.omega ** 2

@@ -3,7 +3,9 @@
 
 from __future__ import annotations
 
+from collections.abc import Sequence
 from dataclasses import dataclass
+from typing import TYPE_CHECKING
 
 import numpy as np
 
@@ -20,6 +22,9 @@ from humanoid_walk.pattern.lipm import (
     output_matrix,
 )
 
+if TYPE_CHECKING:
+    import numpy.typing as npt
+
 
 @dataclass(frozen=True)
 class PatternResult:
@@ -35,7 +40,7 @@ class PatternResult:
 
 
 # ---- offline -------------------------------------------------------------------------------------
-def _as_profile(zmp_desired_xy_m) -> np.ndarray:
+def _as_profile(zmp_desired_xy_m: npt.ArrayLike) -> np.ndarray:
     yd = np.asarray(zmp_desired_xy_m, dtype=float)
     if yd.ndim != 2 or yd.shape[1] != 2 or len(yd) < 1:
         raise UserError(f"desired ZMP must be an (N, 2) array with N >= 1, got shape {yd.shape}")
@@ -45,7 +50,7 @@ def _as_profile(zmp_desired_xy_m) -> np.ndarray:
     return yd
 
 
-def run_offline(d: PatternDesign, zmp_desired_xy_m) -> PatternResult:
+def run_offline(d: PatternDesign, zmp_desired_xy_m: npt.ArrayLike) -> PatternResult:
     """The whole pattern at once: the feedforward as FFT convolutions of the padded profile, then the
     loop as first-order recursions (scipy lfilter) in its Schur basis. Same output as streaming."""
     yd = _as_profile(zmp_desired_xy_m)
@@ -85,8 +90,8 @@ def run_offline(d: PatternDesign, zmp_desired_xy_m) -> PatternResult:
                          zmp_desired_m=yd.copy(), method=d.method, dt_s=d.params.dt_s)
 
 
-def generate(method: str, zmp_desired_xy_m, params: LipmParams, n_order: int = 320,
-             poles=DEFAULT_POLES, preview_qe: float = 1.0, preview_r: float = 1e-6) -> PatternResult:
+def generate(method: str, zmp_desired_xy_m: npt.ArrayLike, params: LipmParams, n_order: int = 320,
+             poles: Sequence[float] = DEFAULT_POLES, preview_qe: float = 1.0, preview_r: float = 1e-6) -> PatternResult:
     """Offline pattern for a whole (N, 2) desired ZMP sampled at params.dt_s (vectorised)."""
     d = design(method, params, n_order, poles, preview_qe, preview_r)
     return run_offline(d, zmp_desired_xy_m)

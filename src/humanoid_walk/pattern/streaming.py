@@ -5,7 +5,9 @@ ZMP samples, and the batched equivalent for a known profile; the form the walkin
 from __future__ import annotations
 
 import math
+from collections.abc import Sequence
 from dataclasses import dataclass
+from typing import TYPE_CHECKING
 
 import numpy as np
 
@@ -16,6 +18,12 @@ from humanoid_walk.pattern.lipm import (
     output_matrix,
 )
 from humanoid_walk.pattern.offline import PatternResult, _as_profile
+
+if TYPE_CHECKING:
+    import numpy.typing as npt
+
+    from humanoid_walk.plan.footsteps import FootstepPlan
+    from humanoid_walk.plan.timeline import PlanTimeline
 
 
 @dataclass(frozen=True)
@@ -69,7 +77,7 @@ class StreamingPattern:
     so that on a fixed plan the stream equals `generate`.
     """
 
-    def __init__(self, d: PatternDesign):
+    def __init__(self, d: PatternDesign) -> None:
         self.design = d
         self.window_length: int = d.window_length
         self.k: int = 0
@@ -121,7 +129,8 @@ class StreamingPattern:
         """Copy of the current (n_z, 2) state, or None before the first step."""
         return None if self._z is None else self._z.copy()
 
-    def run_profile(self, profile_xy_m: np.ndarray, k_from: int, k_to: int, first_row: int = 0):
+    def run_profile(self, profile_xy_m: np.ndarray, k_from: int, k_to: int,
+                    first_row: int = 0) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
         """`step` for samples k_from .. k_to - 1 on windows cut from one known (N, 2) profile,
         batched: window k is profile[j : j + L] with j = min(first_row + k - k_from, N - 1),
         padded by holding the profile's last row, exactly as `step` pads a short window.
@@ -171,7 +180,7 @@ class StreamingPattern:
         self.k += K
         return com, zmp, states
 
-    def replan(self, plan, timeline, t_s: float) -> None:
+    def replan(self, plan: FootstepPlan, timeline: PlanTimeline, t_s: float) -> None:
         """Nothing to do: a streaming generator sees new footsteps through its window of
         forthcoming desired-ZMP samples, which the caller cuts from the new plan (eq. 13 with the
         new samples)."""
@@ -183,13 +192,13 @@ class StreamingPattern:
         self.k = int(k)
 
 
-def make_streaming(method: str, params: LipmParams, n_order: int = 320, poles=DEFAULT_POLES,
+def make_streaming(method: str, params: LipmParams, n_order: int = 320, poles: Sequence[float] = DEFAULT_POLES,
                    preview_qe: float = 1.0, preview_r: float = 1e-6) -> StreamingPattern:
     """A streaming generator; window_length is N_order + 2 (PZCSA), N_order + 1 (preview), 3 (ZPETC)."""
     return StreamingPattern(design(method, params, n_order, poles, preview_qe, preview_r))
 
 
-def run_streaming(stream: StreamingPattern, zmp_desired_xy_m) -> PatternResult:
+def run_streaming(stream: StreamingPattern, zmp_desired_xy_m: npt.ArrayLike) -> PatternResult:
     """Tick `stream` through a fixed (N, 2) plan (windows cut from it, held at its end)."""
     yd = _as_profile(zmp_desired_xy_m)
     n, L = len(yd), stream.window_length

@@ -5,12 +5,16 @@ single support, a linear transfer between the feet in double support, sampled ev
 from __future__ import annotations
 
 from dataclasses import dataclass
+from typing import TYPE_CHECKING
 
 import numpy as np
 
 from humanoid_walk.errors import UserError
 from humanoid_walk.plan.footsteps import FootstepPlan, Pose2D
 from humanoid_walk.robot.description import FootGeometry
+
+if TYPE_CHECKING:
+    import numpy.typing as npt
 
 # ---- desired ZMP and timeline -----------------------------------------------------------------
 
@@ -45,7 +49,8 @@ class DesiredZmp:
     dt_s: float
 
 
-def desired_zmp(points_xy_m, hold_s, transfer_s, dt_s: float, single_support=None) -> DesiredZmp:
+def desired_zmp(points_xy_m: npt.ArrayLike, hold_s: npt.ArrayLike, transfer_s: npt.ArrayLike, dt_s: float,
+                single_support: npt.ArrayLike | None = None) -> DesiredZmp:
     """Sample the desired ZMP: hold point 0, transfer to point 1, hold point 1, ..., hold point n-1.
 
     points_xy_m: (n, 2) support points, metres; hold_s: (n,) hold durations, seconds;

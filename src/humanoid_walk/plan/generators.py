@@ -5,6 +5,7 @@ curve, each alternating feet from a double-support stance at the robot's foot sp
 from __future__ import annotations
 
 import math
+from collections.abc import Sequence
 
 import numpy as np
 
@@ -23,7 +24,7 @@ from humanoid_walk.robot.description import WalkParams
 # ---- generators -------------------------------------------------------------------------------
 
 
-def _per_step(value, n: int, name: str) -> list[float]:
+def _per_step(value: float | Sequence[float], n: int, name: str) -> list[float]:
     if isinstance(value, (int, float)) and not isinstance(value, bool):
         return [float(value)] * n
     vals = [float(v) for v in value]
@@ -42,8 +43,9 @@ def _check_side(side: str) -> str:
     return side
 
 
-def _make_plan(left, right, sides, poses, walk, single_support_s, double_support_s,
-               start_hold_s, end_double_support_s, end_hold_s) -> FootstepPlan:
+def _make_plan(left: Pose2D, right: Pose2D, sides: Sequence[str], poses: Sequence[Pose2D], walk: WalkParams,
+               single_support_s: float | Sequence[float] | None, double_support_s: float | Sequence[float] | None,
+               start_hold_s: float, end_double_support_s: float | None, end_hold_s: float) -> FootstepPlan:
     n = len(sides)
     ss = _per_step(walk.single_support_s if single_support_s is None else single_support_s, n,
                    "single_support_s")
@@ -64,9 +66,10 @@ def stand(duration_s: float, walk: WalkParams, *, start: Pose2D = Pose2D(0.0, 0.
     return FootstepPlan(left, right, [], duration_s - td, td, 0.0)
 
 
-def straight(n_steps: int, step_length_m, walk: WalkParams, *, foot_spacing_m=None,
-             first_side: str = "left", close: bool = True, start: Pose2D = Pose2D(0.0, 0.0, 0.0),
-             single_support_s=None, double_support_s=None, start_hold_s: float = DEFAULT_START_HOLD_S,
+def straight(n_steps: int, step_length_m: float | Sequence[float], walk: WalkParams, *,
+             foot_spacing_m: float | Sequence[float] | None = None, first_side: str = "left", close: bool = True,
+             start: Pose2D = Pose2D(0.0, 0.0, 0.0), single_support_s: float | Sequence[float] | None = None,
+             double_support_s: float | Sequence[float] | None = None, start_hold_s: float = DEFAULT_START_HOLD_S,
              end_double_support_s: float | None = None,
              end_hold_s: float = DEFAULT_END_HOLD_S) -> FootstepPlan:
     """Walk along the start heading (negative step_length_m: backward).
@@ -98,8 +101,9 @@ def straight(n_steps: int, step_length_m, walk: WalkParams, *, foot_spacing_m=No
                       start_hold_s, end_double_support_s, end_hold_s)
 
 
-def lateral(n_steps: int, step_width_m: float, walk: WalkParams, *, foot_spacing_m=None,
-            start: Pose2D = Pose2D(0.0, 0.0, 0.0), single_support_s=None, double_support_s=None,
+def lateral(n_steps: int, step_width_m: float, walk: WalkParams, *, foot_spacing_m: float | None = None,
+            start: Pose2D = Pose2D(0.0, 0.0, 0.0), single_support_s: float | Sequence[float] | None = None,
+            double_support_s: float | Sequence[float] | None = None,
             start_hold_s: float = DEFAULT_START_HOLD_S, end_double_support_s: float | None = None,
             end_hold_s: float = DEFAULT_END_HOLD_S) -> FootstepPlan:
     """Side-steps of `step_width_m` (positive: to the left): the leading foot moves out, then the
@@ -124,8 +128,9 @@ def lateral(n_steps: int, step_width_m: float, walk: WalkParams, *, foot_spacing
 
 
 def turn(total_yaw_rad: float, walk: WalkParams, *, yaw_per_step_rad: float | None = None,
-         foot_spacing_m=None, start: Pose2D = Pose2D(0.0, 0.0, 0.0), single_support_s=None,
-         double_support_s=None, start_hold_s: float = DEFAULT_START_HOLD_S,
+         foot_spacing_m: float | None = None, start: Pose2D = Pose2D(0.0, 0.0, 0.0),
+         single_support_s: float | Sequence[float] | None = None,
+         double_support_s: float | Sequence[float] | None = None, start_hold_s: float = DEFAULT_START_HOLD_S,
          end_double_support_s: float | None = None,
          end_hold_s: float = DEFAULT_END_HOLD_S) -> FootstepPlan:
     """Turn in place about `start`: the feet stay `foot_spacing_m` apart on a circle around it.
@@ -155,8 +160,9 @@ def turn(total_yaw_rad: float, walk: WalkParams, *, yaw_per_step_rad: float | No
 
 
 def curve(n_steps: int, step_length_m: float, walk: WalkParams, *, radius_m: float | None = None,
-          yaw_per_step_rad: float | None = None, foot_spacing_m=None, first_side: str = "left",
-          start: Pose2D = Pose2D(0.0, 0.0, 0.0), single_support_s=None, double_support_s=None,
+          yaw_per_step_rad: float | None = None, foot_spacing_m: float | None = None, first_side: str = "left",
+          start: Pose2D = Pose2D(0.0, 0.0, 0.0), single_support_s: float | Sequence[float] | None = None,
+          double_support_s: float | Sequence[float] | None = None,
           start_hold_s: float = DEFAULT_START_HOLD_S, end_double_support_s: float | None = None,
           end_hold_s: float = DEFAULT_END_HOLD_S) -> FootstepPlan:
     """Walk along a circular arc (positive radius / yaw per step: turning left).
@@ -193,7 +199,7 @@ def curve(n_steps: int, step_length_m: float, walk: WalkParams, *, radius_m: flo
                       start_hold_s, end_double_support_s, end_hold_s)
 
 
-def _count(n_steps) -> int:
+def _count(n_steps: int) -> int:
     if isinstance(n_steps, bool) or not isinstance(n_steps, (int, np.integer)) or n_steps < 1:
         raise UserError(f"n_steps must be an integer >= 1, got {n_steps!r}")
     return int(n_steps)

@@ -4,15 +4,21 @@ rebuilt on a replan.
 
 from __future__ import annotations
 
+from typing import TYPE_CHECKING
+
 from humanoid_walk.plan.desired_zmp import plan_to_zmp
 from humanoid_walk.plan.swing import swing_for_step
 from humanoid_walk.plan.timeline import PlanTimeline
+
+if TYPE_CHECKING:
+    from humanoid_walk.plan.footsteps import FootstepPlan
+    from humanoid_walk.robot.description import FootGeometry
 
 
 class PlanState:
     """The current plan and everything derived from it (rebuilt on a replan)."""
 
-    def __init__(self, plan, foot, dt_s: float, step_height_m: float):
+    def __init__(self, plan: FootstepPlan, foot: FootGeometry, dt_s: float, step_height_m: float) -> None:
         self.plan = plan
         self.timeline = PlanTimeline(plan, dt_s)
         self.zmp = plan_to_zmp(plan, foot, dt_s)

@@ -29,7 +29,7 @@ from humanoid_walk.plan.footsteps import Footstep, FootstepPlan
 from humanoid_walk.plan.limits import check_plan
 from humanoid_walk.plan.plan_file import plan_from_dict, steps_from_toml
 from humanoid_walk.plan.replan import replace_steps_after
-from humanoid_walk.robot.description import robot_names
+from humanoid_walk.robot.description import RobotDescription, robot_names
 from humanoid_walk.toml_tables import check_keys, read_toml
 
 _SCENARIO_KEYS = ("name", "description", "replan", "push", "robot")
@@ -111,7 +111,7 @@ def _push(table: Any, where: str) -> PushConfig:
     return PushConfig(direction=table["direction"], **vals)
 
 
-def load_scenario(name_or_path: str | Path, robot_desc, dt_s: float = 0.005) -> Scenario:
+def load_scenario(name_or_path: str | Path, robot_desc: RobotDescription, dt_s: float = 0.005) -> Scenario:
     """Load a built-in scenario by name, or a scenario/plan file by path, for a robot.
 
     `robot_desc` needs `.name`, `.walk` (WalkParams) and `.foot` (FootGeometry), as

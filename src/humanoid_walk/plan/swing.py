@@ -15,6 +15,7 @@ target exactly at u = 1. Per tick: a few dozen flops.
 from __future__ import annotations
 
 import math
+from collections.abc import Sequence
 from dataclasses import dataclass
 from typing import NamedTuple
 
@@ -34,7 +35,7 @@ class FootPose(NamedTuple):
     yaw_rad: float
 
 
-def _as_pose(p, where: str) -> FootPose:
+def _as_pose(p: Pose2D | Sequence[float], where: str) -> FootPose:
     if isinstance(p, Pose2D):
         return FootPose(p.x_m, p.y_m, 0.0, p.yaw_rad)
     vals = tuple(float(v) for v in p)
@@ -51,7 +52,8 @@ class SwingTrajectory:
     t_end_s: float
     height_m: float
 
-    def __init__(self, start, end, t_start_s: float, t_end_s: float, height_m: float):
+    def __init__(self, start: Pose2D | Sequence[float], end: Pose2D | Sequence[float], t_start_s: float,
+                 t_end_s: float, height_m: float) -> None:
         s0, s1 = _as_pose(start, "start"), _as_pose(end, "end")
         if not (math.isfinite(t_start_s) and math.isfinite(t_end_s) and t_end_s > t_start_s):
             raise UserError(f"swing times must satisfy t_start < t_end, got {t_start_s}, {t_end_s}")

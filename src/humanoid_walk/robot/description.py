@@ -167,7 +167,7 @@ def load_robot(name_or_path: str) -> RobotDescription:
         raise UserError(f"robot description {str(path)!r}: bad or missing field {exc}") from None
 
 
-def _positive(v, name):
+def _positive(v: float, name: str) -> float:
     v = float(v)
     if not (v > 0 and math.isfinite(v)):
         raise ValueError(f"{name}={v} (must be > 0)")
@@ -226,7 +226,7 @@ def _parse(d: dict, source: str = "") -> RobotDescription:
                             extra=d, frames=frames, contact=contact, source=source, **known)
 
 
-def _vec3(v, name) -> tuple[float, float, float]:
+def _vec3(v: object, name: str) -> tuple[float, float, float]:
     if not isinstance(v, (list, tuple)) or len(v) != 3:
         raise ValueError(f"{name}={v!r} (must be 3 numbers)")
     out = tuple(float(x) for x in v)

@@ -29,6 +29,7 @@ import fnmatch
 import hashlib
 import platform
 import re
+from collections.abc import Iterable, Iterator
 from dataclasses import dataclass
 from pathlib import Path
 
@@ -118,7 +119,7 @@ class MjRobotModel:
     def nominal_ctrl(self) -> np.ndarray:
         return self.model.key_ctrl[self.key_stand].copy()
 
-    def joint_index(self, names) -> np.ndarray:
+    def joint_index(self, names: Iterable[str]) -> np.ndarray:
         """Positions of the given joint names in `joint_names` (UserError for an unknown name)."""
         pos = {n: i for i, n in enumerate(self.joint_names)}
         try:
@@ -147,7 +148,7 @@ def _copy_visual(dst: mujoco.MjSpec, src: mujoco.MjSpec) -> None:
                     pass
 
 
-def _dfs_bodies(body):
+def _dfs_bodies(body: mujoco.MjsBody) -> Iterator[mujoco.MjsBody]:
     yield body
     for child in body.bodies:
         yield from _dfs_bodies(child)
@@ -239,7 +240,7 @@ def _compile(desc: RobotDescription, text: str) -> mujoco.MjModel:
     except ValueError as exc:
         raise UserError(f"{desc.urdf!r}: MuJoCo cannot read it: {exc}") from None
 
-    def body(name: str, what: str):
+    def body(name: str, what: str) -> mujoco.MjsBody:
         b = spec.body(name)
         if b is None:
             raise UserError(f"{desc.name}: {what} {name!r} is not a link of {desc.urdf}")

@@ -15,6 +15,7 @@ import re
 import sys
 import tempfile
 import warnings
+from typing import TYPE_CHECKING
 
 import numpy as np
 
@@ -23,10 +24,16 @@ from humanoid_walk.robot import description as robots
 from humanoid_walk.robot import model_cache
 from humanoid_walk.robot.description import AddedFrame, RobotDescription
 
+if TYPE_CHECKING:
+    from collections.abc import Iterator
+    from types import ModuleType
+
+    import placo
+
 LEFT_FOOT, RIGHT_FOOT, TRUNK = "left_foot", "right_foot", "trunk"
 
 
-def _import(name: str):
+def _import(name: str) -> ModuleType:
     """Import placo / pinocchio without hpp-fcl's "update your 'hppfcl' imports" warning."""
     import importlib
 
@@ -52,7 +59,7 @@ def placo_urdf_text(desc: RobotDescription, geometry: bool = False) -> str:
 
 
 @contextlib.contextmanager
-def _quiet_native_output():
+def _quiet_native_output() -> Iterator[None]:
     """Silence the C++ library's prints (collision and frame warnings) on fds 1 and 2;
     they are replayed on stderr if the block raises."""
     sys.stdout.flush()
@@ -76,7 +83,7 @@ def _quiet_native_output():
                 os.close(fd)
 
 
-def make_placo_robot(desc: RobotDescription, posture: bool = True, geometry: bool = False):
+def make_placo_robot(desc: RobotDescription, posture: bool = True, geometry: bool = False) -> placo.HumanoidRobot:
     """A fresh `placo.HumanoidRobot` of `desc` (no collision pairs; no meshes unless `geometry`),
     at the nominal posture with the soles on z = 0 and their midpoint at x = y = 0 when `posture`."""
     placo = _import("placo")
@@ -95,7 +102,8 @@ def make_placo_robot(desc: RobotDescription, posture: bool = True, geometry: boo
     return robot
 
 
-def set_nominal_posture(desc: RobotDescription, robot, posture: dict[str, float] | None = None) -> np.ndarray:
+def set_nominal_posture(desc: RobotDescription, robot: placo.RobotWrapper,
+                        posture: dict[str, float] | None = None) -> np.ndarray:
     """Set `robot` to the posture (default: the description's; joints not named are 0), upright
     root, soles' lower point on z = 0 and soles' midpoint at x = y = 0. Returns q (a copy)."""
     posture = desc.posture if posture is None else posture

@@ -5,6 +5,7 @@ PlaCo <-> MuJoCo joint map.
 from __future__ import annotations
 
 from dataclasses import dataclass, field
+from typing import TYPE_CHECKING
 
 import numpy as np
 
@@ -14,6 +15,9 @@ from humanoid_walk.robot import placo_model
 from humanoid_walk.robot.description import RobotDescription, load_robot
 from humanoid_walk.robot.joint_map import QMap
 from humanoid_walk.robot.mujoco_model import MjOptions, MjRobotModel
+
+if TYPE_CHECKING:
+    import placo
 
 
 @dataclass
@@ -26,7 +30,7 @@ class Robot:
     nominal_q_placo: np.ndarray = field(repr=False)
     """PlaCo q of the nominal standing configuration (soles on z = 0, midpoint at the origin)."""
 
-    def make_placo(self):
+    def make_placo(self) -> placo.HumanoidRobot:
         """A fresh `placo.HumanoidRobot` at the nominal configuration (about 5-80 ms)."""
         return placo_model.make_placo_robot(self.desc)
 

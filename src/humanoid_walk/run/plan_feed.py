@@ -19,7 +19,7 @@ from humanoid_walk.pattern.protocol import PatternGenerator
 from humanoid_walk.plan.footsteps import Footstep
 from humanoid_walk.plan.plan_state import PlanState
 from humanoid_walk.plan.replan import replace_steps_after
-from humanoid_walk.plan.timeline import SINGLE, PlanTimeline
+from humanoid_walk.plan.timeline import SINGLE, Phase, PlanTimeline
 from humanoid_walk.robot.description import FootGeometry
 
 Replan = tuple[float, Sequence[Footstep]]
@@ -31,7 +31,7 @@ class PlanFeed:
 
     def __init__(self, cur: PlanState, replans: Sequence[Replan], pattern: PatternGenerator,
                  dyn: DynamicsFilter | None, n_ticks: int, foot: FootGeometry, step_height_m: float,
-                 dt_s: float, events: list[tuple[float, str, str]]):
+                 dt_s: float, events: list[tuple[float, str, str]]) -> None:
         self.cur = cur
         self.replans = list(replans)
         self.pattern = pattern
@@ -80,7 +80,7 @@ class PlanFeed:
             return d.zmp_ref[kc], d.com_ref[kc] + d.correction[kc], d.zmp_ref[max(k - 1, 0)]
         return self.zmp_ref_xy[kc], self.com_ref_xy[kc].copy(), self.zmp_ref_xy[max(k - 1, 0)]
 
-    def phase_at(self, k: int):
+    def phase_at(self, k: int) -> Phase:
         """The planned phase of tick k (held at the plan's end)."""
         return self.cur.timeline.sample(min(k, self.cur.n - 1))
 

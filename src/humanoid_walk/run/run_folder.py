@@ -6,21 +6,30 @@ from __future__ import annotations
 
 import sys
 import time
+from collections.abc import Callable
 from pathlib import Path
+from typing import TYPE_CHECKING
 
 from humanoid_walk.config import RunConfig
 from humanoid_walk.errors import UserError
 from humanoid_walk.output.files import atomic_dir, write_json, write_parquet
 from humanoid_walk.robot.description import load_robot
 
+if TYPE_CHECKING:
+    from humanoid_walk.plan.scenarios import Scenario
+    from humanoid_walk.robot.robot import Robot
+    from humanoid_walk.run.result import RunResult
 
-def _run_stand(robot, cfg: RunConfig, scenario=None, progress=None):
+
+def _run_stand(robot: Robot, cfg: RunConfig, scenario: Scenario | None = None,
+               progress: Callable[[float], None] | None = None) -> RunResult:
     from humanoid_walk.run.standing import run_stand
 
     return run_stand(robot, cfg, progress=progress)
 
 
-def _run_walk(robot, cfg: RunConfig, scenario, progress=None):
+def _run_walk(robot: Robot, cfg: RunConfig, scenario: Scenario,
+              progress: Callable[[float], None] | None = None) -> RunResult:
     from humanoid_walk.run.walk import run_walk
 
     return run_walk(cfg, scenario, robot, progress=progress)
@@ -34,7 +43,7 @@ other scenario is a footstep plan run by `walk.run_walk`."""
 class _Progress:
     """A progress bar over simulated time; silent when not on a terminal or when quiet."""
 
-    def __init__(self, total_s: float, label: str, quiet: bool):
+    def __init__(self, total_s: float, label: str, quiet: bool) -> None:
         self.bar = None
         if not quiet and sys.stderr.isatty():
             from tqdm import tqdm

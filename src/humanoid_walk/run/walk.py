@@ -20,6 +20,7 @@ import math
 import time
 from collections.abc import Callable
 from dataclasses import dataclass, field
+from typing import TYPE_CHECKING
 
 import numpy as np
 
@@ -51,6 +52,9 @@ from humanoid_walk.run.walk_result import LoopOutcome, walk_result
 from humanoid_walk.sim.simulation import Simulation
 from humanoid_walk.sim.trace import Trace
 from humanoid_walk.stage_clock import NO_CLOCK, Clock
+
+if TYPE_CHECKING:
+    from humanoid_walk.pattern.protocol import PatternGenerator
 
 IK_WARM_TICKS = 20
 """IK solves on the t = 0 targets before the run; the simulation starts from their configuration."""
@@ -211,8 +215,8 @@ def _settle_ik(ik: WholeBodyIK, cur: PlanState, com0: np.ndarray) -> np.ndarray:
     return q0
 
 
-def _dynamics_filter(cfg: RunConfig, robot: Robot, pattern, lipm: LipmParams, cur: PlanState, n_ticks: int,
-                     com0: np.ndarray, z_c: float) -> DynamicsFilter | None:
+def _dynamics_filter(cfg: RunConfig, robot: Robot, pattern: PatternGenerator, lipm: LipmParams, cur: PlanState,
+                     n_ticks: int, com0: np.ndarray, z_c: float) -> DynamicsFilter | None:
     """The dynamics filter with its pre-pass done, when the stabilizer's feedforward is on (not
     for PlaCo's generator, whose trajectory cannot be copied into a second stage)."""
     s = cfg.stabilizer

@@ -16,7 +16,9 @@ from __future__ import annotations
 
 import collections
 import math
+from collections.abc import Sequence
 from dataclasses import dataclass
+from typing import NoReturn
 
 import mujoco
 import numpy as np
@@ -96,7 +98,7 @@ class Simulation:
     torque = kp (q - q_sim) + kv (qd - qd_sim) + tau (velocity and torque feedforward).
     """
 
-    def __init__(self, mj: MjRobotModel, control_dt_s: float = 0.005):
+    def __init__(self, mj: MjRobotModel, control_dt_s: float = 0.005) -> None:
         h = mj.model.opt.timestep
         ratio = control_dt_s / h
         if not (control_dt_s > 0) or abs(ratio - round(ratio)) > 1e-9 or round(ratio) < 1:
@@ -245,7 +247,7 @@ class Simulation:
         d = self.data
         return self._check_fall(float(d.qpos[2]), float(d.site_xmat[self.mj.trunk_site, 8]))
 
-    def _numerical_failure(self, t_end: float):
+    def _numerical_failure(self, t_end: float) -> NoReturn:
         d = self.data
         what = [text for w, text in _BAD_TEXT.items() if d.warning[w].number > 0]
         t = t_end - self.n_substeps * self.model.opt.timestep
@@ -254,8 +256,8 @@ class Simulation:
                         f"{', '.join(what) or 'state reset by MuJoCo'}{detail}")
 
     # ---- disturbances --------------------------------------------------------------------------
-    def apply_external_force(self, body: str, force_xyz_N, until_time_s: float,
-                             torque_xyz_Nm=(0.0, 0.0, 0.0)) -> None:
+    def apply_external_force(self, body: str, force_xyz_N: Sequence[float], until_time_s: float,
+                             torque_xyz_Nm: Sequence[float] = (0.0, 0.0, 0.0)) -> None:
         """Apply a world-frame force (at the body's centre of mass) and torque to `body` from now
         until the simulation time reaches `until_time_s` (physics-step resolution)."""
         bid = mujoco.mj_name2id(self.model, mujoco.mjtObj.mjOBJ_BODY, body)
