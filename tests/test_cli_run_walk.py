@@ -65,6 +65,7 @@ def test_a_plan_file_walks_and_writes_the_folder(first_run, plan_file):
     assert ts["right_sole_x"][-1] == pytest.approx(0.15, abs=0.02)
     # the recording holds the measured ZMP of timeseries.parquet, the blueprint and the meshes
     from rerun.chunk import RrdReader
+
     from test_record import read_entities
 
     assert RrdReader(str(out / "recording.rrd")).blueprints()

@@ -10,13 +10,7 @@ import pytest
 
 from humanoid_walk.errors import UserError
 from humanoid_walk.plan.desired_zmp import plan_to_zmp
-from humanoid_walk.plan.footsteps import (
-    Footstep,
-    FootstepPlan,
-    Pose2D,
-    transform_plan,
-    transform_steps,
-)
+from humanoid_walk.plan.footsteps import Footstep, FootstepPlan, Pose2D, transform_plan, transform_steps
 from humanoid_walk.plan.generators import curve, lateral, stand, straight, turn
 from humanoid_walk.plan.limits import check_plan
 from humanoid_walk.plan.plan_file import load_plan_toml, plan_to_toml

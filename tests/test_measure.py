@@ -7,18 +7,10 @@ import dataclasses
 import mujoco
 import numpy as np
 import pytest
-from conftest import ROLL, sway_targets
 
-from humanoid_walk.measure.cross_checks import (
-    foot_wrenches_from_contacts,
-    momentum,
-    zmp_from_momentum,
-)
-from humanoid_walk.measure.support_polygon import (
-    convex_hull,
-    signed_margin,
-    support_polygon,
-)
+from conftest import ROLL, sway_targets
+from humanoid_walk.measure.cross_checks import foot_wrenches_from_contacts, momentum, zmp_from_momentum
+from humanoid_walk.measure.support_polygon import convex_hull, signed_margin, support_polygon
 from humanoid_walk.measure.zmp import cop_from_wrench, measure_zmp
 from humanoid_walk.robot import description as robots
 from humanoid_walk.robot.description import FootGeometry

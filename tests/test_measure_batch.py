@@ -7,12 +7,7 @@ import pytest
 
 from humanoid_walk.errors import UserError
 from humanoid_walk.measure.support_polygon import signed_margin, support_polygon
-from humanoid_walk.measure.zmp import (
-    ZmpSeries,
-    measure_zmp,
-    measure_zmp_series,
-    zmp_from_wrenches,
-)
+from humanoid_walk.measure.zmp import ZmpSeries, measure_zmp, measure_zmp_series, zmp_from_wrenches
 from humanoid_walk.robot.description import FootGeometry
 from humanoid_walk.robot.robot import build_robot
 from humanoid_walk.sim.simulation import SimState, Simulation

@@ -7,8 +7,8 @@ import re
 import mujoco
 import numpy as np
 import pytest
-from conftest import ROLL, sway_targets
 
+from conftest import ROLL, sway_targets
 from humanoid_walk.errors import UserError
 from humanoid_walk.measure.zmp import measure_zmp
 from humanoid_walk.robot import description as robots

@@ -3,14 +3,7 @@ import pytest
 import scipy.signal
 
 from humanoid_walk.errors import UserError
-from humanoid_walk.pattern.design import (
-    METHODS,
-    ackermann,
-    design,
-    feedback_gain,
-    preview_gains,
-    series_response,
-)
+from humanoid_walk.pattern.design import METHODS, ackermann, design, feedback_gain, preview_gains, series_response
 from humanoid_walk.pattern.lipm import LipmParams, matrices, numerator_gain
 from humanoid_walk.pattern.offline import generate, run_offline
 from humanoid_walk.pattern.streaming import make_streaming, run_streaming

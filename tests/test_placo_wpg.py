@@ -6,12 +6,7 @@ import numpy as np
 import pytest
 
 from humanoid_walk.errors import UserError
-from humanoid_walk.pattern.placo_adapter import (
-    G_MPS2,
-    G_PLACO_MPS2,
-    PlacoPattern,
-    placo_support_durations_s,
-)
+from humanoid_walk.pattern.placo_adapter import G_MPS2, G_PLACO_MPS2, PlacoPattern, placo_support_durations_s
 from humanoid_walk.plan.desired_zmp import plan_to_zmp
 from humanoid_walk.plan.footsteps import Footstep, FootstepPlan, Pose2D
 from humanoid_walk.plan.replan import replace_steps_after

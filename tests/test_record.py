@@ -15,11 +15,7 @@ from rerun.chunk import RrdReader
 
 from humanoid_walk.output.recording import viewer_url, write_recording
 from humanoid_walk.output.recording_process import RecordingProcess
-from humanoid_walk.output.robot_scene import (
-    body_poses,
-    mesh_in_body_frame,
-    visual_geom_ids,
-)
+from humanoid_walk.output.robot_scene import body_poses, mesh_in_body_frame, visual_geom_ids
 from humanoid_walk.output.run_log import FootstepMark, RunLog
 
 TORSO_VERTS = np.array([[0.1, 0.08, -0.05], [-0.1, 0.08, -0.05], [-0.1, -0.08, -0.05], [0.1, -0.08, -0.05],

@@ -8,13 +8,7 @@ import numpy as np
 import pytest
 
 from humanoid_walk.errors import UserError
-from humanoid_walk.output.video import (
-    CameraSpec,
-    OffscreenRenderer,
-    frame_ticks,
-    render_frame,
-    render_video,
-)
+from humanoid_walk.output.video import CameraSpec, OffscreenRenderer, frame_ticks, render_frame, render_video
 
 
 def tiny_walker() -> mujoco.MjModel:

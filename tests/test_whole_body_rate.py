@@ -5,18 +5,13 @@ from __future__ import annotations
 
 import numpy as np
 import pytest
-from conftest import ROLL, sway_targets
 
+from conftest import ROLL, sway_targets
 from humanoid_walk.config import RunConfig
 from humanoid_walk.control.dynamics_filter import DynamicsFilter, solve_ticks
 from humanoid_walk.control.whole_body_ik import BodyTargets, WholeBodyIK
 from humanoid_walk.errors import UserError
-from humanoid_walk.measure.zmp import (
-    DEFAULT_FZ_MIN_N,
-    measure_zmp,
-    measure_zmp_series,
-    zmp_from_wrenches,
-)
+from humanoid_walk.measure.zmp import DEFAULT_FZ_MIN_N, measure_zmp, measure_zmp_series, zmp_from_wrenches
 from humanoid_walk.pattern.lipm import LipmParams
 from humanoid_walk.pattern.streaming import make_streaming
 from humanoid_walk.plan.plan_state import PlanState

@@ -49,13 +49,7 @@ from typing import TYPE_CHECKING
 import numpy as np
 
 from humanoid_walk.errors import UserError
-from humanoid_walk.pattern.lipm import (
-    LipmParams,
-    matrices,
-    numerator_gain,
-    stable_zero,
-    unstable_zero,
-)
+from humanoid_walk.pattern.lipm import LipmParams, matrices, numerator_gain, stable_zero, unstable_zero
 
 if TYPE_CHECKING:
     from types import ModuleType

@@ -10,17 +10,8 @@ from typing import TYPE_CHECKING
 import numpy as np
 
 from humanoid_walk.errors import UserError
-from humanoid_walk.pattern.design import (
-    DEFAULT_POLES,
-    PatternDesign,
-    _linalg,
-    _signal,
-    design,
-)
-from humanoid_walk.pattern.lipm import (
-    LipmParams,
-    output_matrix,
-)
+from humanoid_walk.pattern.design import DEFAULT_POLES, PatternDesign, _linalg, _signal, design
+from humanoid_walk.pattern.lipm import LipmParams, output_matrix
 
 if TYPE_CHECKING:
     import numpy.typing as npt

@@ -13,10 +13,7 @@ import numpy as np
 
 from humanoid_walk.errors import UserError
 from humanoid_walk.pattern.design import DEFAULT_POLES, PatternDesign, design
-from humanoid_walk.pattern.lipm import (
-    LipmParams,
-    output_matrix,
-)
+from humanoid_walk.pattern.lipm import LipmParams, output_matrix
 from humanoid_walk.pattern.offline import PatternResult, _as_profile
 
 if TYPE_CHECKING:

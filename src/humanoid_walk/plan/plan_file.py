@@ -10,14 +10,7 @@ from pathlib import Path
 from typing import Any
 
 from humanoid_walk.errors import UserError
-from humanoid_walk.plan.footsteps import (
-    DEFAULT_END_HOLD_S,
-    DEFAULT_START_HOLD_S,
-    SIDES,
-    Footstep,
-    FootstepPlan,
-    Pose2D,
-)
+from humanoid_walk.plan.footsteps import DEFAULT_END_HOLD_S, DEFAULT_START_HOLD_S, SIDES, Footstep, FootstepPlan, Pose2D
 from humanoid_walk.plan.generators import GENERATORS, _stance
 from humanoid_walk.plan.limits import check_plan
 from humanoid_walk.robot.description import FootGeometry, WalkParams

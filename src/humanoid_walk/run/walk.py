@@ -31,11 +31,7 @@ from humanoid_walk.control.references import feet_targets
 from humanoid_walk.control.servo_ramp import ServoRamp
 from humanoid_walk.control.stabilizer import Stabilizer
 from humanoid_walk.control.whole_body import Feedback, WholeBodyStage
-from humanoid_walk.control.whole_body_ik import (
-    BodyTargets,
-    WholeBodyIK,
-    make_whole_body_ik,
-)
+from humanoid_walk.control.whole_body_ik import BodyTargets, WholeBodyIK, make_whole_body_ik
 from humanoid_walk.errors import RunFailed
 from humanoid_walk.geometry import mean_angle, pose_matrix
 from humanoid_walk.measure.zmp import zmp_from_wrenches
