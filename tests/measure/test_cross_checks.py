@@ -8,11 +8,7 @@ import mujoco
 import numpy as np
 import pytest
 
-from humanoid_walk.measure.cross_checks import (
-    foot_wrenches_from_contacts,
-    momentum,
-    zmp_from_momentum,
-)
+from humanoid_walk.measure.cross_checks import foot_wrenches_from_contacts, momentum, zmp_from_momentum
 from humanoid_walk.measure.zmp import cop_from_wrench, measure_zmp
 from humanoid_walk.robot import description as robots
 from humanoid_walk.robot.mujoco_model import build_mj_model

@@ -8,13 +8,7 @@ import pytest
 
 from humanoid_walk.errors import UserError
 from humanoid_walk.measure.support_polygon import signed_margin, support_polygon
-from humanoid_walk.measure.zmp import (
-    ZmpSeries,
-    cop_from_wrench,
-    measure_zmp,
-    measure_zmp_series,
-    zmp_from_wrenches,
-)
+from humanoid_walk.measure.zmp import ZmpSeries, cop_from_wrench, measure_zmp, measure_zmp_series, zmp_from_wrenches
 from humanoid_walk.robot import description as robots
 from humanoid_walk.robot.description import FootGeometry
 from humanoid_walk.robot.mujoco_model import build_mj_model

@@ -12,10 +12,7 @@ import rerun as rr
 from rerun.chunk import RrdReader
 
 from humanoid_walk.output.recording import viewer_url, write_recording
-from humanoid_walk.output.robot_scene import (
-    mesh_in_body_frame,
-    visual_geom_ids,
-)
+from humanoid_walk.output.robot_scene import mesh_in_body_frame, visual_geom_ids
 from tests.output.small_scene import TORSO_FACES, TORSO_VERTS, fabricated_log, read_entities, small_model
 
 

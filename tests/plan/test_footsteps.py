@@ -8,11 +8,7 @@ import numpy as np
 import pytest
 
 from humanoid_walk.plan.desired_zmp import plan_to_zmp
-from humanoid_walk.plan.footsteps import (
-    Pose2D,
-    transform_plan,
-    transform_steps,
-)
+from humanoid_walk.plan.footsteps import Pose2D, transform_plan, transform_steps
 from humanoid_walk.plan.generators import curve
 from humanoid_walk.plan.limits import check_plan
 from tests.plan.talos_like import DT, FOOT, WALK

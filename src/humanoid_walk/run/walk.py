@@ -20,6 +20,7 @@ import math
 import time
 from collections.abc import Callable
 from dataclasses import dataclass, field
+from typing import TYPE_CHECKING
 
 import numpy as np
 
@@ -30,11 +31,7 @@ from humanoid_walk.control.references import feet_targets
 from humanoid_walk.control.servo_ramp import ServoRamp
 from humanoid_walk.control.stabilizer import Stabilizer
 from humanoid_walk.control.whole_body import Feedback, WholeBodyStage
-from humanoid_walk.control.whole_body_ik import (
-    BodyTargets,
-    WholeBodyIK,
-    make_whole_body_ik,
-)
+from humanoid_walk.control.whole_body_ik import BodyTargets, WholeBodyIK, make_whole_body_ik
 from humanoid_walk.errors import RunFailed
 from humanoid_walk.geometry import mean_angle, pose_matrix
 from humanoid_walk.measure.zmp import zmp_from_wrenches
@@ -51,6 +48,9 @@ from humanoid_walk.run.walk_result import LoopOutcome, walk_result
 from humanoid_walk.sim.simulation import Simulation
 from humanoid_walk.sim.trace import Trace
 from humanoid_walk.stage_clock import NO_CLOCK, Clock
+
+if TYPE_CHECKING:
+    from humanoid_walk.pattern.protocol import PatternGenerator
 
 IK_WARM_TICKS = 20
 """IK solves on the t = 0 targets before the run; the simulation starts from their configuration."""
@@ -211,8 +211,8 @@ def _settle_ik(ik: WholeBodyIK, cur: PlanState, com0: np.ndarray) -> np.ndarray:
     return q0
 
 
-def _dynamics_filter(cfg: RunConfig, robot: Robot, pattern, lipm: LipmParams, cur: PlanState, n_ticks: int,
-                     com0: np.ndarray, z_c: float) -> DynamicsFilter | None:
+def _dynamics_filter(cfg: RunConfig, robot: Robot, pattern: PatternGenerator, lipm: LipmParams, cur: PlanState,
+                     n_ticks: int, com0: np.ndarray, z_c: float) -> DynamicsFilter | None:
     """The dynamics filter with its pre-pass done, when the stabilizer's feedforward is on (not
     for PlaCo's generator, whose trajectory cannot be copied into a second stage)."""
     s = cfg.stabilizer
