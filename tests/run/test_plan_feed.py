@@ -11,7 +11,7 @@ from humanoid_walk.plan.footsteps import Footstep, Pose2D
 from humanoid_walk.plan.generators import straight
 from humanoid_walk.plan.plan_state import PlanState
 from humanoid_walk.plan.timeline import SINGLE
-from humanoid_walk.run.plan_feed import PlanFeed
+from humanoid_walk.run.plan_feed import PlanFeed, kept_steps
 from tests.plan.talos_like import DT, FOOT, WALK
 
 LIPM = LipmParams(com_height_m=WALK.com_height_m, dt_s=DT)
@@ -129,8 +129,6 @@ def test_a_replan_replaces_the_later_steps_and_is_recorded():
     assert feed.phase_at(feed.n_ticks - 1) is new.timeline.phases[-1]
 
 
-@pytest.mark.xfail(strict=True, reason="PlanFeed counts every step equal to the old plan's, not the common "
-                                       "prefix: a new step equal to a later old one hides the steps before it")
 def test_replanned_steps_are_all_those_after_the_first_change():
     """Replace step 3 only (the steps after it equal the old ones): steps 3, 4, 5 are replanned."""
     plan = straight(6, 0.2, WALK)  # ... right 0.8 (step 3), left 1.0, right closes at 1.0
@@ -143,3 +141,11 @@ def test_replanned_steps_are_all_those_after_the_first_change():
     assert feed.cur.plan.steps[3] != plan.steps[3]
     assert events[0][2] == "steps 3.. replaced (3 new)"
     assert feed.replanned_steps == {3, 4, 5}
+
+
+def test_kept_steps_is_the_common_prefix():
+    plan = straight(6, 0.2, WALK)
+    steps = list(plan.steps)
+    assert kept_steps(steps, steps) == len(steps)
+    assert kept_steps(steps, [*steps[:2], steps[3], *steps[3:]]) == 2
+    assert kept_steps(steps, []) == 0

@@ -87,7 +87,7 @@ class PlanFeed:
     def _replan(self, t_re: float, new_steps: Sequence[Footstep], t: float) -> None:
         cur = self.cur
         new_plan = replace_steps_after(cur.plan, t_re, list(new_steps), self.dt_s)
-        first_new = sum(1 for a, b in zip(cur.plan.steps, new_plan.steps) if a == b)  # steps kept
+        first_new = kept_steps(cur.plan.steps, new_plan.steps)
         self.cur = PlanState(new_plan, self.foot, self.dt_s, self.step_height_m)
         self.replanned_steps.update(range(first_new, len(new_plan.steps)))
         self.pattern.replan(self.cur.plan, self.cur.timeline, t)
@@ -114,3 +114,14 @@ class PlanFeed:
                 s = self.pattern.step(cur.zmp.zmp_xy_m[kk:kk + L])
                 self.com_ref_xy[k] = s.com_m
                 self.zmp_ref_xy[k] = s.zmp_ref_m
+
+
+def kept_steps(old: Sequence[Footstep], new: Sequence[Footstep]) -> int:
+    """How many steps at the start of the new plan are the old plan's (the rest are replanned);
+    a new step that happens to equal a later old one is still a new step."""
+    n = 0
+    for a, b in zip(old, new):
+        if a != b:
+            break
+        n += 1
+    return n
