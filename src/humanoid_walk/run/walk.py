@@ -37,6 +37,7 @@ from humanoid_walk.geometry import mean_angle, pose_matrix
 from humanoid_walk.measure.zmp import zmp_from_wrenches
 from humanoid_walk.pattern.lipm import LipmParams
 from humanoid_walk.pattern.selection import make_pattern, make_streaming_pattern
+from humanoid_walk.pattern.streaming import StreamingPattern
 from humanoid_walk.plan.plan_state import PlanState
 from humanoid_walk.plan.scenarios import Scenario
 from humanoid_walk.robot.robot import Robot
@@ -213,11 +214,11 @@ def _settle_ik(ik: WholeBodyIK, cur: PlanState, com0: np.ndarray) -> np.ndarray:
 
 def _dynamics_filter(cfg: RunConfig, robot: Robot, pattern: PatternGenerator, lipm: LipmParams, cur: PlanState,
                      n_ticks: int, com0: np.ndarray, z_c: float) -> DynamicsFilter | None:
-    """The dynamics filter with its pre-pass done, when the stabilizer's feedforward is on (not
-    for PlaCo's generator, whose trajectory cannot be copied into a second stage)."""
+    """The dynamics filter with its pre-pass done, when the stabilizer's feedforward is on (only
+    for the streaming generators: PlaCo's trajectory cannot be copied into a second stage)."""
     s = cfg.stabilizer
     gains = (s.feedforward_gain_x, s.feedforward_gain_y)
-    if not (s.enabled and any(gains)) or cfg.pattern.method == "placo":
+    if not (s.enabled and any(gains)) or not isinstance(pattern, StreamingPattern):
         return None
     dt = cfg.sim.control_dt_s
     dyn = DynamicsFilter(functools.partial(make_whole_body_ik, robot), pattern,
