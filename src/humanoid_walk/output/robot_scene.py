@@ -60,7 +60,7 @@ def _geom_rgba(model: mujoco.MjModel, g: int) -> np.ndarray:
 
 
 def _rgba8(rgba: np.ndarray) -> list[int]:
-    return [int(round(255 * min(max(c, 0.0), 1.0))) for c in rgba]
+    return [round(255 * min(max(c, 0.0), 1.0)) for c in rgba]
 
 
 def _quat_xyzw(wxyz: np.ndarray) -> np.ndarray:
@@ -115,6 +115,9 @@ class RobotScene:
     body_entities: list[str]
     root_entity: str | None
     geoms: list[GeomShape]
+    tracked_entity: str | None = None
+    """A drawn geom of the floating base (or of the body with geometry nearest to it): what a 3D
+    view's camera follows (the viewer cannot follow an entity that has only a transform)."""
 
     @property
     def root_index(self) -> int | None:
@@ -157,21 +160,53 @@ def _geom_shape(model: mujoco.MjModel, g: int, entity: str) -> GeomShape | None:
     return GeomShape(entity, archetype, fields)
 
 
+_GEOM_KIND = {"Mesh3D": "mesh", "Boxes3D": "box", "Ellipsoids3D": "ellipsoid", "Capsules3D": "capsule",
+              "Cylinders3D": "cylinder"}
+
+
+def geom_entity_part(model: mujoco.MjModel, g: int, archetype: str) -> str:
+    """A readable entity name for geom `g`: its own name, else its mesh's name (from the mesh file
+    of the URDF link), else its shape (`box`, `cylinder`, ...)."""
+    name = mujoco.mj_id2name(model, mujoco.mjtObj.mjOBJ_GEOM, g)
+    if not name and int(model.geom_type[g]) == mujoco.mjtGeom.mjGEOM_MESH:
+        name = mujoco.mj_id2name(model, mujoco.mjtObj.mjOBJ_MESH, int(model.geom_dataid[g]))
+    return _path_part(name) if name else _GEOM_KIND.get(archetype, "geom")
+
+
+def _body_depth(model: mujoco.MjModel, b: int) -> int:
+    depth = 0
+    while b > 0:
+        b, depth = int(model.body_parentid[b]), depth + 1
+    return depth
+
+
 def robot_scene(model: mujoco.MjModel) -> RobotScene:
     """The drawn geoms of `model` (see `visual_geom_ids`) and the bodies to pose each tick."""
     names = body_entity_names(model)
     geoms = visual_geom_ids(model)
     root = root_body_id(model)
     bodies = sorted(b for b in {int(model.geom_bodyid[g]) for g in geoms} | {root} if b > 0)
-    shapes = []
+    shapes, taken, owner = [], set(), []
     for g in geoms:
-        gname = mujoco.mj_id2name(model, mujoco.mjtObj.mjOBJ_GEOM, g)
-        part = _path_part(gname) if gname else f"geom_{g}"
-        shape = _geom_shape(model, g, f"world/robot/{names[model.geom_bodyid[g]]}/{part}")
-        if shape is not None:
-            shapes.append(shape)
+        body = int(model.geom_bodyid[g])
+        shape = _geom_shape(model, g, "")
+        if shape is None:
+            continue
+        base = f"world/robot/{names[body]}/{geom_entity_part(model, g, shape.archetype)}"
+        entity, k = base, 2
+        while entity in taken:
+            entity, k = f"{base}_{k}", k + 1
+        taken.add(entity)
+        shape.entity = entity
+        shapes.append(shape)
+        owner.append(body)
+    tracked = None
+    if shapes:  # the root's own geometry, else the shallowest body's (ties: lowest body id)
+        near = min(range(len(shapes)), key=lambda i: (owner[i] != root, _body_depth(model, owner[i]), owner[i]))
+        tracked = shapes[near].entity
     return RobotScene(bodies=bodies, body_entities=[f"world/robot/{names[b]}" for b in bodies],
-                      root_entity=f"world/robot/{names[root]}" if root > 0 else None, geoms=shapes)
+                      root_entity=f"world/robot/{names[root]}" if root > 0 else None, geoms=shapes,
+                      tracked_entity=tracked)
 
 
 def log_body_poses(model: mujoco.MjModel, log: RunLog, rows: np.ndarray,
