@@ -70,7 +70,7 @@ def test_a_plan_file_walks_and_writes_the_folder(first_run, plan_file):
     assert RrdReader(str(out / "recording.rrd")).blueprints()
     ents = read_entities(out / "recording.rrd")
     for axis in "xy":
-        got = np.array([row[0] for row in ents[f"/plots/zmp_{axis}/measured"]["Scalars:scalars"]], dtype=float)
+        got = np.array([row[0] for row in ents[f"/plots/zmp_{axis}/sim/measured"]["Scalars:scalars"]], dtype=float)
         want = ts[f"zmp_measured_{axis}"]
         np.testing.assert_array_equal(np.isnan(got), np.isnan(want))
         assert np.nanmax(np.abs(got - want)) < 1e-9

@@ -72,6 +72,12 @@ def fabricated_log(model: mujoco.MjModel, n: int = 200, dt: float = 0.005, with_
         "f_left_x": np.zeros(n), "f_left_y": np.zeros(n), "f_left_z": 40 + 10 * np.sin(t),
         "zmp_margin_m": 0.04 + 0.01 * np.cos(t), "zmp_error_m": np.abs(0.01 * np.sin(20 * t)),
         "support": np.where(t < 0.5, "double", "left"),
+        "support_planned": np.where(t < 0.45, "double", np.where(t < 0.8, "left", "right")),
+        "left_sole_x": 0.05 * t, "left_sole_y": np.full(n, 0.1), "left_sole_yaw": np.full(n, 0.2),
+        "right_sole_x": 0.05 * t + 0.1, "right_sole_y": np.full(n, -0.1), "right_sole_yaw": np.zeros(n),
+        "left_sole_z": np.zeros(n), "right_sole_z": np.maximum(0.0, 0.05 * np.sin(4 * t)),
+        "trunk_tilt_rad": np.full(n, 0.01),
+        "base_z": np.full(n, 0.6),
         "lateral_gain": np.linspace(0, 1, n),
     }
     if with_desired:
@@ -86,7 +92,7 @@ def fabricated_log(model: mujoco.MjModel, n: int = 200, dt: float = 0.005, with_
     events = [(0.5, "liftoff", "right"), (0.8, "touchdown", "right"), (0.9, "replan", "push at 0.9 s")]
     meta = {"robot": "tiny", "scenario": "forward", "method": "advanced", "parameters": {"kp": 3000.0, "dt": dt},
             "version": "0.1.0"}
-    return RunLog(t, qpos, series, steps, polys, events, meta)
+    return RunLog(t, qpos, series, steps, polys, events, meta, foot_offset_xy_m=(0.02, 0.0))
 
 
 def read_entities(path: Path) -> dict[str, dict[str, list]]:
@@ -104,6 +110,53 @@ def read_entities(path: Path) -> dict[str, dict[str, list]]:
     return out
 
 
+def read_blueprint(path: Path) -> dict[str, dict[str, list]]:
+    """Blueprint entity (`/view/<id>`, `/view/<id>/EyeControls3D`, `/time_panel`, ...) -> component
+    column name -> first row's value, over all its chunks."""
+    reader = RrdReader(path)
+    (bp,) = reader.blueprints()
+    out: dict[str, dict[str, list]] = defaultdict(dict)
+    for chunk in reader.stream(store=bp):
+        batch = chunk.to_record_batch()
+        for name in batch.schema.names:
+            if ":" in name:
+                out[chunk.entity_path][name] = batch.column(name).to_pylist()[0]
+    return out
+
+
+def views(bp: dict[str, dict[str, list]]) -> dict[str, dict]:
+    """Display name -> {id, class, origin, contents (query expressions), eye (EyeControls3D columns),
+    y_range}."""
+    out = {}
+    for entity, cols in bp.items():
+        if entity.count("/") != 2 or "ViewBlueprint:display_name" not in cols:
+            continue
+        queries = bp.get(f"{entity}/ViewContents", {}).get("ViewContents:query", ["$origin/**"])
+        out[cols["ViewBlueprint:display_name"][0]] = {
+            "id": entity, "class": cols["ViewBlueprint:class_identifier"][0],
+            "origin": cols["ViewBlueprint:space_origin"][0], "contents": queries,
+            "eye": bp.get(f"{entity}/EyeControls3D", {}),
+            "y_range": (bp.get(f"{entity}/ScalarAxis", {}).get("ScalarAxis:range") or [None])[0]}
+    return out
+
+
+def in_view(entity: str, view: dict) -> bool:
+    """Whether `entity` matches the view's contents (`+ path`, `+ path/**`, `$origin` expanded)."""
+    origin = "/" + view["origin"].strip("/")
+    included = False
+    for q in view["contents"]:
+        q = q.strip()
+        sign, expr = (q[0], q[1:].strip()) if q[:1] in "+-" else ("+", q)
+        expr = expr.replace("$origin", origin.rstrip("/") or "/")
+        expr = "/" + expr.strip("/")
+        hit = (entity == expr[:-3] or entity.startswith(expr[:-2])) if expr.endswith("/**") else entity == expr
+        if expr == "/**":
+            hit = True
+        if hit:
+            included = sign == "+"
+    return included
+
+
 @pytest.fixture(scope="module")
 def recorded(tmp_path_factory):
     model = small_model()
@@ -117,20 +170,157 @@ def test_blueprint_is_stored(recorded):
     _, _, path, _ = recorded
     reader = RrdReader(path)
     assert [s.application_id for s in reader.recordings()] == ["humanoid-walk"]
-    (bp,) = reader.blueprints()
-    views = {}
-    for chunk in reader.stream(store=bp):
-        batch = chunk.to_record_batch()
-        if "ViewBlueprint:display_name" in batch.schema.names:
-            for name, origin, cls in zip(batch.column("ViewBlueprint:display_name").to_pylist(),
-                                         batch.column("ViewBlueprint:space_origin").to_pylist(),
-                                         batch.column("ViewBlueprint:class_identifier").to_pylist()):
-                views[name[0]] = (origin[0], cls[0])
-    assert views["3D"] == ("world", "3D")
-    assert views["ZMP x (m)"] == ("plots/zmp_x", "TimeSeries")
-    assert views["ZMP y (m)"] == ("plots/zmp_y", "TimeSeries")
-    assert views["Vertical force (N)"] == ("plots/forces", "TimeSeries")
-    assert views["ZMP margin (m)"] == ("plots/margin", "TimeSeries")
+    v = views(read_blueprint(path))
+    assert (v["3D"]["origin"], v["3D"]["class"]) == ("world", "3D")
+    for key in ("zmp_error", "zmp_x_foot", "zmp_y", "margin", "forces", "com_error", "zmp_x", "support", "other"):
+        (view,) = [x for x in v.values() if x["origin"] == f"plots/{key}"]
+        assert view["class"] == "TimeSeries"
+    assert v["Events"]["class"] == "TextLog" and v["Metadata"]["class"] == "TextDocument"
+
+
+def test_the_first_plots_are_the_zmp_error_and_the_zmp_from_the_foot(recorded):
+    _, _, path, _ = recorded
+    bp = read_blueprint(path)
+    v = views(bp)
+    by_id = {x["id"].removeprefix("/"): name for name, x in v.items()}
+    containers = {e.removeprefix("/"): c for e, c in bp.items() if "ContainerBlueprint:contents" in c}
+    stacks = [c["ContainerBlueprint:contents"] for c in containers.values()
+              if any(by_id.get(item, "").startswith("ZMP tracking error") for item in c["ContainerBlueprint:contents"])]
+    (stack,) = stacks
+    assert [v[by_id[item]]["origin"] for item in stack[:4]] == ["plots/zmp_error", "plots/zmp_x_foot", "plots/zmp_y",
+                                                                "plots/margin"]
+
+
+def test_the_3d_camera_follows_an_entity_with_geometry(recorded):
+    _, log, path, ents = recorded
+    v = views(read_blueprint(path))
+    tracked = "/" + v["3D"]["eye"]["EyeControls3D:tracking_entity"][0]
+    assert tracked.startswith("/world/robot/base/")
+    assert any(c.startswith(("Mesh3D:", "Boxes3D:", "Capsules3D:", "Ellipsoids3D:", "Cylinders3D:"))
+               for c in ents[tracked])
+    parent = tracked.rsplit("/", 1)[0]
+    assert len(ents[parent]["Transform3D:translation"]) == len(log.t_s)  # it moves with the pelvis
+    # the camera starts beside and ahead of the pelvis, at about its height
+    eye = np.array(v["3D"]["eye"]["EyeControls3D:position"][0])
+    target = np.array(v["3D"]["eye"]["EyeControls3D:look_target"][0])
+    np.testing.assert_allclose(target, ents[parent]["Transform3D:translation"][0][0], atol=1e-6)
+    assert eye[0] > target[0] and eye[1] < target[1] and abs(eye[2] - target[2]) < 0.5 * target[2]
+
+
+def test_the_top_view_follows_the_com_projection_and_shows_the_ground_markings(recorded):
+    _, log, path, ents = recorded
+    (top,) = [x for name, x in views(read_blueprint(path)).items() if name.startswith("Feet from above")]
+    tracked = "/" + top["eye"]["EyeControls3D:tracking_entity"][0]
+    assert tracked == "/world/com/simulated/ground" and in_view(tracked, top)
+    assert "Points3D:positions" in ents[tracked]
+    xy = np.array([row[0] for row in ents[tracked]["Transform3D:translation"]])[:, :2]
+    np.testing.assert_allclose(xy, np.c_[log.series["com_x"], log.series["com_y"]], atol=1e-6)
+    eye = np.array(top["eye"]["EyeControls3D:position"][0])
+    assert eye[2] > 0.2 and top["eye"]["EyeControls3D:eye_up"][0] == [0.0, 1.0, 0.0]  # from above, +y up
+    for entity in ("/world/zmp/measured/point", "/world/zmp/desired/trail", "/world/support_polygon",
+                   "/world/support_polygon/fill", "/world/footsteps/left", "/world/ground"):
+        assert in_view(entity, top), entity
+    assert not in_view("/world/robot/foot/box", top)  # the feet would hide the ZMP
+
+
+def test_time_starts_paused_with_the_time_panel_on_sim_time(recorded):
+    _, _, path, _ = recorded
+    panel = read_blueprint(path)["/time_panel"]
+    assert panel["TimePanelBlueprint:timeline"] == ["sim_time"]
+    assert panel["TimePanelBlueprint:play_state"] == [rr.blueprint.components.PlayState.Paused.value]
+
+
+def test_every_plotted_entity_is_in_a_view(recorded):
+    _, _, path, ents = recorded
+    v = views(read_blueprint(path))
+    plotted = [e for e in ents if e.startswith("/plots/")]
+    assert len(plotted) > 20
+    for entity in plotted + ["/events", "/metadata"]:
+        assert any(in_view(entity, view) for view in v.values()), entity
+
+
+def test_zmp_error_is_measured_minus_reference_in_mm(recorded):
+    _, log, _, ents = recorded
+    for axis in "xy":
+        got = np.array([row[0] for row in ents[f"/plots/zmp_error/sim/{axis}"]["Scalars:scalars"]], dtype=float)
+        want = 1e3 * (log.series[f"zmp_measured_{axis}"] - log.series[f"zmp_ref_{axis}"])
+        np.testing.assert_array_equal(np.isnan(got), np.isnan(want))
+        assert np.nanmax(np.abs(got - want)) < 1e-9
+
+
+def test_zmp_x_in_the_stance_foot_in_single_support(recorded):
+    _, log, _, ents = recorded
+    s = log.series
+    got = np.array([row[0] for row in ents["/plots/zmp_x_foot/plan/reference"]["Scalars:scalars"]], dtype=float)
+    for i in (120, 180):  # planned left, right support
+        left = np.array([s["left_sole_x"][i] + 0.02 * np.cos(0.2), s["left_sole_y"][i] + 0.02 * np.sin(0.2)])
+        right = np.array([s["right_sole_x"][i] + 0.02, s["right_sole_y"][i]])
+        phase = s["support_planned"][i]
+        centre, yaw = {"left": (left, 0.2), "right": (right, 0.0)}[phase]
+        rel = np.array([s["zmp_ref_x"][i], s["zmp_ref_y"][i]]) - centre
+        assert got[i] == pytest.approx(1e3 * (np.cos(yaw) * rel[0] + np.sin(yaw) * rel[1]), abs=1e-9), phase
+    double = np.array(s["support_planned"]) == "double"
+    assert np.isnan(got[double]).all() and np.isfinite(got[~double]).all()
+
+
+def test_measured_lines_are_drawn_last_and_planned_ones_thinner(recorded):
+    _, _, _, ents = recorded
+    for plot in ("zmp_y", "zmp_x", "zmp_x_foot"):
+        lines = sorted(e for e in ents if e.startswith(f"/plots/{plot}/"))  # the viewer's draw order
+        assert lines == [f"/plots/{plot}/plan/desired", f"/plots/{plot}/plan/reference", f"/plots/{plot}/sim/measured"]
+        widths = [ents[e]["SeriesLines:widths"][0][0] for e in lines]
+        assert widths == sorted(widths) and widths[0] < widths[-1]
+    colors = {ents[f"/plots/zmp_y/{k}"]["SeriesLines:colors"][0][0] for k in ("plan/desired", "plan/reference", "sim/measured")}
+    assert len(colors) == 3
+
+
+def test_margin_plot_has_zero_in_range_and_a_zero_line(recorded):
+    _, log, path, ents = recorded
+    (margin,) = [x for x in views(read_blueprint(path)).values() if x["origin"] == "plots/margin"]
+    lo, hi = margin["y_range"]
+    values = 1e3 * log.series["zmp_margin_m"]
+    assert lo < 0 < hi and lo <= values.min() and hi > values.max()
+    assert ents["/plots/margin/axis/zero"]["Scalars:scalars"] == [[0.0], [0.0]]
+    assert min(e for e in ents if e.startswith("/plots/margin/")) == "/plots/margin/axis/zero"  # drawn first
+
+
+def test_legends_sit_above_the_data(recorded):
+    """Each main plot's fixed y range leaves room above its data, where its legend (top corner) goes."""
+    _, _, path, ents = recorded
+    for view in views(read_blueprint(path)).values():
+        if view["class"] != "TimeSeries" or view["y_range"] is None:
+            continue
+        values = [v[0] for e, c in ents.items() if in_view(e, view) for v in c.get("Scalars:scalars", []) if v]
+        values = np.array(values, dtype=float)
+        lo, hi = view["y_range"]
+        top = np.nanmax(values)
+        assert lo <= np.nanmin(values) and (hi - top) > 0.2 * (hi - lo), view["origin"]
+
+
+def test_no_geom_numbers_in_entity_names(recorded):
+    _, _, _, ents = recorded
+    drawn = [e for e in ents if e.startswith("/world/robot/") and e.count("/") == 4]
+    assert drawn and not [e for e in drawn if e.split("/")[-1].startswith("geom_")]
+    assert {e.split("/")[-1] for e in drawn} >= {"torso_mesh", "capsule", "box", "ellipsoid"}
+
+
+def test_the_first_frame_comes_before_the_meshes_in_the_file(recorded):
+    """A viewer loading the file shows the first tick with every mesh where it belongs: each body's
+    pose at the first tick is written before any mesh, and the static scene before the run."""
+    _, log, path, _ = recorded
+    order = [(c.entity_path, c.is_static, c.num_rows) for c in RrdReader(path).stream()]
+    first_mesh = min(i for i, (e, static, _) in enumerate(order) if static and e.count("/") == 4
+                     and e.startswith("/world/robot/"))
+    bodies = {"/world/robot/base", "/world/robot/leg", "/world/robot/foot"}
+    first_pose = {e: i for i, (e, static, _) in reversed(list(enumerate(order))) if e in bodies and not static}
+    assert set(first_pose) == bodies and max(first_pose.values()) < first_mesh
+    ground = next(i for i, (e, *_) in enumerate(order) if e == "/world/ground")
+    plots = min(i for i, (e, *_) in enumerate(order) if e.startswith("/plots/"))
+    assert ground < plots
+    ents = read_entities(path)
+    t0_ns = round(log.t_s[0] * 1e9)
+    for body in bodies:
+        assert ents[body]["sim_time"][0] == t0_ns
 
 
 def test_entities_are_there(recorded):
@@ -138,22 +328,27 @@ def test_entities_are_there(recorded):
     expected = {
         "/world/robot/base", "/world/robot/leg", "/world/robot/foot", "/world/ground",
         "/world/footsteps/left", "/world/footsteps/right", "/world/support_polygon",
+        "/world/support_polygon/fill",
         "/world/zmp/desired/point", "/world/zmp/reference/trail", "/world/zmp/measured/point",
         "/world/com/simulated/point", "/world/com/simulated/ground", "/world/forces/left", "/world/forces/right",
-        "/plots/zmp_x/desired", "/plots/zmp_x/reference", "/plots/zmp_x/measured", "/plots/zmp_y/measured",
-        "/plots/com_x/reference", "/plots/com_x/simulated", "/plots/forces/fz_left", "/plots/forces/fz_right",
-        "/plots/margin/ZMP_margin", "/plots/error/ZMP_tracking_error", "/plots/support/measured",
-        "/plots/other/lateral_gain", "/events", "/metadata", "/__properties/metadata",
+        "/plots/zmp_x/plan/desired", "/plots/zmp_x/plan/reference", "/plots/zmp_x/sim/measured",
+        "/plots/zmp_y/sim/measured", "/plots/zmp_error/sim/x", "/plots/zmp_error/sim/y",
+        "/plots/zmp_x_foot/sim/measured", "/plots/com_error/sim/x", "/plots/com_y/plan/reference",
+        "/plots/com_y/sim/simulated", "/plots/forces/sim/fz_left", "/plots/forces/sim/fz_right",
+        "/plots/margin/sim/margin", "/plots/margin/axis/zero", "/plots/support/sim/measured",
+        "/plots/support/plan/planned", "/plots/feet_z/sim/right", "/plots/trunk/sim/tilt",
+        "/plots/other/sim/lateral_gain", "/events", "/metadata", "/__properties/metadata", "/__properties/framing",
         "/plots/forces/events/liftoff", "/plots/forces/events/replan",
     }
     assert expected <= set(ents)
-    assert "/plots/support/planned" not in ents  # not in the log: not invented
+    assert "/plots/com_error/plan/commanded_x" not in ents  # not in the log: not invented
+    assert not [e for e in ents if e.startswith("/plots/other/") and e.split("/")[-1] in ("base_z", "left_sole_x")]
 
 
 def test_measured_zmp_series_and_time_match_input(recorded):
     _, log, _, ents = recorded
     for axis in "xy":
-        col = ents[f"/plots/zmp_{axis}/measured"]
+        col = ents[f"/plots/zmp_{axis}/sim/measured"]
         got = np.array([row[0] for row in col["Scalars:scalars"]], dtype=float)
         want = log.series[f"zmp_measured_{axis}"]
         np.testing.assert_array_equal(np.isnan(got), np.isnan(want))
@@ -185,7 +380,7 @@ def test_meshes_and_primitives_are_there(recorded):
 
 
 def test_capsule_endpoints_match_mujoco(recorded):
-    model, _, _, ents = recorded
+    _, _, _, ents = recorded
     (cols,) = [c for e, c in ents.items() if e.startswith("/world/robot/leg/") and "Capsules3D:lengths" in c]
     start = np.array(cols["Capsules3D:translations"][0][0])
     xyzw = np.array(cols["Capsules3D:quaternions"][0][0])
@@ -234,7 +429,7 @@ def test_points_vanish_where_undefined(recorded):
 
 
 def test_footsteps_events_metadata(recorded):
-    _, log, _, ents = recorded
+    _, _, _, ents = recorded
     left = ents["/world/footsteps/left"]
     assert len(left["LineStrips3D:strips"][0]) == 2
     assert sum("replanned" in s for s in left["LineStrips3D:labels"][0]) == 1
@@ -254,9 +449,9 @@ def test_stand_without_desired_zmp_and_two_runs_do_not_mix(tmp_path):
     write_recording(a, model, fabricated_log(model, n=60, with_desired=False))
     write_recording(b, model, fabricated_log(model, n=90))
     ea, eb = read_entities(a), read_entities(b)
-    assert "/plots/zmp_x/desired" not in ea and "/world/zmp/desired/point" not in ea
-    assert len(ea["/plots/zmp_x/measured"]["Scalars:scalars"]) == 60
-    assert len(eb["/plots/zmp_x/measured"]["Scalars:scalars"]) == 90
+    assert "/plots/zmp_x/plan/desired" not in ea and "/world/zmp/desired/point" not in ea
+    assert len(ea["/plots/zmp_x/sim/measured"]["Scalars:scalars"]) == 60
+    assert len(eb["/plots/zmp_x/sim/measured"]["Scalars:scalars"]) == 90
     ids = {RrdReader(p).recordings()[0].recording_id for p in (a, b)}
     assert len(ids) == 2
 
@@ -296,7 +491,7 @@ def test_live_stream_to_a_listening_server(tmp_path):
             write_recording(None, model, fabricated_log(model, n=30), connect=address)  # live only
     finally:
         server.disconnect()
-    assert len(read_entities(path)["/plots/zmp_x/measured"]["Scalars:scalars"]) == 30
+    assert len(read_entities(path)["/plots/zmp_x/sim/measured"]["Scalars:scalars"]) == 30
 
 
 def test_spawn_without_display_warns_and_writes_the_file(tmp_path, monkeypatch):
@@ -306,7 +501,7 @@ def test_spawn_without_display_warns_and_writes_the_file(tmp_path, monkeypatch):
     path = tmp_path / "spawn.rrd"
     with pytest.warns(RuntimeWarning, match="no display"):
         write_recording(path, model, fabricated_log(model, n=30), spawn=True)
-    assert len(read_entities(path)["/plots/zmp_x/measured"]["Scalars:scalars"]) == 30
+    assert len(read_entities(path)["/plots/zmp_x/sim/measured"]["Scalars:scalars"]) == 30
 
 
 @pytest.mark.slow
@@ -315,7 +510,7 @@ def test_unreachable_viewer_warns_but_writes_the_file(tmp_path):
     path = tmp_path / "nolive.rrd"
     with pytest.warns(RuntimeWarning, match="live Rerun stream failed"):
         write_recording(path, model, fabricated_log(model, n=30), connect=f"127.0.0.1:{_free_port()}")
-    assert len(read_entities(path)["/plots/zmp_x/measured"]["Scalars:scalars"]) == 30
+    assert len(read_entities(path)["/plots/zmp_x/sim/measured"]["Scalars:scalars"]) == 30
 
 
 def test_recording_process_writes_the_same_file(tmp_path, recorded):
@@ -326,7 +521,7 @@ def test_recording_process_writes_the_same_file(tmp_path, recorded):
         proc.wait(timeout_s=120)
     child = read_entities(path)
     assert set(child) == set(ents)
-    for entity in ("/plots/zmp_x/measured", "/world/robot/foot", "/world/support_polygon"):
+    for entity in ("/plots/zmp_x/sim/measured", "/world/robot/foot", "/world/support_polygon"):
         for component, values in ents[entity].items():
             if component != "sim_time":
                 assert repr(child[entity][component]) == repr(values), (entity, component)  # nan == nan

@@ -1,17 +1,23 @@
 """Rerun recording (.rrd) of a finished run, sent in columns (one `send_columns` call per entity).
 
-The walking loop buffers a `RunLog` and calls `write_recording` once at the end (or hands it to a
-`RecordingProcess` started with the run, which hides the cost of `import rerun`). Layout:
+The walking loop buffers a `RunLog`; `write_recording` writes it at the end, or a `RecordingProcess`
+started with the run prepares the robot's geometry while the run goes on (`start_recording`) and
+writes everything at the end (`finish_recording`). The file is ordered for its first frame: the
+layout (blueprint), the body poses at the first tick, the meshes, ground and footsteps, then the
+rest of the run, so that a viewer loading it never shows a mesh at the origin. Layout:
 
-- `world/robot/<body>`: a Transform3D per tick (world pose from `mj_kinematics` on the logged qpos);
-  its visual geoms are static children `world/robot/<body>/<geom>` (Mesh3D, Boxes3D, Ellipsoids3D,
-  Capsules3D, Cylinders3D) in the body frame, logged once.
-- `world/ground`, `world/footsteps/{left,right}` (static), `world/support_polygon`,
-  `world/zmp/{desired,reference,measured}/{point,trail}`, `world/com/...`, `world/forces/{left,right}`.
-- `plots/<plot>/<series>`: Scalars on the `sim_time` timeline (a duration, seconds), styled once with
-  SeriesLines; events as SeriesPoints in `plots/forces/events/<kind>` and a TextLog at `events`.
-- Metadata as a recording property (`__properties/metadata`, AnyValues) and a static TextDocument
-  at `metadata`; the default blueprint is stored in the file.
+- `world/robot/<body>`: a Transform3D per tick (the world pose of the body); its visual geoms are
+  static children `world/robot/<body>/<geom>` (named after the geom, its mesh or its shape) in the
+  body frame (Mesh3D, Boxes3D, Ellipsoids3D, Capsules3D, Cylinders3D).
+- `world/ground`, `world/footsteps/{left,right}` (static), `world/support_polygon` (outline) and
+  `world/support_polygon/fill`, `world/zmp/{desired,reference,measured}/{point,trail}`,
+  `world/com/{simulated,reference}/{point,ground}`, `world/com/simulated/plumb`,
+  `world/forces/{left,right}`.
+- `plots/<plot>/{plan,sim}/<line>`: Scalars on the `sim_time` timeline (a duration, seconds), styled
+  once with SeriesLines (see `plot_series`); `plots/<plot>/axis/zero` zero lines; events as
+  SeriesPoints in `plots/forces/events/<kind>` and a TextLog at `events`.
+- Metadata as recording properties (`__properties/metadata`, `__properties/framing`) and a static
+  TextDocument at `metadata`; the default blueprint (see `blueprint`) is stored in the file.
 """
 
 from __future__ import annotations
@@ -26,7 +32,24 @@ from pathlib import Path
 
 import numpy as np
 
-from humanoid_walk.output.lazy_modules import mujoco, rr, rrb
+from humanoid_walk.output.blueprint import (
+    TIMELINE,
+    Framing,
+    default_blueprint,
+    framing_property,
+)
+from humanoid_walk.output.lazy_modules import mujoco, rr
+from humanoid_walk.output.plot_series import (
+    BLACK,
+    GREY,
+    PLANNED_WIDTH,
+    PLOTS,
+    SIDE_COLORS,
+    ZMP_COLORS,
+    PlotLine,
+    plot_lines,
+    y_range,
+)
 from humanoid_walk.output.robot_scene import (
     RobotScene,
     _path_part,
@@ -36,9 +59,6 @@ from humanoid_walk.output.robot_scene import (
     robot_scene,
 )
 from humanoid_walk.output.run_log import FootstepMark, RunLog
-
-TIMELINE = "sim_time"
-
 
 FORCE_SCALE_M_PER_N = 1e-3
 """Length of a contact-force arrow: 1 mm per newton (Talos standing: about 0.9 m in total)."""
@@ -53,53 +73,25 @@ TRAIL_WINDOW_S = 0.5
 TRAIL_POINTS = 16
 
 
-Z_LIFT_M = 0.002
-"""Height above the ground at which ground-plane markings are drawn, so the floor does not hide them."""
+Z_M = {"fill": 0.001, "footsteps": 0.002, "outline": 0.003, "com": 0.0035,
+       "trail": {"desired": 0.004, "reference": 0.005, "measured": 0.006},
+       "point": {"desired": 0.007, "reference": 0.008, "measured": 0.009}}
+"""Heights of the ground markings, m: above the floor, and the measured ZMP above the reference
+above the desired one, so that what is measured is drawn on top in every view."""
 
 
-SUPPORT_CODES = {"none": 0.0, "left": 1.0, "right": 2.0, "double": 3.0}
+ZMP_RADIUS_M = {"desired": 0.016, "reference": 0.011, "measured": 0.007}
+"""Point radii: decreasing, so that coinciding points show as rings around the measured one."""
 
 
-_GREEN = (0, 158, 115)
-
-
-_ORANGE = (230, 159, 0)
-
-
-_RED = (213, 30, 60)
-
-
-_BLUE = (0, 114, 178)
-
-
-_PURPLE = (150, 80, 190)
-
-
-_GREY = (90, 90, 90)
-
-
-_BLACK = (30, 30, 30)
-
-
-_SIDE_COLOR = {"left": _BLUE, "right": _PURPLE}
+ZMP_TRAIL_RADIUS_M = {"desired": 0.002, "reference": 0.0025, "measured": 0.003}
 
 
 _SIDE_COLOR_REPLANNED = {"left": (86, 180, 233), "right": (220, 150, 240)}
 
 
-# plot name -> [(series column, legend name, colour)]
-_PLOTS: dict[str, list[tuple[str, str, tuple[int, int, int]]]] = {
-    "zmp_x": [("zmp_desired_x", "desired", _GREEN), ("zmp_ref_x", "reference", _ORANGE),
-              ("zmp_measured_x", "measured", _RED)],
-    "zmp_y": [("zmp_desired_y", "desired", _GREEN), ("zmp_ref_y", "reference", _ORANGE),
-              ("zmp_measured_y", "measured", _RED)],
-    "com_x": [("com_ref_x", "reference", _ORANGE), ("com_x", "simulated", _BLUE)],
-    "com_y": [("com_ref_y", "reference", _ORANGE), ("com_y", "simulated", _BLUE)],
-    "com_z": [("com_ref_z", "reference", _ORANGE), ("com_z", "simulated", _BLUE)],
-    "forces": [("fz_left", "fz left", _SIDE_COLOR["left"]), ("fz_right", "fz right", _SIDE_COLOR["right"])],
-    "margin": [("zmp_margin_m", "ZMP margin", _GREEN)],
-    "error": [("zmp_error_m", "ZMP tracking error", _RED)],
-}
+_FILL_COLOR = (120, 200, 160, 110)
+"""The support polygon's fill: a light, translucent green."""
 
 
 _EVENT_MARKERS = {"liftoff": "Up", "touchdown": "Down", "replan": "Diamond", "fall": "Cross"}
@@ -108,12 +100,8 @@ _EVENT_MARKERS = {"liftoff": "Up", "touchdown": "Down", "replan": "Diamond", "fa
 _EVENT_LEVELS = {"liftoff": "INFO", "touchdown": "INFO", "replan": "WARN", "fall": "ERROR"}
 
 
-_EVENT_COLORS = {"liftoff": (0, 150, 0), "touchdown": (0, 90, 200), "replan": (230, 120, 0),
-                 "fall": (220, 0, 0)}
-
-
-_ZMP_KINDS = [("desired", "zmp_desired", _GREEN), ("reference", "zmp_ref", _ORANGE),
-              ("measured", "zmp_measured", _RED)]
+_EVENT_COLORS = {"liftoff": (90, 90, 90), "touchdown": BLACK, "replan": (230, 120, 0), "fall": (220, 0, 0)}
+"""Greys for the step events (the force lines are blue and purple), colours for the rare ones."""
 
 
 # ----------------------------------------------------------------------------------------------
@@ -128,7 +116,7 @@ def _finite_rows(a: np.ndarray) -> np.ndarray:
     return np.isfinite(a.reshape(len(a), -1)).all(axis=1)
 
 
-def _xyz(series: Mapping[str, np.ndarray], prefix: str, z: float | str = Z_LIFT_M) -> np.ndarray | None:
+def _xyz(series: Mapping[str, np.ndarray], prefix: str, z: float | str = 0.0) -> np.ndarray | None:
     """Stack `prefix_x`, `prefix_y` and a z (constant or the `prefix_z` column) into (T, 3)."""
     if f"{prefix}_x" not in series or f"{prefix}_y" not in series:
         return None
@@ -161,7 +149,7 @@ def _send_points(rec: rr.RecordingStream, path: str, t_s: np.ndarray, pos: np.nd
 def _trail_indices(t_s: np.ndarray) -> np.ndarray:
     """(T, K) tick indices of a trail of the last TRAIL_WINDOW_S seconds, newest first."""
     dt = float(np.median(np.diff(t_s))) if len(t_s) > 1 else 1.0
-    stride = max(1, int(round(TRAIL_WINDOW_S / max(dt, 1e-9) / (TRAIL_POINTS - 1))))
+    stride = max(1, round(TRAIL_WINDOW_S / max(dt, 1e-9) / (TRAIL_POINTS - 1)))
     idx = np.arange(len(t_s))[:, None] - stride * np.arange(TRAIL_POINTS)[None, :]
     return np.clip(idx, 0, None)
 
@@ -229,39 +217,6 @@ def viewer_url(address: str) -> str:
 
 
 # ----------------------------------------------------------------------------------------------
-# blueprint
-
-
-def default_blueprint(root_entity: str | None = None) -> rrb.Blueprint:
-    """3D view beside ZMP x, ZMP y, vertical forces and margin; CoM, error, support, events in tabs."""
-    eye = rrb.EyeControls3D(kind=rrb.Eye3DKind.Orbital, tracking_entity=root_entity) if root_entity else None
-    return rrb.Blueprint(
-        rrb.Horizontal(
-            rrb.Spatial3DView(name="3D", origin="world", eye_controls=eye, line_grid=rrb.LineGrid3D(visible=False)),
-            rrb.Vertical(
-                rrb.TimeSeriesView(name="ZMP x (m)", origin="plots/zmp_x"),
-                rrb.TimeSeriesView(name="ZMP y (m)", origin="plots/zmp_y"),
-                rrb.TimeSeriesView(name="Vertical force (N)", origin="plots/forces"),
-                rrb.TimeSeriesView(name="ZMP margin (m)", origin="plots/margin"),
-                rrb.Tabs(
-                    rrb.TimeSeriesView(name="CoM x (m)", origin="plots/com_x"),
-                    rrb.TimeSeriesView(name="CoM y (m)", origin="plots/com_y"),
-                    rrb.TimeSeriesView(name="ZMP error (m)", origin="plots/error"),
-                    rrb.TimeSeriesView(name="Support", origin="plots/support"),
-                    rrb.TextLogView(name="Events", origin="events"),
-                    rrb.TextDocumentView(name="Metadata", origin="metadata"),
-                ),
-                row_shares=[1, 1, 1, 1, 1],
-            ),
-            column_shares=[3, 2],
-        ),
-        rrb.BlueprintPanel(state="collapsed"),
-        rrb.SelectionPanel(state="collapsed"),
-        rrb.TimePanel(timeline=TIMELINE, state="expanded"),
-    )
-
-
-# ----------------------------------------------------------------------------------------------
 # the recording
 
 
@@ -280,9 +235,11 @@ def _validate(model: mujoco.MjModel, log: RunLog) -> np.ndarray:
     return t_s
 
 
-def _log_robot_geoms(rec: rr.RecordingStream, scene: RobotScene) -> None:
-    """The robot's drawn geoms, static, each in its body's frame."""
+def _geom_archetypes(scene: RobotScene) -> list[tuple[str, object]]:
+    """The robot's drawn geoms as Rerun archetypes (vertex normals computed), each in its body's
+    frame: built while the run goes on, logged at its end."""
     solid = rr.components.FillMode.Solid
+    out = []
     for shape in scene.geoms:
         fields = dict(shape.fields)
         if shape.archetype == "Mesh3D":
@@ -290,12 +247,15 @@ def _log_robot_geoms(rec: rr.RecordingStream, scene: RobotScene) -> None:
                                                        fields["triangle_indices"]).astype(np.float32)
         else:
             fields["fill_mode"] = solid
-        rec.log(shape.entity, getattr(rr, shape.archetype)(**fields), static=True)
+        out.append((shape.entity, getattr(rr, shape.archetype)(**fields)))
+    return out
 
 
 def _log_robot_transforms(rec: rr.RecordingStream, scene: RobotScene, t_s: np.ndarray, pos: np.ndarray,
                           quat: np.ndarray) -> None:
     """One Transform3D column per body (pos (T, B, 3) m, quat (T, B, 4) wxyz)."""
+    if not len(t_s):
+        return
     tcol = _time(t_s)
     for k, entity in enumerate(scene.body_entities):
         rec.send_columns(entity, indexes=[tcol],
@@ -321,8 +281,8 @@ def _log_footsteps(rec: rr.RecordingStream, steps: Sequence[FootstepMark]) -> No
         if not mine:
             continue
         rec.log(f"world/footsteps/{side}", rr.LineStrips3D(
-            [_rectangle(s, Z_LIFT_M) for s in mine],
-            colors=[_SIDE_COLOR_REPLANNED[side] if s.replanned else _SIDE_COLOR[side] for s in mine],
+            [_rectangle(s, Z_M["footsteps"]) for s in mine],
+            colors=[_SIDE_COLOR_REPLANNED[side] if s.replanned else SIDE_COLORS[side] for s in mine],
             radii=[0.006 if s.replanned else 0.004 for s in mine],
             labels=[f"{side[0].upper()}{i}{' replanned' if s.replanned else ''} t={s.t_land_s:.2f}s"
                     for i, s in enumerate(mine)],
@@ -343,35 +303,57 @@ def _padded_polygons(polys: Sequence[np.ndarray]) -> tuple[np.ndarray, np.ndarra
 
 
 def _log_support_polygons(rec: rr.RecordingStream, t_s: np.ndarray, polys: Sequence[np.ndarray]) -> None:
-    """Log the polygon only on the ticks where it changes (latest-at shows it in between)."""
+    """The polygon's outline and its fill (a triangle fan; the polygon is convex), logged only on
+    the ticks where it changes (latest-at shows it in between)."""
     closed, counts = _padded_polygons([np.asarray(p, dtype=float).reshape(-1, 2) for p in polys])
     changed = np.ones(len(closed), dtype=bool)
     changed[1:] = (counts[1:] != counts[:-1]) | np.any(closed[1:] != closed[:-1], axis=(1, 2))
     rows = np.flatnonzero(changed)
     shown = (counts[rows] > 0) & np.isfinite(closed[rows]).all(axis=(1, 2))
-    strips = np.concatenate([closed[rows[shown]], np.full((*closed[rows[shown]].shape[:2], 1), Z_LIFT_M)], axis=2)
+    ring = closed[rows[shown]]
+    strips = np.concatenate([ring, np.full((*ring.shape[:2], 1), Z_M["outline"])], axis=2)
     columns = rr.LineStrips3D.columns(strips=strips.astype(np.float32)).partition(shown.astype(np.int32))
     rec.send_columns("world/support_polygon", indexes=[_time(t_s[rows])], columns=columns)
-    rec.log("world/support_polygon", rr.LineStrips3D.from_fields(colors=[_BLACK], radii=[0.003]), static=True)
+    rec.log("world/support_polygon", rr.LineStrips3D.from_fields(colors=[BLACK], radii=[0.003]), static=True)
+    k = ring.shape[1] - 1  # the padded vertices, without the closing one
+    if k < 3:
+        return
+    fan = np.stack([np.zeros(k - 2, dtype=int), np.arange(1, k - 1), np.arange(2, k)], axis=1).ravel()
+    tris = np.concatenate([ring[:, fan], np.full((len(ring), len(fan), 1), Z_M["fill"])], axis=2)
+    per_row = np.where(shown, len(fan), 0).astype(np.int32)
+    columns = rr.Mesh3D.columns(vertex_positions=tris.reshape(-1, 3).astype(np.float32)).partition(per_row)
+    rec.send_columns("world/support_polygon/fill", indexes=[_time(t_s[rows])], columns=columns)
+    rec.log("world/support_polygon/fill", rr.Mesh3D.from_fields(albedo_factor=[_FILL_COLOR]), static=True)
 
 
 def _log_scene_series(rec: rr.RecordingStream, t_s: np.ndarray, series: Mapping[str, np.ndarray]) -> None:
-    for name, prefix, color in _ZMP_KINDS:
-        pos = _xyz(series, prefix, z=2 * Z_LIFT_M)
+    for name, prefix in (("desired", "zmp_desired"), ("reference", "zmp_ref"), ("measured", "zmp_measured")):
+        pos = _xyz(series, prefix, z=Z_M["point"][name])
         if pos is None:
             continue
-        _send_points(rec, f"world/zmp/{name}/point", t_s, pos, color, 0.012)
-        _send_strips(rec, f"world/zmp/{name}/trail", t_s, pos[_trail_indices(t_s)], color, 0.003)
-    for name, prefix, color in (("simulated", "com", _BLUE), ("reference", "com_ref", _ORANGE)):
+        color = ZMP_COLORS[name]
+        _send_points(rec, f"world/zmp/{name}/point", t_s, pos, color, ZMP_RADIUS_M[name])
+        trail = pos[_trail_indices(t_s)]
+        trail[..., 2] = Z_M["trail"][name]
+        _send_strips(rec, f"world/zmp/{name}/trail", t_s, trail, color, ZMP_TRAIL_RADIUS_M[name])
+    for name, prefix, color in (("simulated", "com", SIDE_COLORS["left"]), ("reference", "com_ref", ZMP_COLORS["reference"])):
         com = _xyz(series, prefix, z=f"{prefix}_z")
         if com is None:
             continue
         ground = com.copy()
-        ground[:, 2] = 2 * Z_LIFT_M
+        ground[:, 2] = Z_M["com"]
         _send_points(rec, f"world/com/{name}/point", t_s, com, color, 0.02)
-        _send_points(rec, f"world/com/{name}/ground", t_s, ground, color, 0.012)
         if name == "simulated":
             _send_strips(rec, f"world/com/{name}/plumb", t_s, np.stack([com, ground], axis=1), color, 0.002)
+            # a point carried by a moving transform: the top view's camera can follow it (the viewer
+            # follows an entity's transform, not the positions of its points)
+            ok = _finite_rows(ground)
+            rec.send_columns(f"world/com/{name}/ground", indexes=[_time(t_s[ok])],
+                             columns=rr.Transform3D.columns(translation=ground[ok].astype(np.float32)))
+            rec.log(f"world/com/{name}/ground", rr.Points3D([[0.0, 0.0, 0.0]], colors=[color], radii=[0.012]),
+                    static=True)
+        else:
+            _send_points(rec, f"world/com/{name}/ground", t_s, ground, color, 0.008)
     for side in ("left", "right"):
         cop = _xyz(series, f"cop_{side}", z=0.0)
         fz = series.get(f"fz_{side}", series.get(f"f_{side}_z"))
@@ -384,45 +366,55 @@ def _log_scene_series(rec: rr.RecordingStream, t_s: np.ndarray, series: Mapping[
         ok = _finite_rows(cop) & _finite_rows(vec) & (fz > 1.0)  # no arrow for a foot in the air
         columns = rr.Arrows3D.columns(origins=cop[ok].astype(np.float32), vectors=vec[ok].astype(np.float32))
         rec.send_columns(f"world/forces/{side}", indexes=[_time(t_s)], columns=columns.partition(ok.astype(np.int32)))
-        rec.log(f"world/forces/{side}", rr.Arrows3D.from_fields(colors=[_SIDE_COLOR[side]], radii=[0.008]),
+        rec.log(f"world/forces/{side}", rr.Arrows3D.from_fields(colors=[SIDE_COLORS[side]], radii=[0.008]),
                 static=True)
 
 
-def _log_plots(rec: rr.RecordingStream, t_s: np.ndarray, series: Mapping[str, np.ndarray]) -> None:
+def _event_kinds(events: Sequence[tuple[float, str, str]]) -> list[str]:
+    return sorted({str(e[1]) for e in events})
+
+
+def _legend_rows(lines: Sequence[PlotLine], events: Sequence[tuple[float, str, str]]) -> dict[str, int]:
+    rows: dict[str, int] = {}
+    for line in lines:
+        rows[line.plot] = rows.get(line.plot, 0) + 1
+    for key in rows:
+        rows[key] += int(PLOTS[key].zero_line) + (len(_event_kinds(events)) if key == "forces" else 0)
+    return rows
+
+
+def plot_layout(lines: Sequence[PlotLine], events: Sequence[tuple[float, str, str]] = ()
+                ) -> tuple[list[str], dict[str, tuple[float, float] | None]]:
+    """The plots that have lines and their fixed y ranges (room for the legend above the data)."""
+    rows = _legend_rows(lines, events)
+    ranges = {key: y_range([ln for ln in lines if ln.plot == key], PLOTS[key], n) for key, n in rows.items()}
+    return list(rows), ranges
+
+
+def _log_plots(rec: rr.RecordingStream, t_s: np.ndarray, lines: Sequence[PlotLine],
+               series: Mapping[str, np.ndarray]) -> None:
     tcol = _time(t_s)
-    used: set[str] = set()
-    for plot, lines in _PLOTS.items():
-        for column, label, color in lines:
-            if column not in series:
-                continue
-            used.add(column)
-            path = f"plots/{plot}/{_path_part(label)}"
-            rec.send_columns(path, indexes=[tcol],
-                             columns=rr.Scalars.columns(scalars=np.asarray(series[column], dtype=np.float64)))
-            rec.log(path, rr.SeriesLines(colors=[color], names=[label], widths=[1.5]), static=True)
-    for column, label in (("support", "measured"), ("support_planned", "planned")):
-        if column not in series:
-            continue
-        used.add(column)
-        codes = np.array([SUPPORT_CODES.get(str(s), np.nan) for s in series[column]])
-        path = f"plots/support/{label}"
-        rec.send_columns(path, indexes=[tcol], columns=rr.Scalars.columns(scalars=codes))
-        rec.log(path, rr.SeriesLines(names=[f"{label} (0 none, 1 left, 2 right, 3 double)"],
-                                     colors=[_RED if label == "measured" else _ORANGE],
-                                     interpolation_mode=rr.components.InterpolationMode.StepAfter), static=True)
+    for line in lines:
+        path = f"plots/{line.path}"
+        rec.send_columns(path, indexes=[tcol], columns=rr.Scalars.columns(scalars=line.values))
+        style = {"interpolation_mode": rr.components.InterpolationMode.StepAfter} if line.step else {}
+        rec.log(path, rr.SeriesLines(colors=[line.color], names=[line.name], widths=[line.width], **style),
+                static=True)
+    if len(t_s):
+        ends = _time(np.array([t_s[0], t_s[-1]]))
+        for key in sorted({line.plot for line in lines if PLOTS[line.plot].zero_line}):
+            rec.send_columns(f"plots/{key}/axis/zero", indexes=[ends], columns=rr.Scalars.columns(scalars=[0.0, 0.0]))
+            rec.log(f"plots/{key}/axis/zero", rr.SeriesLines(colors=[GREY], names=[PLOTS[key].zero_name],
+                                                             widths=[PLANNED_WIDTH]), static=True)
     for column, values in series.items():
-        if column in used or column in ("t", "t_s"):  # the time itself is the timeline
-            continue
         arr = np.asarray(values)
-        if arr.dtype.kind in "fiub":
-            rec.send_columns(f"plots/other/{_path_part(column)}", indexes=[tcol],
-                             columns=rr.Scalars.columns(scalars=arr.astype(np.float64)))
-        else:  # text column: log its changes
-            text = [str(v) for v in arr]
-            rows = [i for i in range(len(text)) if i == 0 or text[i] != text[i - 1]]
-            rec.send_columns(f"events/{_path_part(column)}", indexes=[_time(t_s[rows])],
-                             columns=rr.TextLog.columns(text=[f"{column}: {text[i]}" for i in rows],
-                                                        level=["DEBUG"] * len(rows)))
+        if arr.dtype.kind in "fiub" or column in ("support", "support_planned"):
+            continue
+        text = [str(v) for v in arr]  # a text column: log its changes
+        rows = [i for i in range(len(text)) if i == 0 or text[i] != text[i - 1]]
+        rec.send_columns(f"events/{_path_part(column)}", indexes=[_time(t_s[rows])],
+                         columns=rr.TextLog.columns(text=[f"{column}: {text[i]}" for i in rows],
+                                                    level=["DEBUG"] * len(rows)))
 
 
 def _log_events(rec: rr.RecordingStream, events: Sequence[tuple[float, str, str]]) -> None:
@@ -433,12 +425,12 @@ def _log_events(rec: rr.RecordingStream, events: Sequence[tuple[float, str, str]
     rec.send_columns("events", indexes=[_time(times)],
                      columns=rr.TextLog.columns(text=[f"{kind}: {text}" if text else kind for _, kind, text in ev],
                                                 level=[_EVENT_LEVELS.get(kind, "INFO") for _, kind, _ in ev]))
-    for kind in sorted({e[1] for e in ev}):
+    for kind in _event_kinds(ev):
         sel = np.array([e[1] == kind for e in ev])
         path = f"plots/forces/events/{_path_part(kind)}"
         rec.send_columns(path, indexes=[_time(times[sel])], columns=rr.Scalars.columns(scalars=np.zeros(sel.sum())))
         rec.log(path, rr.SeriesPoints(names=[kind], markers=[_EVENT_MARKERS.get(kind, "Circle")],
-                                      colors=[_EVENT_COLORS.get(kind, _GREY)], marker_sizes=[6.0]), static=True)
+                                      colors=[_EVENT_COLORS.get(kind, GREY)], marker_sizes=[5.0]), static=True)
 
 
 def _log_metadata(rec: rr.RecordingStream, meta: Mapping[str, object]) -> None:
@@ -447,57 +439,83 @@ def _log_metadata(rec: rr.RecordingStream, meta: Mapping[str, object]) -> None:
         rec.send_property("metadata", rr.AnyValues(**values))
     text = "# Run metadata\n\n```json\n" + json.dumps(meta, indent=2, default=_json_default) + "\n```\n"
     rec.log("metadata", rr.TextDocument(text, media_type=rr.MediaType.MARKDOWN), static=True)
-    name = " / ".join(str(meta[k]) for k in ("robot", "scenario", "method") if k in meta)
+    name = " / ".join(str(meta[k]) for k in ("robot", "scenario", "method", "stabilizer") if k in meta)
     if name:
         rec.send_recording_name(name)
 
 
-def _open(path: Path | None, scene: RobotScene, *, spawn: bool, connect: str | None, application_id: str,
-          recording_id: str | None) -> tuple[rr.RecordingStream | None, list[str]]:
-    """A recording stream with its sinks (file and/or live) and the static robot meshes logged;
-    None when there is nowhere to send."""
+class PendingRecording:
+    """A recording between `start_recording` and `finish_recording`: the stream (no sink yet: the
+    layout needs the run), the viewers to stream to and the robot's archetypes, ready to log."""
+
+    def __init__(self, rec: rr.RecordingStream, path: Path | None, urls: list[str], scene: RobotScene,
+                 geoms: list[tuple[str, object]]) -> None:
+        self.rec, self.path, self.urls, self.scene, self.geoms = rec, path, urls, scene, geoms
+
+
+def start_recording(path: Path | None, scene: RobotScene, *, spawn: bool, connect: str | None,
+                    application_id: str, recording_id: str | None) -> PendingRecording:
+    """What can be done before the run ends: a viewer spawned (it takes a while to start), the
+    robot's geometry converted for Rerun."""
     rec = rr.RecordingStream(application_id, recording_id=recording_id)
     urls: list[str] = []
     if spawn:
         if not has_display():
             warnings.warn("no display (DISPLAY / WAYLAND_DISPLAY unset): not spawning a Rerun viewer; "
-                          + (f"open the file later with `rerun {path}`" if path else "nothing is written"),
+                          + (f"open the file later with `humanoid-walk view {path}`" if path else "nothing is written"),
                           RuntimeWarning, stacklevel=3)
         else:
             try:
                 rec.spawn(port=SPAWN_PORT, connect=False)
                 urls.append(viewer_url(f"127.0.0.1:{SPAWN_PORT}"))
-            except Exception as exc:  # no viewer executable, ...
+            except Exception as exc:  # noqa: BLE001 (no viewer executable, ...: the file is still written)
                 warnings.warn(f"could not spawn a Rerun viewer: {exc}", RuntimeWarning, stacklevel=3)
     if connect is not None and viewer_url(connect) not in urls:
         urls.append(viewer_url(connect))
-    sinks = ([rr.FileSink(str(path))] if path is not None else []) + [rr.GrpcSink(u) for u in urls]
+    return PendingRecording(rec, path, urls, scene, _geom_archetypes(scene))
+
+
+def run_framing(scene: RobotScene, pos: np.ndarray) -> Framing:
+    """The cameras' framing from the body poses (T, B, 3): the pelvis at the first tick."""
+    root = scene.root_index
+    if root is None or not len(pos):
+        return Framing(scene.tracked_entity)
+    return Framing(scene.tracked_entity, tuple(float(v) for v in pos[0, root]))
+
+
+def finish_recording(pending: PendingRecording, log: RunLog, pose_rows: np.ndarray, pos: np.ndarray,
+                     quat: np.ndarray) -> None:
+    """Everything of the run, in the order a loading viewer needs it (layout, first frame, static
+    scene, then the run), then flush. pose_rows: ticks with a finite qpos; pos/quat their poses."""
+    rec, scene, urls = pending.rec, pending.scene, pending.urls
+    sinks = ([rr.FileSink(str(pending.path))] if pending.path is not None else []) + [rr.GrpcSink(u) for u in urls]
     if not sinks:
         rec.disconnect()
-        return None, urls
-    rec.set_sinks(*sinks, default_blueprint=default_blueprint(scene.root_entity))
-    rec.log("world", rr.ViewCoordinates.RIGHT_HAND_Z_UP, static=True)
-    _log_robot_geoms(rec, scene)
-    return rec, urls
-
-
-def _finish(rec: rr.RecordingStream | None, urls: list[str], scene: RobotScene, log: RunLog, pose_rows: np.ndarray,
-            pos: np.ndarray, quat: np.ndarray) -> None:
-    """Everything of the run itself (transforms, scene, series, events, metadata), then flush."""
-    if rec is None:
         return
     t_s = np.asarray(log.t_s, dtype=float).reshape(-1)
+    lines = plot_lines(log.series, log.foot_offset_xy_m)
+    plots, ranges = plot_layout(lines, log.events)
+    framing = run_framing(scene, pos)
     try:
-        _log_metadata(rec, log.metadata)
+        rec.set_sinks(*sinks, default_blueprint=default_blueprint(framing, plots=plots, y_ranges=ranges))
+        rec.log("world", rr.ViewCoordinates.RIGHT_HAND_Z_UP, static=True)
+        t_pose = t_s[pose_rows]
+        _log_robot_transforms(rec, scene, t_pose[:1], pos[:1], quat[:1])  # the first frame before the meshes
+        for entity, archetype in pending.geoms:
+            rec.log(entity, archetype, static=True)
         if len(t_s):
-            _log_robot_transforms(rec, scene, t_s[pose_rows], pos, quat)
             root = scene.root_index
             _log_ground(rec, log, pos[:, root, :2] if root is not None else np.zeros((0, 2)))
-            _log_footsteps(rec, log.footsteps)
+        _log_footsteps(rec, log.footsteps)
+        _log_metadata(rec, log.metadata)
+        rec.send_property("framing", framing_property(framing))
+        rec.flush(timeout_sec=10.0 if urls else 1e38)  # keeps the first frame at the start of the file
+        _log_robot_transforms(rec, scene, t_pose[1:], pos[1:], quat[1:])
+        if len(t_s):
             if log.support_polygons:
                 _log_support_polygons(rec, t_s, log.support_polygons)
             _log_scene_series(rec, t_s, log.series)
-            _log_plots(rec, t_s, log.series)
+            _log_plots(rec, t_s, lines, log.series)
         _log_events(rec, log.events)
         try:
             rec.flush(timeout_sec=10.0 if urls else 1e38)
@@ -506,14 +524,6 @@ def _finish(rec: rr.RecordingStream | None, urls: list[str], scene: RobotScene, 
                           RuntimeWarning, stacklevel=3)
     finally:
         rec.disconnect()
-
-
-def _write(path: Path | None, scene: RobotScene, log: RunLog, pose_rows: np.ndarray, pos: np.ndarray, quat: np.ndarray,
-           *, spawn: bool, connect: str | None, application_id: str, recording_id: str | None) -> None:
-    """Send everything to the file sink and/or live sinks. pose_rows: ticks with a finite qpos."""
-    rec, urls = _open(path, scene, spawn=spawn, connect=connect, application_id=application_id,
-                      recording_id=recording_id)
-    _finish(rec, urls, scene, log, pose_rows, pos, quat)
 
 
 def _prepare(model: mujoco.MjModel, log: RunLog) -> tuple[RobotScene, np.ndarray, np.ndarray, np.ndarray]:
@@ -539,5 +549,6 @@ def write_recording(path: Path | None, model: mujoco.MjModel, log: RunLog, *, sp
     See `RecordingProcess` for the same work in a child process.
     """
     scene, rows, pos, quat = _prepare(model, log)
-    _write(None if path is None else Path(path), scene, log, rows, pos, quat, spawn=spawn, connect=connect,
-           application_id=application_id, recording_id=recording_id)
+    pending = start_recording(None if path is None else Path(path), scene, spawn=spawn, connect=connect,
+                              application_id=application_id, recording_id=recording_id)
+    finish_recording(pending, log, rows, pos, quat)

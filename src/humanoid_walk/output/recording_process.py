@@ -1,26 +1,34 @@
-"""`write_recording` in a child process, so that `import rerun`, the static meshes and the writing
-overlap the parent's simulation.
+"""`write_recording` in a child process, so that `import rerun`, the conversion of the robot's
+geometry and the writing overlap the parent's simulation.
 """
 
 from __future__ import annotations
 
 import dataclasses
 import os
+import subprocess
 import sys
 import warnings
 from pathlib import Path
+from typing import Self
 
 import numpy as np
 
 from humanoid_walk.output.lazy_modules import mujoco
-from humanoid_walk.output.recording import _finish, _finite_rows, _open, _validate
+from humanoid_walk.output.recording import (
+    _finite_rows,
+    _validate,
+    finish_recording,
+    start_recording,
+)
 from humanoid_walk.output.robot_scene import RobotScene, log_body_poses, robot_scene
 from humanoid_walk.output.run_log import RunLog
 
 
 def _child_main() -> None:
-    """RecordingProcess's child: import rerun at once; then a "start" job (open the sinks, log the
-    static robot meshes while the parent simulates) and a "finish" job (the run), from stdin."""
+    """RecordingProcess's child: import rerun at once; then a "start" job (spawn a viewer if asked,
+    convert the robot's geometry while the parent simulates) and a "finish" job (write the run:
+    layout, first frame, meshes, the rest), from stdin."""
     import pickle
 
     result_out = os.fdopen(os.dup(1), "wb")
@@ -31,30 +39,29 @@ def _child_main() -> None:
         warnings.simplefilter("always")
         try:
             try:
-                kind, (path, scene, kwargs) = pickle.load(sys.stdin.buffer)
+                _, (path, scene, kwargs) = pickle.load(sys.stdin.buffer)
             except EOFError:  # closed without a job
                 return
-            rec, urls = _open(path, scene, **kwargs)
+            pending = start_recording(path, scene, **kwargs)
             try:
-                kind, (log, rows, pos, quat) = pickle.load(sys.stdin.buffer)
-            except EOFError:  # started but never finished: leave no half-written stream open
-                if rec is not None:
-                    rec.disconnect()
+                _, (log, rows, pos, quat) = pickle.load(sys.stdin.buffer)
+            except EOFError:  # started but never finished: nothing was written
+                pending.rec.disconnect()
                 return
-            _finish(rec, urls, scene, log, rows, pos, quat)
+            finish_recording(pending, log, rows, pos, quat)
             result = ("ok", [str(w.message) for w in caught if issubclass(w.category, RuntimeWarning)])
-        except Exception as exc:  # reported to the parent
+        except Exception as exc:  # noqa: BLE001 (any failure is reported to the parent)
             result = ("error", f"{type(exc).__name__}: {exc}")
     pickle.dump(result, result_out)
     result_out.close()
 
 
 class RecordingProcess:
-    """`write_recording` in a child process, so that `import rerun` (about 0.3 s), the static
-    meshes and the writing overlap the parent's work:
+    """`write_recording` in a child process, so that `import rerun` (about 0.3 s), the robot's
+    geometry and the writing overlap the parent's work:
 
         rec = RecordingProcess()            # child starts, imports rerun
-        rec.start(path, model)              # child opens the file, logs the meshes
+        rec.start(path, model)              # child converts the meshes (the file waits for the run)
         ...simulate...
         rec.finish(log)                     # the run's log (body poses computed here)
         ...write parquet, metrics...
@@ -67,8 +74,6 @@ class RecordingProcess:
     """
 
     def __init__(self) -> None:
-        import subprocess
-
         src = str(Path(__file__).resolve().parents[2])
         env = dict(os.environ)
         env["PYTHONPATH"] = os.pathsep.join([src] + ([env["PYTHONPATH"]] if env.get("PYTHONPATH") else []))
@@ -81,9 +86,8 @@ class RecordingProcess:
 
     def start(self, path: Path | None, model: mujoco.MjModel, *, spawn: bool = False, connect: str | None = None,
               application_id: str = "humanoid-walk", recording_id: str | None = None) -> None:
-        """Open the recording in the child and log the robot's meshes there, while the run goes
-        on; `finish(log)` sends the run."""
-
+        """Prepare the recording in the child (a spawned viewer, the robot's geometry) while the
+        run goes on; `finish(log)` sends the run, and the file is written then."""
         if self._model is not None:
             raise RuntimeError("RecordingProcess takes one recording")
         self._model = model
@@ -146,7 +150,7 @@ class RecordingProcess:
             raise RuntimeError(f"the recording was not written within {timeout_s} s")
         try:
             status, payload = pickle.load(self._proc.stdout)
-        except Exception:
+        except Exception:  # noqa: BLE001 (a dead child leaves a truncated or empty pipe)
             status, payload = "error", f"the recording process died (exit code {self._proc.wait()})"
         if status == "error":
             raise RuntimeError(f"writing the recording failed: {payload}")
@@ -160,13 +164,13 @@ class RecordingProcess:
             self._close_stdin()
             try:
                 self._proc.wait(timeout=5.0)
-            except Exception:
+            except subprocess.TimeoutExpired:
                 self._proc.kill()
                 self._proc.wait()
         if self._proc.stdout is not None and not self._proc.stdout.closed:
             self._proc.stdout.close()
 
-    def __enter__(self) -> RecordingProcess:
+    def __enter__(self) -> Self:
         return self
 
     def __exit__(self, *exc) -> None:

@@ -45,3 +45,6 @@ class RunLog:
     given, the recording uses it instead of recomputing the kinematics from qpos."""
     body_quat_wxyz: np.ndarray | None = None
     """Optional (T, nbody, 4) world orientation of every body per tick (data.xquat)."""
+    foot_offset_xy_m: tuple[float, float] = (0.0, 0.0)
+    """Centre of the sole rectangle in the sole frame (x forward, y left), m: the recording plots
+    the ZMP from the support foot's centre, which the `*_sole_*` columns locate through it."""

@@ -64,7 +64,8 @@ def run_stand(robot: Robot, cfg: RunConfig, progress=None) -> RunResult:
     events = [(sim.fall_time_s, "fall", sim.fall_reason)] if sim.fall_time_s is not None else []
     run_log = RunLog(t_s=cols["t"], qpos=log.qpos(), series=cols, support_polygons=polygons, events=events,
                      metadata={"robot": robot.desc.name, "scenario": "stand", "package_version": __version__,
-                               "config": cfg.to_dict()})
+                               "config": cfg.to_dict()},
+                     foot_offset_xy_m=(foot.offset_x_m, foot.offset_y_m))
     return RunResult(columns=cols, metrics=metrics, fell=sim.fall_time_s is not None, failure=failure,
                      log=run_log, mj_model=robot.mj.model)
 

@@ -53,7 +53,8 @@ def walk_result(cfg: RunConfig, scenario: Scenario, robot: Robot, w: Walk, outco
                  metadata={"robot": robot.desc.name, "scenario": scenario.name, "method": cfg.pattern.method,
                            "stabilizer": "on" if cfg.stabilizer.enabled else "off",
                            "package_version": __version__, "config": cfg.to_dict()},
-                 body_pos_m=trace.body_pos_m[:n], body_quat_wxyz=trace.body_quat_wxyz[:n])
+                 body_pos_m=trace.body_pos_m[:n], body_quat_wxyz=trace.body_quat_wxyz[:n],
+                 foot_offset_xy_m=(foot.offset_x_m, foot.offset_y_m))
     return RunResult(columns=ts, metrics=metrics, fell=outcome.fell_reason is not None, failure=outcome.failure,
                      log=log, mj_model=robot.mj.model)
 
