@@ -19,7 +19,7 @@ COMMANDS = {
     "paper": "reproduce the paper's figures and tracking table in results/paper/",
     "scenarios": "list the built-in scenarios",
     "robots": "list the robot descriptions",
-    "view": "open a run's recording in the Rerun viewer",
+    "view": "open one or several runs' recordings in the Rerun viewer (--web: in a browser)",
     "bench": "measure the cost of each stage per control tick",
 }
 

@@ -1,0 +1,162 @@
+"""Several runs in one recording, to compare them on the same plots (`humanoid-walk view A B`).
+
+Rerun shows one recording at a time in its views (several open recordings are switched between,
+not overlaid), so the runs are copied into one recording, each under `/<label>/`: every plot then
+holds the lines of every run, coloured by run, and each run keeps its own 3D and top views (tabs).
+"""
+
+from __future__ import annotations
+
+import uuid
+from collections.abc import Sequence
+from dataclasses import dataclass, field
+from pathlib import Path
+
+import numpy as np
+
+from humanoid_walk.output.blueprint import Framing, RunViews, default_blueprint
+from humanoid_walk.output.lazy_modules import rr
+from humanoid_walk.output.plot_series import PLOTS, PlotLine, Rgb, y_range
+from humanoid_walk.output.robot_scene import _path_part
+
+RUN_COLORS: tuple[Rgb, ...] = ((213, 94, 0), (0, 114, 178), (0, 158, 115), (204, 121, 167), (230, 159, 0),
+                               (86, 180, 233), (30, 30, 30))
+"""One colour per run (Okabe-Ito): a run's lines share it, lighter for the planned ones."""
+
+COMPARE_APPLICATION_ID = "humanoid-walk-compare"
+"""Its own application id: the viewer keeps one layout per application, and single runs keep theirs."""
+
+
+@dataclass
+class _Series:
+    """A plotted line of one run as read back: entity path (without the run prefix), legend name, width."""
+
+    path: str
+    name: str = ""
+    width: float = 2.0
+    values: list[np.ndarray] = field(default_factory=list)
+
+
+@dataclass
+class _Run:
+    label: str
+    prefix: str
+    framing: Framing
+    chunks: list
+    series: dict[str, _Series]
+
+
+def run_labels(paths: Sequence[Path]) -> list[str]:
+    """A distinct label per recording: its run folder's name (the file's name if it is not a run
+    folder's `recording.rrd`), made an entity-path part, numbered when two are the same."""
+    labels: list[str] = []
+    for p in paths:
+        p = Path(p)
+        base = _path_part(p.parent.name if p.name == "recording.rrd" and p.parent.name else p.stem)
+        label, k = base, 2
+        while label in labels:
+            label, k = f"{base}_{k}", k + 1
+        labels.append(label)
+    return labels
+
+
+def _read_run(path: Path, label: str, first: bool) -> _Run:
+    """A run's chunks under `/<label>`, its camera framing and its plotted lines (values, names)."""
+    from rerun.chunk import RrdReader
+
+    framing = Framing(None)
+    series: dict[str, _Series] = {}
+    chunks = []
+    for chunk in RrdReader(path).stream():
+        entity = chunk.entity_path
+        batch = chunk.to_record_batch()
+        names = batch.schema.names
+        if entity == "/__properties/framing":
+            row = {n: batch.column(n).to_pylist()[0] for n in names if n != "rerun.controls.RowId"}
+            unwrap = {k: (v[0] if isinstance(v, list) and v else v) for k, v in row.items()}
+            framing = Framing(unwrap.get("tracked_entity") or None,
+                              (float(unwrap.get("pelvis_x_m", 0.0)), float(unwrap.get("pelvis_y_m", 0.0)),
+                               float(unwrap.get("pelvis_z_m", 1.0))))
+        if entity.startswith("/plots/"):
+            parts = entity.split("/")
+            if "axis" in parts[3:4] and not first:
+                continue  # one zero line per plot is enough
+            if "events" in parts[3:4]:
+                continue  # step events stay in the Events view: markers of every run would crowd the legend
+            s = series.setdefault(entity, _Series(entity))
+            if "SeriesLines:names" in names:
+                s.name = (batch.column("SeriesLines:names").to_pylist()[0] or [""])[0]
+                widths = batch.column("SeriesLines:widths").to_pylist()[0] if "SeriesLines:widths" in names else None
+                s.width = float(widths[0]) if widths else s.width
+            if "Scalars:scalars" in names:
+                s.values.append(np.array([v[0] if v else np.nan for v in batch.column("Scalars:scalars").to_pylist()],
+                                         dtype=float))
+        if entity.startswith("/__properties") and entity != "/__properties/metadata":
+            continue  # the combined recording has its own name and start time
+        chunks.append(chunk.with_entity_path(f"/{label}{entity}"))
+    return _Run(label, f"/{label}", framing, chunks, series)
+
+
+def _same(a: _Series, b: _Series) -> bool:
+    va, vb = np.concatenate(a.values), np.concatenate(b.values)
+    return va.shape == vb.shape and bool(np.allclose(va, vb, rtol=0.0, atol=1e-12, equal_nan=True))
+
+
+def _drop_repeated_plan_lines(run: _Run, first: _Run) -> None:
+    """Planned lines equal to the first run's (the same footsteps, the same pattern) are shown once."""
+    repeated = {path for path, s in run.series.items()
+                if "/plan/" in path and path in first.series and s.values and _same(s, first.series[path])}
+    for path in repeated:
+        del run.series[path]
+    run.chunks = [c for c in run.chunks if c.entity_path.removeprefix(run.prefix) not in repeated]
+
+
+def _shade(color: Rgb, lightness: float) -> list[int]:
+    """`color` mixed with white: 0 keeps it, 1 is white."""
+    return [round(c + (255 - c) * lightness) for c in color]
+
+
+def combined_recording(paths: Sequence[Path], out: Path, labels: Sequence[str] | None = None) -> Path:
+    """Write the recordings at `paths` as one recording at `out`, each under `/<label>/`, with a
+    layout where every plot shows every run; returns `out`."""
+    paths = [Path(p) for p in paths]
+    labels = list(labels) if labels is not None else run_labels(paths)
+    if len(labels) != len(paths) or len(set(labels)) != len(labels):
+        raise ValueError(f"need one distinct label per run, got {labels}")
+    labels = [_path_part(lb) for lb in labels]
+    runs = [_read_run(p, lb, i == 0) for i, (p, lb) in enumerate(zip(paths, labels))]
+    for run in runs[1:]:
+        _drop_repeated_plan_lines(run, runs[0])
+
+    by_plot: dict[str, list] = {}
+    for run in runs:
+        for s in run.series.values():
+            key = s.path.split("/")[2]
+            if key in PLOTS and s.values:
+                by_plot.setdefault(key, []).append(s)
+    ranges = {}
+    for key, lines in by_plot.items():
+        plotted = [PlotLine(s.path[len("/plots/"):], np.concatenate(s.values), s.name, (0, 0, 0)) for s in lines]
+        ranges[key] = y_range(plotted, PLOTS[key], len(lines))
+    blueprint = default_blueprint([RunViews(r.prefix, r.label, r.framing) for r in runs], plots=list(by_plot),
+                                  y_ranges=ranges)
+
+    rec = rr.RecordingStream(COMPARE_APPLICATION_ID, recording_id=str(uuid.uuid4()))
+    rec.save(str(out), default_blueprint=blueprint)
+    rec.send_recording_name(" vs ".join(labels))
+    for i, run in enumerate(runs):
+        rec.send_chunks(run.chunks)
+        color = RUN_COLORS[i % len(RUN_COLORS)]
+        by_key: dict[str, list[_Series]] = {}
+        for s in run.series.values():
+            by_key.setdefault(s.path.split("/")[2], []).append(s)
+        for lines in by_key.values():
+            lines = sorted((s for s in lines if "/axis/" not in s.path), key=lambda s: s.path)
+            for rank, s in enumerate(lines):  # draw order: the last (measured) in the run's full colour
+                light = 0.0 if rank == len(lines) - 1 else min(0.3 + 0.25 * (len(lines) - 2 - rank), 0.7)
+                rec.log(f"/{run.label}{s.path}", rr.SeriesLines(colors=[_shade(color, light)],
+                                                                names=[f"{run.label} {s.name}"], widths=[s.width]),
+                        static=True)
+    rec.flush()
+    rec.disconnect()
+    return out
