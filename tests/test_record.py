@@ -267,7 +267,9 @@ def test_measured_lines_are_drawn_last_and_planned_ones_thinner(recorded):
     _, _, _, ents = recorded
     for plot in ("zmp_y", "zmp_x", "zmp_x_foot"):
         lines = sorted(e for e in ents if e.startswith(f"/plots/{plot}/"))  # the viewer's draw order
-        assert lines == [f"/plots/{plot}/plan/desired", f"/plots/{plot}/plan/reference", f"/plots/{plot}/sim/measured"]
+        kinds = ["plan/reference", "sim/measured"] if plot == "zmp_x_foot" else ["plan/desired", "plan/reference",
+                                                                               "sim/measured"]
+        assert lines == [f"/plots/{plot}/{k}" for k in kinds]
         widths = [ents[e]["SeriesLines:widths"][0][0] for e in lines]
         assert widths == sorted(widths) and widths[0] < widths[-1]
     colors = {ents[f"/plots/zmp_y/{k}"]["SeriesLines:colors"][0][0] for k in ("plan/desired", "plan/reference", "sim/measured")}

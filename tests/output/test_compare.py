@@ -55,6 +55,7 @@ def test_planned_lines_equal_to_the_first_runs_are_shown_once(combined):
     _, _, _, ents = combined
     assert "/on/plots/zmp_y/plan/desired" in ents and "/off/plots/zmp_y/plan/desired" not in ents
     assert "/off/plots/zmp_y/plan/reference" in ents  # another pattern: kept
+    assert "/off/plots/zmp_x/plan/reference" not in ents  # the same x reference: shown once
     assert "/on/plots/margin/axis/zero" in ents and "/off/plots/margin/axis/zero" not in ents
 
 

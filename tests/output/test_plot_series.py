@@ -60,11 +60,11 @@ def test_y_range_leaves_room_for_the_legend_and_reaches_zero_when_asked():
 
 
 def test_y_range_holds_two_round_values_for_the_axis_labels():
-    """The viewer labels a plot's axis at multiples of a power of ten at least a sixth of the plot
+    """The viewer labels a plot's axis at multiples of a power of ten at least a seventh of the plot
     apart: a range holding one such multiple (zero) would show no scale."""
-    for values in ([-40.0, 35.0], [-30.0, 45.0], [0.84, 0.88], [0.0, 900.0]):
+    for values in ([-40.0, 35.0], [-30.0, 45.0], [0.84, 0.88], [0.0, 900.0], [-80.0, 190.0]):
         line = PlotLine("zmp_error/sim/x", np.array(values), "x", (0, 0, 0))
         lo, hi = y_range([line], Plot("zmp_error", "e"), legend_rows=2)
-        step = 10.0 ** np.ceil(np.log10((hi - lo) / 6))
+        step = 10.0 ** np.ceil(np.log10((hi - lo) / 7))
         assert np.floor(hi / step) - np.ceil(lo / step) >= 1, values
         assert hi - max(values) < 0.9 * (hi - lo), values  # the data keep a fair share of the height

@@ -103,9 +103,11 @@ def _same(a: _Series, b: _Series) -> bool:
 
 
 def _drop_repeated_plan_lines(run: _Run, first: _Run) -> None:
-    """Planned lines equal to the first run's (the same footsteps, the same pattern) are shown once."""
+    """Planned lines are shown once when they equal the first run's (the same footsteps, the same
+    pattern); the desired ZMP (the footsteps' ZMP, shared by runs of one plan) only for the first run."""
     repeated = {path for path, s in run.series.items()
-                if "/plan/" in path and path in first.series and s.values and _same(s, first.series[path])}
+                if "/plan/" in path and (path.endswith("/plan/desired")
+                                         or (path in first.series and s.values and _same(s, first.series[path])))}
     for path in repeated:
         del run.series[path]
     run.chunks = [c for c in run.chunks if c.entity_path.removeprefix(run.prefix) not in repeated]

@@ -181,7 +181,7 @@ def plot_lines(series: Mapping[str, object], foot_offset_xy_m: Sequence[float] =
         cx, cy, yaw = centre
         phase = _phase(series)
         single = np.zeros(len(cx), dtype=bool) if phase is None else np.isin(phase, ["left", "right"])
-        for kind, group, prefix, width in kinds:
+        for kind, group, prefix, width in kinds[1:]:  # the desired ZMP is the foot centre: zero here
             x, y = col(f"{prefix}_x"), col(f"{prefix}_y")
             if x is not None and y is not None and single.any():
                 along = 1e3 * (np.cos(yaw) * (x - cx) + np.sin(yaw) * (y - cy))
@@ -258,8 +258,8 @@ def y_range(lines: Sequence[PlotLine], plot: Plot, legend_rows: int) -> tuple[fl
 
 def _with_two_labels(lo: float, hi: float) -> float:
     """`hi`, raised if needed so that the range holds two labelled values: the viewer labels a plot's
-    axis at multiples of a power of ten spaced at least about a sixth of the plot's height apart,
+    axis at multiples of a power of ten spaced at least about a seventh of the plot's height apart,
     and a single label (often 0) gives no scale."""
-    step = 10.0 ** math.ceil(math.log10((hi - lo) / 6.0))
+    step = 10.0 ** math.ceil(math.log10((hi - lo) / 7.0))
     second = (math.ceil(lo / step - 1e-9) + 1) * step  # the second multiple from the bottom
     return hi if hi >= second else second + 0.02 * (hi - lo)
