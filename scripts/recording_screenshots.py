@@ -5,7 +5,7 @@
 Serves the recording(s) with the installed viewer (`python -m rerun_cli --serve-web`, several runs
 combined as `humanoid-walk view` does), opens the page in headless Chromium (Debian's `chromium`
 driven by `playwright`, software WebGL through SwiftShader) at 1600x1000, waits until the picture
-stops changing (the wasm viewer needs 20-45 s in software rendering), and saves `start.png` (the
+stops changing (the wasm viewer is slow to load in software rendering), and saves `start.png` (the
 layout as it opens) and one `t_<S>.png` per `--at S` (the time typed into the time panel's field).
 Needs `apt-get install chromium` and `pip install playwright` (not its browser download).
 The README's pictures:

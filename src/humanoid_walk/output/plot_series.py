@@ -257,9 +257,9 @@ def y_range(lines: Sequence[PlotLine], plot: Plot, legend_rows: int) -> tuple[fl
 
 
 def _with_two_labels(lo: float, hi: float) -> float:
-    """`hi`, raised if needed so that the range holds two labelled values: the viewer labels a plot's
-    axis at multiples of a power of ten spaced at least about a seventh of the plot's height apart,
-    and a single label (often 0) gives no scale."""
+    """`hi`, raised if needed so that the range holds two labelled values: the viewer labels a y axis
+    only at multiples of a power of ten that lie far enough apart (taken here as a seventh of the
+    range or more), and a single label (often 0) gives no scale."""
     step = 10.0 ** math.ceil(math.log10((hi - lo) / 7.0))
     second = (math.ceil(lo / step - 1e-9) + 1) * step  # the second multiple from the bottom
     return hi if hi >= second else second + 0.02 * (hi - lo)
