@@ -113,7 +113,8 @@ def test_unwritable_out_dir(tmp_path, capsys):
 def test_a_fall_exits_3_with_the_files_written(tmp_path, capsys):
     """A Talos with weak leg servos (one description file) collapses: exit 3, fall time reported."""
     text = (models_dir() / "robots" / "talos.toml").read_text()
-    weak = text.replace('name = "talos"', 'name = "weak-talos"').replace("kp = 5000.0      # N m / rad", "kp = 300.0", 1)
+    weak = text.replace('name = "talos"', 'name = "weak-talos"')
+    weak = weak.replace("kp = 5000.0      # N m / rad", "kp = 300.0", 1)
     assert weak != text
     robot = tmp_path / "weak-talos.toml"
     robot.write_text(weak)
@@ -174,7 +175,7 @@ def test_stand_columns_are_the_walking_column_builder_on_the_same_trace(short_st
     """The stand's columns are, to the bit and in the same order, what the walking path's
     measurement and column builder give for a trace of the same ticks, stepped here."""
     from humanoid_walk.measure.zmp import measure_trace
-    from humanoid_walk.run.columns import EXTRA_COLUMNS, trace_columns
+    from humanoid_walk.run.columns import EXTRA_COLUMNS, TRACE_COLUMNS, trace_columns
     from humanoid_walk.sim.simulation import Simulation
     from humanoid_walk.sim.trace import Trace
 
@@ -189,7 +190,7 @@ def test_stand_columns_are_the_walking_column_builder_on_the_same_trace(short_st
         trace.add()
     want = trace_columns(trace, measure_trace(trace, robot.desc.foot))
     got = result.columns
-    assert list(got) == list(want)
+    assert list(got) == list(want) == list(TRACE_COLUMNS)
     assert not set(got) & set(EXTRA_COLUMNS)  # a walk's own columns come after these
     for name, col in want.items():
         if name == "support":

@@ -64,6 +64,12 @@ def fabricated_log(model: mujoco.MjModel, n: int = 200, dt: float = 0.005, with_
         "f_left_x": np.zeros(n), "f_left_y": np.zeros(n), "f_left_z": 40 + 10 * np.sin(t),
         "zmp_margin_m": 0.04 + 0.01 * np.cos(t), "zmp_error_m": np.abs(0.01 * np.sin(20 * t)),
         "support": np.where(t < 0.5, "double", "left"),
+        "support_planned": np.where(t < 0.45, "double", np.where(t < 0.8, "left", "right")),
+        "left_sole_x": 0.05 * t, "left_sole_y": np.full(n, 0.1), "left_sole_yaw": np.full(n, 0.2),
+        "right_sole_x": 0.05 * t + 0.1, "right_sole_y": np.full(n, -0.1), "right_sole_yaw": np.zeros(n),
+        "left_sole_z": np.zeros(n), "right_sole_z": np.maximum(0.0, 0.05 * np.sin(4 * t)),
+        "trunk_tilt_rad": np.full(n, 0.01),
+        "base_z": np.full(n, 0.6),
         "lateral_gain": np.linspace(0, 1, n),
     }
     if with_desired:
@@ -78,7 +84,7 @@ def fabricated_log(model: mujoco.MjModel, n: int = 200, dt: float = 0.005, with_
     events = [(0.5, "liftoff", "right"), (0.8, "touchdown", "right"), (0.9, "replan", "push at 0.9 s")]
     meta = {"robot": "tiny", "scenario": "forward", "method": "advanced", "parameters": {"kp": 3000.0, "dt": dt},
             "version": "0.1.0"}
-    return RunLog(t, qpos, series, steps, polys, events, meta)
+    return RunLog(t, qpos, series, steps, polys, events, meta, foot_offset_xy_m=(0.02, 0.0))
 
 
 def read_entities(path: Path) -> dict[str, dict[str, list]]:
@@ -94,3 +100,50 @@ def read_entities(path: Path) -> dict[str, dict[str, list]]:
                 col = col.cast(pa.int64())
             out[chunk.entity_path][name].extend(col.to_pylist())
     return out
+
+
+def read_blueprint(path: Path) -> dict[str, dict[str, list]]:
+    """Blueprint entity (`/view/<id>`, `/view/<id>/EyeControls3D`, `/time_panel`, ...) -> component
+    column name -> first row's value, over all its chunks."""
+    reader = RrdReader(path)
+    (bp,) = reader.blueprints()
+    out: dict[str, dict[str, list]] = defaultdict(dict)
+    for chunk in reader.stream(store=bp):
+        batch = chunk.to_record_batch()
+        for name in batch.schema.names:
+            if ":" in name:
+                out[chunk.entity_path][name] = batch.column(name).to_pylist()[0]
+    return out
+
+
+def views(bp: dict[str, dict[str, list]]) -> dict[str, dict]:
+    """Display name -> {id, class, origin, contents (query expressions), eye (EyeControls3D columns),
+    y_range}."""
+    out = {}
+    for entity, cols in bp.items():
+        if entity.count("/") != 2 or "ViewBlueprint:display_name" not in cols:
+            continue
+        queries = bp.get(f"{entity}/ViewContents", {}).get("ViewContents:query", ["$origin/**"])
+        out[cols["ViewBlueprint:display_name"][0]] = {
+            "id": entity, "class": cols["ViewBlueprint:class_identifier"][0],
+            "origin": cols["ViewBlueprint:space_origin"][0], "contents": queries,
+            "eye": bp.get(f"{entity}/EyeControls3D", {}),
+            "y_range": (bp.get(f"{entity}/ScalarAxis", {}).get("ScalarAxis:range") or [None])[0]}
+    return out
+
+
+def in_view(entity: str, view: dict) -> bool:
+    """Whether `entity` matches the view's contents (`+ path`, `+ path/**`, `$origin` expanded)."""
+    origin = "/" + view["origin"].strip("/")
+    included = False
+    for q in view["contents"]:
+        q = q.strip()
+        sign, expr = (q[0], q[1:].strip()) if q[:1] in "+-" else ("+", q)
+        expr = expr.replace("$origin", origin.rstrip("/") or "/")
+        expr = "/" + expr.strip("/")
+        hit = (entity == expr[:-3] or entity.startswith(expr[:-2])) if expr.endswith("/**") else entity == expr
+        if expr == "/**":
+            hit = True
+        if hit:
+            included = sign == "+"
+    return included

@@ -17,7 +17,7 @@ def test_recording_process_writes_the_same_file(tmp_path, recorded):
         proc.wait(timeout_s=120)
     child = read_entities(path)
     assert set(child) == set(ents)
-    for entity in ("/plots/zmp_x/measured", "/world/robot/foot", "/world/support_polygon"):
+    for entity in ("/plots/zmp_x/sim/measured", "/world/robot/foot", "/world/support_polygon"):
         for component, values in ents[entity].items():
             if component != "sim_time":
                 assert repr(child[entity][component]) == repr(values), (entity, component)  # nan == nan
@@ -32,7 +32,7 @@ def test_recording_process_relays_warnings_and_failures(tmp_path, monkeypatch):
         proc.submit(tmp_path / "w.rrd", model, fabricated_log(model, n=10), spawn=True)
         with pytest.warns(RuntimeWarning, match="no display"):
             proc.wait(timeout_s=120)
-    assert len(read_entities(tmp_path / "w.rrd")["/plots/zmp_x/measured"]["Scalars:scalars"]) == 10
+    assert len(read_entities(tmp_path / "w.rrd")["/plots/zmp_x/sim/measured"]["Scalars:scalars"]) == 10
     with RecordingProcess() as proc:
         proc.submit(tmp_path / "no-such-dir" / "x.rrd", model, fabricated_log(model, n=10))
         with pytest.raises(RuntimeError, match="writing the recording failed"):

@@ -70,7 +70,8 @@ def run_stand(robot: Robot, cfg: RunConfig, progress: Callable[[float], None] | 
                      support_polygons=[z.polygon(i) for i in range(n)], events=events,
                      metadata={"robot": robot.desc.name, "scenario": "stand", "package_version": __version__,
                                "config": cfg.to_dict()},
-                     body_pos_m=trace.body_pos_m[:n], body_quat_wxyz=trace.body_quat_wxyz[:n])
+                     body_pos_m=trace.body_pos_m[:n], body_quat_wxyz=trace.body_quat_wxyz[:n],
+                     foot_offset_xy_m=(robot.desc.foot.offset_x_m, robot.desc.foot.offset_y_m))
     return RunResult(columns=cols, metrics=metrics, fell=sim.fall_time_s is not None, failure=failure,
                      log=run_log, mj_model=robot.mj.model)
 
