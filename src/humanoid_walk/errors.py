@@ -7,3 +7,7 @@ class UserError(Exception):
 
 class RunFailed(Exception):
     """A run that could not finish (fall, infeasible IK, numerical failure). Exit code 3."""
+
+
+class LoadWarning(UserWarning):
+    """Something a robot's files needed fixing or skipping on load (the CLI prints one line)."""

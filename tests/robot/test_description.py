@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+import re
 from pathlib import Path
 
 import pytest
@@ -94,3 +95,58 @@ def test_bad_description_is_one_clear_error(tmp_path, edit, message):
     path.write_text(edit(_talos_text()))
     with pytest.raises(UserError, match=message):
         load_robot(str(path))
+
+
+# --- where `urdf` is looked up ------------------------------------------------------------------
+
+def test_urdf_path_absolute(tmp_path):
+    from tests.robot import synthetic
+
+    desc = load_robot(str(synthetic.write(tmp_path, synthetic.urdf())))
+    assert desc.urdf_path() == tmp_path / "synthetic.urdf"
+
+
+def test_urdf_path_relative_to_the_toml_file(tmp_path):
+    from tests.robot import synthetic
+
+    (tmp_path / "urdf").mkdir()
+    toml = synthetic.write(tmp_path, synthetic.urdf(), urdf_name="urdf/synthetic.urdf", toml_urdf="urdf/synthetic.urdf")
+    assert load_robot(str(toml)).urdf_path() == tmp_path / "urdf" / "synthetic.urdf"
+
+
+def test_urdf_path_relative_to_example_robot_data(tmp_path):
+    from tests.robot import synthetic
+
+    toml = tmp_path / "talos-like.toml"
+    toml.write_text(synthetic.description("talos_data/robots/talos_reduced.urdf"))
+    assert load_robot(str(toml)).urdf_path() == erd.robots_dir() / "talos_data/robots/talos_reduced.urdf"
+
+
+def test_urdf_path_not_found_names_both_places(tmp_path):
+    from tests.robot import synthetic
+
+    toml = tmp_path / "missing.toml"
+    toml.write_text(synthetic.description("nowhere/robot.urdf"))
+    with pytest.raises(UserError, match=r"urdf 'nowhere/robot.urdf' not found beside .*missing.toml' or in "
+                                        r"example-robot-data's robots/ folder"):
+        load_robot(str(toml)).urdf_path()
+
+
+def test_relative_mesh_names_are_relative_to_the_urdf(tmp_path):
+    from tests.robot import synthetic
+
+    desc = load_robot(str(synthetic.write(tmp_path, synthetic.urdf(mesh="meshes/pelvis.stl"))))
+    assert f'filename="{tmp_path}/meshes/pelvis.stl"' in urdf_text(desc)
+
+
+@pytest.mark.parametrize("extra, message", [
+    ("[mujoco]\nbalanceinertia = 1", "mujoco.balanceinertia=1 (must be true or false)"),
+    ("[mujoco]\nboundinertia = -1.0", "mujoco.boundinertia=-1.0 (must be >= 0)"),
+    ("[mujoco]\ninertiafromgeom = 'maybe'", "mujoco.inertiafromgeom='maybe'"),
+    ("[mujoco]\nbalance = true", "mujoco.balance (unknown key)"),
+])
+def test_bad_mujoco_table_is_one_clear_error(tmp_path, extra, message):
+    from tests.robot import synthetic
+
+    with pytest.raises(UserError, match=re.escape(message)):
+        load_robot(str(synthetic.write(tmp_path, synthetic.urdf(), extra)))

@@ -165,3 +165,104 @@ def test_scene_is_attached():
     assert m.ncam >= 1 and m.nlight >= 1
     assert re.match("scene/", m.cam(0).name)
     assert m.vis.headlight.ambient == pytest.approx([0.35, 0.35, 0.35])
+
+
+# --- URDFs as shipped: the loader's cases on a small synthetic humanoid -------------------------
+
+def _synthetic(tmp_path, extra: str = "", **urdf_options) -> robots.RobotDescription:
+    from tests.robot import synthetic
+
+    return robots.load_robot(str(synthetic.write(tmp_path, synthetic.urdf(**urdf_options), extra)))
+
+
+def test_a_collada_visual_mesh_is_converted_and_kept(tmp_path):
+    from tests.robot.synthetic import collada_box
+
+    box = collada_box(tmp_path / "pelvis.dae", (0.1, 0.2, 0.3), "Y_UP")
+    robot = build_mj_model(_synthetic(tmp_path, mesh=str(box)), cache=False)
+    m = robot.model
+    assert m.nmesh == 1
+    v = m.mesh_vert[m.mesh_vertadr[0]:m.mesh_vertadr[0] + m.mesh_vertnum[0]]
+    geom = int(np.flatnonzero(m.geom_dataid == 0)[0])
+    rot = np.zeros(9)
+    mujoco.mju_quat2Mat(rot, m.geom_quat[geom])
+    in_body = v @ rot.reshape(3, 3).T  # MuJoCo stores the vertices in the mesh's principal frame
+    np.testing.assert_allclose(np.ptp(in_body, axis=0), [0.1, 0.3, 0.2], atol=1e-6)  # z up
+
+
+def test_an_unreadable_visual_mesh_is_skipped_with_one_warning(tmp_path):
+    bad = tmp_path / "pelvis.dae"
+    bad.write_text("<COLLADA>broken")
+    with pytest.warns(robots_load_warning(), match=r"1 visual mesh\(es\) skipped: pelvis.dae"):
+        robot = build_mj_model(_synthetic(tmp_path, mesh=str(bad)), cache=False)
+    assert robot.model.nmesh == 0
+    assert robot.mass_kg == pytest.approx(23.0)
+
+
+def robots_load_warning():
+    from humanoid_walk.errors import LoadWarning
+
+    return LoadWarning
+
+
+@pytest.mark.parametrize("defect, key", [
+    (dict(zero_inertia="left_knee_link"), "[mujoco] boundinertia"),
+    (dict(unbalanced="right_hip_roll_link"), "[mujoco] balanceinertia = true"),
+])
+def test_bad_inertia_is_an_error_naming_the_key(tmp_path, defect, key):
+    with pytest.raises(UserError, match=re.escape(key)) as err:
+        build_mj_model(_synthetic(tmp_path, **defect), cache=False)
+    assert next(iter(defect.values())) in str(err.value)
+
+
+@pytest.mark.parametrize("defect, extra", [
+    (dict(zero_inertia="left_knee_link"), "[mujoco]\nboundinertia = 1e-6"),
+    (dict(unbalanced="right_hip_roll_link"), "[mujoco]\nbalanceinertia = true"),
+])
+def test_the_mujoco_table_fixes_bad_inertia(tmp_path, defect, extra):
+    with pytest.warns(robots_load_warning(), match="fixed by \\[mujoco\\]"):
+        robot = build_mj_model(_synthetic(tmp_path, extra, **defect), cache=False)
+    body = robot.model.body(next(iter(defect.values()))).id
+    a, b, c = sorted(robot.model.body_inertia[body])
+    assert a > 0 and a + b >= c * (1 - 1e-9)
+
+
+def test_a_massless_moving_link_is_locked_by_default(tmp_path):
+    with pytest.warns(robots_load_warning(), match="1 joint\\(s\\) locked: finger"):
+        robot = build_mj_model(_synthetic(tmp_path, finger=True), cache=False)
+    assert "finger" not in robot.joint_names and len(robot.joint_names) == 12
+
+
+def test_locking_massless_links_can_be_turned_off(tmp_path):
+    with pytest.raises(UserError, match=r"finger_link.*lock_massless_joints = true"):
+        build_mj_model(_synthetic(tmp_path, "[mujoco]\nlock_massless_joints = false", finger=True), cache=False)
+
+
+def test_named_joints_can_be_locked(tmp_path):
+    extra = '[mujoco]\nlock_massless_joints = false\nlock_joints = ["finger"]'
+    robot = build_mj_model(_synthetic(tmp_path, extra, finger=True), cache=False)
+    assert "finger" not in robot.joint_names and len(robot.joint_names) == 12
+
+
+def test_effort_scale_multiplies_the_urdf_effort_limits(tmp_path):
+    desc = _synthetic(tmp_path)
+    scaled = robots._parse({**_toml(desc.source), "servo": {"all": {"joints": ["*"], "kp": 500.0, "kv": 50.0,
+                                                                      "effort_scale": 1.5}}})
+    for d, limit in ((desc, 100.0), (scaled, 150.0)):
+        m = build_mj_model(d, cache=False).model
+        np.testing.assert_allclose(m.jnt_actfrcrange[1:], [[-limit, limit]] * 12)
+
+
+def _toml(path: str) -> dict:
+    import tomllib
+
+    with open(path, "rb") as f:
+        return tomllib.load(f)
+
+
+def test_the_loader_rules_are_part_of_the_cache_key():
+    desc = robots.load_robot("talos")
+    text = robots.urdf_text(desc)
+    key = mjmodel.cache_key(desc, text)
+    assert mjmodel.CACHE_SCHEMA == 2
+    assert key != mjmodel.cache_key(desc, text.replace("</robot>", "<!-- -->\n</robot>"))

@@ -9,9 +9,10 @@ from __future__ import annotations
 import argparse
 import importlib
 import sys
+import warnings
 
 from humanoid_walk import __version__
-from humanoid_walk.errors import RunFailed, UserError
+from humanoid_walk.errors import LoadWarning, RunFailed, UserError
 
 COMMANDS = {
     "run": "simulate a humanoid (default: Talos walking forward) and record it",
@@ -52,7 +53,21 @@ def _module(name: str):
         raise
 
 
+def _one_line_load_warnings() -> None:
+    """Load warnings (meshes skipped, inertias fixed, joints locked) as one line each on stderr."""
+    shown = warnings.showwarning
+
+    def show(message, category, filename, lineno, file=None, line=None):
+        if issubclass(category, LoadWarning):
+            print(f"humanoid-walk: warning: {message}", file=sys.stderr)
+        else:
+            shown(message, category, filename, lineno, file, line)
+
+    warnings.showwarning = show
+
+
 def main(argv: list[str] | None = None) -> int:
+    _one_line_load_warnings()
     try:
         parser = build_parser()
         args = parser.parse_args(argv)

@@ -1,20 +1,29 @@
 """Robot descriptions: one TOML file per humanoid in `models/robots/`.
 
-A description names the URDF inside the installed `example-robot-data` package and gives what the
-pipeline needs to know that the URDF does not say: sole frames and foot rectangle, the nominal
-standing posture, walking parameters and limits, servo gains per joint group, fall bounds.
-Adding a humanoid means writing one such file.
+A description names a URDF and gives what the pipeline needs to know that the URDF does not say:
+sole frames and foot rectangle, the nominal standing posture, walking parameters and limits, servo
+gains per joint group, fall bounds, and how to load a URDF as shipped (`[mujoco]`: inertia fixes,
+locked joints; `root_yaw_rad`: which way the robot faces). Adding a humanoid means writing one such
+file.
+
+The `urdf` path: an absolute path is used as is; a relative one is looked up beside the TOML file
+first, then in example-robot-data's `robots/` folder. Mesh file names inside the URDF may be
+`package://` URIs (resolved in example-robot-data's `share` folder), absolute, or relative to the
+URDF's folder.
 """
 
 from __future__ import annotations
 
+import dataclasses
 import math
+import re
 from dataclasses import dataclass, field
 from pathlib import Path
 
 from humanoid_walk.errors import UserError
 from humanoid_walk.paths import models_dir
 from humanoid_walk.robot import robot_data_files as erd
+from humanoid_walk.robot import urdf_inertia
 from humanoid_walk.toml_tables import read_toml
 
 
@@ -61,6 +70,8 @@ class ServoGroup:
     """N m s / rad"""
     armature: float = 0.0
     """kg m^2, added joint inertia (rotor)"""
+    effort_scale: float = 1.0
+    """Multiplies the URDF effort limits that clamp these servos' torques."""
 
 
 @dataclass(frozen=True)
@@ -93,12 +104,37 @@ class ContactParams:
     """Thickness of the contact box; its bottom face lies in the sole plane."""
 
 
+_INERTIA_FROM_GEOM = ("false", "auto", "true")
+
+
+@dataclass(frozen=True)
+class MujocoParams:
+    """How a URDF as shipped is made acceptable to MuJoCo (the `[mujoco]` table).
+
+    The defaults change nothing: a URDF that MuJoCo compiles needs none of these.
+    """
+
+    balanceinertia: bool = False
+    """MuJoCo's compiler option: raise inertias violating A + B >= C until they satisfy it."""
+    boundmass: float = 0.0
+    """MuJoCo's compiler option: smallest mass of a body, kg."""
+    boundinertia: float = 0.0
+    """MuJoCo's compiler option: smallest principal moment of a body, kg m^2 (zero-inertia links)."""
+    inertiafromgeom: str = "false"
+    """MuJoCo's compiler option: "false" (the URDF's <inertial>), "auto" (geoms where a link has
+    none) or "true" (from the visual geoms, density 1000)."""
+    lock_massless_joints: bool = True
+    """Make fixed every non-fixed joint whose moving links have no mass (placeholder fingers)."""
+    lock_joints: tuple[str, ...] = ()
+    """Further joints to make fixed, by name (both MuJoCo and PlaCo see them fixed)."""
+
+
 @dataclass(frozen=True)
 class RobotDescription:
     name: str
     description: str
     urdf: str
-    """Path of the URDF relative to example-robot-data's `robots/` folder."""
+    """Path of the URDF: absolute, relative to the TOML file, or to example-robot-data's `robots/`."""
     root_link: str
     left_sole: str
     right_sole: str
@@ -116,21 +152,76 @@ class RobotDescription:
     frames: tuple[AddedFrame, ...] = ()
     """Frames added to the URDF in memory (both MuJoCo and PlaCo see them)."""
     contact: ContactParams = field(default_factory=ContactParams)
+    mujoco: MujocoParams = field(default_factory=MujocoParams)
+    root_yaw_rad: float = 0.0
+    """Yaw of the root link in the nominal posture: turns a robot whose URDF faces another way
+    so that it faces +x (its left foot at +y)."""
     source: str = ""
     """The TOML file the description was read from."""
 
     def urdf_path(self) -> Path:
-        """The URDF file inside the installed example-robot-data (UserError if missing)."""
-        return erd.robot_file(self.urdf)
+        """The URDF file (see the module docstring for where a relative path is looked up)."""
+        return resolve_urdf_path(self.urdf, self.source)
+
+
+def resolve_urdf_path(urdf: str, source: str = "") -> Path:
+    """`urdf` absolute, else beside the TOML file `source`, else in example-robot-data's
+    `robots/` folder; UserError naming the places looked in when none has it."""
+    path = Path(urdf).expanduser()
+    if path.is_absolute():
+        if not path.is_file():
+            raise UserError(f"urdf {urdf!r} not found")
+        return path
+    if source:
+        beside = Path(source).resolve().parent / path
+        if beside.is_file():
+            return beside
+    try:
+        return erd.robot_file(urdf)
+    except UserError:
+        where = f"beside {source!r} or " if source else ""
+        raise UserError(f"urdf {urdf!r} not found {where}in {erd.DISTRIBUTION}'s robots/ folder") from None
+
+
+def locked_joints(desc: RobotDescription, text: str) -> tuple[str, ...]:
+    """The joints the description makes fixed in `text`: `mujoco.lock_joints`, plus the joints
+    of massless moving links when `mujoco.lock_massless_joints`."""
+    locked = list(desc.mujoco.lock_joints)
+    if desc.mujoco.lock_massless_joints:
+        locked += [g.joint for g in urdf_inertia.moving_groups(text) if g.massless and g.joint]
+    return tuple(dict.fromkeys(locked))
+
+
+_MESH_FILENAME = re.compile(r"""(<mesh\b[^>]*?\bfilename\s*=\s*["'])([^"']+)(["'])""")
+
+
+def _absolute_mesh_paths(text: str, folder: Path) -> str:
+    """Relative mesh file names made absolute against the URDF's folder (MuJoCo and PlaCo read
+    the text, not the file, so they cannot know that folder)."""
+    def fix(m: re.Match) -> str:
+        name = m.group(2)
+        if "://" in name or Path(name).is_absolute():
+            return m.group(0)
+        return m.group(1) + str(folder / name) + m.group(3)
+
+    return _MESH_FILENAME.sub(fix, text)
+
+
+def shipped_urdf_text(desc: RobotDescription) -> str:
+    """The URDF file's text with its mesh file names made absolute, nothing else changed."""
+    path = desc.urdf_path()
+    return _absolute_mesh_paths(erd.resolve_package_uris(path.read_text()), path.parent)
 
 
 def urdf_text(desc: RobotDescription, extra_frames: tuple[AddedFrame, ...] = ()) -> str:
-    """The description's URDF as text: `package://` URIs resolved to absolute paths, and the
-    description's added frames (plus `extra_frames`) appended as massless fixed links.
+    """The description's URDF as text: mesh file names made absolute, the locked joints
+    (`locked_joints`) made fixed, and the description's added frames (plus `extra_frames`)
+    appended as massless fixed links.
 
     MuJoCo and PlaCo both load this text, so both see exactly the same kinematic tree.
     """
-    text = erd.resolve_package_uris(desc.urdf_path().read_text())
+    text = shipped_urdf_text(desc)
+    text = urdf_inertia.lock_joints(text, set(locked_joints(desc, text)))
     frames = tuple(desc.frames) + tuple(extra_frames)
     if frames:
         links = "".join(
@@ -183,7 +274,8 @@ def _parse(d: dict, source: str = "") -> RobotDescription:
         _positive(getattr(walk, name), f"walk.{name}")
     servo = tuple(
         ServoGroup(name=k, patterns=tuple(v["joints"]), kp=float(v["kp"]), kv=float(v["kv"]),
-                   armature=float(v.get("armature", 0.0)))
+                   armature=float(v.get("armature", 0.0)),
+                   effort_scale=_positive(v.get("effort_scale", 1.0), f"servo.{k}.effort_scale"))
         for k, v in d.pop("servo").items()
     )
     fall = FallBounds(**d.pop("fall"))
@@ -214,6 +306,10 @@ def _parse(d: dict, source: str = "") -> RobotDescription:
     unknown_c = sorted(set(c) - {"friction", "condim", "box_thickness_m"})
     if unknown_c:
         raise ValueError(f"contact.{unknown_c[0]} (unknown key)")
+    mujoco = _mujoco_params(d.pop("mujoco", {}))
+    root_yaw = float(d.pop("root_yaw_rad", 0.0))
+    if not math.isfinite(root_yaw):
+        raise ValueError(f"root_yaw_rad={root_yaw} (must be finite)")
     posture = {str(k): float(v) for k, v in d.pop("posture").items()}
     known = dict(
         name=d.pop("name"), description=d.pop("description", ""), urdf=d.pop("urdf"),
@@ -223,7 +319,34 @@ def _parse(d: dict, source: str = "") -> RobotDescription:
     if len(known["leg_joints"]) < 12:
         raise ValueError(f"leg_joints has {len(known['leg_joints'])} names (need 6 per leg at least)")
     return RobotDescription(foot=foot, walk=walk, servo=servo, fall=fall, posture=posture,
-                            extra=d, frames=frames, contact=contact, source=source, **known)
+                            extra=d, frames=frames, contact=contact, mujoco=mujoco, root_yaw_rad=root_yaw,
+                            source=source, **known)
+
+
+def _mujoco_params(m: dict) -> MujocoParams:
+    unknown = sorted(set(m) - {f.name for f in dataclasses.fields(MujocoParams)})
+    if unknown:
+        raise ValueError(f"mujoco.{unknown[0]} (unknown key)")
+    p = MujocoParams(
+        balanceinertia=_boolean(m.get("balanceinertia", False), "mujoco.balanceinertia"),
+        boundmass=float(m.get("boundmass", 0.0)), boundinertia=float(m.get("boundinertia", 0.0)),
+        inertiafromgeom=str(m.get("inertiafromgeom", "false")),
+        lock_massless_joints=_boolean(m.get("lock_massless_joints", True), "mujoco.lock_massless_joints"),
+        lock_joints=tuple(str(j) for j in m.get("lock_joints", ())),
+    )
+    for name in ("boundmass", "boundinertia"):
+        v = getattr(p, name)
+        if not (v >= 0 and math.isfinite(v)):
+            raise ValueError(f"mujoco.{name}={v} (must be >= 0)")
+    if p.inertiafromgeom not in _INERTIA_FROM_GEOM:
+        raise ValueError(f"mujoco.inertiafromgeom={p.inertiafromgeom!r} (choose from {', '.join(_INERTIA_FROM_GEOM)})")
+    return p
+
+
+def _boolean(v: object, name: str) -> bool:
+    if not isinstance(v, bool):
+        raise ValueError(f"{name}={v!r} (must be true or false)")
+    return v
 
 
 def _vec3(v: object, name: str) -> tuple[float, float, float]:

@@ -1,8 +1,13 @@
 """The MuJoCo model of a robot description, built with `MjSpec` from the URDF.
 
 What `build_mj_model` does to the URDF (see FIELD-NOTES for why):
-- parses the URDF text of `robots.urdf_text` (package:// resolved, added frames) with
-  `discardvisual="false"` injected, so the visual meshes stay for rendering;
+- parses the URDF text of `robots.urdf_text` (package:// resolved, added frames, locked joints)
+  with `discardvisual="false"` injected, so the visual meshes stay for rendering;
+- checks the mass and inertia of every moving body (`urdf_inertia`) and applies the fixes of the
+  description's `[mujoco]` table (MuJoCo's `balanceinertia`, `boundmass`, `boundinertia`,
+  `inertiafromgeom`), or stops with an error naming the key that would fix it;
+- converts the visual meshes MuJoCo cannot read (Collada) to STL once (`mesh_conversion`), and
+  drops, with one warning line, those that cannot be read at all;
 - adds a free joint to the root link *before* compiling (otherwise `fusestatic` welds it to the
   world and its mass disappears);
 - deletes every collision geom of the URDF (Talos' collision meshes interpenetrate at
@@ -11,7 +16,7 @@ What `build_mj_model` does to the URDF (see FIELD-NOTES for why):
 - adds a site at each sole frame, the trunk and the root (sites survive body fusion);
 - sets the servo group of every hinge joint (armature) and adds one position actuator per hinge
   joint, in the model's joint order (= URDF file order), force-limited by the URDF effort through
-  the joint's `actuatorfrcrange` that MuJoCo's URDF import sets;
+  the joint's `actfrcrange` that MuJoCo's URDF import sets (times the group's `effort_scale`);
 - adds per-foot contact sensors (floor vs. foot box, net force) and CoM velocity / angular
   momentum sensors;
 - attaches `models/scene.xml` (floor, lights, cameras) under the prefix `scene/`;
@@ -29,6 +34,7 @@ import fnmatch
 import hashlib
 import platform
 import re
+import warnings
 from collections.abc import Iterable, Iterator
 from dataclasses import dataclass
 from pathlib import Path
@@ -37,10 +43,10 @@ import mujoco
 import numpy as np
 
 from humanoid_walk import __version__
-from humanoid_walk.errors import UserError
+from humanoid_walk.errors import LoadWarning, UserError
 from humanoid_walk.paths import models_dir
 from humanoid_walk.robot import description as robots
-from humanoid_walk.robot import model_cache
+from humanoid_walk.robot import mesh_conversion, model_cache, urdf_inertia
 from humanoid_walk.robot.description import RobotDescription
 
 FLOOR_GEOM = "scene/floor"
@@ -193,7 +199,7 @@ def build_mj_model(desc: RobotDescription, options: MjOptions | None = None,
     return _robot_model(m, desc, options, mass_scale)
 
 
-CACHE_SCHEMA = 1
+CACHE_SCHEMA = 2
 """Bump when `_compile` / `_set_stand_key` change what they produce (this file's text is part of
 the key as well, so an edit here without a bump still misses)."""
 
@@ -215,6 +221,9 @@ def cache_key(desc: RobotDescription, urdf_text: str) -> str:
         "desc": content,
         "urdf": hashlib.blake2b(urdf_text.encode(), digest_size=20).hexdigest(),
         "meshes": [model_cache.file_stamp(p) for p in meshes],
+        "mesh_conversion": [mesh_conversion.RULES_VERSION, hashlib.blake2b(
+            Path(mesh_conversion.__file__).read_bytes(), digest_size=16).hexdigest()],
+        "inertia_checks": hashlib.blake2b(Path(urdf_inertia.__file__).read_bytes(), digest_size=16).hexdigest(),
         "scene": scene.read_text(),
     })
 
@@ -250,8 +259,7 @@ def _compile(desc: RobotDescription, text: str) -> mujoco.MjModel:
     if root.parent is not spec.worldbody and root.parent.name != "world":
         raise UserError(f"{desc.name}: root_link {desc.root_link!r} is not the URDF's root link")
     root.add_freejoint(name="root")
-    # Masses and inertias come from the URDF's <inertial> only (also faster: no mesh volumes).
-    spec.compiler.inertiafromgeom = mujoco.mjtInertiaFromGeom.mjINERTIAFROMGEOM_FALSE
+    _apply_inertia_fixes(spec, desc, text)
 
     # Only the foot boxes collide: drop the URDF's collision geoms and the meshes left unused.
     for g in list(spec.geoms):
@@ -261,6 +269,7 @@ def _compile(desc: RobotDescription, text: str) -> mujoco.MjModel:
     for mesh in list(spec.meshes):
         if mesh.name not in used:
             spec.delete(mesh)
+    _readable_meshes(spec, desc)
 
     f = desc.foot
     c = desc.contact
@@ -291,6 +300,8 @@ def _compile(desc: RobotDescription, text: str) -> mujoco.MjModel:
     for j in joint_specs:
         g = servo_for(desc, j.name)
         j.armature = g.armature
+        if g.effort_scale != 1.0:
+            j.actfrcrange = [x * g.effort_scale for x in j.actfrcrange]
         act = spec.add_actuator(name=j.name, trntype=mujoco.mjtTrn.mjTRN_JOINT, target=j.name)
         act.set_to_position(kp=g.kp, kv=g.kv)
 
@@ -316,6 +327,67 @@ def _compile(desc: RobotDescription, text: str) -> mujoco.MjModel:
         return spec.compile()
     except ValueError as exc:
         raise UserError(f"{desc.name}: the MuJoCo model does not compile: {exc}") from None
+
+
+_INERTIA_FROM_GEOM = {
+    "false": mujoco.mjtInertiaFromGeom.mjINERTIAFROMGEOM_FALSE,
+    "auto": mujoco.mjtInertiaFromGeom.mjINERTIAFROMGEOM_AUTO,
+    "true": mujoco.mjtInertiaFromGeom.mjINERTIAFROMGEOM_TRUE,
+}
+
+
+def _apply_inertia_fixes(spec: mujoco.MjSpec, desc: RobotDescription, text: str) -> None:
+    """Set the `[mujoco]` compiler options, after checking that they cover every moving body
+    whose mass or inertia MuJoCo would reject (UserError naming the key otherwise). Masses and
+    inertias come from the URDF's <inertial> unless `inertiafromgeom` says otherwise."""
+    p = desc.mujoco
+    spec.compiler.inertiafromgeom = _INERTIA_FROM_GEOM[p.inertiafromgeom]
+    spec.compiler.balanceinertia = p.balanceinertia
+    spec.compiler.boundmass = p.boundmass
+    spec.compiler.boundinertia = p.boundinertia
+    groups = urdf_inertia.moving_groups(text)
+    from_geom = p.inertiafromgeom == "true"
+    checks = (
+        ("massless", [g for g in groups if g.massless and g.joint], p.boundmass > 0 or from_geom,
+         "[mujoco] lock_massless_joints = true, or list their joints in [mujoco] lock_joints"),
+        ("with zero inertia", [g for g in groups if g.zero_inertia], p.boundinertia > 0 or from_geom,
+         "[mujoco] boundinertia = 1e-6 (kg m^2)"),
+        ("with inertia violating A + B >= C", [g for g in groups if g.unbalanced], p.balanceinertia or from_geom,
+         "[mujoco] balanceinertia = true"),
+    )
+    for what, bad, fixed, key in checks:
+        if not bad:
+            continue
+        links = ", ".join(g.link for g in bad)
+        if not fixed:
+            where = desc.source or "the description"
+            raise UserError(f"{desc.name}: {len(bad)} moving link(s) {what} ({links}): set {key} in {where}")
+        warnings.warn(f"{desc.name}: {len(bad)} moving link(s) {what} fixed by [mujoco]: {links}", LoadWarning,
+                      stacklevel=2)
+    locked = robots.locked_joints(desc, robots.shipped_urdf_text(desc))
+    if locked:
+        warnings.warn(f"{desc.name}: {len(locked)} joint(s) locked: {', '.join(locked)}", LoadWarning, stacklevel=2)
+
+
+def _readable_meshes(spec: mujoco.MjSpec, desc: RobotDescription) -> None:
+    """Point every mesh MuJoCo cannot decode at its STL conversion; drop the meshes (and their
+    visual geoms) that cannot be read, with one warning line naming them."""
+    dropped = []
+    for mesh in list(spec.meshes):
+        path = Path(mesh.file)
+        why = "" if path.is_file() else "file not found"
+        if not why and mesh_conversion.needs_conversion(path):
+            converted, why = mesh_conversion.convert_mesh(path)
+            if converted is not None:
+                mesh.file = str(converted)
+        if why:
+            dropped.append(f"{path.name} ({why})")
+            for g in [g for g in spec.geoms if g.meshname == mesh.name]:
+                spec.delete(g)
+            spec.delete(mesh)
+    if dropped:
+        warnings.warn(f"{desc.name}: {len(dropped)} visual mesh(es) skipped: {'; '.join(dropped)}", LoadWarning,
+                      stacklevel=2)
 
 
 def _apply_options(m: mujoco.MjModel, options: MjOptions, mass_scale: float) -> None:
