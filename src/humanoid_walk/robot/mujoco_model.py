@@ -433,12 +433,12 @@ def _robot_model(m: mujoco.MjModel, desc: RobotDescription, options: MjOptions,
 
 
 def posture_qpos(robot: MjRobotModel, posture: dict[str, float] | None = None) -> np.ndarray:
-    """qpos with the joints at `posture` (default: the description's), the root upright and
-    placed so that the lower sole touches z = 0 and the soles' midpoint is at x = y = 0."""
+    """qpos with the joints at `posture` (default: the description's), the root upright (turned
+    by the description's `root_yaw_rad`) and placed so that the lower sole touches z = 0 and the soles' midpoint is at x = y = 0."""
     m = robot.model
     posture = robot.desc.posture if posture is None else posture
     q = np.zeros(m.nq)
-    q[3] = 1.0
+    q[3:7] = [np.cos(robot.desc.root_yaw_rad / 2), 0.0, 0.0, np.sin(robot.desc.root_yaw_rad / 2)]
     idx = robot.joint_index(list(posture))
     q[robot.qpos_adr[idx]] = list(posture.values())
     d = mujoco.MjData(m)

@@ -105,10 +105,10 @@ def make_placo_robot(desc: RobotDescription, posture: bool = True, geometry: boo
 def set_nominal_posture(desc: RobotDescription, robot: placo.RobotWrapper,
                         posture: dict[str, float] | None = None) -> np.ndarray:
     """Set `robot` to the posture (default: the description's; joints not named are 0), upright
-    root, soles' lower point on z = 0 and soles' midpoint at x = y = 0. Returns q (a copy)."""
+    root turned by `root_yaw_rad`, soles' lower point on z = 0 and soles' midpoint at x = y = 0. Returns q (a copy)."""
     posture = desc.posture if posture is None else posture
     q = np.zeros(robot.model.nq)
-    q[6] = 1.0
+    q[3:7] = [0.0, 0.0, np.sin(desc.root_yaw_rad / 2), np.cos(desc.root_yaw_rad / 2)]  # xyzw
     robot.state.q = q
     for name, value in posture.items():
         robot.set_joint(name, value)

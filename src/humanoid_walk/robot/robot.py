@@ -10,8 +10,8 @@ from typing import TYPE_CHECKING
 import numpy as np
 
 from humanoid_walk.config import RunConfig
+from humanoid_walk.robot import frame_checks, placo_model
 from humanoid_walk.robot import mujoco_model as mjmodel
-from humanoid_walk.robot import placo_model
 from humanoid_walk.robot.description import RobotDescription, load_robot
 from humanoid_walk.robot.joint_map import QMap
 from humanoid_walk.robot.mujoco_model import MjOptions, MjRobotModel
@@ -38,7 +38,8 @@ class Robot:
 
 def build_robot(desc: RobotDescription | str, cfg: RunConfig | None = None,
                 options: MjOptions | None = None) -> Robot:
-    """Build the MuJoCo model (cfg.sim.timestep_s, cfg.model_error.mass_scale) and the q mapping.
+    """Build the MuJoCo model (cfg.sim.timestep_s, cfg.model_error.mass_scale), check its frames
+    in the nominal posture (`frame_checks`: UserError naming the key to fix) and the q mapping.
 
     PlaCo itself is built on demand (`Robot.make_placo()`); the mapping uses pinocchio's joint
     order of the same URDF text, which is PlaCo's.
@@ -48,5 +49,6 @@ def build_robot(desc: RobotDescription | str, cfg: RunConfig | None = None,
     cfg = cfg or RunConfig(robot=desc.name)
     opts = options or MjOptions(timestep_s=cfg.sim.timestep_s)
     mj = mjmodel.build_mj_model(desc, opts, mass_scale=cfg.model_error.mass_scale)
+    frame_checks.check_frames(mj)
     qm = QMap.from_names(placo_model.placo_joint_names(desc), mj.joint_names)
     return Robot(desc=desc, mj=mj, qmap=qm, nominal_q_placo=qm.qpos_to_placo(mj.nominal_qpos))
