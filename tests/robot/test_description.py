@@ -14,13 +14,15 @@ from humanoid_walk.robot import robot_data_files as erd
 from humanoid_walk.robot.description import load_robot, robot_names, urdf_text
 
 
-def test_both_robots_are_described():
-    assert {"talos", "g1"} <= set(robot_names())
+def test_the_four_robots_are_described():
+    assert {"talos", "g1", "romeo", "icub"} <= set(robot_names())
 
 
 @pytest.mark.parametrize("name, dof, mass, foot, phases", [
     ("talos", 32, 90.272192, (0.205, 0.122), (0.7, 0.1, 0.30)),
     ("g1", 29, 33.34114202, (0.18, 0.07), (0.6, 0.1, 0.25)),
+    ("romeo", 31, 40.52937, (0.1935, 0.121), (1.0, 0.15, 0.25)),
+    ("icub", 29, 28.346871, (0.155, 0.06), (0.7, 0.1, 0.12)),
 ])
 def test_description_matches_its_urdf(name, dof, mass, foot, phases):
     desc = load_robot(name)

@@ -69,7 +69,7 @@ def test_swapped_soles_are_named(tmp_path):
         check_frames(build_mj_model(robots.load_robot(str(toml)), cache=False))
 
 
-@pytest.mark.parametrize("name", ["talos", "g1"])
+@pytest.mark.parametrize("name", ["talos", "g1", "romeo", "icub"])
 def test_the_shipped_robots_pass(name):
     check_frames(build_mj_model(robots.load_robot(name)))
 

@@ -33,7 +33,7 @@ def main(args: argparse.Namespace) -> int:
         desc = load_robot(name)
         dof, mass = urdf_summary(desc.urdf_path().read_text())
         rows.append((name, str(dof), f"{mass:.2f}", desc.urdf, desc.description))
-    header = ("robot", "DOF", "mass_kg", "urdf (example-robot-data)", "description")
+    header = ("robot", "DOF", "mass_kg", "urdf", "description")
     widths = [max(len(r[i]) for r in rows + [header]) for i in range(4)]
     for r in [header] + rows:
         print("  ".join(c.ljust(w) for c, w in zip(r[:4], widths)) + "  " + r[4])

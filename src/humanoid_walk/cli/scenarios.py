@@ -1,4 +1,8 @@
-"""`humanoid-walk scenarios [--robot NAME]`: the built-in scenarios, as planned for a robot."""
+"""`humanoid-walk scenarios [--robot NAME]`: the built-in scenarios, as planned for a robot.
+
+Every scenario is listed, each with whether its plan fits the robot and, when not, why (the
+limit check's message), so one scenario out of reach does not hide the others.
+"""
 
 from __future__ import annotations
 
@@ -11,19 +15,26 @@ def add_arguments(parser: argparse.ArgumentParser) -> None:
 
 
 def main(args: argparse.Namespace) -> int:
+    from humanoid_walk.errors import UserError
     from humanoid_walk.plan.scenarios import list_scenarios, load_scenario
+    from humanoid_walk.robot.body_size import REFERENCE_ROBOT, size_ratio
     from humanoid_walk.robot.description import load_robot
 
     robot = load_robot(args.robot)
     rows = []
     for name, description in list_scenarios():
-        sc = load_scenario(name, robot)
+        try:
+            sc = load_scenario(name, robot)
+        except UserError as exc:
+            rows.append((name, "no", "-", "-", f"does not fit: {exc}"))
+            continue
         extra = f", replans at {', '.join(f'{t:g} s' for t, _ in sc.replans)}" if sc.replans else ""
         extra += f", push {sc.push.force_n:g} N at {sc.push.time_s:g} s" if sc.push else ""
-        rows.append((name, str(len(sc.final_plan.steps)), f"{sc.duration_hint_s:.1f}",
+        rows.append((name, "yes", str(len(sc.final_plan.steps)), f"{sc.duration_hint_s:.1f}",
                      description + extra))
-    header = ("scenario", "steps", "duration_s", f"description (robot {robot.name})")
-    widths = [max(len(r[i]) for r in rows + [header]) for i in range(3)]
+    scaled = "" if robot.name == REFERENCE_ROBOT else f"; unnamed scenarios scaled x{size_ratio(robot):.3f}"
+    header = ("scenario", "fits", "steps", "duration_s", f"description (robot {robot.name}{scaled})")
+    widths = [max(len(r[i]) for r in rows + [header]) for i in range(4)]
     for r in [header] + rows:
-        print(f"{r[0]:<{widths[0]}}  {r[1]:>{widths[1]}}  {r[2]:>{widths[2]}}  {r[3]}")
+        print(f"{r[0]:<{widths[0]}}  {r[1]:<{widths[1]}}  {r[2]:>{widths[2]}}  {r[3]:>{widths[3]}}  {r[4]}")
     return 0

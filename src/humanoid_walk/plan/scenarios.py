@@ -12,7 +12,8 @@ A scenario file is a plan file (a `[generator]` table or explicit `[[steps]]`, s
 - `[robot.NAME]`: values for robot NAME, merged over the file (tables merge key by key, arrays and
   values replace). Lengths are absolute metres: the file's top level carries the Talos numbers
   (the paper's), and other robots get their own table where Talos's would not fit. A robot with no
-  table uses the top level, and the plan is checked against its limits when loaded.
+  table gets a built-in scenario's top level scaled to its size (`scenario_scaling`); a scenario
+  file given by path is used as written. Every plan is checked against the robot's limits.
 """
 
 from __future__ import annotations
@@ -29,6 +30,8 @@ from humanoid_walk.plan.footsteps import Footstep, FootstepPlan
 from humanoid_walk.plan.limits import check_plan
 from humanoid_walk.plan.plan_file import plan_from_dict, steps_from_toml
 from humanoid_walk.plan.replan import replace_steps_after
+from humanoid_walk.plan.scenario_scaling import Scaling, has_lengths, scale_scenario
+from humanoid_walk.robot.body_size import REFERENCE_ROBOT, size_ratio
 from humanoid_walk.robot.description import RobotDescription, robot_names
 from humanoid_walk.toml_tables import check_keys, read_toml
 
@@ -133,6 +136,8 @@ def load_scenario(name_or_path: str | Path, robot_desc: RobotDescription, dt_s: 
         if not isinstance(overrides[robot_desc.name], dict):
             raise UserError(f"{where}: robot.{robot_desc.name} must be a table")
         data = _merge(data, overrides[robot_desc.name])
+    elif path.parent == scenario_dir() and robot_desc.name != REFERENCE_ROBOT and has_lengths(data):
+        data = scale_scenario(data, Scaling(size_ratio(robot_desc), robot_desc.walk))
     walk, foot = robot_desc.walk, robot_desc.foot
     name = data.pop("name", path.stem)
     description = data.pop("description", "")

@@ -434,7 +434,8 @@ def _robot_model(m: mujoco.MjModel, desc: RobotDescription, options: MjOptions,
 
 def posture_qpos(robot: MjRobotModel, posture: dict[str, float] | None = None) -> np.ndarray:
     """qpos with the joints at `posture` (default: the description's), the root upright (turned
-    by the description's `root_yaw_rad`) and placed so that the lower sole touches z = 0 and the soles' midpoint is at x = y = 0."""
+    by the description's `root_yaw_rad`) and placed so that the lower sole touches z = 0 and the
+    soles' midpoint is at x = y = 0."""
     m = robot.model
     posture = robot.desc.posture if posture is None else posture
     q = np.zeros(m.nq)

@@ -76,6 +76,11 @@ def _transform(origin: ET.Element | None) -> np.ndarray:
     return t
 
 
+def joint_origin(joint: ET.Element) -> np.ndarray:
+    """The 4x4 transform of a URDF joint's <origin> (parent link frame -> child link frame)."""
+    return _transform(joint.find("origin"))
+
+
 def _link_inertial(link: ET.Element) -> tuple[float, np.ndarray, np.ndarray]:
     """(mass, com in the link frame, inertia about the com in the link frame)."""
     inertial = link.find("inertial")

@@ -1,0 +1,118 @@
+"""Built-in scenarios scaled to a robot they do not name.
+
+A built-in scenario's top level carries the reference robot's numbers (Talos); a robot with its
+own `[robot.NAME]` table uses that. Any other robot gets the top level scaled by its size ratio
+(leg length over Talos's, `body_size.size_ratio`): step lengths, side steps and curve radii times
+the ratio; lateral positions of explicit steps measured from Talos's nominal foot
+line, scaled, and put back about the robot's own; foot spacings likewise. Step lengths are then
+clipped to the robot's `step_length_max_m` and spacings to its width limits, so a scaled plan fits
+whenever the scenario's shape does. Phase times the file gives as single numbers (Talos's) become
+the robot's own, and replan times move with them so that a replan comes at the same step; phase
+times given per step (a scenario about timing) are kept.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+from typing import Any
+
+from humanoid_walk.plan.footsteps import DEFAULT_START_HOLD_S
+from humanoid_walk.robot.description import WalkParams
+
+TALOS_FOOT_SPACING_M = 0.17
+"""The reference robot's nominal foot spacing, about which the files' lateral positions lie."""
+TALOS_STEP_S = 0.7 + 0.1
+"""The reference robot's single + double support time, the period of the files' replan times."""
+
+
+@dataclass(frozen=True)
+class Scaling:
+    ratio: float
+    walk: WalkParams
+
+    def length(self, v: float) -> float:
+        limit = self.walk.step_length_max_m
+        return max(-limit, min(limit, v * self.ratio))
+
+    def spacing(self, v: float) -> float:
+        w = self.walk.foot_spacing_m + (v - TALOS_FOOT_SPACING_M) * self.ratio
+        return max(self.walk.step_width_min_m, min(self.walk.step_width_max_m, w))
+
+    def lateral(self, y: float, side: str) -> float:
+        sign = 1.0 if side == "left" else -1.0
+        return (y - sign * TALOS_FOOT_SPACING_M / 2) * self.ratio + sign * self.walk.foot_spacing_m / 2
+
+
+def _each(v: Any, f) -> Any:
+    return [f(x) for x in v] if isinstance(v, list) else f(v)
+
+
+_GENERATOR = {
+    "step_length_m": Scaling.length,
+    "step_width_m": lambda s, v: v * s.ratio,
+    "radius_m": lambda s, v: v * s.ratio,
+    "foot_spacing_m": Scaling.spacing,
+}
+
+
+def has_lengths(data: dict) -> bool:
+    """Whether scaling would change anything (a turn in place or a stand has no lengths)."""
+    gen = data.get("generator")
+    return (isinstance(gen, dict) and any(k in gen for k in _GENERATOR)) or "steps" in data or "replan" in data
+
+
+_PHASES = ("single_support_s", "double_support_s")
+
+
+def _own_phase_times(table: dict, walk: WalkParams) -> dict:
+    out = dict(table)
+    for key in _PHASES:
+        if isinstance(out.get(key), (int, float)) and not isinstance(out.get(key), bool):
+            out[key] = getattr(walk, key)
+    return out
+
+
+def scale_scenario(data: dict, scaling: Scaling) -> dict:
+    """A copy of a scenario's data (robot tables removed) with its lengths scaled."""
+    out = _own_phase_times(data, scaling.walk)
+    if isinstance(out.get("generator"), dict):
+        gen = _own_phase_times(out["generator"], scaling.walk)
+        for key, f in _GENERATOR.items():
+            if key in gen:
+                gen[key] = _each(gen[key], lambda v, f=f: f(scaling, v))
+        out["generator"] = gen
+    for key in ("left_start", "right_start"):
+        if isinstance(out.get(key), dict):
+            out[key] = _scaled_pose(out[key], key.split("_")[0], scaling)
+    if isinstance(out.get("steps"), list):
+        out["steps"] = [_scaled_step(s, scaling) for s in out["steps"]]
+    if isinstance(out.get("replan"), list):
+        out["replan"] = [_scaled_replan(r, out, scaling) if isinstance(r, dict) else r for r in out["replan"]]
+    return out
+
+
+def _scaled_replan(replan: dict, data: dict, scaling: Scaling) -> dict:
+    out = _own_phase_times(replan, scaling.walk)
+    out["steps"] = [_scaled_step(s, scaling) for s in replan.get("steps", [])]
+    hold = data.get("start_hold_s", DEFAULT_START_HOLD_S)
+    t = replan.get("t_s")
+    if isinstance(t, (int, float)) and not isinstance(t, bool) and isinstance(hold, (int, float)):
+        period = scaling.walk.single_support_s + scaling.walk.double_support_s
+        out["t_s"] = hold + (t - hold) * period / TALOS_STEP_S
+    return out
+
+
+def _scaled_pose(pose: dict, side: str, scaling: Scaling) -> dict:
+    p = dict(pose)
+    if "x_m" in p:
+        p["x_m"] = p["x_m"] * scaling.ratio
+    if "y_m" in p:
+        p["y_m"] = scaling.lateral(p["y_m"], side)
+    return p
+
+
+def _scaled_step(step: Any, scaling: Scaling) -> Any:
+    if not isinstance(step, dict) or step.get("side") not in ("left", "right"):
+        return step  # malformed: the plan reader reports it
+    out = _scaled_pose(step, step["side"], scaling)
+    return out
