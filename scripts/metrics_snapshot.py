@@ -5,7 +5,8 @@
     python scripts/metrics_snapshot.py --reference                     # tests/data/reference_metrics.json
 
 A change that is not meant to change behaviour must leave every metric identical (timing fields
-aside): `--compare` lists each difference and exits 1 if there is any. `--reference` rewrites
+aside): `--compare` lists each difference of the metrics both snapshots have and exits 1 if there
+is any; metrics only the new snapshot has are listed as additions. `--reference` rewrites
 the small committed subset that tests/run/test_reference_metrics.py checks.
 """
 
@@ -46,14 +47,20 @@ def snapshot(specs: list[dict], processes: int | None = None) -> list[dict]:
 
 
 def differences(old: list[dict], new: list[dict]) -> list[str]:
+    """Every metric the two snapshots both have and that differs (or a removed one)."""
     if len(old) != len(new):
         return [f"{len(old)} runs before, {len(new)} after"]
     out = []
     for a, b in zip(old, new):
-        for key in sorted(set(a) | set(b)):
+        for key in sorted(a):
             if a.get(key) != b.get(key):
-                out.append(f"{a.get('spec')}: {key}: {a.get(key)!r} -> {b.get(key)!r}")
+                out.append(f"{a.get('spec')}: {key}: {a.get(key)!r} -> {b.get(key, '(removed)')!r}")
     return out
+
+
+def additions(old: list[dict], new: list[dict]) -> list[str]:
+    """The metric keys only the new snapshot has (new figures, not changed ones)."""
+    return sorted({k for a, b in zip(old, new) for k in set(b) - set(a)})
 
 
 def main() -> int:
@@ -74,8 +81,12 @@ def main() -> int:
     if args.out is not None:
         atomic_write_bytes(args.out, text)
     if args.compare is not None:
-        diff = differences(json.loads(args.compare.read_text()), rows)
+        before = json.loads(args.compare.read_text())
+        diff = differences(before, rows)
         print("\n".join(diff) if diff else f"{len(rows)} runs: every metric identical (timing fields aside)")
+        added = additions(before, rows)
+        if added:
+            print(f"new metrics (additions, not compared): {', '.join(added)}")
         return 1 if diff else 0
     return 0
 

@@ -199,7 +199,11 @@ class RunConfig:
     def from_toml(cls, path: Path | str) -> RunConfig:
         from humanoid_walk.toml_tables import read_toml
 
-        return cls.from_dict(read_toml(path, "config file"), where=str(path))
+        cfg = cls.from_dict(read_toml(path, "config file"), where=str(path))
+        beside = Path(path).parent / cfg.robot
+        if Path(cfg.robot).suffix == ".toml" and not Path(cfg.robot).is_absolute() and beside.is_file():
+            cfg.robot = str(beside)  # a run folder's copy of its robot description
+        return cfg
 
 
 def _build(cls: type, data: Any, where: str) -> Any:

@@ -25,7 +25,7 @@ def _run(argv, capsys):
     return code, out, err
 
 
-@pytest.mark.parametrize("robot, extra, seconds", [("g1", [], 10.0), ("talos", ["--duration", "3"], 3.0)])
+@pytest.mark.parametrize("robot, extra, seconds", [("g1", [], 5.0), ("talos", ["--duration", "3"], 3.0)])
 def test_stand_writes_the_run_folder(tmp_path, capsys, robot, extra, seconds):
     out = tmp_path / "run"
     code, stdout, err = _run(["run", "--scenario", "stand", "--robot", robot, "--out", str(out)] + extra, capsys)

@@ -18,6 +18,8 @@ pytestmark = pytest.mark.sim
 
 REFERENCE = json.loads((Path(__file__).resolve().parents[1] / "data" / "reference_metrics.json").read_text())
 TIMING = {"wall_time_s", "real_time_factor", "wall_per_tick_us", "loop_wall_time_s"}
+ADDED = {"torque_saturation_fraction", "torque_saturation_worst_joint", "torque_saturation_worst_fraction"}
+"""Metrics newer than the reference file (new figures, so nothing to compare them with)."""
 
 
 def _same(a, b) -> bool:
@@ -35,7 +37,8 @@ def _same(a, b) -> bool:
 @pytest.mark.parametrize("ref", REFERENCE, ids=lambda r: "-".join(str(v) for v in r["spec"].values()))
 def test_metrics_equal_the_reference(ref):
     got = {k: v for k, v in run_one(ref["spec"]).items() if k not in TIMING}
-    assert got.keys() == ref.keys()
+    assert got.keys() - ref.keys() == ADDED  # figures added after the reference: not compared
+    assert ref.keys() <= got.keys()
     bad = [f"{k}: {ref[k]!r} -> {got[k]!r}" for k in ref if not _same(ref[k], got[k])]
     assert not bad, "\n".join(bad)
     assert not got["fell"] and got["steps_completed"] == got["steps_planned"]

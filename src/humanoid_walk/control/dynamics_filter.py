@@ -135,7 +135,8 @@ class DynamicsFilter:
             (lp, rp), support, _ = feet_targets(cur, ph, t)
             ik.solve(BodyTargets(com_m=com_target(self.com_ref[k], t, self.com0, self.z_c),
                                  left_foot=pose_matrix(*lp), right_foot=pose_matrix(*rp),
-                                 trunk_yaw_rad=mean_angle(lp[3], rp[3]), support=support), predict=True)
+                                 trunk_yaw_rad=mean_angle(lp[3], rp[3]), support=support, time_s=t),
+                     predict=True)
             com[j] = r.com_world()
             ang[j] = (np.asarray(r.centroidal_map()) @ np.asarray(r.state.qd))[3:6]
             self._solves[k] = (np.array(r.state.q), np.array(r.state.qd), com[j].copy(), ang[j].copy())

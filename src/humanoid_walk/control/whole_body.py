@@ -95,7 +95,8 @@ class WholeBodyStage:
         clock.lap("stabilizer")
         com_cmd = com_target(com_ref + offset, t_s, self.com0_m, self.com_height_m)
         q = self.ik.solve(BodyTargets(com_m=com_cmd, left_foot=pose_matrix(*left), right_foot=pose_matrix(*right),
-                                      trunk_yaw_rad=mean_angle(left[3], right[3]), support=support), predict=True)
+                                      trunk_yaw_rad=mean_angle(left[3], right[3]), support=support, time_s=t_s),
+                          predict=True)
         q_ctrl = self.qmap.placo_to_ctrl(q)
         clock.lap("ik")
         qd = np.array(self.ik.robot.state.qd)

@@ -13,6 +13,7 @@ of the motion (`WholeBodyIK.feedforward_torques`). Stabilisation acts on the CoM
 
 from __future__ import annotations
 
+import math
 from dataclasses import dataclass
 from typing import TYPE_CHECKING
 
@@ -51,6 +52,39 @@ class BodyTargets:
     trunk_yaw_rad: float
     support: str
     """'double', 'left' or 'right': which feet are fixed (hard) this tick."""
+    time_s: float = math.nan
+    """The plan time of these targets (only to say when, should the IK fail)."""
+
+
+LIMIT_MARGIN_RAD = 1e-3
+"""A joint this close to a position limit counts as at the limit in a failure message."""
+
+
+def joints_at_limits(robot: placo.RobotWrapper, rest: dict[str, float] | None = None,
+                     margin: float = LIMIT_MARGIN_RAD) -> list[str]:
+    """'name (angle at lower|upper limit)' of every joint of `robot` within `margin` of a limit,
+    but those whose `rest` angle (the nominal posture) is at that limit too: they stay there by
+    design (Talos' grippers, closed at their upper stop) and explain nothing."""
+    rest = rest or {}
+    out = []
+    for name in robot.joint_names():
+        lower, upper = (float(x) for x in robot.get_joint_limits(name))
+        q, q_rest = float(robot.get_joint(name)), rest.get(name, 0.0)
+        if q <= lower + margin and q_rest > lower + margin:
+            out.append(f"{name} ({q:.3f} at lower {lower:.3f})")
+        elif q >= upper - margin and q_rest < upper - margin:
+            out.append(f"{name} ({q:.3f} at upper {upper:.3f})")
+    return out
+
+
+def infeasible_message(robot: placo.RobotWrapper, targets: BodyTargets, error: str,
+                       rest: dict[str, float] | None = None) -> str:
+    """What a failed solve was asked and where the joints were: the time, the support phase,
+    the joints at their limits in the last solved configuration (`rest`: the nominal posture)."""
+    when = "" if math.isnan(targets.time_s) else f" at t = {targets.time_s:.3f} s"
+    limits = joints_at_limits(robot, rest)
+    where = f"joints at their limits: {', '.join(limits)}" if limits else "no joint at its limit"
+    return f"whole-body IK infeasible{when} ({targets.support} support; {where}): {error}"
 
 
 def _solve_base_transpose(J_base: np.ndarray, b: np.ndarray) -> np.ndarray:
@@ -98,6 +132,7 @@ class WholeBodyIK:
         self.com_task.configure("com", "soft", w.com)
         self.trunk_task = self.solver.add_orientation_task(trunk, np.eye(3))
         self.trunk_task.configure("trunk", "soft", w.trunk)
+        self._rest = dict(posture)
         self.posture_task = self.solver.add_joints_task()
         self.posture_task.set_joints({n: float(posture.get(n, 0.0)) for n in self.joint_names})
         self.posture_task.configure("posture", "soft", w.posture)
@@ -142,7 +177,10 @@ class WholeBodyIK:
         try:
             self.solver.solve(True)
         except RuntimeError as exc:  # placo raises QPError (a RuntimeError) when infeasible
-            raise RunFailed(f"whole-body IK failed: {exc}") from None
+            if q_start is not None:
+                self.robot.state.q = q_start  # the last solved configuration
+                self.robot.update_kinematics()
+            raise RunFailed(infeasible_message(self.robot, targets, str(exc), self._rest)) from None
         q = self.robot.state.q
         if not np.all(np.isfinite(q)):
             raise RunFailed("whole-body IK returned a non-finite configuration")

@@ -4,6 +4,7 @@ recording.rrd, video.mp4): the folder appears whole or not at all.
 
 from __future__ import annotations
 
+import dataclasses
 import sys
 import time
 from collections.abc import Callable
@@ -13,7 +14,8 @@ from typing import TYPE_CHECKING
 from humanoid_walk.config import RunConfig
 from humanoid_walk.errors import UserError
 from humanoid_walk.output.files import atomic_dir, write_json, write_parquet
-from humanoid_walk.robot.description import load_robot
+from humanoid_walk.robot.description import RobotDescription, load_robot
+from humanoid_walk.toml_tables import read_toml
 
 if TYPE_CHECKING:
     from humanoid_walk.plan.scenarios import Scenario
@@ -25,7 +27,7 @@ def _run_stand(robot: Robot, cfg: RunConfig, scenario: Scenario | None = None,
                progress: Callable[[float], None] | None = None) -> RunResult:
     from humanoid_walk.run.standing import run_stand
 
-    return run_stand(robot, cfg, progress=progress)
+    return run_stand(robot, cfg, progress=progress, scenario_s=None if scenario is None else scenario.duration_hint_s)
 
 
 def _run_walk(robot: Robot, cfg: RunConfig, scenario: Scenario,
@@ -38,6 +40,24 @@ def _run_walk(robot: Robot, cfg: RunConfig, scenario: Scenario,
 SCENARIOS = {"stand": _run_stand}
 """Scenarios with a runner of their own (robot, cfg, scenario, progress) -> RunResult; every
 other scenario is a footstep plan run by `walk.run_walk`."""
+
+
+ROBOT_COPY = "robot.toml"
+"""The run folder's copy of a robot description given as a file (its `config.toml` names it)."""
+
+
+def _config_with_robot_copy(cfg: RunConfig, desc: RobotDescription, folder: Path) -> RunConfig:
+    """The configuration to save: a robot given as a TOML file is copied into the run folder (its
+    `urdf` made absolute, so the copy loads from anywhere) and named relative to `config.toml`, so
+    `--config` repeats the run even after the original file changes. Built-in robots stay names."""
+    if Path(cfg.robot).suffix != ".toml":
+        return cfg
+    import tomli_w
+
+    data = read_toml(cfg.robot, "robot description")
+    data["urdf"] = str(desc.urdf_path())
+    (folder / ROBOT_COPY).write_text(f"# copy of {desc.source} as this run used it\n" + tomli_w.dumps(data))
+    return dataclasses.replace(cfg, robot=ROBOT_COPY)
 
 
 class _Progress:
@@ -85,7 +105,8 @@ def execute(cfg: RunConfig, out: Path, *, spawn: bool = False, connect: str | No
             if scenario.name in SCENARIOS and not scenario.plan.steps:
                 from humanoid_walk.run.standing import stand_duration
 
-                progress = _Progress(stand_duration(cfg), f"{desc.name} {scenario.name}", quiet)
+                progress = _Progress(stand_duration(cfg, scenario.duration_hint_s), f"{desc.name} {scenario.name}",
+                                     quiet)
                 result = SCENARIOS[scenario.name](robot, cfg, scenario, progress)
             else:
                 from humanoid_walk.run.walk import planned_duration
@@ -98,7 +119,7 @@ def execute(cfg: RunConfig, out: Path, *, spawn: bool = False, connect: str | No
             if recorder is not None:
                 recorder.finish(result.log)
             write_parquet(tmp / "timeseries.parquet", result.columns)
-            (tmp / "config.toml").write_text(cfg.to_toml())
+            (tmp / "config.toml").write_text(_config_with_robot_copy(cfg, desc, tmp).to_toml())
             metrics = dict(result.metrics)
             if recorder is not None:
                 recorder.wait()

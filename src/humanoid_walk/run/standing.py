@@ -31,20 +31,24 @@ SETTLE_S = 1.0
 """Metrics of the standing still are taken after this time (the servos settle the posture)."""
 
 
-def stand_duration(cfg: RunConfig) -> float:
-    """Simulated seconds of a stand run: --duration, or `DEFAULT_STAND_DURATION_S`."""
-    return DEFAULT_STAND_DURATION_S if cfg.sim.duration_s is None else float(cfg.sim.duration_s)
+def stand_duration(cfg: RunConfig, scenario_s: float | None = None) -> float:
+    """Simulated seconds of a stand run: --duration, else the scenario's duration (`scenario_s`,
+    the stand scenario's `duration_s`), else `DEFAULT_STAND_DURATION_S`."""
+    if cfg.sim.duration_s is not None:
+        return float(cfg.sim.duration_s)
+    return DEFAULT_STAND_DURATION_S if scenario_s is None else float(scenario_s)
 
 
-def run_stand(robot: Robot, cfg: RunConfig, progress: Callable[[float], None] | None = None) -> RunResult:
-    """Simulate `stand_duration(cfg)` seconds holding the nominal posture.
+def run_stand(robot: Robot, cfg: RunConfig, progress: Callable[[float], None] | None = None,
+              scenario_s: float | None = None) -> RunResult:
+    """Simulate `stand_duration(cfg, scenario_s)` seconds holding the nominal posture.
 
     Stops at a fall (`Simulation.check_fall`) or a numerical failure (`RunFailed`, reported in
     the metrics' `failure`); both still give a RunResult with the ticks simulated so far.
     `progress(t_s)` is called every 100 ticks.
     """
     sim = Simulation(robot.mj, cfg.sim.control_dt_s)  # at the `stand` keyframe; its reset checks the fall
-    n_ticks = int(round(stand_duration(cfg) / sim.control_dt_s))
+    n_ticks = int(round(stand_duration(cfg, scenario_s) / sim.control_dt_s))
     trace = Trace(sim, n_ticks + 1)
     targets = sim.data.ctrl.copy()  # the keyframe's joint angles: hold still
     trace.add()  # row 0: t = 0

@@ -98,8 +98,13 @@ def run_walk(cfg: RunConfig, scenario: Scenario, robot: Robot,
     """
     cfg.validate()
     wall0 = time.perf_counter()  # the run's cost: set-up, pre-pass and the loop
-    walk = set_up(cfg, scenario, robot, clock)
-    outcome = walk_periods(walk, progress, clock)
+    try:
+        walk = set_up(cfg, scenario, robot, clock)
+        outcome = walk_periods(walk, progress, clock)
+    except RunFailed as exc:  # before the loop (the IK settling, the pre-pass): no tick simulated
+        walk = set_up(cfg, scenario, robot, clock, prepass=False, settle=False)
+        walk.events.append((0.0, "failure", str(exc)))
+        outcome = LoopOutcome(failure=str(exc))
     wall_loop = time.perf_counter()
     if progress is not None:
         progress(walk.trace.n * walk.dt_s)
@@ -161,9 +166,13 @@ def latest_feedback(trace: Trace) -> Feedback:
     return Feedback(zmp_xy_m=zmp_from_wrenches(*trace.foot_wrench(row)), sole_pos_m=sole_pos, sole_yaw_rad=sole_yaw)
 
 
-def set_up(cfg: RunConfig, scenario: Scenario, robot: Robot, clock: Clock = NO_CLOCK) -> Walk:
+def set_up(cfg: RunConfig, scenario: Scenario, robot: Robot, clock: Clock = NO_CLOCK, *,
+           prepass: bool = True, settle: bool = True) -> Walk:
     """Every stage of the walk, with the IK settled on the t = 0 targets and the simulation
-    started from that configuration, at rest; the dynamics filter's pre-pass done."""
+    started from that configuration, at rest; the dynamics filter's pre-pass done.
+
+    `settle=False` starts from the nominal configuration and `prepass=False` leaves the filter
+    out: the stages of a run that failed before its loop, so that it still has a result."""
     desc = robot.desc
     dt = cfg.sim.control_dt_s
     every = int(round(cfg.sim.whole_body_dt_s / dt))
@@ -174,7 +183,7 @@ def set_up(cfg: RunConfig, scenario: Scenario, robot: Robot, clock: Clock = NO_C
     pattern = make_pattern(cfg.pattern, lipm, robot, cur, z_c)
     ik = make_whole_body_ik(robot, every * dt)
     com0 = np.array(ik.robot.com_world())
-    q0 = _settle_ik(ik, cur, com0)
+    q0 = _settle_ik(ik, cur, com0) if settle else robot.nominal_q_placo.copy()
     sim = Simulation(robot.mj, dt)
     state = sim.reset(qpos=robot.qmap.placo_to_qpos(q0))
     on = cfg.stabilizer.enabled
@@ -184,7 +193,7 @@ def set_up(cfg: RunConfig, scenario: Scenario, robot: Robot, clock: Clock = NO_C
                                 FootAnchor(cfg.stabilizer.foot_anchor_s if on else 0.0, every * dt),
                                 robot.qmap, com0, z_c, every * dt)
     clock.lap("set-up")
-    dyn = _dynamics_filter(cfg, robot, pattern, lipm, cur, n_ticks, com0, z_c)
+    dyn = _dynamics_filter(cfg, robot, pattern, lipm, cur, n_ticks, com0, z_c) if prepass else None
     clock.lap("prepass")
     pushes = [scenario.push] if scenario.push is not None else ([cfg.push] if cfg.push.force_n > 0 else [])
     return Walk(
@@ -206,7 +215,7 @@ def _settle_ik(ik: WholeBodyIK, cur: PlanState, com0: np.ndarray) -> np.ndarray:
     (lp0, rp0), sup0, _ = feet_targets(cur, cur.timeline.sample(0), 0.0)
     for _ in range(IK_WARM_TICKS):
         q0 = ik.solve(BodyTargets(com_m=com0.copy(), left_foot=pose_matrix(*lp0), right_foot=pose_matrix(*rp0),
-                                  trunk_yaw_rad=mean_angle(lp0[3], rp0[3]), support=sup0))
+                                  trunk_yaw_rad=mean_angle(lp0[3], rp0[3]), support=sup0, time_s=0.0))
     ik.robot.state.qd[:] = 0.0
     return q0
 

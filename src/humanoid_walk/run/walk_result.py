@@ -19,6 +19,7 @@ from humanoid_walk.robot.robot import Robot
 from humanoid_walk.run.columns import EXTRA_COLUMNS, fill_commands, trace_columns
 from humanoid_walk.run.metrics import walking_metrics
 from humanoid_walk.run.result import RunResult
+from humanoid_walk.run.torque_saturation import saturation_metrics
 
 if TYPE_CHECKING:
     from humanoid_walk.run.walk import Walk
@@ -48,6 +49,8 @@ def walk_result(cfg: RunConfig, scenario: Scenario, robot: Robot, w: Walk, outco
                               w.steps.steps_completed, placement_err, outcome.fell_reason, outcome.failure,
                               n * w.dt_s, wall, w.sim)
     metrics["loop_wall_time_s"] = wall_loop - wall0
+    metrics.update(saturation_metrics(trace.actuator_force[:n], effort_limits(robot), robot.mj.joint_names,
+                                      robot.desc))
     log = RunLog(t_s=ts["t"], qpos=trace.qpos[:n].copy(), series=ts, footsteps=footstep_marks(w, robot),
                  support_polygons=[z.polygon(i) for i in range(n)], events=w.events,
                  metadata={"robot": robot.desc.name, "scenario": scenario.name, "method": cfg.pattern.method,
@@ -56,6 +59,12 @@ def walk_result(cfg: RunConfig, scenario: Scenario, robot: Robot, w: Walk, outco
                  body_pos_m=trace.body_pos_m[:n], body_quat_wxyz=trace.body_quat_wxyz[:n])
     return RunResult(columns=ts, metrics=metrics, fell=outcome.fell_reason is not None, failure=outcome.failure,
                      log=log, mj_model=robot.mj.model)
+
+
+def effort_limits(robot: Robot) -> np.ndarray:
+    """(nu, 2) the effort limits of each servo's joint, N m, as the simulation clamps them."""
+    m = robot.mj.model
+    return m.jnt_actfrcrange[m.actuator_trnid[:, 0]].copy()
 
 
 def walking_columns(w: Walk, z: ZmpSeries) -> dict:

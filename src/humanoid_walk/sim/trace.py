@@ -37,6 +37,8 @@ class Trace:
         self.site_xmat = np.zeros((n, m.nsite, 9))
         self.body_pos_m = np.zeros((n, m.nbody, 3))
         self.body_quat_wxyz = np.zeros((n, m.nbody, 4))
+        self.actuator_force = np.zeros((n, m.nu))
+        """(n, nu) servo torques, N m (clamped at the joints' effort limits)."""
         self._sim = sim
         self._wrench_idx = sim._wrench_idx
         self._comvel = sim._comvel
@@ -44,12 +46,13 @@ class Trace:
         self._trunk = mj.trunk_site
         d = sim.data
         # views into MjData (valid for its lifetime): the copies below are plain slice assignments
-        self._src = (d.qpos, d.subtree_com[mj.root_body], d.sensordata, d.site_xpos, d.site_xmat, d.xpos, d.xquat)
+        self._src = (d.qpos, d.subtree_com[mj.root_body], d.sensordata, d.site_xpos, d.site_xmat, d.xpos, d.xquat,
+                     d.actuator_force)
 
     def add(self) -> int:
         """Copy the simulation's current data into row n; returns that row."""
         k = self.n
-        qpos, com, sens, sxp, sxm, xp, xq = self._src
+        qpos, com, sens, sxp, sxm, xp, xq, force = self._src
         self.t_s[k] = self._sim.data.time
         self.qpos[k] = qpos
         self.com_m[k] = com
@@ -58,6 +61,7 @@ class Trace:
         self.site_xmat[k] = sxm
         self.body_pos_m[k] = xp
         self.body_quat_wxyz[k] = xq
+        self.actuator_force[k] = force
         self.n = k + 1
         return k
 
