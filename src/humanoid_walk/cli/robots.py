@@ -1,4 +1,5 @@
-"""`humanoid-walk robots`: list the robot descriptions of models/robots/ (name, DOF, mass, URDF)."""
+"""`humanoid-walk robots`: list the robot descriptions of models/robots/ (name, DOF, mass, URDF);
+`humanoid-walk robots init URDF [--out FILE.toml]`: draft a description from a URDF (`robot.draft`)."""
 
 from __future__ import annotations
 
@@ -24,10 +25,38 @@ def urdf_summary(text: str) -> tuple[int, float]:
 
 
 def add_arguments(parser: argparse.ArgumentParser) -> None:
-    pass
+    parser.add_argument("action", nargs="?", choices=["init"], help="init: draft a description from URDF")
+    parser.add_argument("urdf", nargs="?", help="the URDF (absolute, relative, or inside example-robot-data)")
+    parser.add_argument("--out", metavar="FILE.toml", help="where the draft goes (default: NAME.toml here)")
+    parser.add_argument("--name", help="the robot's name (default: the URDF's file name)")
+
+
+def init(args: argparse.Namespace) -> int:
+    """Write the draft description and print what was derived and what to check."""
+    from pathlib import Path
+
+    from humanoid_walk.robot.description import resolve_urdf_path
+    from humanoid_walk.robot.draft import draft_description, draft_toml
+
+    if not args.urdf:
+        raise UserError("robots init needs a URDF path")
+    path = resolve_urdf_path(args.urdf)
+    name = args.name or path.stem
+    out = Path(args.out or f"{name}.toml")
+    if out.exists():
+        raise UserError(f"{str(out)!r} exists: give another --out")
+    draft = draft_description(path, name)
+    out.write_text(draft_toml(draft, str(path)))
+    print(f"wrote {out}")
+    for note in draft.notes:
+        print(f"  {note}")
+    print(f"  check: humanoid-walk run --robot {out} --scenario stand, then --scenario forward")
+    return 0
 
 
 def main(args: argparse.Namespace) -> int:
+    if getattr(args, "action", None) == "init":
+        return init(args)
     rows = []
     for name in robot_names():
         desc = load_robot(name)
