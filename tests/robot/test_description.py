@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+import re
 from pathlib import Path
 
 import pytest
@@ -13,13 +14,15 @@ from humanoid_walk.robot import robot_data_files as erd
 from humanoid_walk.robot.description import load_robot, robot_names, urdf_text
 
 
-def test_both_robots_are_described():
-    assert {"talos", "g1"} <= set(robot_names())
+def test_the_four_robots_are_described():
+    assert {"talos", "g1", "romeo", "icub"} <= set(robot_names())
 
 
 @pytest.mark.parametrize("name, dof, mass, foot, phases", [
     ("talos", 32, 90.272192, (0.205, 0.122), (0.7, 0.1, 0.30)),
     ("g1", 29, 33.34114202, (0.18, 0.07), (0.6, 0.1, 0.25)),
+    ("romeo", 31, 40.52937, (0.1935, 0.121), (1.0, 0.15, 0.25)),
+    ("icub", 29, 28.346871, (0.155, 0.06), (0.7, 0.1, 0.12)),
 ])
 def test_description_matches_its_urdf(name, dof, mass, foot, phases):
     desc = load_robot(name)
@@ -94,3 +97,58 @@ def test_bad_description_is_one_clear_error(tmp_path, edit, message):
     path.write_text(edit(_talos_text()))
     with pytest.raises(UserError, match=message):
         load_robot(str(path))
+
+
+# --- where `urdf` is looked up ------------------------------------------------------------------
+
+def test_urdf_path_absolute(tmp_path):
+    from tests.robot import synthetic
+
+    desc = load_robot(str(synthetic.write(tmp_path, synthetic.urdf())))
+    assert desc.urdf_path() == tmp_path / "synthetic.urdf"
+
+
+def test_urdf_path_relative_to_the_toml_file(tmp_path):
+    from tests.robot import synthetic
+
+    (tmp_path / "urdf").mkdir()
+    toml = synthetic.write(tmp_path, synthetic.urdf(), urdf_name="urdf/synthetic.urdf", toml_urdf="urdf/synthetic.urdf")
+    assert load_robot(str(toml)).urdf_path() == tmp_path / "urdf" / "synthetic.urdf"
+
+
+def test_urdf_path_relative_to_example_robot_data(tmp_path):
+    from tests.robot import synthetic
+
+    toml = tmp_path / "talos-like.toml"
+    toml.write_text(synthetic.description("talos_data/robots/talos_reduced.urdf"))
+    assert load_robot(str(toml)).urdf_path() == erd.robots_dir() / "talos_data/robots/talos_reduced.urdf"
+
+
+def test_urdf_path_not_found_names_both_places(tmp_path):
+    from tests.robot import synthetic
+
+    toml = tmp_path / "missing.toml"
+    toml.write_text(synthetic.description("nowhere/robot.urdf"))
+    with pytest.raises(UserError, match=r"urdf 'nowhere/robot.urdf' not found beside .*missing.toml' or in "
+                                        r"example-robot-data's robots/ folder"):
+        load_robot(str(toml)).urdf_path()
+
+
+def test_relative_mesh_names_are_relative_to_the_urdf(tmp_path):
+    from tests.robot import synthetic
+
+    desc = load_robot(str(synthetic.write(tmp_path, synthetic.urdf(mesh="meshes/pelvis.stl"))))
+    assert f'filename="{tmp_path}/meshes/pelvis.stl"' in urdf_text(desc)
+
+
+@pytest.mark.parametrize("extra, message", [
+    ("[mujoco]\nbalanceinertia = 1", "mujoco.balanceinertia=1 (must be true or false)"),
+    ("[mujoco]\nboundinertia = -1.0", "mujoco.boundinertia=-1.0 (must be >= 0)"),
+    ("[mujoco]\ninertiafromgeom = 'maybe'", "mujoco.inertiafromgeom='maybe'"),
+    ("[mujoco]\nbalance = true", "mujoco.balance (unknown key)"),
+])
+def test_bad_mujoco_table_is_one_clear_error(tmp_path, extra, message):
+    from tests.robot import synthetic
+
+    with pytest.raises(UserError, match=re.escape(message)):
+        load_robot(str(synthetic.write(tmp_path, synthetic.urdf(), extra)))
