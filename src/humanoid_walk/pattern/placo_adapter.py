@@ -28,7 +28,7 @@ is still there (outside the support foot) and reaches the foot within the first 
 single support (Talos: 24 mm beyond the sole edge at lift-off, inside after 15 ms at lipm_dt
 0.05 s). That is PlaCo's method, kept as it is (the phase times match ours exactly).
 
-Cost: `python -m humanoid_walk.placo_wpg [--robot NAME]` prints plan, replan and per-tick costs.
+Cost: `humanoid-walk bench --part placo` measures plan, replan and per-tick costs.
 
 Replanning (`replan`): the new plan's supports from the one under way at t (its `elapsed_ratio`
 set to the part already done), passed to `WalkPatternGenerator.replan`, which starts from the old
@@ -316,47 +316,3 @@ class PlacoPattern:
         self.replan_success.append(bool(traj.replan_success))
         self._trajs = [(a, b) for a, b in self._trajs if a < t_s - TIME_TOL_S] + [(float(t_s), traj)]
         self.plan, self.timeline = plan, timeline
-
-
-def _bench(argv: list[str] | None = None) -> int:
-    """Print PlaCo's plan / replan / per-tick costs for the built-in scenarios of one robot."""
-    import argparse
-
-    from humanoid_walk.plan.replan import replace_steps_after
-    from humanoid_walk.plan.scenarios import load_scenario, scenario_names
-    from humanoid_walk.robot.robot import build_robot
-
-    ap = argparse.ArgumentParser(prog="python -m humanoid_walk.placo_wpg")
-    ap.add_argument("--robot", default="talos")
-    ap.add_argument("--dt", type=float, default=0.005)
-    ap.add_argument("--lipm-dt", type=float, default=DEFAULT_LIPM_DT_S)
-    args = ap.parse_args(argv)
-    robot = build_robot(args.robot)
-    desc, dt = robot.desc, args.dt
-    print(f"{args.robot}: dt {dt} s, lipm_dt {args.lipm_dt} s, z_c {desc.walk.com_height_m} m")
-    for name in scenario_names():
-        sc = load_scenario(name, desc, dt)
-        plan = sc.plan
-        tl = PlanTimeline(plan, dt)
-        pat = PlacoPattern(robot, plan, tl, desc.walk.com_height_m, dt, lipm_dt_s=args.lipm_dt)
-        replans = list(sc.replans)
-        n = int(round(sc.duration_hint_s / dt)) + 1
-        tick = 0.0
-        for k in range(n):
-            t = k * dt
-            while replans and t >= replans[0][0] - 1e-9:
-                t_re, steps = replans.pop(0)
-                plan = replace_steps_after(plan, t_re, list(steps), dt)
-                pat.replan(plan, PlanTimeline(plan, dt), t)
-            t0 = time.perf_counter()
-            pat.step(None)
-            tick += time.perf_counter() - t0
-        re = ", ".join(f"{c * 1e3:.1f}" for c in pat.replan_costs_s) or "-"
-        print(f"  {name:15s} {len(sc.plan.steps):2d} steps: plan {pat.plan_cost_s * 1e3:6.1f} ms "
-              f"(QP {pat.qp_plan_cost_s * 1e3:6.1f}), "
-              f"replan {re} ms, step {tick / n * 1e6:5.1f} us/tick")
-    return 0
-
-
-if __name__ == "__main__":
-    raise SystemExit(_bench())
