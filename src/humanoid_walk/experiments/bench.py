@@ -16,8 +16,9 @@
 Physics floors: plain `mj_step` on the same MjModel for the same simulated time, replaying the
 run's own servo targets from its initial state (the same motion: it ends in the run's state bit
 for bit), and holding the stand keyframe. The replay floor is MuJoCo's own cost in the run, so
-the loop's "physics" lap minus it is the Python around the MuJoCo calls (nothing inside
-`Simulation.advance` is timed apart). All timings are the best of `repeat` (the machine may be
+the loop's "physics" lap minus it is what the loop adds around the MuJoCo calls (its Python,
+and MuJoCo running on the caches the other stages left); nothing inside `Simulation.advance` is
+timed apart. All timings are the best of `repeat` (the machine may be
 shared); `pin_one_core()` restricts the process (and its children) to one CPU.
 """
 
@@ -787,8 +788,8 @@ def where_time_goes(lb: LoopBench, execute: bool = True) -> list[tuple[str, floa
     mujoco_us = 1e6 * lb.replay_s / n
     rest = sum(v for k, v in u.items() if k not in ("physics", "ik", "feedforward"))
     rows = [("MuJoCo steps (the replay floor)", mujoco_us),
-            (("Python around them (physics lap - replay floor: push schedule, `Simulation.advance`'s checks, "
-             "fall check)"), u.get("physics", 0.0) - mujoco_us),
+            (("around them (physics lap - replay floor: push schedule, `Simulation.advance`'s Python and "
+              "checks, fall check; MuJoCo on the caches the other stages left)"), u.get("physics", 0.0) - mujoco_us),
             ("IK solve (PlaCo)", u.get("ik", 0.0)),
             ("torque feedforward (pinocchio M, h, J + numpy)", u.get("feedforward", 0.0)),
             ("the rest of the loop (plan feed, feet, stabilizer, servo ramp, trace, events, feedback)", rest),
