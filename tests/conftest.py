@@ -36,16 +36,7 @@ def sent_ctrl(monkeypatch):
     return sent
 
 
-# Files that step MuJoCo but are being edited elsewhere at the same time (the stand command's tests,
-# the benchmark's): marked here so that they stay byte-identical; a `pytestmark = pytest.mark.sim`
-# in each file can replace this once those edits are merged.
-SIM_FILES = {"test_run_stand.py", "test_bench.py"}
-
-
 def pytest_collection_modifyitems(config, items):
-    for item in items:
-        if item.path.name in SIM_FILES:
-            item.add_marker(pytest.mark.sim)
     # `slow` tests run only when -m names them: a default in addopts (-m 'not slow') would be
     # replaced by any -m on the command line, and -m 'not sim' would run them
     if "slow" not in (config.getoption("markexpr") or ""):

@@ -14,6 +14,8 @@ from humanoid_walk.config import RunConfig
 from humanoid_walk.output.files import read_parquet
 from humanoid_walk.paths import models_dir
 
+pytestmark = pytest.mark.sim
+
 COLUMNS = {"t", "base_x", "base_y", "base_z", "com_x", "com_y", "com_z", "zmp_measured_x", "zmp_measured_y",
            "zmp_margin_m", "fz_left", "fz_right", "support"}
 METRICS = {"robot", "scenario", "fell", "fall_time_s", "sim_time_s", "wall_time_s", "real_time_factor"}

@@ -833,7 +833,8 @@ def _loop_markdown(results: list[RobotBench]) -> list[str]:
         p, e, st = lb.plain, lb.execute, lb.stages
         n, sim_s = p["ticks"], p["sim_time_s"]
         out += [f"### {r.robot} {lb.scenario} ({lb.method}, stabilizer on): {sim_s:.1f} s simulated, {n} ticks", "",
-                f"| counted | wall ms | us/tick | RTF | >= {TARGET_RTF:g}x | / replay floor | <= {TARGET_RAW_RATIO:g}x |",
+                f"| counted | wall ms | us/tick | RTF | >= {TARGET_RTF:g}x | / replay floor "
+                f"| <= {TARGET_RAW_RATIO:g}x |",
                 "|---|---|---|---|---|---|---|",
                 _rtf_line("physics floor, replay (plain mj_step)", sim_s, lb.replay_s, lb.replay_s, n),
                 _rtf_line("physics floor, hold", sim_s, lb.raw_s, lb.replay_s, n),
@@ -849,7 +850,8 @@ def _loop_markdown(results: list[RobotBench]) -> list[str]:
         if lb.cli_s:
             out.append(_rtf_line("CLI process", sim_s, lb.cli_s, lb.replay_s, n))
         if e:
-            out += ["", (f"CPU of the best `execute`: {e['cpu_s']:.2f} s in the process (run_walk {e['run_walk_s']:.2f} s "
+            out += ["", (f"CPU of the best `execute`: {e['cpu_s']:.2f} s in the process "
+                    f"(run_walk {e['run_walk_s']:.2f} s "
                     f"of it), {e['child_cpu_s']:.2f} s in the recording child (`import rerun`, the meshes, the run, "
                     "the file): on one core the two add up to about the wall time.")]
             lg = e.get("long")
@@ -867,7 +869,8 @@ def _loop_markdown(results: list[RobotBench]) -> list[str]:
                 f"pre-pass {1e3 * st.seconds.get('prepass', 0.0):.0f} ms, loop {1e3 * st.loop_s:.0f} ms, result "
                 f"building after the loop {1e3 * st.result_s:.0f} ms"
                 + (f"; recording {1e3 * e['record_s']:.0f} ms; the rest of execute (model load, scenario, "
-                   f"recording process start, parquet, metrics) {1e3 * (e['wall_s'] - p['call_s'] - e['record_s']):.0f} ms"
+                   "recording process start, parquet, metrics) "
+                   f"{1e3 * (e['wall_s'] - p['call_s'] - e['record_s']):.0f} ms"
                    if e else "") + ".", ""]
 
     labels = dict(LAPS)
@@ -1023,7 +1026,8 @@ def _placo_markdown(results: list[RobotBench]) -> list[str]:
             "|---|---|---|---|---|---|---|"]
     for r in results:
         for row in r.placo_scenarios or []:
-            out.append(f"| {r.robot} | {row['scenario']} | {row['steps']} | {row['plan_ms']:.1f} | {row['qp_ms']:.1f} | "
+            out.append(f"| {r.robot} | {row['scenario']} | {row['steps']} | {row['plan_ms']:.1f} "
+                       f"| {row['qp_ms']:.1f} | "
                        f"{', '.join(f'{c:.1f}' for c in row['replans_ms']) or '-'} | {row['step_us']:.1f} |")
     return out
 
