@@ -29,7 +29,7 @@ def add_arguments(parser: argparse.ArgumentParser) -> None:
                         help="dynamics-filter feedforward and measured-ZMP feedback; off runs the pattern "
                         "open loop (default: on)")
     parser.add_argument("--duration", type=float, metavar="S",
-                        help="simulated seconds (default: the plan's length + 1 s; stand: 10 s)")
+                        help="simulated seconds (default: the plan's length + 1 s; stand: the scenario's duration_s)")
     parser.add_argument("--n-order", type=int, metavar="N", help="forthcoming samples N_order (default: 320)")
     parser.add_argument("--poles", metavar="P2,P3", help="the two free closed-loop poles (default: 0.9,0.9)")
     parser.add_argument("--com-height", type=float, metavar="M", help="LIPM CoM height (default: the robot's)")
