@@ -2,7 +2,11 @@
 
 from __future__ import annotations
 
+import pytest
+
 from humanoid_walk.cli.main import main
+
+pytestmark = pytest.mark.sim
 
 
 def test_paper_command(tmp_path, capsys):

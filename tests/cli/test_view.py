@@ -19,6 +19,8 @@ from humanoid_walk.cli.main import main
 from humanoid_walk.output.recording import write_recording
 from tests.output.small_scene import fabricated_log, read_entities, small_model
 
+pytestmark = pytest.mark.sim
+
 SRC = str(Path(__file__).resolve().parents[2] / "src")
 
 

@@ -16,6 +16,8 @@ from humanoid_walk.plan.replan import replace_steps_after
 from humanoid_walk.plan.scenarios import load_scenario
 from humanoid_walk.robot.robot import build_robot
 
+pytestmark = pytest.mark.sim
+
 
 @pytest.fixture(scope="module")
 def talos():

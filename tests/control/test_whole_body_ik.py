@@ -8,6 +8,8 @@ import pytest
 from humanoid_walk.control.whole_body_ik import BodyTargets, WholeBodyIK
 from humanoid_walk.robot.robot import build_robot
 
+pytestmark = pytest.mark.sim
+
 
 @pytest.fixture(scope="module")
 def talos():

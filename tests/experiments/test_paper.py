@@ -5,6 +5,8 @@ from humanoid_walk.errors import UserError
 from humanoid_walk.experiments import paper
 from humanoid_walk.pattern.offline import generate
 
+pytestmark = pytest.mark.sim
+
 P = paper.paper_params()
 
 

@@ -11,6 +11,8 @@ from humanoid_walk.output.compare import COMPARE_APPLICATION_ID, combined_record
 from humanoid_walk.output.recording import write_recording
 from tests.output.small_scene import fabricated_log, in_view, read_blueprint, read_entities, small_model, views
 
+pytestmark = pytest.mark.sim
+
 
 @pytest.fixture(scope="module")
 def combined(tmp_path_factory):

@@ -8,6 +8,8 @@ from rerun.chunk import RrdReader
 from humanoid_walk.output.recording_process import RecordingProcess
 from tests.output.small_scene import fabricated_log, read_entities, small_model
 
+pytestmark = pytest.mark.sim
+
 
 def test_recording_process_writes_the_same_file(tmp_path, recorded):
     model, log, _, ents = recorded

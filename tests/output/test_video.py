@@ -10,6 +10,8 @@ import pytest
 from humanoid_walk.errors import UserError
 from humanoid_walk.output.video import CameraSpec, OffscreenRenderer, frame_ticks, render_frame, render_video
 
+pytestmark = pytest.mark.sim
+
 
 def tiny_walker() -> mujoco.MjModel:
     """A floating box torso with a mesh head and a capsule leg above a floor, lit by a spot light."""

@@ -14,6 +14,8 @@ from humanoid_walk.plan.scenarios import load_scenario
 from humanoid_walk.plan.timeline import PlanTimeline
 from humanoid_walk.robot.robot import build_robot
 
+pytestmark = pytest.mark.sim
+
 DT = 0.005
 
 

@@ -13,6 +13,8 @@ from humanoid_walk.robot.frame_checks import check_frames
 from humanoid_walk.robot.mujoco_model import build_mj_model
 from tests.robot import synthetic
 
+pytestmark = pytest.mark.sim
+
 LEGS = [f"{s}_{j}" for s in ("left", "right") for j in synthetic.LEG]
 
 

@@ -13,6 +13,8 @@ from humanoid_walk.robot.frame_checks import check_frames, rpy_of
 from humanoid_walk.robot.mujoco_model import build_mj_model
 from tests.robot import synthetic
 
+pytestmark = pytest.mark.sim
+
 
 def _check(tmp_path, extra: str = "", **urdf_options) -> None:
     desc = robots.load_robot(str(synthetic.write(tmp_path, synthetic.urdf(**urdf_options), extra)))

@@ -20,6 +20,8 @@ from humanoid_walk.robot import mujoco_model as mjmodel
 from humanoid_walk.robot.mujoco_model import MjOptions, build_mj_model
 from humanoid_walk.sim.simulation import Simulation
 
+pytestmark = pytest.mark.sim
+
 ARRAYS = ("body_mass", "body_inertia", "body_subtreemass", "actuator_gainprm", "actuator_biasprm",
           "actuator_forcerange", "dof_armature", "dof_invweight0", "qpos0", "key_qpos", "key_ctrl",
           "geom_size", "geom_friction", "geom_contype", "mesh_vert", "mesh_face", "sensor_adr")
@@ -85,7 +87,6 @@ def test_cache_folder_from_the_environment(monkeypatch, tmp_path):
     assert model_cache.entry_path("../we ird", "k", ".mjb") == tmp_path / "x" / "_we_ird-k.mjb"
 
 
-@pytest.mark.sim
 def test_a_hit_gives_the_identical_model(cache, talos, monkeypatch):
     fresh = build_mj_model(talos, cache=False)
     assert _files(cache) == []
@@ -103,7 +104,6 @@ def test_a_hit_gives_the_identical_model(cache, talos, monkeypatch):
     assert np.array_equal(_stand_qpos(hit), _stand_qpos(fresh))
 
 
-@pytest.mark.sim
 def test_options_and_mass_scale_are_applied_after_the_cache(cache, talos, monkeypatch):
     """The file holds the model before the options and the mass scaling, so one file serves
     every timestep and mass scale, and the result equals a fresh build with those inputs."""

@@ -16,6 +16,8 @@ from humanoid_walk.robot.mujoco_model import MjOptions, build_mj_model
 from humanoid_walk.sim.simulation import Simulation
 from tests.sway import ROLL, sway_targets
 
+pytestmark = pytest.mark.sim
+
 URDF_MASS = {"talos": 90.272192, "g1": 33.34114202}
 
 
@@ -74,7 +76,6 @@ def test_unmatched_joint_is_a_user_error():
         build_mj_model(bad)
 
 
-@pytest.mark.sim
 def test_stand_keyframe_puts_the_soles_on_the_floor(robot):
     m = robot.model
     d = mujoco.MjData(m)
@@ -99,7 +100,6 @@ def test_stand_keyframe_puts_the_soles_on_the_floor(robot):
     assert feet.count(sorted([robot.floor_geom, robot.foot_geoms[1]])) == 4
 
 
-@pytest.mark.sim
 def test_mass_scale_scales_the_simulated_robot():
     desc = robots.load_robot("g1")
     heavy = build_mj_model(desc, mass_scale=1.1)
@@ -130,7 +130,6 @@ def _sway(name: str, options: MjOptions, seconds: float = 3.0, amplitude: float 
     return np.array(com), np.array(zmp), fell
 
 
-@pytest.mark.sim
 def test_solver_settings():
     """Why MjOptions' defaults: against a 0.5 ms reference during a vigorous sway of Talos (the
     ZMP swings +-7 cm), implicitfast at 2.5 ms keeps the CoM within 2 mm and the measured ZMP
