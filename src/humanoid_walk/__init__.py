@@ -9,8 +9,26 @@ one and from the shared modules, never from a later one; tests/test_architecture
 
     robot -> plan -> pattern -> control -> sim -> measure -> output -> run -> experiments -> cli
 
+The Python API, `import humanoid_walk as hw`: `hw.run(robot="talos", scenario="forward",
+**{"pattern.method": "preview"})` -> a `Run` (`.metrics`, `.timeseries`, `.fell`, `.save(dir)`),
+`hw.load_run(dir)`, `hw.RunConfig`, `hw.UserError`; imported on first use, so that
+`import humanoid_walk` stays light.
+
 Shared modules, which import no subpackage: errors, config, geometry, paths, toml_tables,
 stage_clock.
 """
 
 __version__ = "0.1.0"
+
+_API = {"run": "humanoid_walk.run", "load_run": "humanoid_walk.run.python_api",
+        "Run": "humanoid_walk.run.python_api", "RunConfig": "humanoid_walk.config",
+        "UserError": "humanoid_walk.errors"}
+
+
+def __getattr__(name: str):
+    if name not in _API:
+        raise AttributeError(f"module 'humanoid_walk' has no attribute {name!r}")
+    import importlib
+
+    module = importlib.import_module(_API[name])
+    return module if name == "run" else getattr(module, name)

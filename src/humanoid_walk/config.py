@@ -11,6 +11,7 @@ import dataclasses
 import math
 import types
 import typing
+from collections.abc import Mapping
 from dataclasses import dataclass, field
 from pathlib import Path
 from typing import Any
@@ -200,6 +201,50 @@ class RunConfig:
         from humanoid_walk.toml_tables import read_toml
 
         return cls.from_dict(read_toml(path, "config file"), where=str(path))
+
+
+def nest_dotted(options: Mapping[str, Any]) -> dict[str, Any]:
+    """{"pattern.method": "preview", "sim": {"settle_s": 1.0}} -> nested tables, as in config.toml
+    (a dotted key is a path through the tables; tables given whole are merged key by key)."""
+    out: dict[str, Any] = {}
+    for key, value in options.items():
+        *path, leaf = str(key).split(".")
+        node = out
+        for part in path:
+            node = node.setdefault(part, {})
+            if not isinstance(node, dict):
+                raise UserError(f"{key!r}: {part!r} is a value, not a table")
+        if isinstance(value, Mapping):
+            merged = merge_tables(node.get(leaf, {}) if isinstance(node.get(leaf), dict) else {},
+                                  nest_dotted(value))
+            node[leaf] = merged
+        else:
+            node[leaf] = value
+    return out
+
+
+def merge_tables(base: Mapping[str, Any], over: Mapping[str, Any]) -> dict[str, Any]:
+    """`base` with `over` on top, table by table (values of `over` win)."""
+    out = dict(base)
+    for key, value in over.items():
+        if isinstance(value, Mapping) and isinstance(out.get(key), Mapping):
+            out[key] = merge_tables(out[key], value)
+        else:
+            out[key] = value
+    return out
+
+
+def config_with(options: Mapping[str, Any], base: RunConfig | None = None, where: str = "options") -> RunConfig:
+    """A validated RunConfig: `base` (default: the defaults) with `options` (dotted or nested keys,
+    as in config.toml) on top, through `RunConfig.from_dict`; a bad key or value is a UserError
+    that starts with `where`."""
+    data = merge_tables(base.to_dict() if base is not None else {}, nest_dotted(options))
+    cfg = RunConfig.from_dict(data, where=where)
+    try:
+        cfg.validate()
+    except UserError as exc:
+        raise UserError(f"{where}: {exc}") from None
+    return cfg
 
 
 def _build(cls: type, data: Any, where: str) -> Any:

@@ -88,14 +88,20 @@ def write_json(path: Path | str, data: Mapping) -> None:
 
 def write_parquet(path: Path | str, columns: Mapping[str, np.ndarray | list]) -> None:
     """One parquet table from equal-length columns (numeric arrays or lists of strings)."""
-    import pyarrow as pa
     import pyarrow.parquet as pq
 
-    table = pa.table({k: (np.asarray(v) if not isinstance(v, list) else v) for k, v in columns.items()})
+    table = columns_table(columns)
     path = Path(path)
     tmp = path.with_name(f".{path.name}.tmp")
     pq.write_table(table, tmp)
     os.replace(tmp, path)
+
+
+def columns_table(columns: Mapping[str, np.ndarray | list]):
+    """The `pyarrow.Table` of equal-length columns, as `write_parquet` writes it."""
+    import pyarrow as pa
+
+    return pa.table({k: (np.asarray(v) if not isinstance(v, list) else v) for k, v in columns.items()})
 
 
 def read_parquet(path: Path | str) -> dict[str, np.ndarray]:
