@@ -53,3 +53,24 @@ def pytest_collection_modifyitems(config, items):
         if slow:
             config.hook.pytest_deselected(items=slow)
             items[:] = [item for item in items if not item.get_closest_marker("slow")]
+
+@pytest.fixture(scope="session")
+def short_sweep(tmp_path_factory):
+    """The four cases of `tests.experiments.sweeps.SHORT_SWEEP`."""
+    from humanoid_walk.experiments.sweep_file import read_sweep
+    from tests.experiments.sweeps import SHORT_SWEEP
+
+    path = tmp_path_factory.mktemp("sweeps") / "short.toml"
+    path.write_text(SHORT_SWEEP)
+    return read_sweep(path)
+
+
+@pytest.fixture(scope="session")
+def local_rows(short_sweep, tmp_path_factory):
+    """The short sweep's rows with one local worker: the reference of the other engines and counts."""
+    from humanoid_walk.experiments.local_engine import LocalEngine
+    from humanoid_walk.experiments.sweep import SweepOptions, run_sweep
+
+    out = tmp_path_factory.mktemp("sweep-local-1")
+    report = run_sweep(short_sweep, LocalEngine(1), SweepOptions(out=out, progress=False))
+    return report.rows

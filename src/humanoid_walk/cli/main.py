@@ -21,6 +21,7 @@ COMMANDS = {
     "robots": "list the robot descriptions",
     "view": "open a run's recording in the Rerun viewer",
     "bench": "measure the cost of each stage per control tick",
+    "sweep": "run many configurations from a sweep file into one results table",
 }
 
 

@@ -1,0 +1,103 @@
+"""One sweep case in a worker: its run, what it keeps on disk, and its outcome as a results row.
+
+Runs in the workers of every engine: a task is plain data (the case's config as a table), the
+worker keeps its built robots between tasks, and anything a run raises becomes an `error` outcome
+(the sweep goes on).
+"""
+
+from __future__ import annotations
+
+import os
+import traceback
+from dataclasses import dataclass, field
+from pathlib import Path
+from typing import Any
+
+SAVE_CHOICES = ("metrics", "timeseries", "all")
+"""What each run keeps in DIR/runs/<case_id>/: metrics.json and config.toml; and
+timeseries.parquet; or the whole run folder with its recording."""
+
+STATUSES = ("ok", "fell", "failed", "error")
+
+THREAD_VARIABLES = ("OMP_NUM_THREADS", "OPENBLAS_NUM_THREADS", "MKL_NUM_THREADS", "BLIS_NUM_THREADS",
+                    "NUMEXPR_NUM_THREADS", "VECLIB_MAXIMUM_THREADS")
+
+
+@dataclass(frozen=True)
+class CaseTask:
+    case_id: str
+    config: dict[str, Any]
+    """The case's RunConfig as a table (`RunConfig.to_dict`)."""
+    save: str = "metrics"
+    runs_dir: str | None = None
+    """DIR/runs, where the case's folder goes (None: nothing on disk)."""
+
+
+@dataclass(frozen=True)
+class CaseOutcome:
+    case_id: str
+    status: str
+    """ok, fell, failed (stopped without a fall, e.g. an infeasible IK) or error (raised, or its
+    worker died)."""
+    error: str | None = None
+    metrics: dict[str, Any] = field(default_factory=dict)
+
+
+def pin_threads() -> None:
+    """One BLAS/OpenMP thread per worker (the workers are the parallelism); before numpy loads."""
+    for name in THREAD_VARIABLES:
+        os.environ[name] = "1"
+    try:
+        from threadpoolctl import threadpool_limits
+    except ImportError:
+        return
+    threadpool_limits(1)
+
+
+def run_case(task: CaseTask, robots: Any) -> CaseOutcome:
+    """Run one case with the worker's `robots` (a `run.one_run.Robots`); never raises an Exception."""
+    try:
+        return _run(task, robots)
+    except Exception as exc:  # noqa: BLE001 - any failure of one case is that case's outcome
+        last = traceback.extract_tb(exc.__traceback__)[-1:]
+        where = f" at {Path(last[0].filename).name}:{last[0].lineno}" if last else ""
+        return CaseOutcome(task.case_id, "error", f"{type(exc).__name__}: {exc}{where}")
+
+
+def _run(task: CaseTask, robots: Any) -> CaseOutcome:
+    from humanoid_walk.config import RunConfig
+    from humanoid_walk.output.files import _jsonable
+
+    cfg = RunConfig.from_dict(task.config, where=f"case {task.case_id}")
+    folder = Path(task.runs_dir) / task.case_id if task.runs_dir else None
+    if folder is not None and task.save == "all":
+        from humanoid_walk.run.run_folder import execute
+
+        metrics = execute(cfg, folder)
+    else:
+        from humanoid_walk.run.one_run import simulate
+
+        result = simulate(cfg, robots)
+        metrics = _jsonable(result.metrics)
+        if folder is not None:
+            _keep(folder, cfg, metrics, result.columns if task.save == "timeseries" else None)
+    return outcome(task.case_id, metrics)
+
+
+def outcome(case_id: str, metrics: dict[str, Any]) -> CaseOutcome:
+    """The status of a finished run from its metrics."""
+    if metrics.get("failed") or metrics.get("failure"):
+        return CaseOutcome(case_id, "failed", str(metrics.get("failure")), metrics)
+    if metrics.get("fell"):
+        return CaseOutcome(case_id, "fell", str(metrics.get("fall_reason")), metrics)
+    return CaseOutcome(case_id, "ok", None, metrics)
+
+
+def _keep(folder: Path, cfg: Any, metrics: dict, columns: dict | None) -> None:
+    from humanoid_walk.output.files import atomic_dir, write_json, write_parquet
+
+    with atomic_dir(folder) as tmp:
+        write_json(tmp / "metrics.json", metrics)
+        (tmp / "config.toml").write_text(cfg.to_toml())
+        if columns is not None:
+            write_parquet(tmp / "timeseries.parquet", columns)

@@ -1,0 +1,43 @@
+"""The local engine: a worker that dies is its case's `error` and a fresh worker takes the rest,
+and two workers give the rows of one."""
+
+from __future__ import annotations
+
+import pytest
+
+from humanoid_walk.experiments.case_run import CaseTask
+from humanoid_walk.experiments.local_engine import LocalEngine
+from tests.experiments.sweeps import crashing_runner, without_timing
+
+pytestmark = pytest.mark.sim
+
+
+def test_a_dead_worker_is_recorded_and_the_others_go_on(short_sweep, local_rows, tmp_path):
+    from humanoid_walk.experiments.sweep import SweepOptions, run_sweep
+
+    engine = LocalEngine(2, runner=crashing_runner)
+    report = run_sweep(short_sweep, engine, SweepOptions(out=tmp_path, progress=False))
+    status = {(r["robot"], r["pattern.method"]): r["status"] for r in report.rows}
+    assert status == {("talos", "pzcsa"): "ok", ("talos", "preview"): "ok", ("g1", "pzcsa"): "ok",
+                      ("g1", "preview"): "error"}
+    dead = next(r for r in report.rows if r["status"] == "error")
+    assert dead["error"] == "the worker process died running this case (exit code 7)"
+    assert report.counts == {"ok": 3, "fell": 0, "failed": 0, "error": 1}
+    # the cases that ran, on two workers (one of them fresh), give the rows of one worker
+    ok = [r for r in report.rows if r["status"] == "ok"]
+    assert without_timing(ok) == without_timing([r for r in local_rows if r["case_id"] != dead["case_id"]])
+
+
+def test_a_case_that_raises_is_an_error_row():
+    task = CaseTask("abc", {"robot": "talos", "scenario": "no-such-plan.toml"})
+    (out,) = LocalEngine(1).run([task])
+    assert out.case_id == "abc" and out.status == "error"
+    assert out.error.startswith("UserError: scenario") and "no-such-plan.toml" in out.error
+
+
+def test_the_reference_rows(local_rows):
+    """The short sweep's four cases stand through their 1.5 s (no step yet): ok, 300 ticks."""
+    assert [(r["robot"], r["pattern.method"], r["status"], r["ticks"]) for r in local_rows] == [
+        ("talos", "pzcsa", "ok", 300), ("talos", "preview", "ok", 300), ("g1", "pzcsa", "ok", 300),
+        ("g1", "preview", "ok", 300)]
+    assert local_rows[0]["zmp_error_rms_m"] == pytest.approx(0.01199, abs=1e-5)
