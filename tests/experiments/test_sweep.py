@@ -1,0 +1,15 @@
+"""The sweep's progress bar (the sweep itself: tests/cli/test_sweep.py and the engines' tests)."""
+
+from __future__ import annotations
+
+from humanoid_walk.experiments.sweep import Progress
+
+
+def test_progress_counts_failures(tmp_path):
+    with open(tmp_path / "bar.txt", "w") as f:
+        bar = Progress(3, show=True, file=f)
+        for status in ("ok", "fell", "error"):
+            bar.update(status)
+        bar.close()
+    text = (tmp_path / "bar.txt").read_text()
+    assert text.rstrip().endswith("3/3 runs, 2 failures [00:00<00:00 left]")
