@@ -22,6 +22,7 @@ COMMANDS = {
     "view": "open a run's recording in the Rerun viewer",
     "bench": "measure the cost of each stage per control tick",
     "sweep": "run many configurations from a sweep file into one results table",
+    "check": "run a stability suite (thresholds on metrics) for CI; exit 1 when a threshold fails",
 }
 
 

@@ -1,0 +1,133 @@
+"""Stability suites for CI: `[[check]]` tables, each a grid of cases (the keys of a sweep; lists
+expand) and an `expect` table of thresholds on the metrics, judged on a sweep's rows.
+
+An `expect` value is a literal (equality: `fell = false`) or "OP NUMBER" with OP one of >=, <=,
+>, <, == (`zmp_error_rms_m = "<= 0.02"`). A case whose run raised (status `error`) fails every
+check it belongs to, with the reason.
+"""
+
+from __future__ import annotations
+
+import math
+import operator
+import re
+from collections.abc import Callable, Mapping
+from dataclasses import dataclass
+from pathlib import Path
+from typing import Any
+
+from humanoid_walk.errors import UserError
+from humanoid_walk.experiments.sweep_file import Case, Sweep, expand
+from humanoid_walk.toml_tables import check_keys, read_toml
+
+WALKING_METRICS = (
+    "robot", "scenario", "method", "stabilizer", "fell", "fall_time_s", "fall_reason", "failed", "failure",
+    "sim_time_s", "wall_time_s", "real_time_factor", "steps_planned", "steps_completed", "distance_m",
+    "foot_placement_error_max_m", "zmp_error_rms_m", "zmp_error_max_m", "zmp_inside_fraction",
+    "zmp_inside_fraction_single_support", "zmp_margin_min_single_support_m", "zmp_margin_min_m",
+    "com_error_rms_m", "com_jerk_rms_mps3", "ticks", "wall_per_tick_us", "loop_wall_time_s")
+STANDING_METRICS = (
+    "control_dt_s", "timestep_s", "mass_kg", "mass_scale", "settle_s", "com_drift_after_settle_m",
+    "zmp_com_offset_max_m", "fz_total_error_max_rel", "double_support_fraction", "version")
+OUTPUT_METRICS = ("execute_wall_time_s", "record_wall_time_s", "record_overhead_fraction", "video_wall_time_s")
+KNOWN = frozenset((*WALKING_METRICS, *STANDING_METRICS, *OUTPUT_METRICS, "status", "error"))
+"""What `expect` may name: the scalar fields of metrics.json (walking and standing) and a row's status."""
+
+OPERATORS: dict[str, Callable[[Any, Any], bool]] = {
+    ">=": operator.ge, "<=": operator.le, ">": operator.gt, "<": operator.lt, "==": operator.eq}
+_THRESHOLD = re.compile(r"^\s*(>=|<=|==|>|<)\s*([-+]?(?:\d+\.?\d*|\.\d+)(?:[eE][-+]?\d+)?)\s*$")
+
+
+@dataclass(frozen=True)
+class Expectation:
+    metric: str
+    op: str
+    """One of OPERATORS; literals are "==" """
+    value: Any
+
+    def holds(self, measured: Any) -> bool:
+        if self.op == "==" and not isinstance(self.value, float):
+            return measured == self.value and type(measured) is type(self.value)
+        if isinstance(measured, bool) or not isinstance(measured, (int, float)) or math.isnan(measured):
+            return False
+        return OPERATORS[self.op](measured, self.value)
+
+    def __str__(self) -> str:
+        return f"{self.op} {self.value}" if self.op != "==" or isinstance(self.value, float) else f"== {self.value!r}"
+
+
+@dataclass(frozen=True)
+class Check:
+    name: str
+    cases: list[Case]
+    expect: list[Expectation]
+
+
+@dataclass(frozen=True)
+class Verdict:
+    """One case of one check: the expectations it violates and the values measured."""
+
+    check: str
+    case: Case
+    violations: list[tuple[Expectation, Any]]
+    status: str
+    error: str | None
+
+    @property
+    def passed(self) -> bool:
+        return not self.violations and self.status != "error"
+
+
+def parse_expectation(metric: str, value: Any, where: str) -> Expectation:
+    if metric not in KNOWN:
+        raise UserError(f"{where}: expect: unknown metric {metric!r} (the metrics.json fields, e.g. "
+                        "fell, zmp_error_rms_m, zmp_margin_min_single_support_m)")
+    if isinstance(value, str) and value.lstrip()[:1] in ("<", ">", "=", "!"):
+        m = _THRESHOLD.match(value)
+        if m is None:
+            raise UserError(f"{where}: expect: {metric} = {value!r} is not \"OP NUMBER\" with OP one of "
+                            f"{', '.join(OPERATORS)}")
+        return Expectation(metric, m.group(1), float(m.group(2)))
+    if not isinstance(value, (bool, int, float, str)):
+        raise UserError(f"{where}: expect: {metric} must be a literal or \"OP NUMBER\", got {value!r}")
+    return Expectation(metric, "==", float(value) if isinstance(value, int) and not isinstance(value, bool)
+                       else value)
+
+
+def read_suite(path: Path | str) -> list[Check]:
+    """The checks of a suite file, every case validated (UserError naming the check and the key)."""
+    data = read_toml(path, "suite file")
+    check_keys(data, ("base", "check"), str(path))
+    base = data.get("base", {})
+    checks = data.get("check")
+    if not isinstance(checks, list) or not checks or not all(isinstance(c, dict) for c in checks):
+        raise UserError(f"{path}: no checks (give one or more [[check]] tables)")
+    out = []
+    for i, table in enumerate(checks, 1):
+        name = table.get("name", f"check {i}")
+        where = f"{path}: check {name!r}"
+        expect = table.get("expect")
+        if not isinstance(expect, dict) or not expect:
+            raise UserError(f"{where}: no expect table")
+        grid = {k: v for k, v in table.items() if k not in ("name", "expect")}
+        cases = expand(base, grid, [], where).cases if grid else expand(base, {}, [{}], where).cases
+        out.append(Check(str(name), cases, [parse_expectation(k, v, where) for k, v in expect.items()]))
+    return out
+
+
+def suite_sweep(checks: list[Check]) -> Sweep:
+    """Every case of the suite once (a case in two checks runs once)."""
+    cases = list({c.case_id: c for check in checks for c in check.cases}.values())
+    keys = list(dict.fromkeys(k for c in cases for k in c.swept))
+    return Sweep(cases=cases, swept_keys=keys)
+
+
+def judge(checks: list[Check], rows: Mapping[str, Mapping[str, Any]]) -> list[Verdict]:
+    """Each case of each check against its expectations, from the rows by case id."""
+    verdicts = []
+    for check in checks:
+        for case in check.cases:
+            row = rows.get(case.case_id, {"status": "error", "error": "no result"})
+            bad = [(e, row.get(e.metric)) for e in check.expect if not e.holds(row.get(e.metric))]
+            verdicts.append(Verdict(check.name, case, bad, row["status"], row.get("error")))
+    return verdicts

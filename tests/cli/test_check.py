@@ -1,0 +1,74 @@
+"""`humanoid-walk check`: a failing threshold exits 1 and is named with its measured value, the
+JUnit report says the same, a bad suite exits 2, and the default suite passes (slow)."""
+
+from __future__ import annotations
+
+import xml.etree.ElementTree as ET
+from pathlib import Path
+
+import pytest
+
+from humanoid_walk.cli.main import main
+
+SUITE = """
+[base]
+"sim.duration_s" = 1.5
+[[check]]
+name = "standing start"
+robot = ["talos", "g1"]
+expect = { fell = false, ticks = 300, zmp_error_rms_m = "<= 0.01" }
+"""
+"""Talos's reference ZMP error over its first 1.5 s is 12.0 mm, G1's 8.8 mm."""
+
+DEFAULT_SUITE = Path(__file__).parents[2] / "models" / "suites" / "default.toml"
+
+
+@pytest.mark.sim
+def test_a_failing_threshold_exits_1_and_is_named(tmp_path, capsys):
+    suite = tmp_path / "suite.toml"
+    suite.write_text(SUITE)
+    junit = tmp_path / "report.xml"
+    assert main(["check", str(suite), "--junit", str(junit), "--workers", "2"]) == 1
+    out = capsys.readouterr().out
+    assert "| standing start | robot=talos | FAIL | zmp_error_rms_m = 0.0119851 (expected <= 0.01) |" in out
+    assert "| standing start | robot=g1 | pass |  |" in out and "1 of 2 cases pass, 1 fail" in out
+    suite_el = ET.parse(junit).getroot().find("testsuite")
+    assert (suite_el.get("tests"), suite_el.get("failures"), suite_el.get("errors")) == ("2", "1", "0")
+    talos, g1 = suite_el.findall("testcase")
+    assert talos.find("failure").get("message") == "zmp_error_rms_m = 0.0119851 (expected <= 0.01)"
+    assert g1.find("failure") is None and g1.get("name") == "robot=g1"
+
+
+def test_a_bad_suite_exits_2_and_writes_nothing(tmp_path, capsys):
+    suite = tmp_path / "suite.toml"
+    suite.write_text('[[check]]\nname = "x"\nexpect = { zmp_error_rms_m = "=> 0.02" }\n')
+    assert main(["check", str(suite), "--junit", str(tmp_path / "r.xml")]) == 2
+    err = capsys.readouterr().err
+    assert err.startswith("humanoid-walk: error: ") and "'=> 0.02' is not \"OP NUMBER\"" in err
+    assert not (tmp_path / "r.xml").exists()
+
+
+def test_the_default_suite_covers_every_built_in_scenario_on_both_robots():
+    from humanoid_walk.experiments.check_suite import read_suite, suite_sweep
+    from humanoid_walk.plan.scenarios import scenario_names
+
+    cases = suite_sweep(read_suite(DEFAULT_SUITE)).cases
+    assert sorted((c.config.robot, c.config.scenario) for c in cases) == sorted(
+        (r, s) for r in ("talos", "g1") for s in scenario_names())
+    assert all(c.config.stabilizer.enabled and c.config.pattern.method == "pzcsa" for c in cases)
+
+
+@pytest.mark.slow
+@pytest.mark.sim
+def test_the_default_suite_passes(tmp_path, capsys):
+    code = main(["check", str(DEFAULT_SUITE), "--workers", "2", "--out", str(tmp_path / "out")])
+    out = capsys.readouterr().out
+    assert code == 0, out
+    assert "20 of 20 cases pass" in out
+    import pyarrow.parquet as pq
+
+    from humanoid_walk.experiments.check_suite import KNOWN
+
+    rows = pq.read_table(tmp_path / "out" / "results.parquet").to_pylist()
+    assert len(rows) == 20 and {r["status"] for r in rows} == {"ok"}
+    assert set().union(*rows) - {"case_id"} <= KNOWN  # standing's metrics too
