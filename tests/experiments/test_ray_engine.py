@@ -4,6 +4,7 @@ without a reachable cluster."""
 
 from __future__ import annotations
 
+import socket
 import sys
 
 import pytest
@@ -62,15 +63,23 @@ def test_without_ray_one_line_says_how_to_install_it(sweep_file, tmp_path, monke
     assert not (tmp_path / "out").exists()
 
 
+def _closed_port() -> int:
+    """A port that nothing listens on (bound, then released)."""
+    with socket.socket() as s:
+        s.bind(("127.0.0.1", 0))
+        return s.getsockname()[1]
+
+
 @pytest.mark.parametrize("how", ["--address", "RAY_ADDRESS"])
 def test_an_unreachable_cluster_exits_2(sweep_file, tmp_path, monkeypatch, capsys, how):
     pytest.importorskip("ray", reason="the test extras install Ray")
+    address = f"127.0.0.1:{_closed_port()}"
     argv = ["sweep", str(sweep_file), "--engine", "ray", "--out", str(tmp_path / "out")]
     if how == "RAY_ADDRESS":
-        monkeypatch.setenv("RAY_ADDRESS", "127.0.0.1:1")
+        monkeypatch.setenv("RAY_ADDRESS", address)
     else:
-        argv += ["--address", "127.0.0.1:1"]
+        argv += ["--address", address]
     assert main(argv) == 2
     err = capsys.readouterr().err
-    assert err.startswith("humanoid-walk: error: cannot reach the Ray cluster at '127.0.0.1:1': ")
+    assert err.startswith(f"humanoid-walk: error: cannot reach the Ray cluster at '{address}': ")
     assert len(err.splitlines()) == 1 and not (tmp_path / "out").exists()
