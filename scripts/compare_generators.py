@@ -1,8 +1,13 @@
 """Which pattern generator walks best: every method with and without the stabilizer, on every
 built-in walking scenario and both robots -> results/comparison.md + results/comparison/*.png.
 
-    python scripts/compare_generators.py [--robots talos,g1] [--methods pzcsa,...] [--scenarios ...]
-                                         [--processes N] [--out results/comparison.md]
+    python scripts/compare_generators.py [--runs runs/sweep-walking] [--resume] [--report-only]
+                                         [--engine local|ray] [--workers N] [--out results/comparison.md]
+
+The runs are the sweep models/sweeps/walking.toml (the same 180 runs as results/walking.md: a
+folder of that sweep is reused with --resume) and, for the time-series plots, a sweep of Talos
+`forward` per method and stabilizer that keeps its time series (`--save timeseries`) in
+RUNS/series; the tables and plots are a report on their results.parquet.
 
 Metrics are those of metrics.json (`walk.run_walk`): falls, measured-ZMP error against the
 generator's reference ZMP (RMS and max over ticks with ground contact), the smallest ZMP margin
@@ -16,11 +21,9 @@ from __future__ import annotations
 
 import argparse
 import os
-import pickle
 import platform
 import sys
 import time
-from concurrent.futures import ProcessPoolExecutor
 from pathlib import Path
 
 import matplotlib
@@ -28,12 +31,12 @@ import matplotlib
 matplotlib.use("Agg")
 import matplotlib.pyplot as plt  # noqa: E402
 import numpy as np  # noqa: E402
+import pyarrow.parquet as pq  # noqa: E402
 from matplotlib.patches import Patch  # noqa: E402
 
 from humanoid_walk.config import METHODS, RunConfig  # noqa: E402
-from humanoid_walk.experiments.grid import fmt_mm, markdown_table, run_grid, stopped
-from humanoid_walk.output.files import atomic_write_bytes
-from humanoid_walk.plan.scenarios import scenario_names
+from humanoid_walk.experiments.tables import fmt_mm, markdown_table, stopped  # noqa: E402
+from humanoid_walk.output.files import atomic_write_bytes  # noqa: E402
 
 LABELS = {"pzcsa": "advanced PZCSA", "pzcsa-basic": "PZCSA", "preview": "preview control",
           "zpetc": "ZPETC", "placo": "PlaCo WPG"}
@@ -42,20 +45,52 @@ COLORS = {"pzcsa": "#0072B2", "pzcsa-basic": "#56B4E9", "preview": "#E69F00", "z
 SERIES = ("t", "zmp_desired_x", "zmp_desired_y", "zmp_ref_x", "zmp_ref_y", "zmp_measured_x", "zmp_measured_y")
 
 
-def series_run(spec: dict) -> dict:
-    """One run's ZMP time series (for the time-series plot), in a worker process."""
-    from humanoid_walk.plan.scenarios import load_scenario
-    from humanoid_walk.robot.robot import build_robot
-    from humanoid_walk.run.walk import run_walk
+SWEEP = Path(__file__).resolve().parents[1] / "models" / "sweeps" / "walking.toml"
+SERIES_BASE = {"robot": "talos", "scenario": "forward"}
 
-    cfg = RunConfig(robot=spec["robot"], scenario=spec["scenario"])
-    cfg.pattern.method = spec["method"]
-    cfg.stabilizer.enabled = spec["stabilizer"]
-    robot = build_robot(cfg.robot, cfg)
-    sc = load_scenario(cfg.scenario, robot.desc, cfg.sim.control_dt_s)
-    r = run_walk(cfg, sc, robot)
-    return {"spec": spec, "metrics": {k: v for k, v in r.metrics.items() if k != "parameters"},
-            "series": {k: np.asarray(r.columns[k]) for k in SERIES}}
+
+def run_sweeps(runs: Path, resume: bool, engine: str, workers: int | None) -> tuple[float, int]:
+    """The grid (RUNS) and the time-series runs (RUNS/series); returns the grid's wall seconds and
+    how many of its runs ran now (not reused)."""
+    from humanoid_walk.experiments.engines import make_engine
+    from humanoid_walk.experiments.sweep import SweepOptions, run_sweep
+    from humanoid_walk.experiments.sweep_file import read_sweep
+
+    progress = sys.stderr.isatty()
+    grid = run_sweep(read_sweep(SWEEP), make_engine(engine, workers),
+                     SweepOptions(out=runs, resume=resume, progress=progress, source=SWEEP))
+    run_sweep(series_sweep(), make_engine(engine, workers),
+              SweepOptions(out=runs / "series", save="timeseries", resume=resume, progress=progress))
+    return grid.wall_s, grid.ran
+
+
+def series_sweep():
+    """Talos `forward` with each method, stabilizer on then off."""
+    from humanoid_walk.experiments.sweep_file import expand
+
+    return expand(SERIES_BASE, {"stabilizer.enabled": [True, False], "pattern.method": list(METHODS)}, [],
+                  "series")
+
+
+def grid_rows(runs: Path) -> list[dict]:
+    """results.parquet's rows as the tables read them: `error` only for a run that raised."""
+    rows = pq.read_table(runs / "results.parquet").to_pylist()
+    for r in rows:
+        r["error"] = r["error"] if r["status"] == "error" else None
+    return rows
+
+
+def series_results(runs: Path) -> list[dict]:
+    """The time-series runs: spec, metrics and the ZMP series, read back from their run folders."""
+    from humanoid_walk.run.python_api import load_run
+
+    out = []
+    for case in series_sweep().cases:
+        run = load_run(runs / "series" / "runs" / case.case_id)
+        spec = {"method": case.config.pattern.method, "stabilizer": case.config.stabilizer.enabled}
+        out.append({"spec": spec, "metrics": run.metrics,
+                    "series": {k: run.timeseries[k].to_numpy(zero_copy_only=False) for k in SERIES}})
+    return out
 
 
 def generator_alone(robot_name: str, scenario: str, methods: list[str]) -> list[dict]:
@@ -320,40 +355,27 @@ def plot_series(results: list[dict], path: Path, stabilizer: bool) -> None:
 
 # ---- main ---------------------------------------------------------------------------------------------
 def main() -> int:
-    walking = [s for s in scenario_names() if s != "stand"]
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
-    ap.add_argument("--robots", default="talos,g1")
-    ap.add_argument("--methods", default=",".join(METHODS))
-    ap.add_argument("--scenarios", default=",".join(walking))
-    ap.add_argument("--processes", type=int, default=None, help="worker processes (default: the CPU count)")
+    ap.add_argument("--runs", type=Path, default=Path("runs/sweep-walking"), help="the sweeps' output folder")
+    ap.add_argument("--resume", action="store_true", help="reuse the runs already in --runs")
+    ap.add_argument("--report-only", action="store_true", help="only the report of the sweeps in --runs")
+    ap.add_argument("--engine", default="local")
+    ap.add_argument("--workers", type=int, help="worker processes (default: the cores)")
     ap.add_argument("--out", default="results/comparison.md")
-    ap.add_argument("--rows", metavar="FILE.pickle",
-                    help="reuse the grid's rows from this file if it exists, else save them there (re-plotting)")
     args = ap.parse_args()
-    robots, methods, scenarios = (args.robots.split(","), args.methods.split(","), args.scenarios.split(","))
     out = Path(args.out)
     figdir = out.with_suffix("")
     figdir.mkdir(parents=True, exist_ok=True)
 
     t0 = time.time()
-    specs = [dict(robot=r, scenario=s, method=m, stabilizer=st)
-             for r in robots for s in scenarios for m in methods for st in (True, False)]
-    cache = Path(args.rows) if args.rows else None
-    sspecs = ([dict(robot="talos", scenario="forward", method=m, stabilizer=st)
-               for st in (True, False) for m in methods] if "talos" in robots and "forward" in scenarios else [])
-    if cache is not None and cache.exists():
-        with open(cache, "rb") as f:
-            rows, series, t_grid = pickle.load(f)
-    else:
-        rows = run_grid(specs, processes=args.processes)
-        t_grid = time.time() - t0
-        series = []
-        if sspecs:
-            with ProcessPoolExecutor(args.processes or os.cpu_count() or 1) as pool:
-                series = list(pool.map(series_run, sspecs))
-        if cache is not None:
-            with open(cache, "wb") as f:
-                pickle.dump((rows, series, t_grid), f)
+    t_grid, ran = (None, 0) if args.report_only else run_sweeps(args.runs, args.resume, args.engine, args.workers)
+    rows, series = grid_rows(args.runs), series_results(args.runs)
+    robots = list(dict.fromkeys(r["robot"] for r in rows))
+    scenarios = list(dict.fromkeys(r["scenario"] for r in rows))
+    methods = [m for m in METHODS if any(r["method"] == m for r in rows)]
+    workers = args.workers or os.cpu_count()
+    took = (f"{len(rows)} runs in {t_grid:.0f} s with {workers} worker processes" if ran == len(rows)
+            else f"{len(rows)} runs, {len(rows) - ran} of them from an earlier sweep")
 
     alone = generator_alone("talos", "forward", methods) if "talos" in robots else []
     figs = []
@@ -371,9 +393,9 @@ def main() -> int:
     lines = [
         "# Which pattern generator walks best",
         "",
-        f"Regenerate: `python scripts/compare_generators.py` ({len(rows)} runs in {t_grid:.0f} s with "
-        f"{args.processes or os.cpu_count()} worker processes on {platform.processor() or platform.machine()}, "
-        f"Python {platform.python_version()}; {time.strftime('%Y-%m-%d')}).",
+        f"Regenerate: `python scripts/compare_generators.py` (the sweep `models/sweeps/walking.toml`, {took} "
+        f"on {platform.processor() or platform.machine()}, Python {platform.python_version()}; "
+        f"{time.strftime('%Y-%m-%d')}).",
         "",
         "Methods: " + ", ".join(f"{LABELS[m]} (`{m}`)" for m in methods)
         + "; each with the stabilizer on and off; scenarios: " + ", ".join(f"`{s}`" for s in scenarios)
