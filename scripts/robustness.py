@@ -30,7 +30,8 @@ from dataclasses import dataclass, field
 from pathlib import Path
 
 from humanoid_walk.config import METHODS, PushConfig, RunConfig
-from humanoid_walk.experiments.grid import fmt_mm, markdown_table, run_grid, stopped
+from humanoid_walk.experiments.grid import run_grid
+from humanoid_walk.experiments.tables import fmt_mm, markdown_table, stopped
 from humanoid_walk.output.files import atomic_write_bytes
 from humanoid_walk.plan.scenarios import load_scenario
 from humanoid_walk.robot.description import load_robot

@@ -1,102 +1,77 @@
-"""Grids of runs (scenario x robot x method x stabilizer ...) in worker processes, for tables.
+"""Grids of runs given as specs, for the studies that search (robustness's push bisection) or
+compare against a snapshot (metrics_snapshot): the sweep engine's warm workers under a spec form.
 
-Each worker builds a robot once and runs `walk.run_walk` without recording; a row is the run's
-metrics (a fall or a failure is a row too, never an exception).
+A spec is {robot, scenario, method, stabilizer (bool), overrides {section: {key: value}}, push
+{force_n, duration_s, time_s, direction}}; `push` replaces the scenario's own push (or the
+configuration's), which a configuration key cannot do. A row is the run's metrics without the
+parameter block, plus the spec; a fall, a failure or an error is a row too, never an exception.
 """
 
 from __future__ import annotations
 
 import dataclasses
-import os
-from collections.abc import Callable, Iterable
-from concurrent.futures import ProcessPoolExecutor
+from collections.abc import Iterable
 from typing import Any
 
-from humanoid_walk.config import RunConfig
+from humanoid_walk.config import RunConfig, config_with
+from humanoid_walk.errors import RunFailed, UserError
+from humanoid_walk.experiments.case_run import CaseOutcome, CaseTask
 
-_ROBOTS: dict = {}
+
+def spec_config(spec: dict[str, Any]) -> RunConfig:
+    """The validated configuration of a spec (UserError naming a bad key or value)."""
+    options: dict[str, Any] = {"robot": spec["robot"], "scenario": spec["scenario"],
+                               "pattern.method": spec.get("method", "pzcsa"),
+                               "stabilizer.enabled": bool(spec.get("stabilizer", True))}
+    options.update(spec.get("overrides", {}))
+    return config_with(options, where=f"spec {spec}")
 
 
-def run_one(spec: dict) -> dict:
-    """Run one configuration: spec has robot, scenario, method, stabilizer (bool) and optional
-    `overrides` {section: {key: value}}. Returns the metrics without the parameter block."""
-    from humanoid_walk.errors import RunFailed, UserError
+def run_one(spec: dict[str, Any], robots: Any = None) -> dict[str, Any]:
+    """Run one spec (in this process; `robots` a `run.one_run.Robots` kept between calls)."""
     from humanoid_walk.plan.scenarios import load_scenario
-    from humanoid_walk.robot.robot import build_robot
+    from humanoid_walk.run.one_run import Robots
     from humanoid_walk.run.walk import run_walk
 
-    cfg = RunConfig(robot=spec["robot"], scenario=spec["scenario"])
-    cfg.pattern.method = spec.get("method", "pzcsa")
-    cfg.stabilizer.enabled = bool(spec.get("stabilizer", True))
-    for section, values in spec.get("overrides", {}).items():
-        target = getattr(cfg, section)
-        for key, value in values.items():
-            setattr(target, key, value)
-    key = (cfg.robot, cfg.sim.timestep_s, cfg.model_error.mass_scale)
+    cfg = None
     try:
-        if key not in _ROBOTS:
-            _ROBOTS[key] = build_robot(cfg.robot, cfg)
-        robot = _ROBOTS[key]
+        cfg = spec_config(spec)
+        robot = (robots or Robots()).get(cfg)
         sc = load_scenario(cfg.scenario, robot.desc, cfg.sim.control_dt_s)
         if spec.get("push") is not None:
-            base = sc.push or cfg.push
-            sc = dataclasses.replace(sc, push=dataclasses.replace(base, **spec["push"]))
+            sc = dataclasses.replace(sc, push=dataclasses.replace(sc.push or cfg.push, **spec["push"]))
         m = run_walk(cfg, sc, robot).metrics
     except (UserError, RunFailed) as exc:
-        m = {"robot": cfg.robot, "scenario": cfg.scenario, "method": cfg.pattern.method,
-             "stabilizer": "on" if cfg.stabilizer.enabled else "off", "error": str(exc)}
+        m = {"robot": spec["robot"], "scenario": spec["scenario"], "method": spec.get("method", "pzcsa"),
+             "stabilizer": "on" if spec.get("stabilizer", True) else "off", "error": str(exc)}
     m = {k: v for k, v in m.items() if k != "parameters"}
-    m["spec"] = {k: v for k, v in spec.items()}
+    m["spec"] = dict(spec)
     return m
 
 
+def _spec_runner(task: CaseTask, robots: Any) -> CaseOutcome:
+    try:
+        return CaseOutcome(task.case_id, "ok", None, run_one(task.config, robots))
+    except Exception as exc:  # noqa: BLE001 - a spec that raises is that spec's row
+        return CaseOutcome(task.case_id, "error", f"{type(exc).__name__}: {exc}")
+
+
 def run_grid(specs: Iterable[dict], processes: int | None = None, progress: bool = True) -> list[dict]:
-    """Run every spec (in `processes` worker processes; default: the CPU count) in order."""
+    """Every spec's row, in the order of `specs`, from `processes` warm workers (default: the cores);
+    a worker that dies gives its spec a row with the reason in `error`."""
+    from humanoid_walk.experiments.engines import default_workers
+    from humanoid_walk.experiments.local_engine import LocalEngine
+    from humanoid_walk.experiments.sweep import Progress
+
     specs = list(specs)
-    processes = processes or os.cpu_count() or 1
-    bar = None
-    if progress:
-        from tqdm import tqdm
-
-        bar = tqdm(total=len(specs), unit="run", leave=False)
-    rows: list[dict] = []
-    if processes == 1:
-        for s in specs:
-            rows.append(run_one(s))
-            if bar is not None:
-                bar.update()
-    else:
-        with ProcessPoolExecutor(processes) as pool:
-            for row in pool.map(run_one, specs):
-                rows.append(row)
-                if bar is not None:
-                    bar.update()
-    if bar is not None:
+    tasks = [CaseTask(str(i), spec) for i, spec in enumerate(specs)]
+    rows: list[dict | None] = [None] * len(specs)
+    bar = Progress(len(specs), progress)
+    try:
+        for out in LocalEngine(processes or default_workers(), runner=_spec_runner).run(tasks):
+            i = int(out.case_id)
+            rows[i] = out.metrics or {**specs[i], "error": out.error, "spec": dict(specs[i])}
+            bar.update("ok" if "error" not in rows[i] else "error")
+    finally:
         bar.close()
-    return rows
-
-
-def fmt_mm(v: float | None) -> str:
-    return "-" if v is None else f"{1000 * v:.1f}"
-
-
-def markdown_table(rows: list[dict], columns: list[tuple[str, str, Callable[[Any], str]]]) -> str:
-    """A markdown table: columns are (header, metrics key, formatter)."""
-    head = "| " + " | ".join(h for h, _, _ in columns) + " |"
-    sep = "|" + "|".join("---" for _ in columns) + "|"
-    body = ["| " + " | ".join(f(r.get(k)) for _, k, f in columns) + " |" for r in rows]
-    return "\n".join([head, sep, *body])
-
-
-def stopped(row: dict) -> bool:
-    """The run did not walk to its end: it fell, or it failed (infeasible IK, numerical failure)."""
-    return bool(row.get("fell") or row.get("failed"))
-
-
-def outcome(row: dict) -> str:
-    """'no', '**fell**' or '**failed**' (markdown), '-' without metrics."""
-    if row.get("failed"):
-        return "**failed**"
-    if row.get("fell") is None:
-        return "-"
-    return "**fell**" if row["fell"] else "no"
+    return rows  # type: ignore[return-value]
