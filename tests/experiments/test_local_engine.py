@@ -41,3 +41,23 @@ def test_the_reference_rows(local_rows):
         ("talos", "pzcsa", "ok", 300), ("talos", "preview", "ok", 300), ("g1", "pzcsa", "ok", 300),
         ("g1", "preview", "ok", 300)]
     assert local_rows[0]["zmp_error_rms_m"] == pytest.approx(0.01199, abs=1e-5)
+
+
+def thread_settings(task, robots):
+    """A runner that reports the worker's thread variables."""
+    import os
+
+    from humanoid_walk.experiments.case_run import THREAD_VARIABLES, CaseOutcome
+
+    return CaseOutcome(task.case_id, "ok", None, {name: os.environ.get(name) for name in THREAD_VARIABLES})
+
+
+def test_workers_run_with_one_blas_thread(monkeypatch):
+    import os
+
+    from humanoid_walk.experiments.case_run import THREAD_VARIABLES
+
+    monkeypatch.setenv("OMP_NUM_THREADS", "8")
+    (out,) = LocalEngine(1, runner=thread_settings).run([CaseTask("t", {})])
+    assert out.metrics == {name: "1" for name in THREAD_VARIABLES}
+    assert os.environ["OMP_NUM_THREADS"] == "8"  # the parent's own setting is left as it was

@@ -7,8 +7,10 @@ worker keeps its built robots between tasks, and anything a run raises becomes a
 
 from __future__ import annotations
 
+import contextlib
 import os
 import traceback
+from collections.abc import Iterator
 from dataclasses import dataclass, field
 from pathlib import Path
 from typing import Any
@@ -41,6 +43,22 @@ class CaseOutcome:
     worker died)."""
     error: str | None = None
     metrics: dict[str, Any] = field(default_factory=dict)
+
+
+@contextlib.contextmanager
+def one_thread_environment() -> Iterator[None]:
+    """The thread variables at 1 in this process's environment while the block starts worker
+    processes (which inherit it before any import of theirs), then as they were."""
+    old = {name: os.environ.get(name) for name in THREAD_VARIABLES}
+    os.environ.update({name: "1" for name in THREAD_VARIABLES})
+    try:
+        yield
+    finally:
+        for name, value in old.items():
+            if value is None:
+                os.environ.pop(name, None)
+            else:
+                os.environ[name] = value
 
 
 def pin_threads() -> None:

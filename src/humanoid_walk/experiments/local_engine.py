@@ -14,7 +14,7 @@ from collections.abc import Callable, Iterable, Iterator
 from dataclasses import dataclass
 from multiprocessing.connection import Connection, wait
 
-from humanoid_walk.experiments.case_run import CaseOutcome, CaseTask, run_case
+from humanoid_walk.experiments.case_run import CaseOutcome, CaseTask, one_thread_environment, run_case
 
 Runner = Callable[[CaseTask, object], CaseOutcome]
 """What a worker does with a task and its robots (`case_run.run_case`; tests pass others)."""
@@ -61,7 +61,8 @@ class LocalEngine:
     def _start(self) -> _Worker:
         parent, child = self.ctx.Pipe()
         process = self.ctx.Process(target=_worker_main, args=(child, self.runner), daemon=True)
-        process.start()
+        with one_thread_environment():  # before the child imports its main module (numpy, maybe)
+            process.start()
         child.close()
         return _Worker(process, parent)
 
