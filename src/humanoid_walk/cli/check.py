@@ -13,6 +13,7 @@ import tempfile
 from pathlib import Path
 
 from humanoid_walk.cli.sweep import add_engine_arguments
+from humanoid_walk.errors import UserError
 
 
 def add_arguments(parser: argparse.ArgumentParser) -> None:
@@ -40,6 +41,8 @@ def main(args: argparse.Namespace) -> int:
     from humanoid_walk.output.files import atomic_write_bytes
 
     checks = read_suite(args.file)  # every case and threshold validated before anything runs
+    if args.out and (Path(args.out) / "results.parquet").exists():
+        raise UserError(f"{str(Path(args.out) / 'results.parquet')!r} exists: choose another --out")
     engine = make_engine(args.engine, args.workers, args.address)
     quiet = args.quiet or args.json
     with tempfile.TemporaryDirectory(prefix="humanoid-walk-check-") as tmp:
