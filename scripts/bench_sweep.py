@@ -132,13 +132,16 @@ def markdown(args, floor, long, short, load_before: str, load_after: str) -> str
         f"{1000 * run_s:.0f} ms = {run_s / replay_s:.2f}x the floor.", "",
         f"## {args.runs} Talos `forward` runs (`--save metrics`, no recording), {w} workers", "",
         "| engine | wall s | runs per hour | engine start s | CPU s per run (wall x workers / runs) "
-        "| / floor | <= 2.0x | run_walk in the workers, ms | peak RSS per worker MB |",
-        "|---|---|---|---|---|---|---|---|---|"]
+        "| / floor | <= 2.0x | run_walk in the workers, ms | cost / run_walk in the workers | peak RSS per worker MB |",
+        "|---|---|---|---|---|---|---|---|---|---|"]
     for r in long:
         cost = r["wall_s"] * w / r["n"]
         lines.append(f"| {r['engine']} | {r['wall_s']:.1f} | {3600 * r['n'] / r['wall_s']:.0f} | {r['start_s']:.1f} | "
                      f"{cost:.3f} | {cost / replay_s:.2f} | {'met' if cost / replay_s <= 2.0 else 'no'} | "
-                     f"{1000 * r['run_s']:.0f} | {r['rss_mb']:.0f} |")
+                     f"{1000 * r['run_s']:.0f} | {cost / r['run_s']:.3f} | {r['rss_mb']:.0f} |")
+    lines += ["", "*cost / run_walk in the workers* is what the engine adds to the runs themselves; unlike the "
+              "other figures it hardly depends on what else the machine runs (when other jobs take the cores, "
+              "`run_walk` in the workers is slower than the floor process's own warm run above)."]
     if len(long) == 2:
         a, b = long
         ratio = b["wall_s"] / a["wall_s"]
