@@ -74,6 +74,18 @@ def test_a_killed_sweep_resumes_without_duplicates(sweep_file, tmp_path, capsys,
 
 
 @pytest.mark.sim
+def test_save_all_keeps_the_whole_run_folder(tmp_path, capsys):
+    path = tmp_path / "one.toml"
+    path.write_text('[[cases]]\nrobot = "g1"\n"sim.duration_s" = 0.3\n')
+    assert main(["sweep", str(path), "--out", str(tmp_path / "out"), "--save", "all", "--workers", "1", "--quiet"]) == 0
+    (row,) = _rows(tmp_path / "out")
+    folder = tmp_path / "out" / "runs" / row["case_id"]
+    assert sorted(p.name for p in folder.iterdir()) == ["config.toml", "metrics.json", "recording.rrd",
+                                                          "timeseries.parquet"]
+    assert row["ticks"] == 60 and row["record_wall_time_s"] > 0
+
+
+@pytest.mark.sim
 def test_save_timeseries_keeps_run_folders(tmp_path, capsys):
     path = tmp_path / "one.toml"
     path.write_text('[[cases]]\nrobot = "g1"\n"sim.duration_s" = 0.5\n')

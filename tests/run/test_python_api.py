@@ -72,3 +72,10 @@ def test_bad_options_are_user_errors(options, message):
 def test_load_run_of_a_folder_that_is_not_a_run(tmp_path):
     with pytest.raises(hw.UserError, match="has no metrics.json"):
         hw.load_run(tmp_path)
+
+
+def test_hw_run_is_callable_and_still_the_subpackage():
+    import humanoid_walk.run.walk  # importing a submodule binds hw.run to the subpackage
+
+    assert callable(hw.run) and hw.run.walk is humanoid_walk.run.walk
+    assert hw.load_run is humanoid_walk.run.python_api.load_run
