@@ -22,6 +22,8 @@ COMMANDS = {
     "robots": "list the robot descriptions",
     "view": "open one or several runs' recordings in the Rerun viewer (--web: in a browser)",
     "bench": "measure the cost of each stage per control tick",
+    "sweep": "run many configurations from a sweep file into one results table",
+    "check": "run a stability suite (thresholds on metrics) for CI; exit 1 when a threshold fails",
 }
 
 
