@@ -4,6 +4,8 @@ sweep models/sweeps/walking.toml, then a report on its results.parquet.
     python scripts/walking_table.py [--runs runs/sweep-walking] [--resume] [--engine local|ray]
                                     [--workers N] [--out results/walking.md]
     python scripts/walking_table.py --report-only --runs DIR     # the report of a finished sweep
+    python scripts/walking_table.py --sweep models/sweeps/new_robots.toml --runs runs/sweep-new-robots \
+        --out results/walking_new_robots.md                       # the same table for another sweep
 """
 
 from __future__ import annotations
@@ -31,18 +33,18 @@ COLUMNS = [("scenario", "scenario", str), ("robot", "robot", str), ("method", "m
            ("error", "_error", str)]
 
 
-def run(runs: Path, resume: bool, engine: str, workers: int | None) -> float:
+def run(sweep: Path, runs: Path, resume: bool, engine: str, workers: int | None) -> float:
     """The sweep into `runs`; returns its wall seconds."""
     from humanoid_walk.experiments.engines import make_engine
     from humanoid_walk.experiments.sweep import SweepOptions, run_sweep
     from humanoid_walk.experiments.sweep_file import read_sweep
 
-    report = run_sweep(read_sweep(SWEEP), make_engine(engine, workers),
-                       SweepOptions(out=runs, resume=resume, progress=sys.stderr.isatty(), source=SWEEP))
+    report = run_sweep(read_sweep(sweep), make_engine(engine, workers),
+                       SweepOptions(out=runs, resume=resume, progress=sys.stderr.isatty(), source=sweep))
     return report.wall_s
 
 
-def report(runs: Path, wall_s: float | None) -> str:
+def report(sweep: Path, runs: Path, wall_s: float | None) -> str:
     rows = pq.read_table(runs / "results.parquet").to_pylist()
     for r in rows:
         r["_outcome"], r["_error"] = outcome(r), reason(r)
@@ -52,7 +54,7 @@ def report(runs: Path, wall_s: float | None) -> str:
     return "\n".join([
         "# Walking: every scenario x robot x method x stabilizer",
         "",
-        "Regenerate: `python scripts/walking_table.py` (the sweep `models/sweeps/walking.toml`, "
+        f"Regenerate: `python scripts/walking_table.py{_sweep_arg(sweep)}` (the sweep `{_rel(sweep)}`, "
         f"{len(rows)} runs, {took} on {platform.processor() or platform.machine()}, "
         f"{platform.python_implementation()} {platform.python_version()}).",
         "Metrics as in metrics.json: ZMP error = measured (contact forces) against the generator's reference",
@@ -65,8 +67,19 @@ def report(runs: Path, wall_s: float | None) -> str:
     ])
 
 
+def _rel(path: Path) -> str:
+    root = SWEEP.parents[2]
+    path = path.resolve()
+    return str(path.relative_to(root)) if path.is_relative_to(root) else str(path)
+
+
+def _sweep_arg(sweep: Path) -> str:
+    return "" if sweep.resolve() == SWEEP else f" --sweep {_rel(sweep)} --out ..."
+
+
 def main() -> int:
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    ap.add_argument("--sweep", type=Path, default=SWEEP, help="the sweep file (default: %(default)s)")
     ap.add_argument("--runs", type=Path, default=Path("runs/sweep-walking"), help="the sweep's output folder")
     ap.add_argument("--resume", action="store_true", help="complete an interrupted sweep")
     ap.add_argument("--report-only", action="store_true", help="only the report of the sweep in --runs")
@@ -75,8 +88,11 @@ def main() -> int:
     ap.add_argument("--out", default="results/walking.md")
     args = ap.parse_args()
     t0 = time.monotonic()
-    wall = None if args.report_only else run(args.runs, args.resume, args.engine, args.workers)
-    atomic_write_bytes(Path(args.out), report(args.runs, wall).encode())
+    if not args.sweep.is_file():
+        print(f"walking_table: no such sweep file {str(args.sweep)!r}", file=sys.stderr)
+        return 2
+    wall = None if args.report_only else run(args.sweep, args.runs, args.resume, args.engine, args.workers)
+    atomic_write_bytes(Path(args.out), report(args.sweep, args.runs, wall).encode())
     print(f"wrote {args.out} ({time.monotonic() - t0:.0f} s)", file=sys.stderr)
     return 0
 

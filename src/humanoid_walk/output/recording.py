@@ -505,7 +505,7 @@ def finish_recording(pending: PendingRecording, log: RunLog, pose_rows: np.ndarr
         _log_footsteps(rec, log.footsteps)
         _log_metadata(rec, log.metadata)
         rec.send_property("framing", framing_property(framing))
-        rec.flush(timeout_sec=10.0 if urls else 1e38)  # keeps the first frame at the start of the file
+        failed = _flush(rec, urls)  # keeps the first frame at the start of the file
         _log_robot_transforms(rec, scene, t_pose[1:], pos[1:], quat[1:])
         if len(t_s):
             if log.support_polygons:
@@ -513,13 +513,22 @@ def finish_recording(pending: PendingRecording, log: RunLog, pose_rows: np.ndarr
             _log_scene_series(rec, t_s, log.series)
             _log_plots(rec, t_s, lines, log.series)
         _log_events(rec, log.events)
-        try:
-            rec.flush(timeout_sec=10.0 if urls else 1e38)
-        except RuntimeError as exc:
-            warnings.warn(f"live Rerun stream failed ({', '.join(urls)}): {exc}; the file is complete",
+        failed = _flush(rec, urls) or failed
+        if failed:
+            warnings.warn(f"live Rerun stream failed ({', '.join(urls)}): {failed}; the file is complete",
                           RuntimeWarning, stacklevel=3)
     finally:
         rec.disconnect()
+
+
+def _flush(rec: rr.RecordingStream, urls: list[str]) -> str | None:
+    """Flush every sink; a live viewer that cannot be reached times out after 10 s (the file sink
+    is written all the same). Returns why the flush failed, None when it did not."""
+    try:
+        rec.flush(timeout_sec=10.0 if urls else 1e38)
+    except RuntimeError as exc:
+        return str(exc)
+    return None
 
 
 def _prepare(model: mujoco.MjModel, log: RunLog) -> tuple[RobotScene, np.ndarray, np.ndarray, np.ndarray]:
