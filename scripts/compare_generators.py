@@ -28,6 +28,8 @@ from pathlib import Path
 
 import matplotlib
 
+from humanoid_walk.errors import run_script
+
 matplotlib.use("Agg")
 import matplotlib.pyplot as plt  # noqa: E402
 import numpy as np  # noqa: E402
@@ -446,4 +448,4 @@ def main() -> int:
 
 
 if __name__ == "__main__":
-    sys.exit(main())
+    sys.exit(run_script(main, "compare_generators.py"))

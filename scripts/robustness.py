@@ -30,6 +30,7 @@ from dataclasses import dataclass, field
 from pathlib import Path
 
 from humanoid_walk.config import METHODS, PushConfig, RunConfig
+from humanoid_walk.errors import run_script
 from humanoid_walk.experiments.grid import run_grid
 from humanoid_walk.experiments.tables import fmt_mm, markdown_table, stopped
 from humanoid_walk.output.files import atomic_write_bytes
@@ -308,4 +309,4 @@ def main() -> int:
 
 
 if __name__ == "__main__":
-    sys.exit(main())
+    sys.exit(run_script(main, "robustness.py"))

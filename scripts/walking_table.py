@@ -18,6 +18,7 @@ from pathlib import Path
 
 import pyarrow.parquet as pq
 
+from humanoid_walk.errors import run_script
 from humanoid_walk.experiments.tables import fmt_mm, fmt_pct, markdown_table, outcome, reason
 from humanoid_walk.output.files import atomic_write_bytes
 
@@ -98,4 +99,4 @@ def main() -> int:
 
 
 if __name__ == "__main__":
-    sys.exit(main())
+    sys.exit(run_script(main, "walking_table.py"))

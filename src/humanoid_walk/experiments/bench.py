@@ -39,6 +39,7 @@ from pathlib import Path
 import numpy as np
 
 from humanoid_walk.config import RunConfig
+from humanoid_walk.robot.description import RobotDescription
 from humanoid_walk.stage_clock import StageClock
 
 PARTS = ("loop", "sim", "pattern", "placo")
@@ -255,15 +256,23 @@ def time_execute(cfg: RunConfig, out_dir: Path, repeat: int) -> dict:
     return best
 
 
-def long_scenario(out_dir: Path, name: str = "forward", factor: int = 4) -> Path:
+def long_scenario(out_dir: Path, name: str = "forward", factor: int = 4,
+                  robot: RobotDescription | None = None) -> Path:
     """A copy of a built-in straight-walk scenario with `factor` times its steps (a scenario file
-    in `out_dir`), to separate the run's fixed cost from its cost per simulated second."""
+    in `out_dir`), to separate the run's fixed cost from its cost per simulated second. For a
+    robot the scenario has no table for, the copy is scaled as the built-in one would be (a file
+    outside the built-in folder is taken as written)."""
     import tomli_w
 
     from humanoid_walk.paths import models_dir
+    from humanoid_walk.plan.scenario_scaling import Scaling, has_lengths, scale_scenario
+    from humanoid_walk.robot.body_size import REFERENCE_ROBOT, size_ratio
     from humanoid_walk.toml_tables import read_toml
 
     data = read_toml(models_dir() / "scenarios" / f"{name}.toml", "scenario file")
+    if robot is not None and robot.name != REFERENCE_ROBOT and robot.name not in data.get("robot", {}) \
+            and has_lengths(data):
+        data = scale_scenario(data, Scaling(size_ratio(robot), robot.walk))
     data["generator"]["n_steps"] = int(data["generator"]["n_steps"]) * factor
     data["description"] = f"{name} with {factor}x the steps (benchmark)"
     path = out_dir / f"{name}-x{factor}.toml"
@@ -691,7 +700,8 @@ def bench_loop(robot, cfg: RunConfig, sc, *, repeat: int, duration_s: float | No
             execute = time_execute(cfg, Path(tmp), repeat)
             if duration_s is None:  # the CLI; the same walk 4x longer: fixed cost and cost per simulated second
                 cli = time_cli(cfg.robot, Path(tmp))
-                long_cfg = dataclasses.replace(cfg, scenario=str(long_scenario(Path(tmp), cfg.scenario)))
+                long_cfg = dataclasses.replace(cfg, scenario=str(long_scenario(Path(tmp), cfg.scenario,
+                                                                               robot=robot.desc)))
                 execute["long"] = time_execute(long_cfg, Path(tmp) / "long", max(1, repeat - 1))
     in_loop = []
     if all_methods:
