@@ -819,6 +819,13 @@ def _rtf_line(name: str, sim_s: float, wall_s: float, replay_s: float, ticks: in
 
 
 def _loop_markdown(results: list[RobotBench]) -> list[str]:
+    """The loop part of the report: the whole run against the physics floor, the stages per
+    tick, each generator in the loop, and where the time goes."""
+    return (_whole_run_markdown(results) + _stages_markdown(results) + _methods_markdown(results)
+            + _where_markdown(results))
+
+
+def _whole_run_markdown(results: list[RobotBench]) -> list[str]:
     out = [
         "## Whole run against the physics floor",
         "",
@@ -882,7 +889,11 @@ def _loop_markdown(results: list[RobotBench]) -> list[str]:
                    "recording process start, parquet, metrics) "
                    f"{1e3 * (e['wall_s'] - p['call_s'] - e['record_s']):.0f} ms"
                    if e else "") + ".", ""]
+    return out
 
+
+def _stages_markdown(results: list[RobotBench]) -> list[str]:
+    out: list[str] = []
     labels = dict(LAPS)
     names = [k for k, _ in LAPS if k not in FIXED_LAPS]
     for r in results:
@@ -920,6 +931,11 @@ def _loop_markdown(results: list[RobotBench]) -> list[str]:
         f"{sum(r.loop.stages.laps.values()) / r.loop.stages.ticks:.1f} laps per tick, and noise)"
         for r in results) + "."]
 
+    return out
+
+
+def _methods_markdown(results: list[RobotBench]) -> list[str]:
+    out: list[str] = []
     if any(r.loop.methods_in_loop for r in results):
         out += ["", "### Per tick in the loop, by pattern generator (us; stabilizer on)", "",
                 ("With the stabilizer on, the LIPM generators' samples of a known plan come from the dynamics "
@@ -937,6 +953,11 @@ def _loop_markdown(results: list[RobotBench]) -> list[str]:
                            + " | ".join(f"{u.get(k, 0.0):.1f}" for k in main)
                            + f" | {other:.1f} | {s.loop_us:.0f} | {1e6 * s.fixed_s / s.ticks:.0f} |")
 
+    return out
+
+
+def _where_markdown(results: list[RobotBench]) -> list[str]:
+    out: list[str] = []
     out += ["", "## Where the time goes", "",
             "Per tick of the default run (clocked run_walk + recording), by kind of work:", "",
             "| work | " + " | ".join(f"{r.robot} us/tick | {r.robot} %" for r in results) + " |",
