@@ -165,3 +165,13 @@ def test_report_has_a_section_per_part(paper_rows):
 def test_cli_refuses_bad_options(args, capsys):
     assert cli_main(["bench", *args]) == 2
     assert "error" in capsys.readouterr().err
+
+
+def test_a_run_stopped_in_its_prepass_has_no_cost_per_tick():
+    """A run whose pre-pass fails (Romeo with ZPETC) has no tick: its per-tick figures are NaN,
+    not a division by zero that would lose the whole report."""
+    run = bench.StageRun(robot="romeo", method="zpetc", ticks=0, sim_time_s=0.0,
+                         seconds={"set-up": 0.01, "prepass": 0.2}, laps={"set-up": 1, "prepass": 1},
+                         call_s=0.25, fell=False)
+    assert math.isnan(run.loop_us) and run.per_tick_us() == {}
+    assert run.fixed_s == pytest.approx(0.21)

@@ -179,7 +179,8 @@ class StageRun:
     def per_tick_us(self) -> dict[str, float]:
         """Microseconds per control tick of each loop lap (a per-period lap divided by the ticks
         too, so that they add up to the loop's cost per tick)."""
-        return {k: 1e6 * self.seconds[k] / self.ticks for k in self.loop_names()}
+        ticks = self.ticks or math.nan  # a run that stopped in its pre-pass has no tick
+        return {k: 1e6 * self.seconds[k] / ticks for k in self.loop_names()}
 
     def per_lap_us(self) -> dict[str, float]:
         """Microseconds per lap of each lap name (a per-period stage: its cost per solve)."""
@@ -187,7 +188,8 @@ class StageRun:
 
     @property
     def loop_us(self) -> float:
-        return 1e6 * self.loop_s / self.ticks
+        """The loop's microseconds per control tick (NaN for a run that stopped before the loop)."""
+        return 1e6 * self.loop_s / (self.ticks or math.nan)
 
 
 def time_stages(robot, cfg: RunConfig, scenario) -> StageRun:
@@ -951,7 +953,7 @@ def _methods_markdown(results: list[RobotBench]) -> list[str]:
                 other = sum(v for k, v in u.items() if k not in main)
                 out.append(f"| {r.robot} | {s.method} | {'yes' if s.fell else 'no'} | {s.ticks} | "
                            + " | ".join(f"{u.get(k, 0.0):.1f}" for k in main)
-                           + f" | {other:.1f} | {s.loop_us:.0f} | {1e6 * s.fixed_s / s.ticks:.0f} |")
+                           + f" | {other:.1f} | {s.loop_us:.0f} | {1e6 * s.fixed_s / (s.ticks or math.nan):.0f} |")
 
     return out
 
