@@ -141,7 +141,7 @@ def test_a_numerical_failure_exits_3_with_the_reason_written(tmp_path, capsys, m
     from humanoid_walk.robot.description import FallBounds
     from humanoid_walk.robot.mujoco_model import MjOptions
     from humanoid_walk.robot.robot import build_robot
-    from humanoid_walk.run import run_folder as run_command
+    from humanoid_walk.run import one_run as run_command
     from humanoid_walk.run.standing import run_stand
 
     def diverging(robot, cfg, scenario=None, progress=None):

@@ -6,12 +6,14 @@ recording and the run folder around the same stages.
 
 from __future__ import annotations
 
+from collections.abc import Callable
 from dataclasses import dataclass, field
 from typing import TYPE_CHECKING
 
 from humanoid_walk.config import RunConfig
 
 if TYPE_CHECKING:
+    from humanoid_walk.plan.scenarios import Scenario
     from humanoid_walk.robot.robot import Robot
     from humanoid_walk.run.result import RunResult
 
@@ -32,17 +34,59 @@ class Robots:
         return self.built[key]
 
 
+def _run_stand(robot: Robot, cfg: RunConfig, scenario: Scenario | None = None,
+               progress: Callable[[float], None] | None = None) -> RunResult:
+    from humanoid_walk.run.standing import run_stand
+
+    return run_stand(robot, cfg, progress=progress, scenario_s=None if scenario is None else scenario.duration_hint_s)
+
+
+def _run_walk(robot: Robot, cfg: RunConfig, scenario: Scenario,
+              progress: Callable[[float], None] | None = None) -> RunResult:
+    from humanoid_walk.run.walk import run_walk
+
+    return run_walk(cfg, scenario, robot, progress=progress)
+
+
+SCENARIOS = {"stand": _run_stand}
+"""Scenarios with a runner of their own (robot, cfg, scenario, progress) -> RunResult; every
+other scenario is a footstep plan run by `walk.run_walk`."""
+
+
+def is_own_runner(scenario: Scenario) -> bool:
+    """Whether `scenario` runs through its own runner (`SCENARIOS`: standing) rather than the walk."""
+    return scenario.name in SCENARIOS and not scenario.plan.steps
+
+
+def simulated_duration_s(cfg: RunConfig, scenario: Scenario) -> float:
+    """Simulated seconds the run of `scenario` will last (for a progress bar)."""
+    if is_own_runner(scenario):
+        from humanoid_walk.run.standing import stand_duration
+
+        return stand_duration(cfg, scenario.duration_hint_s)
+    from humanoid_walk.run.walk import planned_duration
+
+    return planned_duration(cfg, scenario)
+
+
+def run_scenario(robot: Robot, cfg: RunConfig, scenario: Scenario,
+                 progress: Callable[[float], None] | None = None) -> RunResult:
+    """The run of `scenario` on `robot`: standing for a scenario with its own runner, else the
+    walking loop."""
+    if is_own_runner(scenario):
+        return SCENARIOS[scenario.name](robot, cfg, scenario, progress)
+    return _run_walk(robot, cfg, scenario, progress)
+
+
+
+
 def simulate(cfg: RunConfig, robots: Robots | None = None) -> RunResult:
     """Run `cfg` (standing or walking, as `run_folder.execute` decides) and return its result; a
     fall or a failed IK is a result, a bad robot or scenario a UserError."""
     from humanoid_walk.plan.scenarios import load_scenario
     from humanoid_walk.robot.description import load_robot
-    from humanoid_walk.run.run_folder import SCENARIOS
-    from humanoid_walk.run.walk import run_walk
 
     desc = load_robot(cfg.robot)
     scenario = load_scenario(cfg.scenario, desc, cfg.sim.control_dt_s)
     robot = (robots or Robots()).get(cfg)
-    if scenario.name in SCENARIOS and not scenario.plan.steps:
-        return SCENARIOS[scenario.name](robot, cfg, scenario, None)
-    return run_walk(cfg, scenario, robot)
+    return run_scenario(robot, cfg, scenario)

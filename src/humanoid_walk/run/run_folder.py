@@ -7,7 +7,6 @@ from __future__ import annotations
 import dataclasses
 import sys
 import time
-from collections.abc import Callable
 from pathlib import Path
 from typing import TYPE_CHECKING
 
@@ -15,31 +14,11 @@ from humanoid_walk.config import RunConfig
 from humanoid_walk.errors import UserError
 from humanoid_walk.output.files import atomic_dir, write_json, write_parquet
 from humanoid_walk.robot.description import RobotDescription, load_robot
+from humanoid_walk.run.one_run import run_scenario, simulated_duration_s
 from humanoid_walk.toml_tables import read_toml
 
 if TYPE_CHECKING:
-    from humanoid_walk.plan.scenarios import Scenario
-    from humanoid_walk.robot.robot import Robot
-    from humanoid_walk.run.result import RunResult
-
-
-def _run_stand(robot: Robot, cfg: RunConfig, scenario: Scenario | None = None,
-               progress: Callable[[float], None] | None = None) -> RunResult:
-    from humanoid_walk.run.standing import run_stand
-
-    return run_stand(robot, cfg, progress=progress, scenario_s=None if scenario is None else scenario.duration_hint_s)
-
-
-def _run_walk(robot: Robot, cfg: RunConfig, scenario: Scenario,
-              progress: Callable[[float], None] | None = None) -> RunResult:
-    from humanoid_walk.run.walk import run_walk
-
-    return run_walk(cfg, scenario, robot, progress=progress)
-
-
-SCENARIOS = {"stand": _run_stand}
-"""Scenarios with a runner of their own (robot, cfg, scenario, progress) -> RunResult; every
-other scenario is a footstep plan run by `walk.run_walk`."""
+    pass
 
 
 ROBOT_COPY = "robot.toml"
@@ -102,17 +81,8 @@ def execute(cfg: RunConfig, out: Path, *, spawn: bool = False, connect: str | No
             robot = build_robot(desc, cfg)
             if recorder is not None:  # the child logs the robot's meshes while we simulate
                 recorder.start(tmp / "recording.rrd", robot.mj.model, spawn=spawn, connect=connect)
-            if scenario.name in SCENARIOS and not scenario.plan.steps:
-                from humanoid_walk.run.standing import stand_duration
-
-                progress = _Progress(stand_duration(cfg, scenario.duration_hint_s), f"{desc.name} {scenario.name}",
-                                     quiet)
-                result = SCENARIOS[scenario.name](robot, cfg, scenario, progress)
-            else:
-                from humanoid_walk.run.walk import planned_duration
-
-                progress = _Progress(planned_duration(cfg, scenario), f"{desc.name} {scenario.name}", quiet)
-                result = _run_walk(robot, cfg, scenario, progress)
+            progress = _Progress(simulated_duration_s(cfg, scenario), f"{desc.name} {scenario.name}", quiet)
+            result = run_scenario(robot, cfg, scenario, progress)
             progress.close()
             model = result.mj_model
             t0 = time.perf_counter()
