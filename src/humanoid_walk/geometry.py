@@ -54,3 +54,12 @@ def rectangle_corners(length_m: float, width_m: float, offset_x_m: float = 0.0,
     c[:, 0] += offset_x_m
     c[:, 1] += offset_y_m
     return c
+
+
+def placed_rectangle_xy(centre_x_m: float, centre_y_m: float, yaw_rad: float, length_m: float,
+                        width_m: float) -> np.ndarray:
+    """(4, 2) ground corners of a length x width rectangle centred at (centre_x, centre_y) and
+    turned by yaw, in `rectangle_corners`'s order (a footstep's sole on the floor)."""
+    c, s = math.cos(yaw_rad), math.sin(yaw_rad)
+    local = rectangle_corners(length_m, width_m)[:, :2]
+    return local @ np.array([[c, s], [-s, c]]) + (centre_x_m, centre_y_m)

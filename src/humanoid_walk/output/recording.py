@@ -23,7 +23,6 @@ rest of the run, so that a viewer loading it never shows a mesh at the origin. L
 from __future__ import annotations
 
 import json
-import math
 import os
 import sys
 import warnings
@@ -32,6 +31,7 @@ from pathlib import Path
 
 import numpy as np
 
+from humanoid_walk.geometry import placed_rectangle_xy
 from humanoid_walk.output.blueprint import TIMELINE, Framing, default_blueprint, framing_property
 from humanoid_walk.output.lazy_modules import mujoco, rr
 from humanoid_walk.output.plot_series import (
@@ -161,11 +161,7 @@ def _closed_strip(poly: np.ndarray, z: float) -> np.ndarray:
 
 
 def _rectangle(step: FootstepMark, z: float) -> np.ndarray:
-    c, s = math.cos(step.yaw_rad), math.sin(step.yaw_rad)
-    hl, hw = step.length_m / 2, step.width_m / 2
-    local = np.array([[hl, hw], [-hl, hw], [-hl, -hw], [hl, -hw]])
-    world = local @ np.array([[c, s], [-s, c]]) + [step.x_m, step.y_m]
-    return _closed_strip(world, z)
+    return _closed_strip(placed_rectangle_xy(step.x_m, step.y_m, step.yaw_rad, step.length_m, step.width_m), z)
 
 
 def _metadata_values(meta: Mapping[str, object], prefix: str = "") -> dict[str, object]:

@@ -9,7 +9,7 @@ import math
 import numpy as np
 
 from humanoid_walk.errors import UserError
-from humanoid_walk.geometry import rectangle_corners, wrap_angle
+from humanoid_walk.geometry import placed_rectangle_xy, wrap_angle
 from humanoid_walk.plan.footsteps import FootstepPlan, Pose2D, other_side
 from humanoid_walk.robot.description import FootGeometry, WalkParams
 
@@ -19,9 +19,7 @@ from humanoid_walk.robot.description import FootGeometry, WalkParams
 def _rect(pose: Pose2D, foot: FootGeometry) -> np.ndarray:
     """(4, 2) world corners of the sole rectangle at `pose`."""
     cx, cy = pose.sole_centre(foot)
-    c, s = math.cos(pose.yaw_rad), math.sin(pose.yaw_rad)
-    local = rectangle_corners(foot.length_m, foot.width_m)[:, :2]
-    return local @ np.array([[c, s], [-s, c]]) + (cx, cy)
+    return placed_rectangle_xy(cx, cy, pose.yaw_rad, foot.length_m, foot.width_m)
 
 
 def rectangles_overlap(a: np.ndarray, b: np.ndarray) -> bool:
