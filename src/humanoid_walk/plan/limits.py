@@ -92,3 +92,28 @@ def check_plan(plan: FootstepPlan, walk: WalkParams, foot: FootGeometry) -> None
         _duration(what, "single_support_s", st.single_support_s, False)
         _duration(what, "double_support_s", st.double_support_s, False)
         _check_pair(what, st.side, st.pose, plan.support_pose(i), walk, foot)
+
+
+def nearest_feasible_pose(target: Pose2D, side: str, support: Pose2D, walk: WalkParams,
+                          foot: FootGeometry) -> Pose2D | None:
+    """The pose nearest `target` (per coordinate of the support foot's frame, sole centres) that
+    `check_plan` accepts for a `side` foot stepping beside `support`: length clipped to
+    +-step_length_max_m, lateral distance to [step_width_min_m, step_width_max_m] on the foot's
+    own side, yaw to +-step_yaw_max_rad. None when the clipped pose still overlaps the support
+    foot (a turn at the width limit)."""
+    sx, sy = target.sole_centre(foot)
+    px, py = support.sole_centre(foot)
+    c, s = math.cos(support.yaw_rad), math.sin(support.yaw_rad)
+    dx, dy = c * (sx - px) + s * (sy - py), -s * (sx - px) + c * (sy - py)
+    sign = 1.0 if side == "left" else -1.0
+    dx = min(max(dx, -walk.step_length_max_m), walk.step_length_max_m)
+    lat = min(max(sign * dy, walk.step_width_min_m), walk.step_width_max_m)
+    dyaw = min(max(wrap_angle(target.yaw_rad - support.yaw_rad), -walk.step_yaw_max_rad), walk.step_yaw_max_rad)
+    yaw = support.yaw_rad + dyaw
+    cx, cy = px + c * dx - s * sign * lat, py + s * dx + c * sign * lat
+    ox, oy = foot.offset_x_m, foot.offset_y_m
+    cy_, sy_ = math.cos(yaw), math.sin(yaw)
+    pose = Pose2D(cx - (cy_ * ox - sy_ * oy), cy - (sy_ * ox + cy_ * oy), yaw)
+    if rectangles_overlap(_rect(pose, foot), _rect(support, foot)):
+        return None
+    return pose

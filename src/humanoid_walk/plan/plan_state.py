@@ -4,6 +4,7 @@ rebuilt on a replan.
 
 from __future__ import annotations
 
+from collections.abc import Mapping
 from typing import TYPE_CHECKING
 
 from humanoid_walk.plan.desired_zmp import plan_to_zmp
@@ -12,15 +13,20 @@ from humanoid_walk.plan.timeline import PlanTimeline
 
 if TYPE_CHECKING:
     from humanoid_walk.plan.footsteps import FootstepPlan
+    from humanoid_walk.plan.retarget import Swing
     from humanoid_walk.robot.description import FootGeometry
 
 
 class PlanState:
     """The current plan and everything derived from it (rebuilt on a replan)."""
 
-    def __init__(self, plan: FootstepPlan, foot: FootGeometry, dt_s: float, step_height_m: float) -> None:
+    def __init__(self, plan: FootstepPlan, foot: FootGeometry, dt_s: float, step_height_m: float,
+                 swings: Mapping[int, Swing] | None = None) -> None:
+        """`swings` replaces the planned swing of some steps (a swing re-aimed in flight)."""
         self.plan = plan
         self.timeline = PlanTimeline(plan, dt_s)
         self.zmp = plan_to_zmp(plan, foot, dt_s)
-        self.swings = [swing_for_step(self.timeline, i, step_height_m) for i in range(len(plan.steps))]
+        given = swings or {}
+        self.swings: list[Swing] = [given[i] if i in given else swing_for_step(self.timeline, i, step_height_m)
+                                    for i in range(len(plan.steps))]
         self.n = len(self.zmp.t_s)

@@ -54,3 +54,20 @@ def replace_steps_after(plan: FootstepPlan, t_s: float, new_steps: Sequence[Foot
         new_steps[0] = Footstep(first.side, first.pose, first.single_support_s, old.double_support_s)
     return FootstepPlan(plan.left_start, plan.right_start, list(plan.steps[:keep]) + new_steps,
                         plan.start_hold_s, plan.end_double_support_s, plan.end_hold_s)
+
+
+def replace_steps_from(plan: FootstepPlan, i: int, new_steps: Sequence[Footstep]) -> FootstepPlan:
+    """Replace steps i, i + 1, ... with `new_steps`, step i possibly in flight (footstep
+    adaptation). The first new step swings the same foot after step i's double support, so the
+    desired ZMP up to step i's touch-down is unchanged; its single support may end at another
+    time (the caller keeps it after the present)."""
+    if not 0 <= i < len(plan.steps):
+        raise UserError(f"step {i} out of range (plan has {len(plan.steps)} steps)")
+    new_steps = list(new_steps)
+    old = plan.steps[i]
+    if not new_steps or new_steps[0].side != old.side:
+        raise UserError(f"step {i} swings the {old.side} foot: the first new step must swing it too")
+    first = new_steps[0]
+    new_steps[0] = Footstep(first.side, first.pose, first.single_support_s, old.double_support_s)
+    return FootstepPlan(plan.left_start, plan.right_start, list(plan.steps[:i]) + new_steps,
+                        plan.start_hold_s, plan.end_double_support_s, plan.end_hold_s)
