@@ -98,6 +98,28 @@ class PushConfig:
 
 
 @dataclass
+class SteppingConfig:
+    """Footstep adaptation from the measured capture point (see `control.step_adaptation`).
+
+    It closes the loop with the stabilizer's and acts only when the stabilizer is on: the open
+    loop stays the paper's generator alone."""
+
+    enabled: bool = True
+    trigger_margin_m: float = 0.0
+    """Adapt when the capture-point margin (the measured DCM's offset from the commanded one, put
+    on the support sole's centre, against that sole's rectangle) falls below this, metres."""
+    min_time_to_land_s: float = 0.1
+    """A swing foot closer than this to its touch-down is not re-aimed (the next step is)."""
+    swing_speed_max_mps: float = 1.5
+    """Peak horizontal speed the re-aimed part of a swing may add, m/s."""
+    retarget_tolerance_m: float = 0.02
+    """An adapted step is moved again only when its wanted displacement grew by more, metres."""
+    offset_filter_s: float = 0.03
+    """Time constant of the first-order low-pass on the DCM offset (a touch-down's impact jolts
+    the measured CoM velocity for a few ticks), seconds."""
+
+
+@dataclass
 class OutputConfig:
     rrd: bool = True
     video: bool = False
@@ -112,6 +134,7 @@ class RunConfig:
     sim: SimConfig = field(default_factory=SimConfig)
     model_error: ModelErrorConfig = field(default_factory=ModelErrorConfig)
     push: PushConfig = field(default_factory=PushConfig)
+    stepping: SteppingConfig = field(default_factory=SteppingConfig)
     output: OutputConfig = field(default_factory=OutputConfig)
 
     def validate(self) -> None:
@@ -167,6 +190,13 @@ class RunConfig:
             v = getattr(self.model_error, name)
             if not (v > 0 and math.isfinite(v)):
                 raise UserError(f"model_error.{name} must be > 0, got {v}")
+        sp = self.stepping
+        for name in ("min_time_to_land_s", "swing_speed_max_mps", "retarget_tolerance_m", "offset_filter_s"):
+            v = getattr(sp, name)
+            if not (v > 0 and math.isfinite(v)):
+                raise UserError(f"stepping.{name} must be > 0, got {v}")
+        if not math.isfinite(sp.trigger_margin_m):
+            raise UserError(f"stepping.trigger_margin_m must be finite, got {sp.trigger_margin_m}")
         pu = self.push
         if pu.direction not in ("forward", "backward", "left", "right"):
             raise UserError(f"push.direction {pu.direction!r} is not forward, backward, left or right")
