@@ -30,13 +30,15 @@ class RunLog:
     t_s: (T,) simulated time of each tick, s. qpos: (T, nq) MuJoCo qpos per tick.
     series: timeseries columns (names as in timeseries.parquet), each (T,); any may be missing.
     support_polygons: per tick an (M_i, 2) array of ground-plane vertices, m (M_i may be 0).
-    events: (t_s, kind, text) with kind in liftoff, touchdown, replan, fall.
+    events: (t_s, kind, text) with kind in liftoff, touchdown, replan, adapt, push, fall, failure.
     """
 
     t_s: np.ndarray
     qpos: np.ndarray
     series: dict[str, np.ndarray] = field(default_factory=dict)
     footsteps: list[FootstepMark] = field(default_factory=list)
+    original_footsteps: list[FootstepMark] = field(default_factory=list)
+    """The plan's footsteps before any footstep adaptation (empty when no step was adapted)."""
     support_polygons: list[np.ndarray] = field(default_factory=list)
     events: list[tuple[float, str, str]] = field(default_factory=list)
     metadata: dict[str, object] = field(default_factory=dict)

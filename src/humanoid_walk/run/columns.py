@@ -30,8 +30,13 @@ EXTRA_COLUMNS = (
     "com_cmd_x", "com_cmd_y",
     "left_sole_planned_x", "left_sole_planned_y", "left_sole_planned_z", "left_sole_planned_yaw",
     "right_sole_planned_x", "right_sole_planned_y", "right_sole_planned_z", "right_sole_planned_yaw",
-    "f_left_x", "f_left_y", "f_left_z", "f_right_x", "f_right_y", "f_right_z", "zmp_error_m")
-"""Float columns of timeseries.parquet that a walk adds after the common ones of `trace_columns`."""
+    "f_left_x", "f_left_y", "f_left_z", "f_right_x", "f_right_y", "f_right_z", "zmp_error_m",
+    "dcm_x", "dcm_y", "cp_check_x", "cp_check_y", "cp_margin_m")
+"""Float columns of timeseries.parquet that a walk adds after the common ones of `trace_columns`.
+dcm_*: the measured DCM c + c'/omega; cp_check_*: the footstep adaptation's checked point (the
+DCM offset put on the support sole's centre); cp_margin_m: its signed distance to that sole's
+boundary, > 0 inside (`control.step_adaptation`); each held from one whole-body check to the
+next, NaN outside the steps and when stepping is off."""
 
 
 def trace_columns(trace: Trace, z: ZmpSeries) -> dict[str, np.ndarray | list[str]]:
@@ -98,3 +103,15 @@ def fill_commands(ts: dict[str, np.ndarray], cols: dict[str, np.ndarray], offset
             known = np.unwrap(v[have]) if a == "yaw" else v[have]
             out = np.interp(np.arange(n, dtype=float), have, known)
             ts[name] = (out + np.pi) % (2 * np.pi) - np.pi if a == "yaw" else out
+
+
+def hold_forward(v: np.ndarray, max_rows: int) -> np.ndarray:
+    """(n, ...) values given at some rows (NaN elsewhere), each held over the `max_rows` - 1 rows
+    after it unless another comes first (a check's value over its whole-body period); NaN
+    beyond."""
+    v = np.asarray(v, dtype=float)
+    have = np.isfinite(v.reshape(len(v), -1)).all(axis=1)
+    rows = np.arange(len(v))
+    idx = np.maximum.accumulate(np.where(have, rows, -1)) if len(v) else rows
+    ok = (idx >= 0) & (rows - idx < max_rows)
+    return np.where(ok.reshape((-1,) + (1,) * (v.ndim - 1)), v[np.maximum(idx, 0)], np.nan)

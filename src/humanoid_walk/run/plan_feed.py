@@ -10,15 +10,16 @@ The plan's samples do not depend on the robot, so they are filled a plan at a ti
 from __future__ import annotations
 
 import math
-from collections.abc import Sequence
+from collections.abc import Mapping, Sequence
 
 import numpy as np
 
 from humanoid_walk.control.dynamics_filter import DynamicsFilter
 from humanoid_walk.pattern.protocol import PatternGenerator
-from humanoid_walk.plan.footsteps import Footstep
+from humanoid_walk.plan.footsteps import Footstep, FootstepPlan
 from humanoid_walk.plan.plan_state import PlanState
 from humanoid_walk.plan.replan import replace_steps_after
+from humanoid_walk.plan.retarget import Swing
 from humanoid_walk.plan.timeline import SINGLE, Phase, PlanTimeline
 from humanoid_walk.robot.description import FootGeometry
 
@@ -56,6 +57,8 @@ class PlanFeed:
         self.timeline_of = np.zeros(n, np.int32)
         self.timelines: list[PlanTimeline] = []
         self.replanned_steps: set[int] = set()
+        self.unadapted: PlanState | None = None
+        """The plan in force before the first footstep adaptation (None: no adaptation)."""
         self.k_fed = 0
         """Ticks before this one have their planned values."""
 
@@ -65,7 +68,7 @@ class PlanFeed:
             t = self.k_fed * self.dt_s
             while self.replans and t >= self.replans[0][0] - 1e-9:
                 self._replan(*self.replans.pop(0), t)
-            k1 = self.n_ticks  # every tick up to the next replan (or the run's end) on this plan
+            k1 = min(self.n_ticks, k_end + 1)  # up to k_end, or to the next replan on this plan
             if self.replans:
                 k1 = min(k1, max(self.k_fed + 1, int(math.ceil((self.replans[0][0] - 1e-9) / self.dt_s))))
             self._fill(self.k_fed, k1)
@@ -94,6 +97,33 @@ class PlanFeed:
         if self.dyn is not None:
             self.dyn.compute(self.cur, self.k_fed)
         self.events.append((t, "replan", f"steps {first_new}.. replaced ({len(new_plan.steps) - first_new} new)"))
+
+    def adapt(self, plan: FootstepPlan, swings: Mapping[int, Swing], first_new: int, why: str) -> None:
+        """The footstep adaptation's new plan (steps from `first_new` on replaced, `swings` re-aimed
+        in flight), in force from the next tick to fill: as a replan, the pattern generator and
+        the dynamics filter restart from that tick on the new desired ZMP. A generator that cannot
+        replan there raises UserError and the plan stays as it was."""
+        t = self.k_fed * self.dt_s
+        new = PlanState(plan, self.foot, self.dt_s, self.step_height_m, swings)
+        self.pattern.replan(new.plan, new.timeline, t)  # may refuse (UserError): nothing changed then
+        if self.unadapted is None:
+            self.unadapted = self.cur
+        self.cur = new
+        self.replanned_steps.update(range(first_new, len(plan.steps)))
+        if self.dyn is not None:
+            self.dyn.compute(self.cur, self.k_fed)
+        self.events.append((t, "adapt", why))
+
+    def com_command_state(self, k: int) -> tuple[np.ndarray, np.ndarray]:
+        """The pattern's CoM at tick k (with the dynamics filter's correction) and its velocity
+        (backward difference), metres and m/s."""
+        if self.dyn is not None:
+            ref = self.dyn.com_ref[k - 1:k + 1] + self.dyn.correction[k - 1:k + 1]
+        else:
+            ref = self.com_ref_xy[k - 1:k + 1]
+        if k < 1:
+            return ref[-1].copy(), np.zeros(2)
+        return ref[1].copy(), (ref[1] - ref[0]) / self.dt_s
 
     def _fill(self, k0: int, k1: int) -> None:
         cur = self.cur

@@ -30,6 +30,7 @@ from humanoid_walk.control.foot_anchor import FootAnchor
 from humanoid_walk.control.references import feet_targets
 from humanoid_walk.control.servo_ramp import ServoRamp
 from humanoid_walk.control.stabilizer import Stabilizer
+from humanoid_walk.control.step_adaptation import StepAdapter
 from humanoid_walk.control.whole_body import Feedback, WholeBodyStage
 from humanoid_walk.control.whole_body_ik import BodyTargets, WholeBodyIK, make_whole_body_ik
 from humanoid_walk.errors import RunFailed
@@ -41,6 +42,7 @@ from humanoid_walk.pattern.streaming import StreamingPattern
 from humanoid_walk.plan.plan_state import PlanState
 from humanoid_walk.plan.scenarios import Scenario
 from humanoid_walk.robot.robot import Robot
+from humanoid_walk.run.footstep_adaptation import CaptureLog, check_and_adapt
 from humanoid_walk.run.plan_feed import PlanFeed
 from humanoid_walk.run.push_schedule import PushSchedule
 from humanoid_walk.run.result import RunResult
@@ -88,6 +90,9 @@ class Walk:
     """Solve tick -> planned [left, right] (x, y, z, yaw)."""
     offsets_xy_m: np.ndarray = field(default_factory=lambda: np.zeros((0, 2)))
     """(n, 2) the stabilizer's CoM offset at the solve ticks (NaN elsewhere)."""
+    adapter: StepAdapter | None = None
+    """Footstep adaptation (None: `[stepping]` off)."""
+    capture: CaptureLog = field(default_factory=lambda: CaptureLog(0))
 
 
 def run_walk(cfg: RunConfig, scenario: Scenario, robot: Robot,
@@ -133,6 +138,9 @@ def walk_periods(w: Walk, progress: Callable[[float], None] | None, clock: Clock
                 return LoopOutcome(fell_reason=fell)
             w.feedback = latest_feedback(w.trace)
             clock.lap("feedback")
+            if w.adapter is not None:
+                check_and_adapt(w.adapter, w.feed, w.trace, w.whole_body.stabilizer, w.capture)
+                clock.lap("stepping")
             if progress is not None and (k // w.every) % 10 == 0:
                 progress(w.trace.t_s[w.trace.n - 1])
             k = kc + 1
@@ -208,7 +216,10 @@ def set_up(cfg: RunConfig, scenario: Scenario, robot: Robot, clock: Clock = NO_C
         feedback=Feedback(zmp_xy_m=np.array([math.nan, math.nan]), sole_pos_m=state.sole_pos_m,
                           sole_yaw_rad=state.sole_yaw_rad),
         com0_m=com0, com_height_m=z_c, events=events,
-        offsets_xy_m=np.full((n_ticks, 2), np.nan))
+        offsets_xy_m=np.full((n_ticks, 2), np.nan),
+        adapter=StepAdapter(cfg.stepping, desc.walk, desc.foot, omega, every * dt) if cfg.stepping.enabled and on
+        else None,
+        capture=CaptureLog(n_ticks))
 
 
 def _settle_ik(ik: WholeBodyIK, cur: PlanState, com0: np.ndarray) -> np.ndarray:

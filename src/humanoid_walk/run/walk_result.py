@@ -16,7 +16,8 @@ from humanoid_walk.measure.zmp import ZmpSeries, measure_trace
 from humanoid_walk.output.run_log import FootstepMark, RunLog
 from humanoid_walk.plan.scenarios import Scenario
 from humanoid_walk.robot.robot import Robot
-from humanoid_walk.run.columns import EXTRA_COLUMNS, fill_commands, trace_columns
+from humanoid_walk.run.columns import EXTRA_COLUMNS, fill_commands, hold_forward, trace_columns
+from humanoid_walk.run.footstep_adaptation import CaptureLog
 from humanoid_walk.run.metrics import walking_metrics
 from humanoid_walk.run.result import RunResult
 from humanoid_walk.run.torque_saturation import saturation_metrics
@@ -49,9 +50,11 @@ def walk_result(cfg: RunConfig, scenario: Scenario, robot: Robot, w: Walk, outco
                               w.steps.steps_completed, placement_err, outcome.fell_reason, outcome.failure,
                               n * w.dt_s, wall, w.sim)
     metrics["loop_wall_time_s"] = wall_loop - wall0
+    metrics.update(stepping_metrics(w.capture, ts["cp_margin_m"]))
     metrics.update(saturation_metrics(trace.actuator_force[:n], effort_limits(robot), robot.mj.joint_names,
                                       robot.desc))
     log = RunLog(t_s=ts["t"], qpos=trace.qpos[:n].copy(), series=ts, footsteps=footstep_marks(w, robot),
+                 original_footsteps=original_marks(w, robot) if w.feed.unadapted else [],
                  support_polygons=[z.polygon(i) for i in range(n)], events=w.events,
                  metadata={"robot": robot.desc.name, "scenario": scenario.name, "method": cfg.pattern.method,
                            "stabilizer": "on" if cfg.stabilizer.enabled else "off",
@@ -91,8 +94,36 @@ def walking_columns(w: Walk, z: ZmpSeries) -> dict:
         for a, axis in enumerate("xyz"):
             ts[f"f_{side}_{axis}"] = f[:, j, a].copy()
     ts["zmp_error_m"] = np.hypot(ts["zmp_measured_x"] - ts["zmp_ref_x"], ts["zmp_measured_y"] - ts["zmp_ref_y"])
+    c = w.capture
+    for name, v in (("dcm", c.dcm_xy_m), ("cp_check", c.point_xy_m)):
+        held = hold_forward(v[:n], w.every)
+        ts[f"{name}_x"], ts[f"{name}_y"] = held[:, 0].copy(), held[:, 1].copy()
+    ts["cp_margin_m"] = hold_forward(c.margin_m[:n], w.every)
     ts["support_planned"] = feed.support_planned[:n].tolist()
     return ts
+
+
+def stepping_metrics(capture: CaptureLog, margin_m: np.ndarray) -> dict:
+    """Footstep adaptation's metrics: how many steps were moved, the largest move from the
+    original plan (m), how many adaptations, and the capture-point margin's minimum (m, None
+    when no check ran)."""
+    moved: dict[int, float] = {}
+    for a in capture.adaptations:
+        moved[a.step_index] = float(np.hypot(*a.total_displacement_m))
+    have = np.isfinite(margin_m)
+    return {"steps_adapted": len(moved), "adaptations": len(capture.adaptations),
+            "step_displacement_max_m": max(moved.values()) if moved else 0.0,
+            "cp_margin_min_m": float(margin_m[have].min()) if have.any() else None}
+
+
+def original_marks(w: Walk, robot: Robot) -> list[FootstepMark]:
+    """The footsteps of the plan the run started with (before any adaptation), for the recording."""
+    foot = robot.desc.foot
+    before = w.feed.unadapted or w.feed.cur
+    plan, tl = before.plan, before.timeline
+    return [FootstepMark(side=s.side, x_m=cx, y_m=cy, yaw_rad=s.pose.yaw_rad, length_m=foot.length_m,
+                         width_m=foot.width_m, t_land_s=float(tl.single_end_s[i]))
+            for i, s in enumerate(plan.steps) for cx, cy in [s.pose.sole_centre(foot)]]
 
 
 def footstep_marks(w: Walk, robot: Robot) -> list[FootstepMark]:

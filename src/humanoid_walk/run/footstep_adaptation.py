@@ -1,0 +1,82 @@
+"""The walking loop's side of footstep adaptation: once per whole-body period, the capture-point
+check on the latest simulated tick and, when it fails, the new footsteps into the plan feed.
+
+`CaptureLog` keeps, per checked tick, what the recording and the metrics show: the measured
+DCM, the checked point, the support sole it was checked against and the margin; and every
+adaptation made.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass, field
+
+import numpy as np
+
+from humanoid_walk.control.stabilizer import Stabilizer
+from humanoid_walk.control.step_adaptation import Adaptation, StepAdapter, dcm
+from humanoid_walk.errors import UserError
+from humanoid_walk.plan.replan import replace_steps_from
+from humanoid_walk.run.plan_feed import PlanFeed
+from humanoid_walk.sim.trace import Trace
+
+
+@dataclass
+class CaptureLog:
+    """Per tick (NaN where no check ran) the check's values; the adaptations in order."""
+
+    n_ticks: int
+    dcm_xy_m: np.ndarray = field(init=False)
+    """(n, 2) measured DCM."""
+    point_xy_m: np.ndarray = field(init=False)
+    """(n, 2) checked point: support sole centre + (measured - commanded DCM)."""
+    centre_xy_m: np.ndarray = field(init=False)
+    """(n, 2) centre of the support sole checked against."""
+    yaw_rad: np.ndarray = field(init=False)
+    margin_m: np.ndarray = field(init=False)
+    """(n,) capture-point margin, > 0 inside the support sole."""
+    adaptations: list[Adaptation] = field(default_factory=list)
+
+    def __post_init__(self) -> None:
+        n = self.n_ticks
+        self.dcm_xy_m = np.full((n, 2), np.nan)
+        self.point_xy_m = np.full((n, 2), np.nan)
+        self.centre_xy_m = np.full((n, 2), np.nan)
+        self.yaw_rad = np.full(n, np.nan)
+        self.margin_m = np.full(n, np.nan)
+
+
+def check_and_adapt(adapter: StepAdapter, feed: PlanFeed, trace: Trace, stabilizer: Stabilizer,
+                    log: CaptureLog) -> None:
+    """The check on the trace's last row against the plan of the next tick to feed; an adaptation
+    it calls for goes into `feed` (in force from that tick)."""
+    row = trace.n - 1
+    k_next = feed.k_fed
+    if row < 1 or k_next >= feed.n_ticks:
+        return
+    com_cmd, vel_cmd = feed.com_command_state(row)
+    com_cmd, vel_cmd = com_cmd + stabilizer.delta_m, vel_cmd + stabilizer.delta_vel
+    com, vel = trace.com_m[row, :2], trace.com_vel_m_s[row, :2]
+    xi_cmd = dcm(com_cmd, vel_cmd, adapter.omega)
+    xi = dcm(com, vel, adapter.omega)
+    cur = feed.cur
+    phase = feed.phase_at(k_next)
+    check = adapter.check(cur, phase, xi, xi_cmd)
+    if check is None:
+        return
+    log.dcm_xy_m[row], log.point_xy_m[row], log.centre_xy_m[row] = xi, check.point_m, check.support_centre_m
+    log.yaw_rad[row], log.margin_m[row] = check.support_yaw_rad, check.margin_m
+    moved = dict(adapter.moved)
+    a = adapter.adapt(cur, phase, k_next * feed.dt_s, check)
+    if a is None:
+        return
+    plan = replace_steps_from(cur.plan, a.step_index, a.steps)
+    swings = {a.step_index: a.swing} if a.swing is not None else {}
+    d = a.displacement_m
+    try:
+        feed.adapt(plan, swings, a.step_index,
+                   f"step {a.step_index} moved ({d[0] * 1e3:.0f}, {d[1] * 1e3:.0f}) mm: {a.reason}")
+    except UserError as exc:  # the generator cannot replan here (PlaCo in a double support)
+        adapter.moved = moved
+        feed.events.append((k_next * feed.dt_s, "adapt", f"step {a.step_index} not moved: {exc}"))
+        return
+    log.adaptations.append(a)
