@@ -1,10 +1,12 @@
-"""The run configuration's checks."""
+"""The run configuration's checks, and a push's direction, text and checks."""
 
 from __future__ import annotations
 
+import math
+
 import pytest
 
-from humanoid_walk.config import RunConfig
+from humanoid_walk.config import PushConfig, RunConfig
 from humanoid_walk.errors import UserError
 
 
@@ -37,3 +39,59 @@ def test_config_with_validates_through_from_dict():
         config_with({"pattern.n_order": "x"}, where="case 3")
     with pytest.raises(UserError, match=r"^case 3: pole 1.5 is not strictly inside the unit circle$"):
         config_with({"pattern.poles": [0.9, 1.5]}, where="case 3")
+
+
+@pytest.mark.parametrize("push, unit", [
+    (PushConfig(direction_deg=0.0), (1.0, 0.0)),
+    (PushConfig(direction_deg=90.0), (0.0, 1.0)),
+    (PushConfig(direction_deg=225.0), (-0.7071068, -0.7071068)),
+    (PushConfig(direction_deg=-90.0), (0.0, -1.0)),  # any real angle, not normalised
+    (PushConfig(direction="backward"), (-1.0, 0.0)),
+    (PushConfig(direction="right", direction_deg=90.0), (0.0, 1.0)),  # the angle wins over the name
+])
+def test_a_push_unit_vector_is_the_angle_or_the_named_direction(push, unit):
+    assert push.unit_xy() == pytest.approx(unit, abs=1e-7)
+
+
+def test_the_push_event_text_names_the_direction_or_the_angle():
+    assert PushConfig(300.0, 0.1, 2.0, "forward").describe() == "300 N forward for 0.1 s"
+    assert PushConfig(80.0, 0.25, 2.0, "left").describe() == "80 N left for 0.25 s"
+    assert PushConfig(300.0, 0.1, 2.0, "left", direction_deg=45.0).describe() == "300 N at 45 deg for 0.1 s"
+    assert PushConfig(12.5, 0.1, 2.0, direction_deg=-30.5).describe() == "12.5 N at -30.5 deg for 0.1 s"
+
+
+@pytest.mark.parametrize("push, message", [
+    ({"direction_deg": math.nan}, r"^push.direction_deg must be finite, got nan$"),
+    ({"direction_deg": math.inf}, r"^push.direction_deg must be finite, got inf$"),
+    ({"direction": "up"}, r"^push.direction 'up' is not forward, backward, left or right$"),
+    ({"time_s": -1.0}, r"^push.time_s must be >= 0, got -1.0$"),
+])
+def test_a_bad_config_push_is_one_user_error(push, message):
+    cfg = RunConfig(push=PushConfig(**push))
+    with pytest.raises(UserError, match=message):
+        cfg.validate()
+
+
+def test_a_config_file_push_takes_an_angle_and_saves_it_only_when_given(tmp_path):
+    path = tmp_path / "config.toml"
+    path.write_text('[push]\nforce_n = 50.0\ntime_s = 2.0\ndirection_deg = 135\n')
+    cfg = RunConfig.from_toml(path)
+    cfg.validate()
+    assert (cfg.push.direction_deg, cfg.push.unit_xy()) == (135.0, pytest.approx((-0.7071068, 0.7071068)))
+    assert "direction_deg = 135.0" in cfg.to_toml()
+    assert "direction_deg" not in RunConfig().to_toml()  # today's config.toml files are unchanged
+    path.write_text('[push]\ndirection_deg = "north"\n')
+    with pytest.raises(UserError, match=r"config.toml: push: direction_deg must be a number, got 'north'$"):
+        RunConfig.from_toml(path)
+    path.write_text('[push]\ndirection_deg = nan\n')
+    with pytest.raises(UserError, match=r"config.toml: push: direction_deg must be finite, got nan$"):
+        RunConfig.from_toml(path)
+    path.write_text('[push]\nheading = 10\n')
+    with pytest.raises(UserError, match=r"config.toml: push: unknown key 'heading'"):
+        RunConfig.from_toml(path)
+
+
+def test_push_from_dict_builds_and_validates():
+    assert PushConfig.from_dict({"force_n": 10, "direction_deg": 30}) == PushConfig(10.0, direction_deg=30.0)
+    with pytest.raises(UserError, match=r"^spec: push.force_n must be >= 0, got -1.0$"):
+        PushConfig.from_dict({"force_n": -1}, "spec: push")

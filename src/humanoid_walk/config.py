@@ -87,14 +87,52 @@ class ModelErrorConfig:
     mass_scale: float = 1.0
 
 
+PUSH_DIRECTIONS: dict[str, tuple[float, float]] = {
+    "forward": (1.0, 0.0), "backward": (-1.0, 0.0), "left": (0.0, 1.0), "right": (0.0, -1.0)}
+"""Unit vectors (x, y) in the world frame of the named push directions (the robot starts facing +x)."""
+
+
 @dataclass
 class PushConfig:
-    """A horizontal impulse on the trunk (the `push` scenario)."""
+    """A horizontal force on the trunk for a while (the `push` scenario; a scenario's pushes)."""
 
     force_n: float = 0.0
     duration_s: float = 0.1
     time_s: float = 0.0
     direction: str = "forward"
+    """One of PUSH_DIRECTIONS (world frame); ignored when direction_deg is given."""
+    direction_deg: float | None = None
+    """World-frame heading of the force, degrees (0 = +x, 90 = +y); wins over `direction`."""
+
+    def unit_xy(self) -> tuple[float, float]:
+        """The force's world-frame unit vector (x, y): the angle's if given, else the name's."""
+        if self.direction_deg is None:
+            return PUSH_DIRECTIONS[self.direction]
+        angle = math.radians(self.direction_deg)
+        return math.cos(angle), math.sin(angle)
+
+    def describe(self) -> str:
+        """The push as an event text: "300 N forward for 0.1 s", "300 N at 45 deg for 0.1 s"."""
+        heading = self.direction if self.direction_deg is None else f"at {self.direction_deg:g} deg"
+        return f"{self.force_n:g} N {heading} for {self.duration_s:g} s"
+
+    @classmethod
+    def from_dict(cls, data: Mapping[str, Any], where: str = "push") -> PushConfig:
+        """A validated PushConfig from a table of its keys (UserError naming a bad key or value)."""
+        push = _build(cls, dict(data), where)
+        push.validate(where)
+        return push
+
+    def validate(self, where: str = "push") -> None:
+        """Raise UserError naming the first impossible value (`where`.key in the message)."""
+        if self.direction not in PUSH_DIRECTIONS:
+            raise UserError(f"{where}.direction {self.direction!r} is not forward, backward, left or right")
+        if self.direction_deg is not None and not math.isfinite(self.direction_deg):
+            raise UserError(f"{where}.direction_deg must be finite, got {self.direction_deg}")
+        for name in ("force_n", "duration_s", "time_s"):
+            v = getattr(self, name)
+            if not math.isfinite(v) or v < 0:
+                raise UserError(f"{where}.{name} must be >= 0, got {v}")
 
 
 @dataclass
@@ -167,13 +205,7 @@ class RunConfig:
             v = getattr(self.model_error, name)
             if not (v > 0 and math.isfinite(v)):
                 raise UserError(f"model_error.{name} must be > 0, got {v}")
-        pu = self.push
-        if pu.direction not in ("forward", "backward", "left", "right"):
-            raise UserError(f"push.direction {pu.direction!r} is not forward, backward, left or right")
-        for name in ("force_n", "duration_s", "time_s"):
-            v = getattr(pu, name)
-            if not math.isfinite(v) or v < 0:
-                raise UserError(f"push.{name} must be >= 0, got {v}")
+        self.push.validate()
 
     # ---- TOML ---------------------------------------------------------------------------------
     def to_dict(self) -> dict[str, Any]:
