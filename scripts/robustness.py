@@ -112,7 +112,7 @@ def push_searches(robots: list[str], methods: list[str], args) -> tuple[list[Sea
     for rb in robots:
         desc = load_robot(rb)
         sc = load_scenario("push", desc)
-        push_time[rb] = (sc.push or PushConfig()).time_s
+        push_time[rb] = (sc.pushes[0] if sc.pushes else PushConfig()).time_s
         mass = build_robot(desc).mj.mass_kg
         for m in methods:
             for st in (True, False):

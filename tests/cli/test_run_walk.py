@@ -105,6 +105,10 @@ BAD_PLANS = [
     ("[[steps]]\nside = 'left'\nx_m = 0.9\ny_m = 0.085\n", "step 0"),                    # unreachable
     ("[[steps]]\nside = 'left'\nx_m = 0.1\ny_m = 0.085\nsingle_support_s = -1\n", "single_support_s"),
     ("[[steps]]\nside = 'left'\nx_m = 0.1\ny_m = 0.085\ncolour = 'red'\n", "colour"),    # unknown key
+    ("[[steps]]\nside = 'left'\nx_m = 0.1\ny_m = 0.085\n[push]\nforce_n = 50\nduration_s = 0.1\ntime_s = 0.5\n"
+     "direction = 'left'\ndirection_deg = 90\n", "push: give 'direction' or 'direction_deg', not both"),
+    ("[[steps]]\nside = 'left'\nx_m = 0.1\ny_m = 0.085\n[[push]]\nforce_n = 50\nduration_s = 0.1\ntime_s = 0.5\n"
+     "direction_deg = nan\n", "push[0].direction_deg must be a finite number, got nan"),
 ]
 
 

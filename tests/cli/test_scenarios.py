@@ -33,3 +33,23 @@ def test_every_scenario_is_listed_with_why_it_does_not_fit(tmp_path, capsys):
     assert rows["lateral"].split()[1] == "no"  # 0.192 m + 0.1 m x 0.835 apart
     assert "does not fit: scenario 'lateral': step 0 (left foot): lateral distance 0.275" in rows["lateral"]
     assert rows["forward"].split()[1:4] == ["yes", "16", "20.5"]  # 1 + 16 * 1.15 + 0.15 + 1 (Romeo's phases)
+
+
+def test_every_push_of_a_scenario_is_listed(tmp_path, capsys, monkeypatch):
+    from humanoid_walk.plan import scenarios
+
+    (tmp_path / "shoved.toml").write_text(
+        'description = "shoved twice"\n[generator]\nkind = "straight"\nn_steps = 8\nstep_length_m = 0.2\n'
+        '[[push]]\nforce_n = 50\nduration_s = 0.1\ntime_s = 2\ndirection = "left"\n'
+        '[[push]]\nforce_n = 30\nduration_s = 0.2\ntime_s = 4.5\ndirection_deg = 45\n')
+    monkeypatch.setattr(scenarios, "scenario_dir", lambda: tmp_path)
+    assert cli.main(["scenarios", "--robot", "talos"]) == 0
+    (row,) = capsys.readouterr().out.splitlines()[1:]
+    assert row.split()[:2] == ["shoved", "yes"]
+    assert row.endswith("shoved twice, push 50 N left for 0.1 s at 2 s, push 30 N at 45 deg for 0.2 s at 4.5 s")
+
+
+def test_the_push_scenario_lists_its_push(capsys):
+    assert cli.main(["scenarios", "--robot", "g1"]) == 0
+    rows = {line.split()[0]: line for line in capsys.readouterr().out.splitlines()[1:]}
+    assert rows["push"].endswith(", push 30 N left for 0.1 s at 4.85 s")

@@ -1,4 +1,4 @@
-"""Built-in scenarios: every file loads and fits the robot, key scenario numbers, errors."""
+"""Built-in scenarios: every file loads and fits the robot, key scenario numbers, pushes, errors."""
 
 from __future__ import annotations
 
@@ -8,6 +8,7 @@ from types import SimpleNamespace
 import numpy as np
 import pytest
 
+from humanoid_walk.config import PushConfig
 from humanoid_walk.errors import UserError
 from humanoid_walk.plan.desired_zmp import plan_to_zmp
 from humanoid_walk.plan.limits import check_plan
@@ -46,7 +47,7 @@ def test_every_builtin_scenario_loads_for_both_robots():
 def test_forward_is_the_papers_walk_on_talos():
     sc = load_scenario("forward", TALOS)
     steps = sc.plan.steps
-    assert len(steps) == 16 and sc.replans == () and sc.push is None
+    assert len(steps) == 16 and sc.replans == () and sc.pushes == ()
     assert {(s.single_support_s, s.double_support_s) for s in steps} == {(0.7, 0.1)}
     xs = [s.pose.x_m for s in steps]
     np.testing.assert_allclose(np.diff(xs)[:-1], 0.2)  # each foot lands 0.2 m past the other
@@ -97,10 +98,11 @@ def test_push_falls_in_single_support():
     for robot in (TALOS, G1):
         sc = load_scenario("push", robot)
         tl = PlanTimeline(sc.plan, DT)
-        for t in (sc.push.time_s, sc.push.time_s + sc.push.duration_s):
+        (only,) = sc.pushes
+        for t in (only.time_s, only.time_s + only.duration_s):
             assert tl.at(t).kind == "single" and tl.at(t).support_side == "left"
-        push = (sc.push.direction, sc.push.force_n, sc.push.duration_s)
-        assert push == ("left", {"talos": 80.0, "g1": 30.0}[robot.name], 0.1)  # the same 0.09 m/s for both
+        push = (only.direction, only.direction_deg, only.force_n, only.duration_s)
+        assert push == ("left", None, {"talos": 80.0, "g1": 30.0}[robot.name], 0.1)  # the same 0.09 m/s for both
 
 
 def test_unknown_and_user_scenarios(tmp_path):
@@ -151,3 +153,53 @@ def test_builtin_scenarios_fit_the_real_robot_descriptions():
             assert left.y_m - right.y_m == pytest.approx(robot.walk.foot_spacing_m)
         turn = load_scenario("turn", robot).plan
         assert turn.final_feet[0].yaw_rad == pytest.approx(math.pi / 2)
+
+
+WALK = '[generator]\nkind = "straight"\nn_steps = 8\nstep_length_m = 0.2\n'  # 8.5 s for Talos
+PUSH = "force_n = 50\nduration_s = 0.1\ntime_s = 2\n"
+
+
+def test_one_push_table_or_an_array_of_them(tmp_path):
+    p = tmp_path / "pushed.toml"
+    p.write_text(WALK + "[push]\n" + PUSH + "direction_deg = 45\n")
+    assert load_scenario(p, TALOS).pushes == (PushConfig(50.0, 0.1, 2.0, direction_deg=45.0),)
+    p.write_text(WALK + "[[push]]\n" + PUSH + 'direction = "right"\n'
+                 "[[push]]\nforce_n = 30.5\nduration_s = 0.2\ntime_s = 2\ndirection_deg = -400\n"
+                 "[[push]]\nforce_n = 20\nduration_s = 0.1\ntime_s = 1\ndirection_deg = 225\n")
+    assert load_scenario(p, TALOS).pushes == (  # in the file's order, any real angle
+        PushConfig(50.0, 0.1, 2.0, "right"), PushConfig(30.5, 0.2, 2.0, direction_deg=-400.0),
+        PushConfig(20.0, 0.1, 1.0, direction_deg=225.0))
+    p.write_text("push = []\n" + WALK)
+    assert load_scenario(p, TALOS).pushes == ()
+
+
+BAD_PUSHES = [
+    ("[push]\n" + PUSH + 'direction = "left"\ndirection_deg = 90\n',
+     r"pushed.toml: push: give 'direction' or 'direction_deg', not both$"),
+    ("[push]\n" + PUSH, r"pushed.toml: push: missing key 'direction' \(or 'direction_deg'\)$"),
+    ("[[push]]\n" + PUSH + 'direction = "left"\n[[push]]\n' + PUSH + "direction_deg = nan\n",
+     r"pushed.toml: push\[1\].direction_deg must be a finite number, got nan$"),
+    ("[push]\n" + PUSH + 'direction_deg = "north"\n',
+     r"pushed.toml: push.direction_deg must be a finite number, got 'north'$"),
+    ("[push]\n" + PUSH + "direction_deg = true\n", r"push.direction_deg must be a finite number, got True$"),
+    ("[push]\n" + PUSH + 'direction = "up"\n',
+     r"push.direction must be one of forward, backward, left, right, got 'up'$"),
+    ("[[push]]\n" + PUSH + 'direction = "left"\nheading = 3\n', r"pushed.toml: push\[0\]: unknown key 'heading'"),
+    ("[[push]]\n" + PUSH + 'direction = "left"\n[[push]]\nforce_n = 0\nduration_s = 0.1\ntime_s = 2\n'
+     'direction = "left"\n', r"pushed.toml: push\[1\].force_n must be > 0, got 0$"),
+    ("push = 3\n", r"pushed.toml: push must be a table \(\[push\]\) or an array of tables \(\[\[push\]\]\), got 3$"),
+    ("push = [1]\n", r"pushed.toml: push\[0\] must be a table, got 1$"),
+    ("[[push]]\n" + PUSH + 'direction = "left"\n[[push]]\nforce_n = 50\nduration_s = 0.2\ntime_s = 8.4\n'
+     "direction_deg = 10\n", r"pushed.toml: push\[1\] at 8.4 s for 0.2 s ends after the plan \(8.5 s\)$"),
+    ("[push]\nforce_n = 50\nduration_s = 0.2\ntime_s = 8.4\ndirection_deg = 10\n",
+     r"pushed.toml: push at 8.4 s for 0.2 s ends after the plan \(8.5 s\)$"),
+]
+
+
+@pytest.mark.parametrize("text, message", BAD_PUSHES)
+def test_a_bad_push_is_one_line_naming_the_file_the_push_and_the_value(tmp_path, text, message):
+    p = tmp_path / "pushed.toml"
+    p.write_text(text + WALK)
+    with pytest.raises(UserError, match=message) as exc:
+        load_scenario(p, TALOS)
+    assert "\n" not in str(exc.value)

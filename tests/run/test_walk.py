@@ -62,7 +62,7 @@ def walk(robot, kind: str, **overrides):
         for key, value in values.items():
             setattr(getattr(cfg, section), key, value)
     plan = short_plan(kind, robot.desc)
-    sc = Scenario(name=f"short-{kind}", description="", plan=plan, replans=(), push=None,
+    sc = Scenario(name=f"short-{kind}", description="", plan=plan, replans=(), pushes=(),
                   duration_hint_s=plan.duration_s, final_plan=plan, path=None)
     return run_walk(cfg, sc, robot)
 
@@ -144,6 +144,21 @@ def test_replanning_keeps_the_commanded_joints_continuous(robots, sent_ctrl):
     assert left.y_m - sc.plan.final_feet[0].y_m == pytest.approx(0.24, abs=0.01)
 
 
+def test_a_scenario_s_two_pushes_each_act_and_record_an_event(robots, tmp_path):
+    """A `[[push]]` array: both pushes start at their ticks (one at an angle), one event each."""
+    robot = robots("talos")
+    path = tmp_path / "two-pushes.toml"
+    path.write_text('[generator]\nkind = "straight"\nstart_hold_s = 1.0\nn_steps = 2\nstep_length_m = 0.1\n'
+                    "[[push]]\nforce_n = 30\nduration_s = 0.1\ntime_s = 1.2\ndirection_deg = 135\n"
+                    '[[push]]\nforce_n = 20\nduration_s = 0.1\ntime_s = 1.5\ndirection = "right"\n')
+    cfg = RunConfig()
+    sc = load_scenario(path, robot.desc, cfg.sim.control_dt_s)
+    r = run_walk(cfg, sc, robot)
+    assert [e for e in r.log.events if e[1] == "push"] == [
+        (pytest.approx(1.2), "push", "30 N at 135 deg for 0.1 s"), (pytest.approx(1.5), "push", "20 N right for 0.1 s")]
+    assert not r.fell
+
+
 # ---- tests of the tests: the checks above do fail when the walk is unstable ---------------------
 
 def test_too_short_phase_times_make_the_check_fail(robots):
@@ -152,7 +167,7 @@ def test_too_short_phase_times_make_the_check_fail(robots):
     robot = robots("talos")
     w = dataclasses.replace(robot.desc.walk, single_support_s=0.25, double_support_s=0.0)
     plan = straight(6, 0.9 * w.step_length_max_m, w, start_hold_s=1.0)
-    sc = Scenario(name="too-fast", description="", plan=plan, replans=(), push=None,
+    sc = Scenario(name="too-fast", description="", plan=plan, replans=(), pushes=(),
                   duration_hint_s=plan.duration_s, final_plan=plan, path=None)
     r = run_walk(RunConfig(), sc, robot)
     with pytest.raises(AssertionError):
@@ -164,7 +179,7 @@ def test_a_hard_push_without_stabilizer_makes_the_check_fail(robots):
     cfg = RunConfig()
     cfg.stabilizer.enabled = False
     sc = load_scenario("push", robot.desc, cfg.sim.control_dt_s)
-    sc = dataclasses.replace(sc, push=dataclasses.replace(sc.push, force_n=400.0))
+    sc = dataclasses.replace(sc, pushes=(dataclasses.replace(sc.pushes[0], force_n=400.0),))
     r = run_walk(cfg, sc, robot)
     assert r.metrics["fell"] or r.metrics["zmp_inside_fraction_single_support"] < INSIDE_MIN
     with pytest.raises(AssertionError):

@@ -29,7 +29,7 @@ def main(args: argparse.Namespace) -> int:
             rows.append((name, "no", "-", "-", f"does not fit: {exc}"))
             continue
         extra = f", replans at {', '.join(f'{t:g} s' for t, _ in sc.replans)}" if sc.replans else ""
-        extra += f", push {sc.push.force_n:g} N at {sc.push.time_s:g} s" if sc.push else ""
+        extra += "".join(f", push {p.describe()} at {p.time_s:g} s" for p in sc.pushes)
         rows.append((name, "yes", str(len(sc.final_plan.steps)), f"{sc.duration_hint_s:.1f}",
                      description + extra))
     scaled = "" if robot.name == REFERENCE_ROBOT else f"; unnamed scenarios scaled x{size_ratio(robot):.3f}"

@@ -39,7 +39,8 @@ def run_one(spec: dict[str, Any], robots: Any = None) -> dict[str, Any]:
         robot = (robots or Robots()).get(cfg)
         sc = load_scenario(cfg.scenario, robot.desc, cfg.sim.control_dt_s)
         if spec.get("push") is not None:
-            sc = dataclasses.replace(sc, push=dataclasses.replace(sc.push or cfg.push, **spec["push"]))
+            base = sc.pushes[0] if sc.pushes else cfg.push
+            sc = dataclasses.replace(sc, pushes=(dataclasses.replace(base, **spec["push"]),))
         m = run_walk(cfg, sc, robot).metrics
     except (UserError, RunFailed) as exc:
         m = {"robot": spec["robot"], "scenario": spec["scenario"], "method": spec.get("method", "pzcsa"),

@@ -7,8 +7,11 @@ A scenario file is a plan file (a `[generator]` table or explicit `[[steps]]`, s
 - `[[replan]]` tables: `t_s` and `[[replan.steps]]` (explicit world poses; missing durations take
   `replan.single_support_s` / `replan.double_support_s`, else the robot's): at t the steps whose
   swing has not started are replaced (`footsteps.replace_steps_after`);
-- `[push]`: `force_n`, `duration_s`, `time_s`, `direction` (forward|backward|left|right), applied
-  to the trunk by the walking loop;
+- `[push]` (one push) or `[[push]]` (any number, in any order; two may start together and then
+  add up): `force_n` (N, > 0), `duration_s` (> 0), `time_s` (>= 0) and exactly one of `direction`
+  (forward|backward|left|right) or `direction_deg` (the force's world-frame heading in degrees,
+  0 = +x, 90 = +y, any finite angle), applied to the trunk by the walking loop; each push must end
+  before the plan does;
 - `[robot.NAME]`: values for robot NAME, merged over the file (tables merge key by key, arrays and
   values replace). Lengths are absolute metres: the file's top level carries the Talos numbers
   (the paper's), and other robots get their own table where Talos's would not fit. A robot with no
@@ -23,7 +26,7 @@ from dataclasses import dataclass
 from pathlib import Path
 from typing import Any
 
-from humanoid_walk.config import PushConfig
+from humanoid_walk.config import PUSH_DIRECTIONS, PushConfig
 from humanoid_walk.errors import UserError
 from humanoid_walk.paths import models_dir
 from humanoid_walk.plan.footsteps import Footstep, FootstepPlan
@@ -38,9 +41,6 @@ from humanoid_walk.toml_tables import check_keys, read_toml
 _SCENARIO_KEYS = ("name", "description", "replan", "push", "robot")
 
 
-_PUSH_DIRECTIONS = ("forward", "backward", "left", "right")
-
-
 @dataclass(frozen=True)
 class Scenario:
     name: str
@@ -49,7 +49,8 @@ class Scenario:
     """The initial plan (before any replan)."""
     replans: tuple[tuple[float, tuple[Footstep, ...]], ...]
     """(t_s, new steps) in time order: at t_s call replace_steps_after(plan, t_s, steps, dt)."""
-    push: PushConfig | None
+    pushes: tuple[PushConfig, ...]
+    """The file's pushes, in the file's order (empty: none)."""
     duration_hint_s: float
     """Duration of the plan once every replan is applied, seconds."""
     final_plan: FootstepPlan
@@ -94,24 +95,64 @@ def _resolve(name_or_path: str | Path) -> Path:
     return p
 
 
+_PUSH_KEYS = ("force_n", "duration_s", "time_s", "direction", "direction_deg")
+
+
 def _push(table: Any, where: str) -> PushConfig:
-    keys = ("force_n", "duration_s", "time_s", "direction")
-    check_keys(table, keys, where)
-    for k in keys:
+    """One push table: its three numbers and exactly one of direction / direction_deg."""
+    check_keys(table, _PUSH_KEYS, where)
+    for k in ("force_n", "duration_s", "time_s"):
         if k not in table:
             raise UserError(f"{where}: missing key {k!r}")
-    vals = {}
-    for k in ("force_n", "duration_s", "time_s"):
-        v = table[k]
-        if isinstance(v, bool) or not isinstance(v, (int, float)) or not math.isfinite(v):
-            raise UserError(f"{where}.{k} must be a finite number, got {v!r}")
-        if v < 0 or (v == 0 and k != "time_s"):
-            raise UserError(f"{where}.{k} must be {'>= 0' if k == 'time_s' else '> 0'}, got {v!r}")
-        vals[k] = float(v)
-    if table["direction"] not in _PUSH_DIRECTIONS:
-        raise UserError(f"{where}.direction must be one of {', '.join(_PUSH_DIRECTIONS)}, "
+    vals = {k: _push_number(table[k], f"{where}.{k}") for k in ("force_n", "duration_s", "time_s")}
+    for k in ("force_n", "duration_s"):
+        if vals[k] <= 0:
+            raise UserError(f"{where}.{k} must be > 0, got {table[k]!r}")
+    if vals["time_s"] < 0:
+        raise UserError(f"{where}.time_s must be >= 0, got {table['time_s']!r}")
+    return PushConfig(**vals, **_push_heading(table, where))
+
+
+def _push_heading(table: dict, where: str) -> dict[str, Any]:
+    """{"direction": name} or {"direction_deg": angle}: exactly one of the two keys is given."""
+    if "direction" in table and "direction_deg" in table:
+        raise UserError(f"{where}: give 'direction' or 'direction_deg', not both")
+    if "direction_deg" in table:
+        return {"direction_deg": _push_number(table["direction_deg"], f"{where}.direction_deg")}
+    if "direction" not in table:
+        raise UserError(f"{where}: missing key 'direction' (or 'direction_deg')")
+    if table["direction"] not in PUSH_DIRECTIONS:
+        raise UserError(f"{where}.direction must be one of {', '.join(PUSH_DIRECTIONS)}, "
                         f"got {table['direction']!r}")
-    return PushConfig(direction=table["direction"], **vals)
+    return {"direction": table["direction"]}
+
+
+def _push_number(v: Any, where: str) -> float:
+    if isinstance(v, bool) or not isinstance(v, (int, float)) or not math.isfinite(v):
+        raise UserError(f"{where} must be a finite number, got {v!r}")
+    return float(v)
+
+
+def _pushes(tables: Any, plan_duration_s: float, where: str) -> tuple[PushConfig, ...]:
+    """The pushes of a `[push]` table or a `[[push]]` array, each ending before the plan does
+    (an array's pushes are named by index: push[1])."""
+    if tables is None:
+        return ()
+    if isinstance(tables, dict):
+        named = [(f"{where}: push", tables)]
+    elif isinstance(tables, list):
+        named = [(f"{where}: push[{i}]", tab) for i, tab in enumerate(tables)]
+    else:
+        raise UserError(f"{where}: push must be a table ([push]) or an array of tables ([[push]]), "
+                        f"got {tables!r}")
+    pushes = []
+    for w, tab in named:
+        push = _push(tab, w)
+        if push.time_s + push.duration_s > plan_duration_s:
+            raise UserError(f"{w} at {push.time_s} s for {push.duration_s} s ends after "
+                            f"the plan ({plan_duration_s:g} s)")
+        pushes.append(push)
+    return tuple(pushes)
 
 
 def load_scenario(name_or_path: str | Path, robot_desc: RobotDescription, dt_s: float = 0.005) -> Scenario:
@@ -144,7 +185,7 @@ def load_scenario(name_or_path: str | Path, robot_desc: RobotDescription, dt_s: 
     if not isinstance(name, str) or not isinstance(description, str):
         raise UserError(f"{where}: name and description must be strings")
     replan_tables = data.pop("replan", [])
-    push_table = data.pop("push", None)
+    push_tables = data.pop("push", None)
     plan = plan_from_dict(data, walk, foot, where=where)
 
     if not isinstance(replan_tables, list):
@@ -178,11 +219,6 @@ def load_scenario(name_or_path: str | Path, robot_desc: RobotDescription, dt_s: 
         # Keep the steps as replace_steps_after adjusted them (double support in progress).
         replans.append((float(t), tuple(current.steps[len(current.steps) - len(steps):])))
 
-    push = None
-    if push_table is not None:
-        push = _push(push_table, f"{where}: push")
-        if push.time_s + push.duration_s > current.duration_s:
-            raise UserError(f"{where}: push at {push.time_s} s for {push.duration_s} s ends after "
-                            f"the plan ({current.duration_s:g} s)")
+    pushes = _pushes(push_tables, current.duration_s, where)
     return Scenario(name=name, description=description, plan=plan, replans=tuple(replans),
-                    push=push, duration_hint_s=current.duration_s, final_plan=current, path=path)
+                    pushes=pushes, duration_hint_s=current.duration_s, final_plan=current, path=path)

@@ -196,7 +196,7 @@ def set_up(cfg: RunConfig, scenario: Scenario, robot: Robot, clock: Clock = NO_C
     clock.lap("set-up")
     dyn = _dynamics_filter(cfg, robot, pattern, lipm, cur, n_ticks, com0, z_c) if prepass else None
     clock.lap("prepass")
-    pushes = [scenario.push] if scenario.push is not None else ([cfg.push] if cfg.push.force_n > 0 else [])
+    pushes = list(scenario.pushes) or ([cfg.push] if cfg.push.force_n > 0 else [])
     return Walk(
         n_ticks=n_ticks, every=every, dt_s=dt,
         feed=PlanFeed(cur, scenario.replans, pattern, dyn, n_ticks, desc.foot, desc.walk.step_height_m, dt, events),
