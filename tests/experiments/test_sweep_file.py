@@ -64,6 +64,10 @@ def test_case_id_is_a_hash_of_the_effective_config():
      r"case 2 \(pattern.methd=x\): pattern: unknown key 'methd'"),
     ('[grid]\n"pattern.n_order" = [320, 0]', r"case 2 \(pattern.n_order=0\): n_order must be >= 1, got 0"),
     ('[grid]\n"push.force_n" = ["strong"]', r"case 1 \(push.force_n=strong\): push: force_n must be a number"),
+    ('[grid]\n"push.direction_deg" = [30, nan]',
+     r"case 2 \(push.direction_deg=nan\): push: direction_deg must be finite"),
+    ('[grid]\n"push.direction_deg" = ["north"]',
+     r"case 1 \(push.direction_deg=north\): push: direction_deg must be a number, got 'north'"),
     ('[grid]\nscenario = ["forward", "nowhere.toml"]', r"case 2 \(scenario=nowhere.toml\): .*nowhere.toml"),
     ('[gird]\nrobot = ["g1"]', r"unknown key 'gird'"),
     ('[base]\n"sim.settle_s" = 1.0', r"no cases"),
@@ -72,3 +76,9 @@ def test_case_id_is_a_hash_of_the_effective_config():
 def test_a_bad_case_names_the_case_and_the_key(tmp_path, text, message):
     with pytest.raises(UserError, match=message):
         read_sweep(_write(tmp_path, text))
+
+
+def test_a_sweep_can_set_the_push_heading(tmp_path):
+    sweep = read_sweep(_write(tmp_path, '[base]\n"push.force_n" = 50.0\n[grid]\n"push.direction_deg" = [0, 45, 400]\n'))
+    assert [c.config.push.direction_deg for c in sweep.cases] == [0.0, 45.0, 400.0]
+    assert sweep.swept_keys == ["push.direction_deg"] and len({c.case_id for c in sweep.cases}) == 3

@@ -2,9 +2,12 @@
 compare against a snapshot (metrics_snapshot): the sweep engine's warm workers under a spec form.
 
 A spec is {robot, scenario, method, stabilizer (bool), overrides {section: {key: value}}, push
-{force_n, duration_s, time_s, direction}}; `push` replaces the scenario's own push (or the
-configuration's), which a configuration key cannot do. A row is the run's metrics without the
-parameter block, plus the spec; a fall, a failure or an error is a row too, never an exception.
+{force_n, duration_s, time_s, direction | direction_deg}, pushes [{...}, ...]}: `push` (keys on
+top of the scenario's first push, or of the configuration's) replaces all of the scenario's pushes
+with one, and `pushes` (each on top of the configuration's push) with any number, which a
+configuration key cannot do; a `direction` given without `direction_deg` drops the base's angle.
+A row is the run's metrics without the parameter block, plus the spec; a fall, a failure or an
+error is a row too, never an exception.
 """
 
 from __future__ import annotations
@@ -13,7 +16,7 @@ import dataclasses
 from collections.abc import Iterable
 from typing import Any
 
-from humanoid_walk.config import RunConfig, config_with
+from humanoid_walk.config import PushConfig, RunConfig, config_with
 from humanoid_walk.errors import RunFailed, UserError
 from humanoid_walk.experiments.case_run import CaseOutcome, CaseTask
 
@@ -27,6 +30,31 @@ def spec_config(spec: dict[str, Any]) -> RunConfig:
     return config_with(options, where=f"spec {spec}")
 
 
+def spec_pushes(spec: dict[str, Any], own: tuple[PushConfig, ...], cfg_push: PushConfig) -> tuple[PushConfig, ...]:
+    """The pushes of a spec's run: `own` (the scenario's) unless the spec has `push` or `pushes`."""
+    where = f"spec {spec}"
+    one, many = spec.get("push"), spec.get("pushes")
+    if one is not None and many is not None:
+        raise UserError(f"{where}: give push or pushes, not both")
+    if one is not None:
+        return (_spec_push(one, own[0] if own else cfg_push, f"{where}: push"),)
+    if many is None:
+        return own
+    if not isinstance(many, (list, tuple)):
+        raise UserError(f"{where}: pushes must be a list of tables, got {many!r}")
+    return tuple(_spec_push(d, cfg_push, f"{where}: pushes[{i}]") for i, d in enumerate(many))
+
+
+def _spec_push(keys: Any, base: PushConfig, where: str) -> PushConfig:
+    """`base` with the spec's `keys` on top, validated."""
+    if not isinstance(keys, dict):
+        raise UserError(f"{where} must be a table, got {keys!r}")
+    data = {k: v for k, v in dataclasses.asdict(base).items() if v is not None}
+    if "direction" in keys and "direction_deg" not in keys:
+        data.pop("direction_deg", None)
+    return PushConfig.from_dict({**data, **keys}, where)
+
+
 def run_one(spec: dict[str, Any], robots: Any = None) -> dict[str, Any]:
     """Run one spec (in this process; `robots` a `run.one_run.Robots` kept between calls)."""
     from humanoid_walk.plan.scenarios import load_scenario
@@ -38,9 +66,7 @@ def run_one(spec: dict[str, Any], robots: Any = None) -> dict[str, Any]:
         cfg = spec_config(spec)
         robot = (robots or Robots()).get(cfg)
         sc = load_scenario(cfg.scenario, robot.desc, cfg.sim.control_dt_s)
-        if spec.get("push") is not None:
-            base = sc.pushes[0] if sc.pushes else cfg.push
-            sc = dataclasses.replace(sc, pushes=(dataclasses.replace(base, **spec["push"]),))
+        sc = dataclasses.replace(sc, pushes=spec_pushes(spec, sc.pushes, cfg.push))
         m = run_walk(cfg, sc, robot).metrics
     except (UserError, RunFailed) as exc:
         m = {"robot": spec["robot"], "scenario": spec["scenario"], "method": spec.get("method", "pzcsa"),
