@@ -171,6 +171,10 @@ def test_one_push_table_or_an_array_of_them(tmp_path):
         PushConfig(20.0, 0.1, 1.0, direction_deg=225.0))
     p.write_text("push = []\n" + WALK)
     assert load_scenario(p, TALOS).pushes == ()
+    p.write_text(WALK + "[[push]]\n" + PUSH + 'direction = "left"\n[[push]]\n' + PUSH + 'direction = "right"\n'
+                 "[robot.g1.generator]\nstep_length_m = 0.1\n[[robot.g1.push]]\n" + PUSH + "direction_deg = 10\n")
+    assert len(load_scenario(p, TALOS).pushes) == 2
+    assert load_scenario(p, G1).pushes == (PushConfig(50.0, 0.1, 2.0, direction_deg=10.0),)  # replaced whole
 
 
 BAD_PUSHES = [
