@@ -23,7 +23,7 @@ from humanoid_walk.stage_clock import StageClock
 
 DURATION_S = 1.5  # Talos forward: the first lift-off is inside this
 PER_TICK = ("physics", "trace")
-PER_PERIOD = ("plan", "feet", "stabilizer", "ik", "feedforward", "servo ramp", "events", "feedback")
+PER_PERIOD = ("plan", "feet", "stabilizer", "ik", "feedforward", "servo ramp", "events", "feedback", "stepping")
 
 
 @pytest.fixture(scope="module")

@@ -63,12 +63,16 @@ def _streamed(plans_from_tick):
     return run
 
 
-def test_without_a_replan_one_feed_fills_the_whole_run_with_the_plans_values():
+def test_without_a_replan_the_feed_fills_up_to_the_tick_asked_for_with_the_plans_values():
     feed, events = _feed()
     cur, n = feed.cur, feed.n_ticks
     assert np.isnan(feed.zmp_desired_xy).all() and feed.k_fed == 0
     feed.feed(10)
-    assert feed.k_fed == n  # the plan's samples do not depend on the robot: filled a plan at a time
+    assert feed.k_fed == 11  # up to the tick asked for: an adaptation may change the plan after it
+    assert np.isfinite(feed.zmp_desired_xy[:11]).all() and np.isnan(feed.zmp_desired_xy[11:]).all()
+    for k_end in (11, 500, n - 1):  # period by period, as the loop asks
+        feed.feed(k_end)
+    assert feed.k_fed == n
     held = np.minimum(np.arange(n), cur.n - 1)  # past the plan's end its last sample is held
     np.testing.assert_array_equal(feed.zmp_desired_xy, cur.zmp.zmp_xy_m[held])
     np.testing.assert_array_equal(feed.support_planned, cur.timeline.support_planned[held])
@@ -98,8 +102,8 @@ def test_reference_is_the_solve_ticks_pattern_and_the_latest_simulated_ticks_zmp
 
 def test_a_replan_waits_for_its_tick():
     feed, events = _feed([(T_REPLAN, NEW_STEPS)])
-    feed.feed(10)
     k_re = round(T_REPLAN / DT)
+    feed.feed(k_re - 1)
     assert feed.k_fed == k_re  # filled up to the replan, not beyond
     assert np.isfinite(feed.zmp_desired_xy[:k_re]).all() and np.isnan(feed.zmp_desired_xy[k_re:]).all()
     assert events == [] and feed.pattern.replans == [] and feed.cur.plan is PLAN

@@ -18,8 +18,20 @@ pytestmark = pytest.mark.sim
 
 REFERENCE = json.loads((Path(__file__).resolve().parents[1] / "data" / "reference_metrics.json").read_text())
 TIMING = {"wall_time_s", "real_time_factor", "wall_per_tick_us", "loop_wall_time_s"}
-ADDED = {"torque_saturation_fraction", "torque_saturation_worst_joint", "torque_saturation_worst_fraction"}
+ADDED = {"torque_saturation_fraction", "torque_saturation_worst_joint", "torque_saturation_worst_fraction",
+         "steps_adapted", "adaptations", "step_displacement_max_m", "cp_margin_min_m"}
 """Metrics newer than the reference file (new figures, so nothing to compare them with)."""
+NEW_SECTIONS = {"stepping"}
+"""Config sections newer than the reference (in the `parameters` metric)."""
+
+
+def _spec(ref: dict) -> dict:
+    """The reference run's spec; a pushed run without footstep adaptation, which the reference
+    predates (unpushed runs keep it on: it must not move a footstep there)."""
+    spec = dict(ref["spec"])
+    if spec["scenario"] == "push":
+        spec["overrides"] = {"stepping": {"enabled": False}}
+    return spec
 
 
 def _same(a, b) -> bool:
@@ -36,8 +48,12 @@ def _same(a, b) -> bool:
 
 @pytest.mark.parametrize("ref", REFERENCE, ids=lambda r: "-".join(str(v) for v in r["spec"].values()))
 def test_metrics_equal_the_reference(ref):
-    got = {k: v for k, v in run_one(ref["spec"]).items() if k not in TIMING}
+    got = {k: v for k, v in run_one(_spec(ref)).items() if k not in TIMING | {"spec"}}
+    got["spec"] = ref["spec"]  # the pushed run's spec turns stepping off (see _spec)
     assert got.keys() - ref.keys() == ADDED  # figures added after the reference: not compared
+    assert got["steps_adapted"] == 0
+    if "parameters" in got:
+        got["parameters"] = {k: v for k, v in got["parameters"].items() if k not in NEW_SECTIONS}
     assert ref.keys() <= got.keys()
     bad = [f"{k}: {ref[k]!r} -> {got[k]!r}" for k in ref if not _same(ref[k], got[k])]
     assert not bad, "\n".join(bad)

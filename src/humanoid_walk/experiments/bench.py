@@ -59,6 +59,7 @@ LAPS: tuple[tuple[str, str], ...] = (
     ("trace", "raw trace (`Trace.add`: copies of MuJoCo's data)"),
     ("events", "step events (`StepEvents.book`; the period's last fall check)"),
     ("feedback", "feedback: latest ZMP and sole poses (`latest_feedback`), progress"),
+    ("stepping", "stepping: the capture-point check and any footstep adaptation (`check_and_adapt`)"),
 )
 """(lap name, label) of the walking loop's timing points, in loop order (`run.walk`)."""
 

@@ -26,7 +26,8 @@ WALKING_METRICS = (
     "foot_placement_error_max_m", "zmp_error_rms_m", "zmp_error_max_m", "zmp_inside_fraction",
     "zmp_inside_fraction_single_support", "zmp_margin_min_single_support_m", "zmp_margin_min_m",
     "com_error_rms_m", "com_jerk_rms_mps3", "ticks", "wall_per_tick_us", "loop_wall_time_s",
-    "torque_saturation_worst_joint", "torque_saturation_worst_fraction")
+    "torque_saturation_worst_joint", "torque_saturation_worst_fraction",
+    "steps_adapted", "adaptations", "step_displacement_max_m", "cp_margin_min_m")
 STANDING_METRICS = (
     "control_dt_s", "timestep_s", "mass_kg", "mass_scale", "settle_s", "com_drift_after_settle_m",
     "zmp_com_offset_max_m", "fz_total_error_max_rel", "double_support_fraction", "version")

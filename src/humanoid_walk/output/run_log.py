@@ -37,8 +37,6 @@ class RunLog:
     qpos: np.ndarray
     series: dict[str, np.ndarray] = field(default_factory=dict)
     footsteps: list[FootstepMark] = field(default_factory=list)
-    original_footsteps: list[FootstepMark] = field(default_factory=list)
-    """The plan's footsteps before any footstep adaptation (empty when no step was adapted)."""
     support_polygons: list[np.ndarray] = field(default_factory=list)
     events: list[tuple[float, str, str]] = field(default_factory=list)
     metadata: dict[str, object] = field(default_factory=dict)
@@ -50,3 +48,5 @@ class RunLog:
     foot_offset_xy_m: tuple[float, float] = (0.0, 0.0)
     """Centre of the sole rectangle in the sole frame (x forward, y left), m: the recording plots
     the ZMP from the support foot's centre, which the `*_sole_*` columns locate through it."""
+    original_footsteps: list[FootstepMark] = field(default_factory=list)
+    """The plan's footsteps before any footstep adaptation (empty when no step was adapted)."""

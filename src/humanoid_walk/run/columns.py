@@ -110,8 +110,10 @@ def hold_forward(v: np.ndarray, max_rows: int) -> np.ndarray:
     after it unless another comes first (a check's value over its whole-body period); NaN
     beyond."""
     v = np.asarray(v, dtype=float)
+    if len(v) == 0:
+        return v.copy()
     have = np.isfinite(v.reshape(len(v), -1)).all(axis=1)
     rows = np.arange(len(v))
-    idx = np.maximum.accumulate(np.where(have, rows, -1)) if len(v) else rows
+    idx = np.maximum.accumulate(np.where(have, rows, -1))
     ok = (idx >= 0) & (rows - idx < max_rows)
     return np.where(ok.reshape((-1,) + (1,) * (v.ndim - 1)), v[np.maximum(idx, 0)], np.nan)
