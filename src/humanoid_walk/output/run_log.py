@@ -50,3 +50,7 @@ class RunLog:
     the ZMP from the support foot's centre, which the `*_sole_*` columns locate through it."""
     original_footsteps: list[FootstepMark] = field(default_factory=list)
     """The plan's footsteps before any footstep adaptation (empty when no step was adapted)."""
+    capture_regions_xy_m: np.ndarray | None = None
+    """Optional (T, 4, 2) corners of the support sole the footstep adaptation checked the capture
+    point against at each tick (NaN where no check ran; the `cp_check_*` columns hold the checked
+    point, `dcm_*` the measured DCM)."""

@@ -12,6 +12,7 @@ import numpy as np
 
 from humanoid_walk import __version__
 from humanoid_walk.config import RunConfig
+from humanoid_walk.geometry import placed_rectangle_xy
 from humanoid_walk.measure.zmp import ZmpSeries, measure_trace
 from humanoid_walk.output.run_log import FootstepMark, RunLog
 from humanoid_walk.plan.scenarios import Scenario
@@ -55,6 +56,7 @@ def walk_result(cfg: RunConfig, scenario: Scenario, robot: Robot, w: Walk, outco
                                       robot.desc))
     log = RunLog(t_s=ts["t"], qpos=trace.qpos[:n].copy(), series=ts, footsteps=footstep_marks(w, robot),
                  original_footsteps=original_marks(w, robot) if w.feed.unadapted else [],
+                 capture_regions_xy_m=capture_regions(w, robot) if w.adapter is not None else None,
                  support_polygons=[z.polygon(i) for i in range(n)], events=w.events,
                  metadata={"robot": robot.desc.name, "scenario": scenario.name, "method": cfg.pattern.method,
                            "stabilizer": "on" if cfg.stabilizer.enabled else "off",
@@ -114,6 +116,18 @@ def stepping_metrics(capture: CaptureLog, margin_m: np.ndarray) -> dict:
     return {"steps_adapted": len(moved), "adaptations": len(capture.adaptations),
             "step_displacement_max_m": max(moved.values()) if moved else 0.0,
             "cp_margin_min_m": float(margin_m[have].min()) if have.any() else None}
+
+
+def capture_regions(w: Walk, robot: Robot) -> np.ndarray:
+    """(n, 4, 2) the checked support sole's corners per tick (held over each check's period)."""
+    n, foot = w.trace.n, robot.desc.foot
+    c = w.capture
+    centre = hold_forward(c.centre_xy_m[:n], w.every)
+    yaw = hold_forward(c.yaw_rad[:n], w.every)
+    out = np.full((n, 4, 2), np.nan)
+    for k in np.flatnonzero(np.isfinite(yaw)):
+        out[k] = placed_rectangle_xy(centre[k, 0], centre[k, 1], yaw[k], foot.length_m, foot.width_m)
+    return out
 
 
 def original_marks(w: Walk, robot: Robot) -> list[FootstepMark]:
