@@ -1,16 +1,20 @@
-"""check_plan: every step against the robot's reach, overlap and duration limits."""
+"""check_plan: every step against the robot's reach, overlap and duration limits; nearest_feasible_pose:
+the pose nearest a target that check_plan accepts."""
 
 from __future__ import annotations
 
 import math
 from dataclasses import replace
 
+import numpy as np
 import pytest
 
 from humanoid_walk.errors import UserError
+from humanoid_walk.geometry import wrap_angle
 from humanoid_walk.plan.footsteps import Footstep, FootstepPlan, Pose2D
 from humanoid_walk.plan.generators import straight
-from humanoid_walk.plan.limits import check_plan
+from humanoid_walk.plan.limits import check_plan, nearest_feasible_pose
+from humanoid_walk.robot.description import FootGeometry
 from tests.plan.talos_like import FOOT, WALK
 
 
@@ -64,3 +68,100 @@ def test_check_plan_rejects_overlap_durations_and_start():
     # a plan too long for the robot: every generator output is checked the same way
     with pytest.raises(UserError, match=r"step 0 \(left foot\): step length 0.35"):
         check_plan(straight(4, 0.35, WALK), WALK, FOOT)
+
+
+# ---- nearest_feasible_pose --------------------------------------------------------------------
+
+OFFSET_FOOT = FootGeometry(length_m=0.18, width_m=0.07, offset_x_m=0.035, offset_y_m=0.005)
+"""A G1-like sole whose centre is ahead of the sole frame (and a little to the left)."""
+
+
+def _one_step(side: str, support: Pose2D, pose: Pose2D) -> FootstepPlan:
+    """A one-step plan: the `side` foot steps to `pose` beside `support` (start stance 0.17 m apart)."""
+    if side == "left":
+        return FootstepPlan(support.offset(0.0, 0.17), support, [Footstep("left", pose, 0.7, 0.1)])
+    return FootstepPlan(support, support.offset(0.0, -0.17), [Footstep("right", pose, 0.7, 0.1)])
+
+
+def _feasible(side: str, support: Pose2D, pose: Pose2D, foot: FootGeometry) -> bool:
+    try:
+        check_plan(_one_step(side, support, pose), WALK, foot)
+    except UserError:
+        return False
+    return True
+
+
+def _same_pose(a: Pose2D, b: Pose2D) -> float:
+    return max(abs(a.x_m - b.x_m), abs(a.y_m - b.y_m), abs(wrap_angle(a.yaw_rad - b.yaw_rad)))
+
+
+@pytest.mark.parametrize("foot", [FOOT, OFFSET_FOOT], ids=["talos-like", "offset-sole"])
+def test_nearest_feasible_pose_passes_check_plan(foot):
+    rng = np.random.default_rng(1)
+    counts = {"none": 0, "moved": 0, "kept": 0}
+    for yaw in (0.0, 0.5, -2.0, 3.1):
+        support = Pose2D(0.3, -0.2, yaw)
+        for side in ("left", "right"):
+            for _ in range(150):
+                rel = rng.uniform((-0.5, -0.6, -1.2), (0.5, 0.6, 1.2))
+                target = support.offset(*rel)
+                target = Pose2D(target.x_m, target.y_m, target.yaw_rad + 2 * math.pi * rng.integers(-1, 2))
+                pose = nearest_feasible_pose(target, side, support, WALK, foot)
+                if pose is None:
+                    counts["none"] += 1
+                    assert not _feasible(side, support, target, foot)
+                    continue
+                check_plan(_one_step(side, support, pose), WALK, foot)
+                # within the limits box around the support sole centre
+                sc, pc = np.array(pose.sole_centre(foot)), np.array(support.sole_centre(foot))
+                d = Pose2D(*sc, pose.yaw_rad).relative_to(Pose2D(*pc, support.yaw_rad))
+                assert abs(d.x_m) <= WALK.step_length_max_m + 1e-12
+                assert WALK.step_width_min_m - 1e-12 <= abs(d.y_m) <= WALK.step_width_max_m + 1e-12
+                assert abs(d.yaw_rad) <= WALK.step_yaw_max_rad + 1e-12
+                counts["kept" if _same_pose(pose, target) < 1e-9 else "moved"] += 1
+    assert counts["moved"] > 600 and counts["kept"] > 50  # both kinds were exercised
+    if foot is OFFSET_FOOT:
+        assert counts["none"] == 0  # a narrow sole never overlaps at the width limit
+
+
+@pytest.mark.parametrize("foot", [FOOT, OFFSET_FOOT], ids=["talos-like", "offset-sole"])
+def test_nearest_feasible_pose_returns_a_feasible_target_unchanged(foot):
+    rng = np.random.default_rng(2)
+    n = 0
+    for yaw in (0.0, 0.5, -2.0, 3.1):
+        support = Pose2D(-0.1, 0.4, yaw)
+        for side in ("left", "right"):
+            sign = 1.0 if side == "left" else -1.0
+            for _ in range(100):
+                dx, lat, dyaw = rng.uniform((-0.3, 0.12, -0.5), (0.3, 0.4, 0.5))
+                # a pose whose sole centre is there in the support sole's frame
+                centre = Pose2D(*support.sole_centre(foot), support.yaw_rad).offset(dx, sign * lat, dyaw)
+                target = centre.offset(-foot.offset_x_m, -foot.offset_y_m)
+                if not _feasible(side, support, target, foot):
+                    continue  # overlapping
+                n += 1
+                pose = nearest_feasible_pose(target, side, support, WALK, foot)
+                assert pose is not None and _same_pose(pose, target) < 1e-9
+    assert n > 600
+
+
+def test_nearest_feasible_pose_examples():
+    support = Pose2D(1.0, 0.5, 0.5)  # a right foot, turned 0.5 rad
+    # too long: clipped to 0.3 m along the support foot, the rest kept
+    got = nearest_feasible_pose(support.offset(0.45, 0.2, 0.1), "left", support, WALK, FOOT)
+    assert _same_pose(got, support.offset(0.3, 0.2, 0.1)) < 1e-12
+    # too much turn and too wide: yaw to 0.5 rad, lateral to 0.4 m
+    got = nearest_feasible_pose(support.offset(0.1, 0.6, -0.9), "left", support, WALK, FOOT)
+    assert _same_pose(got, support.offset(0.1, 0.4, -0.5)) < 1e-12
+    # a right foot crossing over to the left, 0.25 m ahead: back to its side at the width minimum
+    got = nearest_feasible_pose(support.offset(0.25, 0.05), "right", support, WALK, FOOT)
+    assert _same_pose(got, support.offset(0.25, -0.12)) < 1e-12
+    # the same beside the support foot overlaps it (0.12 m < the 0.122 m wide soles): none
+    assert nearest_feasible_pose(support.offset(0.0, 0.05), "right", support, WALK, FOOT) is None
+    assert nearest_feasible_pose(support.offset(0.0, 0.12, 0.5), "left", support, WALK, FOOT) is None
+    # with the sole's centre ahead of the frame, the limits apply to the centres
+    got = nearest_feasible_pose(support.offset(0.5, 0.2, 0.3), "left", support, WALK, OFFSET_FOOT)
+    sc = Pose2D(*got.sole_centre(OFFSET_FOOT), got.yaw_rad)
+    rel = sc.relative_to(Pose2D(*support.sole_centre(OFFSET_FOOT), support.yaw_rad))
+    assert rel.x_m == pytest.approx(0.3, abs=1e-12) and rel.yaw_rad == pytest.approx(0.3, abs=1e-12)
+    check_plan(_one_step("left", support, got), WALK, OFFSET_FOOT)

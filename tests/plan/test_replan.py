@@ -1,4 +1,5 @@
-"""replace_steps_after: a new plan after a time keeps the past (the paper's sudden change)."""
+"""replace_steps_after: a new plan after a time keeps the past (the paper's sudden change);
+replace_steps_from: the steps from one on, that one possibly in flight (footstep adaptation)."""
 
 from __future__ import annotations
 
@@ -10,7 +11,7 @@ from humanoid_walk.plan.desired_zmp import plan_to_zmp
 from humanoid_walk.plan.footsteps import Footstep, FootstepPlan, Pose2D
 from humanoid_walk.plan.generators import straight
 from humanoid_walk.plan.limits import check_plan
-from humanoid_walk.plan.replan import replace_steps_after
+from humanoid_walk.plan.replan import replace_steps_after, replace_steps_from
 from humanoid_walk.plan.timeline import PlanTimeline
 from tests.plan.talos_like import DT, FOOT, WALK
 
@@ -92,3 +93,64 @@ def test_replan_at_lift_off_keeps_the_step_that_lifts():
     # a replan one tick earlier may still change step 3 (its double support is complete)
     early = replace_steps_after(plan, t - DT, _sidestep_steps(plan, 3), DT)
     assert early.steps[3] != plan.steps[3] and early.steps[3].double_support_s == 0.1
+
+
+# ---- replace_steps_from (footstep adaptation) -------------------------------------------------
+
+
+def _moved(plan: FootstepPlan, i: int, dx: float, **first) -> list[Footstep]:
+    """Steps i.. of `plan` with step i moved dx forward (its durations from `first`, if given)."""
+    steps = list(plan.steps[i:])
+    st = steps[0]
+    steps[0] = Footstep(st.side, Pose2D(st.pose.x_m + dx, st.pose.y_m, st.pose.yaw_rad),
+                        first.get("ss", st.single_support_s), first.get("ds", st.double_support_s))
+    return steps
+
+
+def test_replace_steps_from_keeps_the_earlier_steps_and_the_double_support():
+    plan = straight(8, 0.2, WALK)
+    new = _moved(plan, 2, 0.1, ss=0.6, ds=0.3)
+    re = replace_steps_from(plan, 2, new)
+    assert re.steps[:2] == plan.steps[:2]
+    first = re.steps[2]
+    assert first.side == "left" and first.pose == new[0].pose and first.single_support_s == 0.6
+    assert first.pose.x_m == pytest.approx(0.7)
+    assert first.double_support_s == plan.steps[2].double_support_s == 0.1  # not the new 0.3
+    assert re.steps[3:] == tuple(new[1:])
+    assert (re.left_start, re.right_start, re.start_hold_s, re.end_double_support_s, re.end_hold_s) == (
+        plan.left_start, plan.right_start, plan.start_hold_s, plan.end_double_support_s, plan.end_hold_s)
+    check_plan(re, WALK, FOOT)
+    # step 2 lifts off when planned and lands 0.1 s early
+    ta, tb = PlanTimeline(plan, DT), PlanTimeline(re, DT)
+    assert tb.single_start_s[2] == pytest.approx(ta.single_start_s[2]) == pytest.approx(2.7)
+    assert tb.single_end_s[2] == pytest.approx(3.3)
+
+
+def test_replace_steps_from_rejects_another_foot_and_bad_indices():
+    plan = straight(8, 0.2, WALK)
+    other = [Footstep("right", Pose2D(0.7, -0.085), 0.7, 0.1)]
+    with pytest.raises(UserError, match="step 2 swings the left foot: the first new step must swing it too"):
+        replace_steps_from(plan, 2, other)
+    with pytest.raises(UserError, match="step 2 swings the left foot"):
+        replace_steps_from(plan, 2, [])
+    for i in (-1, 8, 12):
+        with pytest.raises(UserError, match=rf"step {i} out of range \(plan has 8 steps\)"):
+            replace_steps_from(plan, i, _moved(plan, 0, 0.0))
+    # the last step may be replaced too
+    last = replace_steps_from(plan, 7, _moved(plan, 7, 0.05))
+    assert last.steps[:7] == plan.steps[:7] and last.steps[7].pose.x_m == pytest.approx(1.45)
+
+
+@pytest.mark.parametrize("ss", [0.7, 0.6])
+def test_replace_steps_from_keeps_the_desired_zmp_up_to_the_touch_down(ss):
+    """Only step 2's pose (and its single support) changes: the ZMP is on the right foot until it lands."""
+    plan = straight(8, 0.2, WALK)
+    re = replace_steps_from(plan, 2, _moved(plan, 2, 0.1, ss=ss))
+    a, b = plan_to_zmp(plan, FOOT, DT), plan_to_zmp(re, FOOT, DT)
+    k_land = round((2.7 + ss) / DT)
+    np.testing.assert_array_equal(a.zmp_xy_m[:k_land + 1], b.zmp_xy_m[:k_land + 1])
+    k_lift = round(2.7 / DT)
+    np.testing.assert_allclose(b.zmp_xy_m[k_lift:k_land + 1], [[0.4, -0.085]] * (k_land + 1 - k_lift), atol=1e-12)
+    # then the double support moves it onto the moved foot, 0.1 m further than planned
+    k_next = round((2.7 + ss + 0.1) / DT)
+    assert b.zmp_xy_m[k_next, 0] == pytest.approx(0.7) and not np.allclose(a.zmp_xy_m[k_next], b.zmp_xy_m[k_next])
