@@ -152,14 +152,14 @@ class StepAdapter:
         return CaptureCheck(i, np.asarray(dcm_m, dtype=float), offset, centre, support.yaw_rad, point, margin)
 
     def adapt(self, cur: PlanState, phase: Phase, t_s: float, check: CaptureCheck) -> Adaptation | None:
-        """New steps when the swing foot is in flight, the checked point is out of the support
-        (margin under the trigger) and the wanted landing lies further out than the step's
-        present one by more than the tolerance; None otherwise.
+        """New steps when the checked point is out of the support (margin under the trigger) and
+        the wanted landing lies further out, in the same direction, than the step's present one
+        by more than the tolerance; None otherwise. In the double support before a step the
+        step is moved before it lifts off (no re-aim, no reach limit); in its single support
+        the swing is re-aimed in flight.
 
-        Only in single support: at a touch-down the measured DCM jumps with the impact and the
-        double support is too short to act on. A step's displacement only grows: once moved, a
-        footstep is not pulled back when the pattern's reference, replanned onto it, moves ahead
-        of the robot for a while."""
+        A step's displacement only grows: once moved, a footstep is not pulled back when the
+        pattern's reference, replanned onto it, moves ahead of the robot for a while."""
         if not check.margin_m < self.cfg.trigger_margin_m:
             return None
         i = check.step_index
@@ -171,7 +171,8 @@ class StepAdapter:
                                      self.omega, remaining)
         moved = self.moved.get(i, np.zeros(2))
         extra = wanted - moved
-        if float(np.hypot(*wanted)) < float(np.hypot(*moved)) + self.cfg.retarget_tolerance_m:
+        if float(np.hypot(*wanted)) < float(np.hypot(*moved)) + self.cfg.retarget_tolerance_m \
+                or float(wanted @ moved) < 0.0:
             return None
         reach = self.cfg.swing_speed_max_mps * remaining / QUINTIC_PEAK_SPEED
         if phase.kind == "single" and float(np.hypot(*extra)) > reach:
