@@ -189,7 +189,8 @@ def test_a_forward_push_in_single_support_moves_the_step_forward_within_the_limi
     assert a.steps[0].pose.x_m == pytest.approx(0.7) and a.steps[0].pose.y_m == pytest.approx(0.085)
     np.testing.assert_allclose(a.displacement_m, [0.1, 0.0], atol=1e-12)
     np.testing.assert_allclose(a.total_displacement_m, [0.1, 0.0], atol=1e-12)
-    assert "outside the right sole; predicted offset at touch-down (253, 0) mm in 0.35 s" in a.reason
+    assert "outside the right sole; wanted (253, 0) mm from the original plan" in a.reason
+    assert "predicted at touch-down in 0.35 s" in a.reason
     new = _adapted_plan(cur, a)
     check_plan(new, WALK, FOOT)
     assert new.steps[:2] == cur.plan.steps[:2]
@@ -291,3 +292,19 @@ def test_the_offset_low_pass():
     np.testing.assert_allclose(check.point_m, centre + step * 8 / 9, atol=1e-15)
     # a period longer than the time constant takes the offset as it is
     assert StepAdapter(cfg, WALK, FOOT, OMEGA, 0.05).blend == 1.0
+
+
+def test_the_offset_is_taken_against_the_unadapted_plan_moved_with_the_support_foot():
+    """After step 1 moved 0.1 m forward, a DCM 0.1 m ahead of the unadapted plan's, in step 2
+    (supported by step 1's foot), is no offset at all: the robot is where the shifted plan wants
+    it relative to its support foot."""
+    cur = _state()
+    adapter = StepAdapter(UNFILTERED, WALK, FOOT, OMEGA, PERIOD)
+    adapter.moved = {1: np.array([0.1, 0.0]), 2: np.array([0.1, 0.0])}
+    ph = cur.timeline.at(3.05)
+    cmd = np.array([0.45, -0.02])
+    check = adapter.check(cur, ph, cmd + (0.1, 0.0), cmd)
+    np.testing.assert_allclose(check.offset_m, [0.0, 0.0], atol=1e-15)
+    assert adapter.adapt(cur, ph, 3.05, check) is None
+    check = adapter.check(cur, ph, cmd + (0.1 + 0.15, 0.0), cmd)  # 0.15 m beyond: as without the move
+    np.testing.assert_allclose(check.offset_m, [0.15, 0.0], atol=1e-12)

@@ -138,10 +138,17 @@ class StepAdapter:
         """Step index -> its displacement from the original plan, metres."""
 
     def check(self, cur: PlanState, phase: Phase, dcm_m: np.ndarray, dcm_cmd_m: np.ndarray) -> CaptureCheck | None:
-        """The check during a step (its double or single support); None outside the steps. The
-        offset's low-pass runs at every call, in the steps or not."""
-        self.offset_m = self.offset_m + self.blend * (np.asarray(dcm_m, dtype=float) - dcm_cmd_m - self.offset_m)
+        """The check during a step (its double or single support); None outside the steps.
+
+        `dcm_cmd_m` is the DCM of the commanded CoM of the plan *before* any adaptation: the
+        offset is the measured DCM's, relative to the support foot, minus the one that plan meant
+        relative to its own support foot (moved by `moved[i - 1]`). Against the adapted plan's
+        command instead, the pattern's own move onto the new footsteps would show as an offset
+        the other way and call for the next adaptation. The low-pass runs at every call."""
         i = phase.step_index
+        sup_moved = self.moved.get(i - 1, np.zeros(2))
+        raw = np.asarray(dcm_m, dtype=float) - dcm_cmd_m - sup_moved
+        self.offset_m = self.offset_m + self.blend * (raw - self.offset_m)
         support = phase.support_pose
         if support is None or not 0 <= i < len(cur.plan.steps):
             return None
@@ -167,8 +174,8 @@ class StepAdapter:
         remaining = t_land - t_s
         if remaining < self.cfg.min_time_to_land_s:
             return None
-        wanted = offset_at_touchdown(check.offset_m, check.support_centre_m, check.support_yaw_rad, self.foot,
-                                     self.omega, remaining)
+        wanted = self.moved.get(i - 1, np.zeros(2)) + offset_at_touchdown(
+            check.offset_m, check.support_centre_m, check.support_yaw_rad, self.foot, self.omega, remaining)
         moved = self.moved.get(i, np.zeros(2))
         extra = wanted - moved
         if float(np.hypot(*wanted)) < float(np.hypot(*moved)) + self.cfg.retarget_tolerance_m \
@@ -186,8 +193,8 @@ class StepAdapter:
         done = self._record(cur, i, steps)
         swing = RetargetedSwing(cur.swings[i], steps[0].pose, t_s, t_land) if phase.kind == "single" else None
         reason = (f"capture point {-check.margin_m * 1e3:.0f} mm outside the {phase.support_side} sole; "
-                  f"predicted offset at touch-down ({wanted[0] * 1e3:.0f}, {wanted[1] * 1e3:.0f}) mm in "
-                  f"{remaining:.2f} s")
+                  f"wanted ({wanted[0] * 1e3:.0f}, {wanted[1] * 1e3:.0f}) mm from the original plan for the "
+                  f"DCM predicted at touch-down in {remaining:.2f} s")
         return Adaptation(t_s, i, tuple(steps), swing, done, self.moved[i].copy(), reason)
 
     def _record(self, cur: PlanState, i: int, steps: list[Footstep]) -> np.ndarray:

@@ -53,7 +53,7 @@ def check_and_adapt(adapter: StepAdapter, feed: PlanFeed, trace: Trace, stabiliz
     k_next = feed.k_fed
     if row < 1 or k_next >= feed.n_ticks:
         return
-    com_cmd, vel_cmd = feed.com_command_state(row)
+    com_cmd, vel_cmd = feed.com_command_state(row, unadapted=True)
     com_cmd, vel_cmd = com_cmd + stabilizer.delta_m, vel_cmd + stabilizer.delta_vel
     com, vel = trace.com_m[row, :2], trace.com_vel_m_s[row, :2]
     xi_cmd = dcm(com_cmd, vel_cmd, adapter.omega)

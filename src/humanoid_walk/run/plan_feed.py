@@ -59,6 +59,9 @@ class PlanFeed:
         self.replanned_steps: set[int] = set()
         self.unadapted: PlanState | None = None
         """The plan in force before the first footstep adaptation (None: no adaptation)."""
+        self.unadapted_com_xy: np.ndarray | None = None
+        """(n, 2) that plan's CoM reference (with the dynamics filter's correction), kept at the
+        first adaptation: what the robot's CoM would follow had nothing been adapted."""
         self.k_fed = 0
         """Ticks before this one have their planned values."""
 
@@ -108,16 +111,21 @@ class PlanFeed:
         self.pattern.replan(new.plan, new.timeline, t)  # may refuse (UserError): nothing changed then
         if self.unadapted is None:
             self.unadapted = self.cur
+            if self.dyn is not None:
+                self.unadapted_com_xy = self.dyn.com_ref + self.dyn.correction
         self.cur = new
         self.replanned_steps.update(range(first_new, len(plan.steps)))
         if self.dyn is not None:
             self.dyn.compute(self.cur, self.k_fed)
         self.events.append((t, "adapt", why))
 
-    def com_command_state(self, k: int) -> tuple[np.ndarray, np.ndarray]:
+    def com_command_state(self, k: int, unadapted: bool = False) -> tuple[np.ndarray, np.ndarray]:
         """The pattern's CoM at tick k (with the dynamics filter's correction) and its velocity
-        (backward difference), metres and m/s."""
-        if self.dyn is not None:
+        (backward difference), metres and m/s; `unadapted`: those of the plan before the first
+        footstep adaptation, when the dynamics filter kept them (the current ones otherwise)."""
+        if unadapted and self.unadapted_com_xy is not None:
+            ref = self.unadapted_com_xy[k - 1:k + 1]
+        elif self.dyn is not None:
             ref = self.dyn.com_ref[k - 1:k + 1] + self.dyn.correction[k - 1:k + 1]
         else:
             ref = self.com_ref_xy[k - 1:k + 1]

@@ -51,7 +51,7 @@ def walk_result(cfg: RunConfig, scenario: Scenario, robot: Robot, w: Walk, outco
                               w.steps.steps_completed, placement_err, outcome.fell_reason, outcome.failure,
                               n * w.dt_s, wall, w.sim)
     metrics["loop_wall_time_s"] = wall_loop - wall0
-    metrics.update(stepping_metrics(w.capture, ts["cp_margin_m"]))
+    metrics.update(stepping_metrics(w.capture, w.adapter.moved if w.adapter else {}, ts["cp_margin_m"]))
     metrics.update(saturation_metrics(trace.actuator_force[:n], effort_limits(robot), robot.mj.joint_names,
                                       robot.desc))
     log = RunLog(t_s=ts["t"], qpos=trace.qpos[:n].copy(), series=ts, footsteps=footstep_marks(w, robot),
@@ -105,16 +105,15 @@ def walking_columns(w: Walk, z: ZmpSeries) -> dict:
     return ts
 
 
-def stepping_metrics(capture: CaptureLog, margin_m: np.ndarray) -> dict:
-    """Footstep adaptation's metrics: how many steps were moved, the largest move from the
-    original plan (m), how many adaptations, and the capture-point margin's minimum (m, None
-    when no check ran)."""
-    moved: dict[int, float] = {}
-    for a in capture.adaptations:
-        moved[a.step_index] = float(np.hypot(*a.total_displacement_m))
+def stepping_metrics(capture: CaptureLog, moved: dict[int, np.ndarray], margin_m: np.ndarray) -> dict:
+    """Footstep adaptation's metrics: how many steps an adaptation moved (the later steps move
+    with them), how many adaptations, the largest distance of a footstep from where the original
+    plan put it (m, later steps included: `moved`), and the capture-point margin's minimum (m,
+    None when no check ran)."""
     have = np.isfinite(margin_m)
-    return {"steps_adapted": len(moved), "adaptations": len(capture.adaptations),
-            "step_displacement_max_m": max(moved.values()) if moved else 0.0,
+    far = max((float(np.hypot(*d)) for d in moved.values()), default=0.0)
+    return {"steps_adapted": len({a.step_index for a in capture.adaptations}),
+            "adaptations": len(capture.adaptations), "step_displacement_max_m": far,
             "cp_margin_min_m": float(margin_m[have].min()) if have.any() else None}
 
 
