@@ -139,10 +139,12 @@ class PushConfig:
 class SteppingConfig:
     """Footstep adaptation from the measured capture point (see `control.step_adaptation`).
 
-    It closes the loop with the stabilizer's and acts only when the stabilizer is on: the open
-    loop stays the paper's generator alone."""
+    It closes the loop with the stabilizer's and acts only when the stabilizer is on. Off by
+    default: it leaves every unpushed walk as it is, and on Talos it survives pushes that fell
+    the robot on its fixed footsteps, but on G1 it also falls at some pushes survived without it
+    (results/push_map.md); turn it on with `--stepping on` or `[stepping] enabled = true`."""
 
-    enabled: bool = True
+    enabled: bool = False
     trigger_margin_m: float = 0.0
     """Adapt when the capture-point margin (the measured DCM's offset from the commanded one, put
     on the support sole's centre, against that sole's rectangle) falls below this, metres."""

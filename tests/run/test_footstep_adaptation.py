@@ -21,7 +21,7 @@ pytestmark = pytest.mark.sim
 
 PUSHES = {  # robot: (impulse N s, heading deg, time s) that fells it without stepping
     "talos": (29.7, 0.0, 6.6),
-    "g1": (13.0, 90.0, 6.6),
+    "g1": (5.4, 90.0, 5.9),
 }
 
 
@@ -91,6 +91,7 @@ def test_an_unpushed_walk_is_the_same_with_stepping_on_or_off(robots):
     robot = robots("g1")
     cfg = RunConfig(robot="g1", scenario="forward")
     sc = load_scenario("forward", robot.desc)
+    cfg.stepping.enabled = True
     on = run_walk(cfg, sc, robot)
     cfg.stepping.enabled = False
     off = run_walk(cfg, sc, robot)

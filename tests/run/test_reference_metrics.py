@@ -26,11 +26,12 @@ NEW_SECTIONS = {"stepping"}
 
 
 def _spec(ref: dict) -> dict:
-    """The reference run's spec; a pushed run without footstep adaptation, which the reference
-    predates (unpushed runs keep it on: it must not move a footstep there)."""
+    """The reference run's spec, with footstep adaptation (newer than the reference) turned on
+    in the unpushed runs: it must not move a footstep there, nor change a figure. The pushed run
+    keeps the default, off."""
     spec = dict(ref["spec"])
-    if spec["scenario"] == "push":
-        spec["overrides"] = {"stepping": {"enabled": False}}
+    if spec["scenario"] != "push":
+        spec["overrides"] = {"stepping": {"enabled": True}}
     return spec
 
 
@@ -49,7 +50,7 @@ def _same(a, b) -> bool:
 @pytest.mark.parametrize("ref", REFERENCE, ids=lambda r: "-".join(str(v) for v in r["spec"].values()))
 def test_metrics_equal_the_reference(ref):
     got = {k: v for k, v in run_one(_spec(ref)).items() if k not in TIMING | {"spec"}}
-    got["spec"] = ref["spec"]  # the pushed run's spec turns stepping off (see _spec)
+    got["spec"] = ref["spec"]  # the unpushed runs' specs turn stepping on (see _spec)
     assert got.keys() - ref.keys() == ADDED  # figures added after the reference: not compared
     assert got["steps_adapted"] == 0
     if "parameters" in got:

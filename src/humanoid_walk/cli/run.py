@@ -28,6 +28,9 @@ def add_arguments(parser: argparse.ArgumentParser) -> None:
     parser.add_argument("--stabilizer", choices=("on", "off"),
                         help="dynamics-filter feedforward and measured-ZMP feedback; off runs the pattern "
                         "open loop (default: on)")
+    parser.add_argument("--stepping", choices=("on", "off"),
+                        help="footstep adaptation from the measured capture point, with the stabilizer "
+                        "(default: off)")
     parser.add_argument("--duration", type=float, metavar="S",
                         help="simulated seconds (default: the plan's length + 1 s; stand: the scenario's duration_s)")
     parser.add_argument("--n-order", type=int, metavar="N", help="forthcoming samples N_order (default: 320)")
@@ -66,6 +69,8 @@ def effective_config(args: argparse.Namespace) -> RunConfig:
         cfg.pattern.method = args.method
     if a.get("stabilizer"):
         cfg.stabilizer.enabled = args.stabilizer == "on"
+    if a.get("stepping"):
+        cfg.stepping.enabled = args.stepping == "on"
     if a.get("duration") is not None:
         cfg.sim.duration_s = args.duration
     if a.get("n_order") is not None:
