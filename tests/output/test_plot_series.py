@@ -27,6 +27,14 @@ def test_an_unknown_numeric_column_goes_to_the_other_plot():
     assert [(ln.path, ln.name) for ln in lines] == [("other/sim/my_gain", "my gain")]
 
 
+def test_the_capture_point_margin_is_plotted_in_mm_only_where_the_check_ran():
+    margin = np.array([np.nan, 0.02, -0.005])
+    (line,) = plot_lines({"cp_margin_m": margin, "dcm_x": np.zeros(3), "cp_check_x": np.zeros(3)})
+    assert (line.path, line.plot) == ("cp_margin/sim/margin", "cp_margin") and PLOTS["cp_margin"].zero_line
+    np.testing.assert_array_equal(line.values, [np.nan, 20.0, -5.0])
+    assert plot_lines({"cp_margin_m": np.full(3, np.nan)}) == []  # no check ran (stepping off): no plot
+
+
 def test_support_centre_follows_the_planned_phase():
     series = {"left_sole_x": np.array([0.0, 0.0, 0.0]), "left_sole_y": np.array([0.1, 0.1, 0.1]),
               "right_sole_x": np.array([0.2, 0.2, 0.2]), "right_sole_y": np.array([-0.1, -0.1, -0.1]),

@@ -27,6 +27,8 @@ PURPLE: Rgb = (150, 80, 190)
 VERMILLION: Rgb = (213, 94, 0)
 GREY: Rgb = (120, 120, 120)
 BLACK: Rgb = (30, 30, 30)
+TEAL: Rgb = (0, 150, 160)
+"""The capture point's colour (checked point, support sole checked against, margin plot)."""
 
 ZMP_COLORS: dict[str, Rgb] = {"desired": GREEN, "reference": ORANGE, "measured": RED}
 """The ZMP kinds in every view: desired (from the footsteps), reference (the pattern), measured."""
@@ -66,6 +68,7 @@ MAIN_PLOTS: tuple[Plot, ...] = (
 
 TAB_PLOTS: tuple[Plot, ...] = (
     Plot("forces", "Vertical force (N)", include_zero=True),  # the step events are marked at zero
+    Plot("cp_margin", "Capture-point margin to the support sole (mm)", zero_line=True, zero_name="edge"),
     Plot("com_error", "CoM − reference (mm)"),
     Plot("com_y", "CoM y (m)"),
     Plot("com_z", "CoM z (m)"),
@@ -105,10 +108,12 @@ SHOWN_ELSEWHERE = frozenset({
     "left_sole_planned_x", "left_sole_planned_y", "left_sole_planned_yaw",
     "right_sole_planned_x", "right_sole_planned_y", "right_sole_planned_yaw",
     "com_x", "com_ref_x", "com_cmd_x", "com_cmd_y", "com_vx", "com_vy", "com_vz", "zmp_error_m",
+    "dcm_x", "dcm_y", "cp_check_x", "cp_check_y",
 })
-"""Columns not plotted as such: the 3D views show them (poses, contact points, forces), a derived
-plot uses them (errors, positions in the support foot's frame), or they are in timeseries.parquet
-only (velocities). Columns in neither this set nor a plot go to the `other` plot."""
+"""Columns not plotted as such: the 3D views show them (poses, contact points, forces, the measured
+DCM and the point checked against the support sole), a derived plot uses them (errors, positions
+in the support foot's frame), or they are in timeseries.parquet only (velocities). Columns in
+neither this set nor a plot go to the `other` plot."""
 
 
 def _col(series: Mapping[str, object], name: str) -> np.ndarray | None:
@@ -194,6 +199,10 @@ def plot_lines(series: Mapping[str, object], foot_offset_xy_m: Sequence[float] =
 
     margin = col("zmp_margin_m")
     add("margin/sim/margin", None if margin is None else 1e3 * margin, "margin", GREEN)
+    # the footstep adaptation's check: no line when it never ran (stepping off, stand)
+    cp_margin = col("cp_margin_m")
+    if cp_margin is not None and np.isfinite(cp_margin).any():
+        add("cp_margin/sim/margin", 1e3 * cp_margin, "margin", TEAL)
 
     for side in ("left", "right"):
         add(f"forces/sim/fz_{side}", col(f"fz_{side}"), f"fz {side}", SIDE_COLORS[side])
@@ -228,8 +237,8 @@ def plot_lines(series: Mapping[str, object], foot_offset_xy_m: Sequence[float] =
 
     used = set(SHOWN_ELSEWHERE) | {"support", "support_planned"}
     used |= {f"{p}_{a}" for p in ("zmp_desired", "zmp_ref", "zmp_measured") for a in "xy"}
-    used |= {"zmp_margin_m", "fz_left", "fz_right", "com_ref_y", "com_ref_z", "com_y", "com_z", "trunk_tilt_rad",
-             "left_sole_z", "right_sole_z", "left_sole_planned_z", "right_sole_planned_z"}
+    used |= {"zmp_margin_m", "cp_margin_m", "fz_left", "fz_right", "com_ref_y", "com_ref_z", "com_y", "com_z",
+             "trunk_tilt_rad", "left_sole_z", "right_sole_z", "left_sole_planned_z", "right_sole_planned_z"}
     for column in series:
         values = col(column)
         if column not in used and values is not None:
