@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+import dataclasses
 from collections import defaultdict
 from pathlib import Path
 
@@ -10,6 +11,7 @@ import numpy as np
 import pyarrow as pa
 from rerun.chunk import RrdReader
 
+from humanoid_walk.geometry import placed_rectangle_xy
 from humanoid_walk.output.run_log import FootstepMark, RunLog
 
 TORSO_VERTS = np.array([[0.1, 0.08, -0.05], [-0.1, 0.08, -0.05], [-0.1, -0.08, -0.05], [0.1, -0.08, -0.05],
@@ -85,6 +87,31 @@ def fabricated_log(model: mujoco.MjModel, n: int = 200, dt: float = 0.005, with_
     meta = {"robot": "tiny", "scenario": "forward", "method": "advanced", "parameters": {"kp": 3000.0, "dt": dt},
             "version": "0.1.0"}
     return RunLog(t, qpos, series, steps, polys, events, meta, foot_offset_xy_m=(0.02, 0.0))
+
+
+CHECKED_TICKS = slice(100, 180)
+"""The ticks of `with_stepping`'s capture-point checks."""
+
+
+def with_stepping(log: RunLog) -> RunLog:
+    """`log` after a footstep adaptation: its last step (L1) moved 0.1 m left and 0.02 m on from
+    where the plan had it, capture-point checks against the left sole at (0, 0.1) on the ticks
+    CHECKED_TICKS (the checked point walking out of the sole), the adapt event."""
+    n = len(log.t_s)
+    log.original_footsteps = [dataclasses.replace(f, replanned=False) for f in log.footsteps]
+    last = log.footsteps[-1]
+    log.footsteps = [*log.footsteps[:-1], dataclasses.replace(last, x_m=last.x_m + 0.02, y_m=last.y_m + 0.1)]
+    log.capture_regions_xy_m = np.full((n, 4, 2), np.nan)
+    log.capture_regions_xy_m[CHECKED_TICKS] = placed_rectangle_xy(0.0, 0.1, 0.0, 0.2, 0.1)
+    k = np.arange(n)[CHECKED_TICKS]
+    x = 0.002 * (k - k[0])  # leaves the sole (x within +-0.1) at the 51st check
+    columns = {"dcm_x": 0.05 + x, "dcm_y": np.full(len(k), 0.12), "cp_check_x": x, "cp_check_y": np.full(len(k), 0.1),
+               "cp_margin_m": np.minimum(0.1 - x, 0.05)}
+    for name, values in columns.items():
+        log.series[name] = np.full(n, np.nan)
+        log.series[name][CHECKED_TICKS] = values
+    log.events = [*log.events, (0.95, "adapt", "step 2 moved (20, 100) mm: capture point 4 mm outside the left sole")]
+    return log
 
 
 def read_entities(path: Path) -> dict[str, dict[str, list]]:

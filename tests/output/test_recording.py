@@ -11,6 +11,7 @@ import pytest
 import rerun as rr
 from rerun.chunk import RrdReader
 
+from humanoid_walk.output.plot_series import GREY, MAGENTA
 from humanoid_walk.output.recording import viewer_url, write_recording
 from humanoid_walk.output.robot_scene import mesh_in_body_frame, visual_geom_ids
 from tests.output.small_scene import (
@@ -22,6 +23,7 @@ from tests.output.small_scene import (
     read_entities,
     small_model,
     views,
+    with_stepping,
 )
 
 
@@ -303,6 +305,57 @@ def test_footsteps_events_metadata(recorded):
     props = ents["/__properties/metadata"]
     assert props["robot"] == [["tiny"]] and props["parameters.kp"] == [[3000.0]]
     assert "advanced" in ents["/metadata"]["TextDocument:text"][0][0]
+
+
+@pytest.fixture(scope="module")
+def stepped(tmp_path_factory):
+    """The fabricated run after a footstep adaptation (`with_stepping`), recorded and read back."""
+    model = small_model()
+    log = with_stepping(fabricated_log(model))
+    path = tmp_path_factory.mktemp("stepped") / "recording.rrd"
+    write_recording(path, model, log)
+    return log, path, read_entities(path)
+
+
+def _centres(strips: list) -> np.ndarray:
+    """The centre of each closed strip (its vertices but the closing one)."""
+    return np.array([np.mean(np.array(s)[:-1, :2], axis=0) for s in strips])
+
+
+@pytest.mark.sim
+def test_adapted_footsteps_are_drawn_over_where_the_plan_had_them(stepped):
+    log, _, ents = stepped
+    adapted, original = ents["/world/footsteps/adapted"], ents["/world/footsteps/original"]
+    np.testing.assert_allclose(_centres(adapted["LineStrips3D:strips"][0]), [[0.32, 0.2]], atol=1e-6)
+    np.testing.assert_allclose(_centres(original["LineStrips3D:strips"][0]), [[0.30, 0.1]], atol=1e-6)
+    assert adapted["LineStrips3D:labels"][0] == ["L1 adapted t=1.20s"]
+    assert original["LineStrips3D:labels"][0] == ["L1 before adaptation"]
+    assert adapted["LineStrips3D:colors"][0] == [_rgba(MAGENTA)] and original["LineStrips3D:colors"][0] == [_rgba(GREY)]
+    assert original["LineStrips3D:strips"][0][0][0][2] < adapted["LineStrips3D:strips"][0][0][0][2]  # drawn under
+    # the steps the adaptation left alone keep their look, the moved one is no longer among them
+    assert len(ents["/world/footsteps/left"]["LineStrips3D:strips"][0]) == 1
+    assert ents["/world/footsteps/left"]["LineStrips3D:labels"][0] == ["L0 t=0.00s"]
+    assert len(ents["/world/footsteps/right"]["LineStrips3D:strips"][0]) == 1
+
+
+@pytest.mark.sim
+def test_adapt_events_are_logged_and_marked_as_the_other_events_are(stepped):
+    _, _, ents = stepped
+    texts = [t[0] for t in ents["/events"]["TextLog:text"]]
+    levels = [lv[0] for lv in ents["/events"]["TextLog:level"]]
+    i = texts.index("adapt: step 2 moved (20, 100) mm: capture point 4 mm outside the left sole")
+    assert levels[i] == "WARN" and texts[i - 1].startswith("replan")  # in time order
+    marker = ents["/plots/forces/events/adapt"]
+    assert marker["Scalars:scalars"] == [[0.0]] and marker["SeriesPoints:names"] == [["adapt"]]
+    assert marker["SeriesPoints:colors"] == [[_rgba(MAGENTA)]]  # the adapted footsteps' colour
+    markers = {ents[f"/plots/forces/events/{k}"]["SeriesPoints:markers"][0][0] for k in ("adapt", "replan", "liftoff")}
+    assert rr.components.MarkerShape.Square.value in markers and len(markers) == 3  # a marker of its own
+
+
+def _rgba(rgb) -> int:
+    """A colour as Rerun stores it (0xRRGGBBAA)."""
+    r, g, b = rgb
+    return (r << 24) | (g << 16) | (b << 8) | 0xFF
 
 
 def test_stand_without_desired_zmp_and_two_runs_do_not_mix(tmp_path):

@@ -53,6 +53,17 @@ class RunViews:
     prefix: str
     label: str
     framing: Framing
+    marks: frozenset[str] = frozenset()
+    """The footstep adaptation's marks the run has: `adapted` (footsteps it moved); the 3D view's
+    title says what they are (see `title_3d`)."""
+
+
+def title_3d(marks: frozenset[str]) -> str:
+    """`3D`, followed by a legend of the footstep adaptation's marks when the run has some (the
+    top view's title holds the ZMP's and the CoM's legend and has no room left)."""
+    legend = {"adapted": "steps adapted (magenta), before (grey)"}
+    parts = [text for key, text in legend.items() if key in marks]
+    return "3D" + (f": {'; '.join(parts)}" if parts else "")
 
 
 def _eye_3d(framing: Framing, prefix: str) -> rrb.EyeControls3D:
@@ -76,8 +87,8 @@ def spatial_views(run: RunViews, suffix: str = "") -> list[rrb.Spatial3DView]:
     """The 3D view following the robot and the top view of the feet of one run."""
     world = f"{run.prefix}/world" if run.prefix else "world"
     return [
-        rrb.Spatial3DView(name=f"3D{suffix}", origin=world, eye_controls=_eye_3d(run.framing, run.prefix),
-                          line_grid=rrb.LineGrid3D(visible=False)),
+        rrb.Spatial3DView(name=f"{title_3d(run.marks)}{suffix}", origin=world,
+                          eye_controls=_eye_3d(run.framing, run.prefix), line_grid=rrb.LineGrid3D(visible=False)),
         rrb.Spatial3DView(name=f"{TOP_TITLE}{suffix}", origin=world,
                           contents=[f"+ {run.prefix}/{c}" if run.prefix else f"+ $origin/{c.removeprefix('world/')}"
                                     for c in TOP_CONTENTS],

@@ -29,6 +29,8 @@ GREY: Rgb = (120, 120, 120)
 BLACK: Rgb = (30, 30, 30)
 TEAL: Rgb = (0, 150, 160)
 """The capture point's colour (checked point, support sole checked against, margin plot)."""
+MAGENTA: Rgb = (200, 0, 150)
+"""Footstep adaptation's colour (adapted footsteps, adapt events): no other line or point uses it."""
 
 ZMP_COLORS: dict[str, Rgb] = {"desired": GREEN, "reference": ORANGE, "measured": RED}
 """The ZMP kinds in every view: desired (from the footsteps), reference (the pattern), measured."""

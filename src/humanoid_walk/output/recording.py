@@ -13,6 +13,8 @@ rest of the run, so that a viewer loading it never shows a mesh at the origin. L
   `world/support_polygon/fill`, `world/zmp/{desired,reference,measured}/{point,trail}`,
   `world/com/{simulated,reference}/{point,ground}`, `world/com/simulated/plumb`,
   `world/forces/{left,right}`.
+- Footstep adaptation: `world/footsteps/adapted` (the steps it moved, static) and
+  `world/footsteps/original` (where the plan had them before).
 - `plots/<plot>/{plan,sim}/<line>`: Scalars on the `sim_time` timeline (a duration, seconds), styled
   once with SeriesLines (see `plot_series`); `plots/<plot>/axis/zero` zero lines; events as
   SeriesPoints in `plots/forces/events/<kind>` and a TextLog at `events`.
@@ -32,11 +34,12 @@ from pathlib import Path
 import numpy as np
 
 from humanoid_walk.geometry import placed_rectangle_xy
-from humanoid_walk.output.blueprint import TIMELINE, Framing, default_blueprint, framing_property
+from humanoid_walk.output.blueprint import TIMELINE, Framing, RunViews, default_blueprint, framing_property
 from humanoid_walk.output.lazy_modules import mujoco, rr
 from humanoid_walk.output.plot_series import (
     BLACK,
     GREY,
+    MAGENTA,
     PLANNED_WIDTH,
     PLOTS,
     SIDE_COLORS,
@@ -68,11 +71,12 @@ TRAIL_WINDOW_S = 0.5
 TRAIL_POINTS = 16
 
 
-Z_M = {"fill": 0.001, "footsteps": 0.002, "outline": 0.003, "com": 0.0035,
+Z_M = {"fill": 0.001, "original": 0.0015, "footsteps": 0.002, "outline": 0.003, "com": 0.0035,
        "trail": {"desired": 0.004, "reference": 0.005, "measured": 0.006},
        "point": {"desired": 0.007, "reference": 0.008, "measured": 0.009}}
 """Heights of the ground markings, m: above the floor, and the measured ZMP above the reference
-above the desired one, so that what is measured is drawn on top in every view."""
+above the desired one, so that what is measured is drawn on top in every view; the footsteps
+before an adaptation under the ones walked."""
 
 
 ZMP_RADIUS_M = {"desired": 0.016, "reference": 0.011, "measured": 0.007}
@@ -89,14 +93,16 @@ _FILL_COLOR = (120, 200, 160, 110)
 """The support polygon's fill: a light, translucent green."""
 
 
-_EVENT_MARKERS = {"liftoff": "Up", "touchdown": "Down", "replan": "Diamond", "fall": "Cross"}
+_EVENT_MARKERS = {"liftoff": "Up", "touchdown": "Down", "replan": "Diamond", "adapt": "Square", "fall": "Cross"}
 
 
-_EVENT_LEVELS = {"liftoff": "INFO", "touchdown": "INFO", "replan": "WARN", "fall": "ERROR"}
+_EVENT_LEVELS = {"liftoff": "INFO", "touchdown": "INFO", "replan": "WARN", "adapt": "WARN", "fall": "ERROR"}
 
 
-_EVENT_COLORS = {"liftoff": (90, 90, 90), "touchdown": BLACK, "replan": (230, 120, 0), "fall": (220, 0, 0)}
-"""Greys for the step events (the force lines are blue and purple), colours for the rare ones."""
+_EVENT_COLORS = {"liftoff": (90, 90, 90), "touchdown": BLACK, "replan": (230, 120, 0), "adapt": MAGENTA,
+                 "fall": (220, 0, 0)}
+"""Greys for the step events (the force lines are blue and purple), colours for the rare ones (an
+adaptation's, the adapted footsteps' colour)."""
 
 
 # ----------------------------------------------------------------------------------------------
@@ -257,7 +263,7 @@ def _log_robot_transforms(rec: rr.RecordingStream, scene: RobotScene, t_s: np.nd
 def _log_ground(rec: rr.RecordingStream, log: RunLog, base_xy: np.ndarray) -> None:
     """A grey floor quad 1 m beyond the base track and the footsteps."""
     pts = np.vstack([np.asarray(base_xy, dtype=float).reshape(-1, 2), np.zeros((1, 2))]
-                    + [[[f.x_m, f.y_m]] for f in log.footsteps])
+                    + [[[f.x_m, f.y_m]] for f in [*log.footsteps, *log.original_footsteps]])
     pts = pts[np.isfinite(pts).all(axis=1)]
     (x0, y0), (x1, y1) = pts.min(axis=0) - 1.0, pts.max(axis=0) + 1.0
     quad = np.array([[x0, y0, 0], [x1, y0, 0], [x1, y1, 0], [x0, y1, 0]], dtype=np.float32)
@@ -266,18 +272,62 @@ def _log_ground(rec: rr.RecordingStream, log: RunLog, base_xy: np.ndarray) -> No
             static=True)
 
 
-def _log_footsteps(rec: rr.RecordingStream, steps: Sequence[FootstepMark]) -> None:
+def _step_names(steps: Sequence[FootstepMark]) -> list[str]:
+    """`L0`, `R0`, `L1`, ...: the side's initial and the step's rank among that side's steps."""
+    names: list[str] = []
+    seen: dict[str, int] = {}
+    for s in steps:
+        names.append(f"{s.side[0].upper()}{seen.get(s.side, 0)}")
+        seen[s.side] = seen.get(s.side, 0) + 1
+    return names
+
+
+def _same_place(a: FootstepMark, b: FootstepMark) -> bool:
+    return a.side == b.side and abs(a.x_m - b.x_m) < 1e-6 and abs(a.y_m - b.y_m) < 1e-6 \
+        and abs(a.yaw_rad - b.yaw_rad) < 1e-6
+
+
+def _adapted_indices(steps: Sequence[FootstepMark], original: Sequence[FootstepMark]) -> list[int]:
+    """The final steps the footstep adaptation moved: those not where the plan had them before it
+    (the later steps move with an adapted one); none when nothing was adapted (`original` empty)."""
+    if not original:
+        return []
+    return [i for i, s in enumerate(steps) if i >= len(original) or not _same_place(s, original[i])]
+
+
+def _log_footsteps(rec: rr.RecordingStream, steps: Sequence[FootstepMark],
+                   original: Sequence[FootstepMark] = ()) -> None:
+    """The final plan's footsteps by side (replanned ones lighter and thicker); after a footstep
+    adaptation, the steps it moved apart (`adapted`, its colour) over where the plan had them
+    before (`original`, grey): the 3D view's title says which is which, a step's label (shown on
+    hover) names it."""
+    moved = _adapted_indices(steps, original)
+    names, original_names = _step_names(steps), _step_names(original)
     for side in ("left", "right"):
-        mine = [s for s in steps if s.side == side]
+        mine = [(names[i], s) for i, s in enumerate(steps) if s.side == side and i not in moved]
         if not mine:
             continue
         rec.log(f"world/footsteps/{side}", rr.LineStrips3D(
-            [_rectangle(s, Z_M["footsteps"]) for s in mine],
-            colors=[_SIDE_COLOR_REPLANNED[side] if s.replanned else SIDE_COLORS[side] for s in mine],
-            radii=[0.006 if s.replanned else 0.004 for s in mine],
-            labels=[f"{side[0].upper()}{i}{' replanned' if s.replanned else ''} t={s.t_land_s:.2f}s"
-                    for i, s in enumerate(mine)],
+            [_rectangle(s, Z_M["footsteps"]) for _, s in mine],
+            colors=[_SIDE_COLOR_REPLANNED[side] if s.replanned else SIDE_COLORS[side] for _, s in mine],
+            radii=[0.006 if s.replanned else 0.004 for _, s in mine],
+            labels=[f"{name}{' replanned' if s.replanned else ''} t={s.t_land_s:.2f}s" for name, s in mine],
             show_labels=False), static=True)
+    if moved:
+        before = [i for i in moved if i < len(original)] + list(range(len(steps), len(original)))
+        _log_step_set(rec, "world/footsteps/original", [original[i] for i in before],
+                      [f"{original_names[i]} before adaptation" for i in before], GREY, 0.003,
+                      Z_M["original"])
+        _log_step_set(rec, "world/footsteps/adapted", [steps[i] for i in moved],
+                      [f"{names[i]} adapted t={steps[i].t_land_s:.2f}s" for i in moved], MAGENTA, 0.006,
+                      Z_M["footsteps"])
+
+
+def _log_step_set(rec: rr.RecordingStream, path: str, steps: Sequence[FootstepMark], labels: Sequence[str],
+                  color: Sequence[int], radius: float, z: float) -> None:
+    if steps:
+        rec.log(path, rr.LineStrips3D([_rectangle(s, z) for s in steps], colors=[color], radii=[radius],
+                                      labels=list(labels), show_labels=False), static=True)
 
 
 def _padded_polygons(polys: Sequence[np.ndarray]) -> tuple[np.ndarray, np.ndarray]:
@@ -360,6 +410,14 @@ def _log_scene_series(rec: rr.RecordingStream, t_s: np.ndarray, series: Mapping[
         rec.send_columns(f"world/forces/{side}", indexes=[_time(t_s)], columns=columns.partition(ok.astype(np.int32)))
         rec.log(f"world/forces/{side}", rr.Arrows3D.from_fields(colors=[SIDE_COLORS[side]], radii=[0.008]),
                 static=True)
+
+
+def stepping_marks(log: RunLog) -> frozenset[str]:
+    """Which of the footstep adaptation's marks the recording of `log` has (see `RunViews.marks`)."""
+    marks = set()
+    if _adapted_indices(log.footsteps, log.original_footsteps):
+        marks.add("adapted")
+    return frozenset(marks)
 
 
 def _event_kinds(events: Sequence[tuple[float, str, str]]) -> list[str]:
@@ -487,9 +545,9 @@ def finish_recording(pending: PendingRecording, log: RunLog, pose_rows: np.ndarr
     t_s = np.asarray(log.t_s, dtype=float).reshape(-1)
     lines = plot_lines(log.series, log.foot_offset_xy_m)
     plots, ranges = plot_layout(lines, log.events)
-    framing = run_framing(scene, pos)
+    views = RunViews("", "", run_framing(scene, pos), stepping_marks(log))
     try:
-        rec.set_sinks(*sinks, default_blueprint=default_blueprint(framing, plots=plots, y_ranges=ranges))
+        rec.set_sinks(*sinks, default_blueprint=default_blueprint([views], plots=plots, y_ranges=ranges))
         rec.log("world", rr.ViewCoordinates.RIGHT_HAND_Z_UP, static=True)
         t_pose = t_s[pose_rows]
         _log_robot_transforms(rec, scene, t_pose[:1], pos[:1], quat[:1])  # the first frame before the meshes
@@ -498,9 +556,9 @@ def finish_recording(pending: PendingRecording, log: RunLog, pose_rows: np.ndarr
         if len(t_s):
             root = scene.root_index
             _log_ground(rec, log, pos[:, root, :2] if root is not None else np.zeros((0, 2)))
-        _log_footsteps(rec, log.footsteps)
+        _log_footsteps(rec, log.footsteps, log.original_footsteps)
         _log_metadata(rec, log.metadata)
-        rec.send_property("framing", framing_property(framing))
+        rec.send_property("framing", framing_property(views.framing))
         failed = _flush(rec, urls)  # keeps the first frame at the start of the file
         _log_robot_transforms(rec, scene, t_pose[1:], pos[1:], quat[1:])
         if len(t_s):
