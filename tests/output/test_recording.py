@@ -11,10 +11,12 @@ import pytest
 import rerun as rr
 from rerun.chunk import RrdReader
 
-from humanoid_walk.output.plot_series import GREY, MAGENTA
+from humanoid_walk.geometry import placed_rectangle_xy
+from humanoid_walk.output.plot_series import GREY, MAGENTA, TEAL
 from humanoid_walk.output.recording import viewer_url, write_recording
 from humanoid_walk.output.robot_scene import mesh_in_body_frame, visual_geom_ids
 from tests.output.small_scene import (
+    CHECKED_TICKS,
     TORSO_FACES,
     TORSO_VERTS,
     fabricated_log,
@@ -339,6 +341,49 @@ def test_adapted_footsteps_are_drawn_over_where_the_plan_had_them(stepped):
 
 
 @pytest.mark.sim
+def test_capture_point_check_is_drawn_per_tick_and_vanishes_where_no_check_ran(stepped):
+    log, _, ents = stepped
+    checked = np.zeros(len(log.t_s), dtype=bool)
+    checked[CHECKED_TICKS] = True
+    region = ents["/world/capture/region"]["LineStrips3D:strips"]
+    ring = ents["/world/capture/checked"]["LineStrips3D:strips"]
+    dcm = ents["/world/capture/dcm"]["Points3D:positions"]
+    for rows in (region, ring, dcm):
+        assert [len(r) for r in rows] == checked.astype(int).tolist()
+    k = CHECKED_TICKS.start + 60  # the checked point out of the sole
+    closed = np.array(region[k][0])
+    np.testing.assert_allclose(closed[:4, :2], placed_rectangle_xy(0.0, 0.1, 0.0, 0.2, 0.1), atol=1e-6)
+    np.testing.assert_allclose(closed[4], closed[0], atol=0)  # a closed outline
+    s = log.series
+    np.testing.assert_allclose(_centres(ring[k]), [[s["cp_check_x"][k], s["cp_check_y"][k]]], atol=1e-6)
+    np.testing.assert_allclose(dcm[k][0][:2], [s["dcm_x"][k], s["dcm_y"][k]], atol=1e-6)
+    assert 0.0 < dcm[k][0][2] < 0.02 and 0.0 < closed[0][2] < 0.02  # on the ground
+    for entity in ("region", "checked", "dcm"):
+        kind = "Points3D" if entity == "dcm" else "LineStrips3D"
+        assert ents[f"/world/capture/{entity}"][f"{kind}:colors"] == [[_rgba(TEAL)]]
+
+
+@pytest.mark.sim
+def test_the_views_show_and_name_the_stepping_marks(stepped):
+    _, path, ents = stepped
+    v = views(read_blueprint(path))
+    (top,) = [x for name, x in v.items() if name.startswith("Feet from above")]
+    (three_d,) = [x for name, x in v.items() if name.startswith("3D")]
+    assert three_d["origin"] == "world"
+    title = next(name for name, x in v.items() if x is three_d)
+    assert "DCM" in title and "checked point" in title and "adapted" in title and "before" in title
+    for entity in ("/world/capture/region", "/world/capture/checked", "/world/capture/dcm",
+                   "/world/footsteps/adapted", "/world/footsteps/original"):
+        assert in_view(entity, top) and in_view(entity, three_d), entity
+    (margin,) = [x for x in v.values() if x["origin"] == "plots/cp_margin"]
+    lo, hi = margin["y_range"]
+    got = np.array([r[0] for r in ents["/plots/cp_margin/sim/margin"]["Scalars:scalars"]], dtype=float)
+    assert np.isnan(got[:CHECKED_TICKS.start]).all() and np.nanmin(got) == pytest.approx(-58.0)
+    assert lo < np.nanmin(got) < 0 < np.nanmax(got) < hi
+    assert ents["/plots/cp_margin/axis/zero"]["Scalars:scalars"] == [[0.0], [0.0]]
+
+
+@pytest.mark.sim
 def test_adapt_events_are_logged_and_marked_as_the_other_events_are(stepped):
     _, _, ents = stepped
     texts = [t[0] for t in ents["/events"]["TextLog:text"]]
@@ -350,6 +395,19 @@ def test_adapt_events_are_logged_and_marked_as_the_other_events_are(stepped):
     assert marker["SeriesPoints:colors"] == [[_rgba(MAGENTA)]]  # the adapted footsteps' colour
     markers = {ents[f"/plots/forces/events/{k}"]["SeriesPoints:markers"][0][0] for k in ("adapt", "replan", "liftoff")}
     assert rr.components.MarkerShape.Square.value in markers and len(markers) == 3  # a marker of its own
+
+
+@pytest.mark.sim
+def test_a_run_without_stepping_records_as_before(recorded, tmp_path):
+    _, _, path, ents = recorded
+    assert not [e for e in ents if e.startswith(("/world/capture", "/world/footsteps/adapted",
+                                                 "/world/footsteps/original", "/plots/cp_margin"))]
+    assert "3D" in views(read_blueprint(path))
+    model = small_model()  # stepping off: the columns are there, NaN, and no regions
+    log = fabricated_log(model, n=40)
+    log.series.update({c: np.full(40, np.nan) for c in ("dcm_x", "dcm_y", "cp_check_x", "cp_check_y", "cp_margin_m")})
+    write_recording(tmp_path / "off.rrd", model, log)
+    assert not [e for e in read_entities(tmp_path / "off.rrd") if "capture" in e or "cp_margin" in e]
 
 
 def _rgba(rgb) -> int:
@@ -389,6 +447,10 @@ def test_bad_log_shape_is_refused(tmp_path):
     log = fabricated_log(model, n=20)
     log.qpos = log.qpos[:, :-1]
     with pytest.raises(ValueError, match="qpos"):
+        write_recording(tmp_path / "x.rrd", model, log)
+    log = fabricated_log(model, n=20)
+    log.capture_regions_xy_m = np.zeros((19, 4, 2))
+    with pytest.raises(ValueError, match="capture_regions_xy_m"):
         write_recording(tmp_path / "x.rrd", model, log)
 
 

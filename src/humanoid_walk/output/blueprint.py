@@ -26,7 +26,7 @@ GROUND_TRACKED = "world/com/simulated/ground"
 """What the top view follows: the CoM's ground projection (a point carried by a moving transform)."""
 
 TOP_CONTENTS = ("world/ground", "world/footsteps/**", "world/support_polygon/**", "world/zmp/**",
-                "world/com/simulated/ground", "world/com/reference/ground")
+                "world/com/simulated/ground", "world/com/reference/ground", "world/capture/**")
 """What the top view shows: the ground markings only (the robot's feet would hide the ZMP). Its
 camera follows an entity only when the view contains it (query paths take no `*` in the middle)."""
 
@@ -54,14 +54,15 @@ class RunViews:
     label: str
     framing: Framing
     marks: frozenset[str] = frozenset()
-    """The footstep adaptation's marks the run has: `adapted` (footsteps it moved); the 3D view's
-    title says what they are (see `title_3d`)."""
+    """The footstep adaptation's marks the run has: `capture` (the capture-point check), `adapted`
+    (footsteps it moved); the 3D view's title says what they are (see `title_3d`)."""
 
 
 def title_3d(marks: frozenset[str]) -> str:
     """`3D`, followed by a legend of the footstep adaptation's marks when the run has some (the
     top view's title holds the ZMP's and the CoM's legend and has no room left)."""
-    legend = {"adapted": "steps adapted (magenta), before (grey)"}
+    legend = {"capture": "DCM (teal dot), checked point (teal ring), its sole (teal)",
+              "adapted": "steps adapted (magenta), before (grey)"}
     parts = [text for key, text in legend.items() if key in marks]
     return "3D" + (f": {'; '.join(parts)}" if parts else "")
 

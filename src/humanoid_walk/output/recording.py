@@ -14,7 +14,9 @@ rest of the run, so that a viewer loading it never shows a mesh at the origin. L
   `world/com/{simulated,reference}/{point,ground}`, `world/com/simulated/plumb`,
   `world/forces/{left,right}`.
 - Footstep adaptation: `world/footsteps/adapted` (the steps it moved, static) and
-  `world/footsteps/original` (where the plan had them before).
+  `world/footsteps/original` (where the plan had them before); per tick of a capture-point check
+  `world/capture/region` (the support sole checked against), `world/capture/checked` (the checked
+  point) and `world/capture/dcm` (the measured DCM).
 - `plots/<plot>/{plan,sim}/<line>`: Scalars on the `sim_time` timeline (a duration, seconds), styled
   once with SeriesLines (see `plot_series`); `plots/<plot>/axis/zero` zero lines; events as
   SeriesPoints in `plots/forces/events/<kind>` and a TextLog at `events`.
@@ -43,6 +45,7 @@ from humanoid_walk.output.plot_series import (
     PLANNED_WIDTH,
     PLOTS,
     SIDE_COLORS,
+    TEAL,
     ZMP_COLORS,
     PlotLine,
     plot_lines,
@@ -73,10 +76,11 @@ TRAIL_POINTS = 16
 
 Z_M = {"fill": 0.001, "original": 0.0015, "footsteps": 0.002, "outline": 0.003, "com": 0.0035,
        "trail": {"desired": 0.004, "reference": 0.005, "measured": 0.006},
-       "point": {"desired": 0.007, "reference": 0.008, "measured": 0.009}}
+       "point": {"desired": 0.007, "reference": 0.008, "measured": 0.009},
+       "capture": {"region": 0.0045, "checked": 0.0095, "dcm": 0.0105}}
 """Heights of the ground markings, m: above the floor, and the measured ZMP above the reference
 above the desired one, so that what is measured is drawn on top in every view; the footsteps
-before an adaptation under the ones walked."""
+before an adaptation under the ones walked; the capture-point check's marks on top."""
 
 
 ZMP_RADIUS_M = {"desired": 0.016, "reference": 0.011, "measured": 0.007}
@@ -227,6 +231,9 @@ def _validate(model: mujoco.MjModel, log: RunLog) -> np.ndarray:
             raise ValueError(f"RunLog.series[{name!r}] has {len(col)} rows, expected {n}")
     if log.support_polygons and len(log.support_polygons) != n:
         raise ValueError(f"RunLog.support_polygons has {len(log.support_polygons)} entries, expected {n}")
+    regions = log.capture_regions_xy_m
+    if regions is not None and np.shape(regions) != (n, 4, 2):
+        raise ValueError(f"RunLog.capture_regions_xy_m has shape {np.shape(regions)}, expected ({n}, 4, 2)")
     if n and not np.all(np.diff(t_s) >= 0):
         raise ValueError("RunLog.t_s is not non-decreasing")
     return t_s
@@ -415,9 +422,39 @@ def _log_scene_series(rec: rr.RecordingStream, t_s: np.ndarray, series: Mapping[
 def stepping_marks(log: RunLog) -> frozenset[str]:
     """Which of the footstep adaptation's marks the recording of `log` has (see `RunViews.marks`)."""
     marks = set()
+    regions = log.capture_regions_xy_m
+    if regions is not None and len(regions) and _finite_rows(np.asarray(regions, dtype=float)).any():
+        marks.add("capture")
     if _adapted_indices(log.footsteps, log.original_footsteps):
         marks.add("adapted")
     return frozenset(marks)
+
+
+def _log_capture(rec: rr.RecordingStream, t_s: np.ndarray, series: Mapping[str, np.ndarray],
+                 regions: np.ndarray | None) -> None:
+    """The footstep adaptation's check per tick, on the ground: the support sole checked against
+    (a thin outline, over the support polygon's), the checked point (the DCM offset put on the
+    sole's centre; a ring, which hides no ZMP disc where it sits at the sole's centre) and the
+    measured DCM (a dot); nothing where no check ran, no entity when the run made no check."""
+    if regions is None:
+        return
+    corners = np.asarray(regions, dtype=float).reshape(len(t_s), -1, 2)
+    strips = np.concatenate([corners, corners[:, :1]], axis=1)
+    strips = np.concatenate([strips, np.full((*strips.shape[:2], 1), Z_M["capture"]["region"])], axis=2)
+    if _finite_rows(strips).any():
+        _send_strips(rec, "world/capture/region", t_s, strips, TEAL, 0.0015)
+    checked = _xyz(series, "cp_check", z=Z_M["capture"]["checked"])
+    if checked is not None and _finite_rows(checked).any():
+        _send_strips(rec, "world/capture/checked", t_s, checked[:, None, :] + _ring(0.025), TEAL, 0.002)
+    dcm = _xyz(series, "dcm", z=Z_M["capture"]["dcm"])
+    if dcm is not None and _finite_rows(dcm).any():
+        _send_points(rec, "world/capture/dcm", t_s, dcm, TEAL, 0.008)
+
+
+def _ring(radius_m: float, segments: int = 24) -> np.ndarray:
+    """(segments + 1, 3) a closed circle of `radius_m` around the origin in the ground plane."""
+    a = np.linspace(0.0, 2.0 * np.pi, segments + 1)
+    return np.stack([radius_m * np.cos(a), radius_m * np.sin(a), np.zeros_like(a)], axis=1)
 
 
 def _event_kinds(events: Sequence[tuple[float, str, str]]) -> list[str]:
@@ -565,6 +602,7 @@ def finish_recording(pending: PendingRecording, log: RunLog, pose_rows: np.ndarr
             if log.support_polygons:
                 _log_support_polygons(rec, t_s, log.support_polygons)
             _log_scene_series(rec, t_s, log.series)
+            _log_capture(rec, t_s, log.series, log.capture_regions_xy_m)
             _log_plots(rec, t_s, lines, log.series)
         _log_events(rec, log.events)
         failed = _flush(rec, urls) or failed
