@@ -9,7 +9,15 @@ from rerun.chunk import RrdReader
 
 from humanoid_walk.output.compare import COMPARE_APPLICATION_ID, combined_recording, run_labels
 from humanoid_walk.output.recording import write_recording
-from tests.output.small_scene import fabricated_log, in_view, read_blueprint, read_entities, small_model, views
+from tests.output.small_scene import (
+    fabricated_log,
+    in_view,
+    read_blueprint,
+    read_entities,
+    small_model,
+    views,
+    with_stepping,
+)
 
 pytestmark = pytest.mark.sim
 
@@ -64,6 +72,28 @@ def test_every_plot_shows_every_run_and_each_run_has_its_cameras(combined):
         assert in_view(tracked, view)
         (top,) = [x for name, x in v.items() if name.startswith("Feet from above") and name.endswith(f"({label})")]
         assert in_view(f"/{label}/world/zmp/measured/point", top) and not in_view("/on/world/robot/foot/box", top)
+
+
+def test_runs_with_and_without_footstep_adaptation_combine(tmp_path):
+    model = small_model()
+    write_recording(tmp_path / "stepping.rrd", model, with_stepping(fabricated_log(model)))
+    write_recording(tmp_path / "plain.rrd", model, fabricated_log(model))
+    out = combined_recording([tmp_path / "plain.rrd", tmp_path / "stepping.rrd"], tmp_path / "both.rrd")
+    ents = read_entities(out)
+    v = views(read_blueprint(out))
+    assert "/stepping/world/capture/checked" in ents and "/stepping/world/footsteps/adapted" in ents
+    assert not [e for e in ents if e.startswith("/plain/") and ("capture" in e or "adapted" in e)]
+    assert "3D (plain)" in v  # a run without stepping keeps the plain title
+    (stepping_3d,) = [name for name in v if name.startswith("3D") and name.endswith("(stepping)")]
+    assert "DCM" in stepping_3d and "adapted" in stepping_3d
+    (top,) = [x for name, x in v.items() if name.startswith("Feet from above") and name.endswith("(stepping)")]
+    assert in_view("/stepping/world/capture/region", top) and in_view("/stepping/world/footsteps/original", top)
+    (margin,) = [x for x in v.values() if x["origin"] == "/" and any("cp_margin" in q for q in x["contents"])]
+    assert in_view("/stepping/plots/cp_margin/sim/margin", margin)
+    assert margin["y_range"][0] < 0 < margin["y_range"][1]
+    # the plot only the second run has keeps its zero line; the others' come from the first run only
+    assert "/stepping/plots/cp_margin/axis/zero" in ents and in_view("/stepping/plots/cp_margin/axis/zero", margin)
+    assert "/plain/plots/margin/axis/zero" in ents and "/stepping/plots/margin/axis/zero" not in ents
 
 
 def test_labels_come_from_run_folders_and_stay_distinct(tmp_path):

@@ -44,6 +44,8 @@ class _Run:
     framing: Framing
     chunks: list
     series: dict[str, _Series]
+    marks: frozenset[str] = frozenset()
+    """The footstep adaptation's marks it has (`RunViews.marks`): runs with and without stepping mix."""
 
 
 def run_labels(paths: Sequence[Path]) -> list[str]:
@@ -60,13 +62,17 @@ def run_labels(paths: Sequence[Path]) -> list[str]:
     return labels
 
 
-def _read_run(path: Path, label: str, first: bool) -> _Run:
-    """A run's chunks under `/<label>`, its camera framing and its plotted lines (values, names)."""
+def _read_run(path: Path, label: str, zero_lines: set[str]) -> _Run:
+    """A run's chunks under `/<label>`, its camera framing and its plotted lines (values, names).
+    `zero_lines`: the plots whose zero line an earlier run brings (one per plot is enough, and a
+    plot only some runs have, such as the capture-point margin, still gets one); this run's are
+    added to it."""
     from rerun.chunk import RrdReader
 
     framing = Framing(None)
     series: dict[str, _Series] = {}
     chunks = []
+    earlier = set(zero_lines)
     for chunk in RrdReader(path).stream():
         entity = chunk.entity_path
         batch = chunk.to_record_batch()
@@ -79,8 +85,10 @@ def _read_run(path: Path, label: str, first: bool) -> _Run:
                                float(unwrap.get("pelvis_z_m", 1.0))))
         if entity.startswith("/plots/"):
             parts = entity.split("/")
-            if "axis" in parts[3:4] and not first:
-                continue  # one zero line per plot is enough
+            if "axis" in parts[3:4]:
+                if parts[2] in earlier:
+                    continue
+                zero_lines.add(parts[2])
             if "events" in parts[3:4]:
                 continue  # step events stay in the Events view: markers of every run would crowd the legend
             s = series.setdefault(entity, _Series(entity))
@@ -94,7 +102,13 @@ def _read_run(path: Path, label: str, first: bool) -> _Run:
         if entity.startswith("/__properties") and entity != "/__properties/metadata":
             continue  # the combined recording has its own name and start time
         chunks.append(chunk.with_entity_path(f"/{label}{entity}"))
-    return _Run(label, f"/{label}", framing, chunks, series)
+    return _Run(label, f"/{label}", framing, chunks, series, _marks({c.entity_path for c in chunks}, label))
+
+
+def _marks(entities: set[str], label: str) -> frozenset[str]:
+    """The footstep adaptation's marks among a run's entities (under `/<label>`)."""
+    marks = {"adapted": f"/{label}/world/footsteps/adapted", "capture": f"/{label}/world/capture/"}
+    return frozenset(key for key, path in marks.items() if any(e.startswith(path) for e in entities))
 
 
 def _same(a: _Series, b: _Series) -> bool:
@@ -126,7 +140,8 @@ def combined_recording(paths: Sequence[Path], out: Path, labels: Sequence[str] |
     if len(labels) != len(paths) or len(set(labels)) != len(labels):
         raise ValueError(f"need one distinct label per run, got {labels}")
     labels = [_path_part(lb) for lb in labels]
-    runs = [_read_run(p, lb, i == 0) for i, (p, lb) in enumerate(zip(paths, labels))]
+    zero_lines: set[str] = set()
+    runs = [_read_run(p, lb, zero_lines) for p, lb in zip(paths, labels)]
     for run in runs[1:]:
         _drop_repeated_plan_lines(run, runs[0])
 
@@ -140,7 +155,7 @@ def combined_recording(paths: Sequence[Path], out: Path, labels: Sequence[str] |
     for key, lines in by_plot.items():
         plotted = [PlotLine(s.path[len("/plots/"):], np.concatenate(s.values), s.name, (0, 0, 0)) for s in lines]
         ranges[key] = y_range(plotted, PLOTS[key], len(lines))
-    blueprint = default_blueprint([RunViews(r.prefix, r.label, r.framing) for r in runs], plots=list(by_plot),
+    blueprint = default_blueprint([RunViews(r.prefix, r.label, r.framing, r.marks) for r in runs], plots=list(by_plot),
                                   y_ranges=ranges)
 
     rec = rr.RecordingStream(COMPARE_APPLICATION_ID, recording_id=str(uuid.uuid4()))
