@@ -308,3 +308,18 @@ def test_the_offset_is_taken_against_the_unadapted_plan_moved_with_the_support_f
     assert adapter.adapt(cur, ph, 3.05, check) is None
     check = adapter.check(cur, ph, cmd + (0.1 + 0.15, 0.0), cmd)  # 0.15 m beyond: as without the move
     np.testing.assert_allclose(check.offset_m, [0.15, 0.0], atol=1e-12)
+
+
+def test_the_later_steps_move_as_far_as_the_adapted_step_could():
+    """A sideways offset far beyond the width limit moves step 2 to the limit; the later steps
+    follow it by that much, not by the wanted move (which would walk the plan off sideways)."""
+    cur = _state()
+    adapter = StepAdapter(UNFILTERED, WALK, FOOT, OMEGA, PERIOD)
+    _, a = _push(adapter, cur, 3.05, (0.0, 0.12))
+    assert a is not None
+    moved = [np.array([n.pose.x_m - o.pose.x_m, n.pose.y_m - o.pose.y_m])
+             for n, o in zip(a.steps, cur.plan.steps[2:])]
+    np.testing.assert_allclose(moved[0], a.displacement_m, atol=1e-12)
+    assert 0.0 < moved[0][1] < 0.3  # held by step_width_max_m beside the right foot
+    for m in moved[1:]:
+        np.testing.assert_allclose(m, moved[0], atol=1e-9)

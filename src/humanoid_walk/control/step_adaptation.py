@@ -206,7 +206,9 @@ class StepAdapter:
         return np.array([steps[0].pose.x_m - old.x_m, steps[0].pose.y_m - old.y_m])
 
     def _shifted_steps(self, cur: PlanState, i: int, shift: np.ndarray) -> list[Footstep] | None:
-        """Steps i.. moved by `shift`, each clipped to the limits beside its new support foot."""
+        """Steps i.. moved: step i by `shift`, clipped to the limits beside its support foot; the
+        later ones by as much as step i really moved (the rest of the plan walked as planned from
+        the new foothold), each clipped beside its new support foot."""
         plan = cur.plan
         left, right = plan.feet_before(i)
         out: list[Footstep] = []
@@ -216,6 +218,8 @@ class StepAdapter:
             pose = nearest_feasible_pose(want, st.side, sup, self.walk, self.foot)
             if pose is None:
                 return None
+            if not out:
+                shift = np.array([pose.x_m - st.pose.x_m, pose.y_m - st.pose.y_m])
             out.append(Footstep(st.side, pose, st.single_support_s, st.double_support_s))
             if st.side == "left":
                 left = pose
