@@ -19,7 +19,7 @@ from humanoid_walk.control.step_adaptation import (
     offset_at_touchdown,
     rectangle_margin,
 )
-from humanoid_walk.plan.footsteps import FootstepPlan
+from humanoid_walk.plan.footsteps import FootstepPlan, Pose2D
 from humanoid_walk.plan.generators import straight
 from humanoid_walk.plan.limits import check_plan
 from humanoid_walk.plan.plan_state import PlanState
@@ -294,20 +294,24 @@ def test_the_offset_low_pass():
     assert StepAdapter(cfg, WALK, FOOT, OMEGA, 0.05).blend == 1.0
 
 
-def test_the_offset_is_taken_against_the_unadapted_plan_moved_with_the_support_foot():
-    """After step 1 moved 0.1 m forward, a DCM 0.1 m ahead of the unadapted plan's, in step 2
-    (supported by step 1's foot), is no offset at all: the robot is where the shifted plan wants
-    it relative to its support foot."""
+def test_the_offset_is_taken_against_the_unadapted_plan_from_the_real_support_foot():
+    """With the support foot 0.1 m ahead of where the unadapted plan put it (moved, or landed
+    there), a DCM 0.1 m ahead of that plan's is no offset: the robot is where the plan wants it
+    relative to its support foot."""
     cur = _state()
     adapter = StepAdapter(UNFILTERED, WALK, FOOT, OMEGA, PERIOD)
-    adapter.moved = {1: np.array([0.1, 0.0]), 2: np.array([0.1, 0.0])}
     ph = cur.timeline.at(3.05)
+    nominal = ph.support_pose
+    real = Pose2D(nominal.x_m + 0.1, nominal.y_m, nominal.yaw_rad)
     cmd = np.array([0.45, -0.02])
-    check = adapter.check(cur, ph, cmd + (0.1, 0.0), cmd)
-    np.testing.assert_allclose(check.offset_m, [0.0, 0.0], atol=1e-15)
+    check = adapter.check(cur, ph, cmd + (0.1, 0.0), cmd, real, nominal)
+    np.testing.assert_allclose(check.offset_m, [0.0, 0.0], atol=1e-12)
+    np.testing.assert_allclose(check.support_centre_m, real.sole_centre(FOOT), atol=1e-12)
     assert adapter.adapt(cur, ph, 3.05, check) is None
-    check = adapter.check(cur, ph, cmd + (0.1 + 0.15, 0.0), cmd)  # 0.15 m beyond: as without the move
+    check = adapter.check(cur, ph, cmd + (0.1 + 0.15, 0.0), cmd, real, nominal)  # 0.15 m beyond
     np.testing.assert_allclose(check.offset_m, [0.15, 0.0], atol=1e-12)
+    a = adapter.adapt(cur, ph, 3.05, check)
+    assert a is not None and a.displacement_m[0] > 0
 
 
 def test_the_later_steps_move_as_far_as_the_adapted_step_could():

@@ -134,29 +134,41 @@ class StepAdapter:
         """Per-check weight of the new offset in the low-pass."""
         self.offset_m = np.zeros(2)
         """The low-passed DCM offset (measured minus commanded), metres."""
+        self.support_shift_m = np.zeros(2)
+        """How far the last check's support sole is from where the unadapted plan put it, metres."""
         self.moved: dict[int, np.ndarray] = {}
         """Step index -> its displacement from the original plan, metres."""
 
-    def check(self, cur: PlanState, phase: Phase, dcm_m: np.ndarray, dcm_cmd_m: np.ndarray) -> CaptureCheck | None:
+    def check(self, cur: PlanState, phase: Phase, dcm_m: np.ndarray, dcm_cmd_m: np.ndarray,
+              support_m: Pose2D | None = None, nominal_support: Pose2D | None = None) -> CaptureCheck | None:
         """The check during a step (its double or single support); None outside the steps.
 
-        `dcm_cmd_m` is the DCM of the commanded CoM of the plan *before* any adaptation: the
-        offset is the measured DCM's, relative to the support foot, minus the one that plan meant
-        relative to its own support foot (moved by `moved[i - 1]`). Against the adapted plan's
-        command instead, the pattern's own move onto the new footsteps would show as an offset
-        the other way and call for the next adaptation. The low-pass runs at every call."""
+        `dcm_cmd_m` is the DCM of the commanded CoM of the plan *before* any adaptation, whose
+        support foot for this step was `nominal_support`; `support_m` is where the support sole
+        really is (the simulated one; both default to the plan's). The offset is the measured
+        DCM relative to the real support foot minus the DCM that plan meant relative to its own:
+        against the adapted plan's command instead, the pattern's own move onto the new
+        footsteps would show as an offset the other way and call for the next adaptation, and
+        a foot that landed short of its target would go unnoticed. The low-pass runs at every
+        call."""
         i = phase.step_index
-        sup_moved = self.moved.get(i - 1, np.zeros(2))
-        raw = np.asarray(dcm_m, dtype=float) - dcm_cmd_m - sup_moved
-        self.offset_m = self.offset_m + self.blend * (raw - self.offset_m)
-        support = phase.support_pose
-        if support is None or not 0 <= i < len(cur.plan.steps):
+        planned = phase.support_pose
+        if planned is None or not 0 <= i < len(cur.plan.steps):
+            self._filter(np.asarray(dcm_m, dtype=float) - dcm_cmd_m)
             return None
+        support = support_m or planned
+        nominal = nominal_support or planned
         centre = np.array(support.sole_centre(self.foot))
-        offset = self.offset_m.copy()
+        shift = centre - nominal.sole_centre(self.foot)
+        self.support_shift_m = shift
+        offset = self._filter(np.asarray(dcm_m, dtype=float) - dcm_cmd_m - shift)
         point = centre + offset
         margin = rectangle_margin(point, centre, support.yaw_rad, self.foot.length_m, self.foot.width_m)
         return CaptureCheck(i, np.asarray(dcm_m, dtype=float), offset, centre, support.yaw_rad, point, margin)
+
+    def _filter(self, raw: np.ndarray) -> np.ndarray:
+        self.offset_m = self.offset_m + self.blend * (raw - self.offset_m)
+        return self.offset_m.copy()
 
     def adapt(self, cur: PlanState, phase: Phase, t_s: float, check: CaptureCheck) -> Adaptation | None:
         """New steps when the checked point is out of the support (margin under the trigger) and
@@ -174,7 +186,7 @@ class StepAdapter:
         remaining = t_land - t_s
         if remaining < self.cfg.min_time_to_land_s:
             return None
-        wanted = self.moved.get(i - 1, np.zeros(2)) + offset_at_touchdown(
+        wanted = self.support_shift_m + offset_at_touchdown(
             check.offset_m, check.support_centre_m, check.support_yaw_rad, self.foot, self.omega, remaining)
         moved = self.moved.get(i, np.zeros(2))
         extra = wanted - moved

@@ -15,7 +15,9 @@ import numpy as np
 from humanoid_walk.control.stabilizer import Stabilizer
 from humanoid_walk.control.step_adaptation import Adaptation, StepAdapter, dcm
 from humanoid_walk.errors import UserError
+from humanoid_walk.plan.footsteps import Pose2D
 from humanoid_walk.plan.replan import replace_steps_from
+from humanoid_walk.plan.timeline import Phase
 from humanoid_walk.run.plan_feed import PlanFeed
 from humanoid_walk.sim.trace import Trace
 
@@ -45,6 +47,18 @@ class CaptureLog:
         self.margin_m = np.full(n, np.nan)
 
 
+def support_poses(feed: PlanFeed, trace: Trace, phase: Phase, row: int) -> tuple[Pose2D | None, Pose2D | None]:
+    """The phase's support sole as simulated at `row` and as the plan before any adaptation put
+    it (None outside the steps)."""
+    if phase.support_side is None or not 0 <= phase.step_index < len(feed.cur.plan.steps):
+        return None, None
+    j = 0 if phase.support_side == "left" else 1
+    pos, yaw = trace.sole_pose(row)
+    real = Pose2D(float(pos[j, 0]), float(pos[j, 1]), float(yaw[j]))
+    before = (feed.unadapted or feed.cur).plan.feet_before(phase.step_index)
+    return real, before[j]
+
+
 def check_and_adapt(adapter: StepAdapter, feed: PlanFeed, trace: Trace, stabilizer: Stabilizer,
                     log: CaptureLog) -> None:
     """The check on the trace's last row against the plan of the next tick to feed; an adaptation
@@ -60,7 +74,7 @@ def check_and_adapt(adapter: StepAdapter, feed: PlanFeed, trace: Trace, stabiliz
     xi = dcm(com, vel, adapter.omega)
     cur = feed.cur
     phase = feed.phase_at(k_next)
-    check = adapter.check(cur, phase, xi, xi_cmd)
+    check = adapter.check(cur, phase, xi, xi_cmd, *support_poses(feed, trace, phase, row))
     if check is None:
         return
     log.dcm_xy_m[row], log.point_xy_m[row], log.centre_xy_m[row] = xi, check.point_m, check.support_centre_m
