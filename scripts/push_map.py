@@ -7,7 +7,9 @@ For each robot, with and without footstep adaptation (`[stepping] enabled`): a 0
 during the `forward` walk (advanced PZCSA, stabilizer on), in each of `--directions` world
 headings and at each of `--phases` times over the gait cycle in the middle of the walk; the
 largest impulse survived, by bisection to `--tol` (`experiments.push_map`). A search run stops
-`--after` seconds after its push (a fall comes within 3 s of the push here). Then the targets:
+`--after` seconds after its push: without stepping a fall comes within 3 s of the push here, with
+stepping some come later (a search cell may then be optimistic; the full-length target runs
+below are not). Then the targets:
 each target impulse (Talos 45 / 35 / 30 / 20 N s forward / backward / outward / inward; other
 robots the same velocity change, scaled by mass) at every phase on the whole walk plus 3 s, with
 stepping on: survived, and every planned step completed.
@@ -183,6 +185,7 @@ def polar_plot(searches: list[ImpulseSearch], robot: str, path: Path) -> None:
     """Largest impulse survived against the support-relative heading, one curve per phase group
     (the group's smallest), without and with stepping."""
     fig, axes = plt.subplots(1, 2, subplot_kw={"projection": "polar"}, figsize=(10, 5))
+    top = max((s.lo for s in searches if s.robot == robot and not s.error), default=1.0)
     for ax, stepping in zip(axes, (False, True)):
         for group in GROUPS:
             pts: dict[float, float] = {}
@@ -196,6 +199,7 @@ def polar_plot(searches: list[ImpulseSearch], robot: str, path: Path) -> None:
             th = [math.radians(h) for h in hs] + [math.radians(hs[0])]
             ax.plot(th, [pts[h] for h in hs] + [pts[hs[0]]], marker="o", label=group)
         ax.set_theta_zero_location("N")
+        ax.set_rlim(0, 1.05 * top)  # one scale for both: the two sides compare
         ax.set_title(f"{robot}, stepping {'on' if stepping else 'off'}\n(0° forward, 90° outward over the "
                      "support foot)", fontsize=9)
     axes[1].legend(loc="lower left", bbox_to_anchor=(0.85, -0.1), fontsize=8)
@@ -217,7 +221,11 @@ def main(argv: list[str] | None = None) -> int:
     ap.add_argument("--processes", type=int, default=None)
     ap.add_argument("--no-targets", action="store_true", help="skip the full-length target runs")
     ap.add_argument("--out", type=Path, default=Path("results/push_map.md"))
+    ap.add_argument("--from-json", type=Path, metavar="JSON",
+                    help="rewrite the report and plots from an earlier run's push_map.json (no runs)")
     args = ap.parse_args(argv)
+    if args.from_json:
+        return write_report(*load_json(args.from_json), args)
     robots = [r for r in args.robots.split(",") if r]
     t0 = time.time()
     searches, setups = searches_for(robots, args)
@@ -226,14 +234,42 @@ def main(argv: list[str] | None = None) -> int:
     talos_mass = robot_setup("talos")[1] if "talos" not in setups else setups["talos"][1]
     targets, n_target = ([], 0) if args.no_targets else run_targets(robots, setups, talos_mass, args)
     t_all = time.time() - t0
+    cmd = "python scripts/push_map.py " + " ".join(argv if argv is not None else sys.argv[1:])
+    meta = {"command": cmd.strip(), "robots": robots, "search_runs": n_runs, "search_min": t_map / 60,
+            "target_runs": n_target, "target_min": (t_all - t_map) / 60, "machine": platform.machine(),
+            "processes": args.processes, "masses_kg": {rb: setups[rb][1] for rb in robots},
+            "talos_mass_kg": talos_mass, "directions": args.directions}
+    return write_report(searches, targets, meta, args)
+
+
+def load_json(path: Path) -> tuple[list[ImpulseSearch], list[dict], dict]:
+    """The searches, target rows and run facts of a push_map.json."""
+    raw = json.loads(path.read_text())
+    searches = []
+    for r in raw["searches"]:
+        s = ImpulseSearch(r["robot"], r["stepping"], r["heading_deg"], PushPhase(**r["phase"]), j0=0.0,
+                          j_max=0.0, lo=r["largest_survived_n_s"], hi=r["smallest_fell_n_s"], capped=r["capped"],
+                          error=r["error"], done=True, history=[tuple(h) for h in r["history"]])
+        searches.append(s)
+    return searches, raw["targets"], raw["meta"]
+
+
+def write_report(searches: list[ImpulseSearch], targets: list[dict], meta: dict, args) -> int:
+    """results/push_map.md, its JSON and one polar plot per robot."""
+    robots = meta["robots"]
+    setups = {rb: (None, meta["masses_kg"][rb], None) for rb in robots}
+    talos_mass = meta["talos_mass_kg"]
+    args.directions = meta["directions"]
+    n_runs, n_target = meta["search_runs"], meta["target_runs"]
     out = args.out
     out.parent.mkdir(parents=True, exist_ok=True)
     for rb in robots:
         polar_plot(searches, rb, out.with_name(f"push_map_{rb}.png"))
-    cmd = "python scripts/push_map.py " + " ".join(argv if argv is not None else sys.argv[1:])
-    md = [f"# Push map\n\n`{cmd.strip()}`: {n_runs} search runs in {t_map / 60:.1f} min"
-          + (f", then {n_target} full-length target runs ({(t_all - t_map) / 60:.1f} min)" if targets else "")
-          + f", on {platform.machine()} with {args.processes or 'all'} worker processes.\n",
+    md = [f"# Push map\n\n`{meta['command']}`: {n_runs} search runs in {meta['search_min']:.1f} min"
+          + (f", then {n_target} full-length target runs ({meta['target_min']:.1f} min)" if targets else "")
+          + f", on {meta['machine']} with {meta['processes'] or 'all'} worker processes. "
+          "`python scripts/push_map.py --from-json results/push_map.json` rewrites this page and the plots "
+          "from the runs' results.\n",
           __doc__.split("\n\n", 2)[2].strip() + "\n",
           "## Worst phase against the targets\n",
           "Lateral pushes are outward or inward by the support foot at the push time (see "
@@ -248,9 +284,9 @@ def main(argv: list[str] | None = None) -> int:
     raw = {"searches": [{"robot": s.robot, "stepping": s.stepping, "heading_deg": s.heading_deg,
                          "phase": s.phase.__dict__, "largest_survived_n_s": s.lo, "smallest_fell_n_s": s.hi,
                          "capped": s.capped, "error": s.error, "history": s.history} for s in searches],
-           "targets": targets}
+           "targets": targets, "meta": meta}
     atomic_write_bytes(out.with_suffix(".json"), json.dumps(raw, indent=1).encode())
-    print(f"wrote {out} ({n_runs + n_target} runs, {t_all / 60:.1f} min)", file=sys.stderr)
+    print(f"wrote {out} ({n_runs + n_target} runs)", file=sys.stderr)
     return 0
 
 
