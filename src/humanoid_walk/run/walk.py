@@ -140,7 +140,7 @@ def walk_periods(w: Walk, progress: Callable[[float], None] | None, clock: Clock
             clock.lap("feedback")
             if w.adapter is not None:
                 check_and_adapt(w.adapter, w.feed, w.trace, w.whole_body.stabilizer, w.capture)
-                clock.lap("stepping")
+            clock.lap("stepping")
             if progress is not None and (k // w.every) % 10 == 0:
                 progress(w.trace.t_s[w.trace.n - 1])
             k = kc + 1
