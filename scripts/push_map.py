@@ -169,6 +169,17 @@ def summary_table(searches: list[ImpulseSearch], robots: list[str], setups: dict
     return "\n".join(lines)
 
 
+def cell_counts(searches: list[ImpulseSearch], robot: str) -> str:
+    """How many cells stepping raises or lowers (by more than the search's 5 %), and the mean ratio."""
+    by = {(s.stepping, s.heading_deg, s.phase.index): s.lo for s in searches if s.robot == robot and not s.error}
+    ratios = [v / by[(False, h, p)] for (st, h, p), v in by.items() if st and by.get((False, h, p))]
+    up = sum(r > 1.05 for r in ratios)
+    down = sum(r < 1 / 1.05 for r in ratios)
+    mean = sum(ratios) / len(ratios) if ratios else math.nan
+    return (f"{robot}: stepping raises the largest impulse survived in {up} of {len(ratios)} cells and lowers it "
+            f"in {down} (by more than 5 %); mean ratio with / without {mean:.2f}.")
+
+
 def target_table(rows: list[dict]) -> str:
     lines = ["| robot | direction | impulse N s | phases survived (of 10) | falls / failures at phases |",
              "|---|---|---|---|---|"]
@@ -273,7 +284,8 @@ def write_report(searches: list[ImpulseSearch], targets: list[dict], meta: dict,
           __doc__.split("\n\n", 2)[2].strip() + "\n",
           "## Worst phase against the targets\n",
           "Lateral pushes are outward or inward by the support foot at the push time (see "
-          "`experiments/push_map.py`).\n", summary_table(searches, robots, setups, talos_mass) + "\n"]
+          "`experiments/push_map.py`).\n", summary_table(searches, robots, setups, talos_mass) + "\n",
+          "\n".join(f"- {cell_counts(searches, rb)}" for rb in robots) + "\n"]
     if targets:
         md += ["## Targets on the whole walk (stepping on)\n", target_table(targets) + "\n"]
     for rb in robots:
