@@ -3,11 +3,14 @@
     python scripts/metrics_snapshot.py --out runs/before.json          # before a change
     python scripts/metrics_snapshot.py --out runs/after.json --compare runs/before.json
     python scripts/metrics_snapshot.py --reference                     # tests/data/reference_metrics.json
+    python scripts/metrics_snapshot.py --stepping on --compare runs/before.json   # footstep adaptation on
 
 A change that is not meant to change behaviour must leave every metric identical (timing fields
 aside): `--compare` lists each difference of the metrics both snapshots have and exits 1 if there
 is any; metrics only the new snapshot has are listed as additions. `--reference` rewrites
-the small committed subset that tests/run/test_reference_metrics.py checks.
+the small committed subset that tests/run/test_reference_metrics.py checks. `--stepping on` runs
+every spec with footstep adaptation on: the comparison then leaves out what that setting itself
+changes (the `spec` and the `parameters` metric) and says which runs moved a footstep.
 """
 
 from __future__ import annotations
@@ -40,19 +43,24 @@ def all_specs() -> list[dict]:
             for m in METHODS for st in (True, False)]
 
 
+def with_stepping(specs: list[dict], on: bool) -> list[dict]:
+    """The specs with footstep adaptation turned on or off."""
+    return [{**s, "overrides": {"stepping": {"enabled": on}}} for s in specs]
+
+
 def snapshot(specs: list[dict], processes: int | None = None) -> list[dict]:
     """Each run's metrics without the timing fields, in the order of `specs`."""
     rows = run_grid(specs, processes=processes, progress=sys.stderr.isatty())
     return [{k: v for k, v in r.items() if k not in TIMING} for r in rows]
 
 
-def differences(old: list[dict], new: list[dict]) -> list[str]:
-    """Every metric the two snapshots both have and that differs (or a removed one)."""
+def differences(old: list[dict], new: list[dict], skip: frozenset[str] = frozenset()) -> list[str]:
+    """Every metric the two snapshots both have and that differs (or a removed one), but `skip`."""
     if len(old) != len(new):
         return [f"{len(old)} runs before, {len(new)} after"]
     out = []
     for a, b in zip(old, new):
-        for key in sorted(a):
+        for key in sorted(set(a) - skip):
             if a.get(key) != b.get(key):
                 out.append(f"{a.get('spec')}: {key}: {a.get(key)!r} -> {b.get(key, '(removed)')!r}")
     return out
@@ -69,11 +77,14 @@ def main() -> int:
     ap.add_argument("--compare", type=Path, help="an earlier snapshot: list every difference")
     ap.add_argument("--reference", action="store_true", help=f"write the reference subset to {REFERENCE}")
     ap.add_argument("--processes", type=int, help="worker processes (default: the CPU count)")
+    ap.add_argument("--stepping", choices=("on", "off"), help="run every spec with footstep adaptation on or off")
     args = ap.parse_args()
     if args.compare is not None and not args.compare.is_file():
         print(f"metrics_snapshot: no such file {str(args.compare)!r}", file=sys.stderr)
         return 2
     specs = list(REFERENCE_SPECS) if args.reference else all_specs()
+    if args.stepping:
+        specs = with_stepping(specs, args.stepping == "on")
     rows = snapshot(specs, args.processes)
     text = (json.dumps(rows, indent=1, sort_keys=True) + "\n").encode()
     if args.reference:
@@ -82,8 +93,12 @@ def main() -> int:
         atomic_write_bytes(args.out, text)
     if args.compare is not None:
         before = json.loads(args.compare.read_text())
-        diff = differences(before, rows)
+        diff = differences(before, rows, frozenset({"spec", "parameters"}) if args.stepping else frozenset())
         print("\n".join(diff) if diff else f"{len(rows)} runs: every metric identical (timing fields aside)")
+        moved = [f"{r['robot']} {r['scenario']} {r['method']} stab. {r['stabilizer']}" for r in rows
+                 if r.get("steps_adapted")]
+        if moved:
+            print(f"{len(moved)} runs moved a footstep: {'; '.join(moved)}")
         added = additions(before, rows)
         if added:
             print(f"new metrics (additions, not compared): {', '.join(added)}")
