@@ -7,7 +7,9 @@ and the latest measurement; every control tick (`sim.control_dt_s`, the LIPM's T
 targets move one step of their ramp and MuJoCo advances. The pattern samples of a known plan are
 computed ahead by the dynamics filter, restarting at each replan. The measurement of the whole
 run (ZMP, CoPs, support polygon, margin) is computed once after the loop from the raw trace,
-except the latest ZMP and sole poses, which the stabilizer and the foot anchor read at each solve.
+except the latest ZMP and sole poses, which the stabilizer and the foot anchor read at each solve,
+and the latest CoM, which footstep adaptation (`[stepping]`, after each period) checks the
+capture point of: an adaptation replans the footsteps from the next tick, like a sudden change.
 
 `run_walk(cfg, scenario, robot)` runs one experiment and returns a `RunResult` (time series,
 metrics, the `RunLog` for the recording). It does no file I/O.
