@@ -5,11 +5,12 @@ The divergent component of motion (DCM, Englsberger et al., "Three-dimensional b
 control based on divergent component of motion", IEEE T-RO 2015), xi = c + c' / omega, is the
 instantaneous capture point of the LIPM (Koolen et al., "Capturability-based analysis and
 control of legged locomotion, Part 1", IJRR 2012): with the ZMP held at p, xi' = omega (xi - p),
-so xi runs away from p exponentially. The plan's own DCM is that of the commanded CoM; their
-difference, the DCM offset, is what a push leaves behind.
+so xi runs away from p exponentially. The plan's own DCM is that of the commanded CoM of the plan
+as it was before any adaptation, carried along with the support foot (the simulated sole against
+the one that plan placed); the difference, the DCM offset, is what a push leaves behind.
 
 The check (every whole-body period, from the simulated CoM position and velocity): the offset,
-put on the centre of the current step's support sole, is the *checked point*; the *capture-point
+put on the centre of the current step's (simulated) support sole, is the *checked point*; the *capture-point
 margin* is its signed distance to that sole's rectangle (positive inside). Inside, the support
 foot can absorb the offset (the ZMP can move by as much, which the servos and the stabilizer do);
 outside, it cannot, and the offset grows until the swing foot lands, with the ZMP at best on the
@@ -22,8 +23,9 @@ clipped to the robot's step limits (`plan.limits.nearest_feasible_pose`) and to 
 can still travel; the later steps move with it (the rest of the plan is walked, shifted). The
 new steps go to the pattern generator through the same replanning as the paper's sudden change
 of footsteps (its Fig. 10); a swing in flight is re-aimed from its current state
-(`plan.retarget.RetargetedSwing`). The step's timing is kept: measured on Talos and G1, see
-results/push_map.md.
+(`plan.retarget.RetargetedSwing`). The step's timing is kept: landing earlier when the limits
+cut the move short (after Khadiv et al.'s step timing adaptation, IEEE T-RO 2020) was tried and
+raised no push survived. What it does on Talos and G1: results/push_map.md.
 """
 
 from __future__ import annotations
