@@ -14,7 +14,6 @@ from humanoid_walk.config import PushConfig, RunConfig
 from humanoid_walk.plan.footsteps import Footstep, FootstepPlan, Pose2D
 from humanoid_walk.plan.limits import check_plan
 from humanoid_walk.plan.scenarios import load_scenario
-from humanoid_walk.robot.robot import build_robot
 from humanoid_walk.run.walk import run_walk
 
 pytestmark = pytest.mark.sim
@@ -23,18 +22,6 @@ PUSHES = {  # robot: (impulse N s, heading deg, time s) of a push the adaptation
     "talos": (29.7, 0.0, 6.6),  # fells Talos on its fixed footsteps
     "g1": (5.4, 90.0, 5.9),  # fells G1 on its fixed footsteps; with stepping it falls later (push map)
 }
-
-
-@pytest.fixture(scope="module")
-def robots():
-    cache = {}
-
-    def get(name):
-        if name not in cache:
-            cache[name] = build_robot(name, RunConfig(robot=name))
-        return cache[name]
-
-    return get
 
 
 def pushed_walk(robot, stepping: bool, settle_s: float = 3.0):

@@ -17,7 +17,6 @@ from humanoid_walk.config import RunConfig
 from humanoid_walk.plan.generators import lateral, straight, turn
 from humanoid_walk.plan.scenarios import Scenario, load_scenario, scenario_names
 from humanoid_walk.robot.description import load_robot
-from humanoid_walk.robot.robot import build_robot
 from humanoid_walk.run.walk import run_walk
 
 pytestmark = pytest.mark.sim
@@ -26,18 +25,6 @@ pytestmark = pytest.mark.sim
 INSIDE_MIN = 0.99
 ZMP_RMS_MAX_M = 0.03
 PLACEMENT_MAX_M = 0.02
-
-
-@pytest.fixture(scope="module")
-def robots():
-    cache = {}
-
-    def get(name):
-        if name not in cache:
-            cache[name] = build_robot(name, RunConfig(robot=name))
-        return cache[name]
-
-    return get
 
 
 @pytest.fixture(scope="module")
