@@ -262,13 +262,16 @@ def test_a_moved_step_is_not_pulled_back_by_a_reversed_offset_just_out_of_the_he
     assert a is None or a.steps[0].pose.x_m >= 0.7 - 1e-9
 
 
-def test_in_the_double_support_the_step_is_moved_before_it_lifts_off():
+def test_no_adaptation_in_double_support():
+    """Before the step lifts off the prediction would run over its whole single support: the
+    step waits for its swing."""
     cur = _state()
     adapter = StepAdapter(UNFILTERED, WALK, FOOT, OMEGA, PERIOD)
     check, a = _push(adapter, cur, 2.65, (0.15, 0.0))
     assert cur.timeline.at(2.65).kind == "double" and check.margin_m < 0
-    assert a is not None and a.swing is None  # nothing in flight to re-aim
-    np.testing.assert_allclose(a.displacement_m, [0.1, 0.0], atol=1e-9)  # held at the 0.3 m step length
+    assert a is None and adapter.moved == {}
+    check, a = _push(adapter, cur, 2.75, (0.15, 0.0))  # lifted off: now it moves
+    assert a is not None and a.swing is not None
 
 
 def test_the_offset_low_pass():

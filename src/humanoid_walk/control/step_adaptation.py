@@ -17,12 +17,12 @@ outside, it cannot, and the offset grows until the swing foot lands, with the ZM
 sole's edge nearest the checked point: offset(T) = e + (offset - e) exp(omega T), e the edge
 point relative to the centre (the DCM solution above, `offset_at_touchdown`).
 
-The adaptation moves the swinging (or about to swing) foot by that predicted offset at
+The adaptation, in single support only, moves the swinging foot by that predicted offset at
 touch-down, so that the DCM meets the new foothold as the plan meant it to meet the old one,
 clipped to the robot's step limits (`plan.limits.nearest_feasible_pose`) and to what the swing
 can still travel; the later steps move with it (the rest of the plan is walked, shifted). The
 new steps go to the pattern generator through the same replanning as the paper's sudden change
-of footsteps (its Fig. 10); a swing in flight is re-aimed from its current state
+of footsteps (its Fig. 10), and the swing is re-aimed in flight from its current state
 (`plan.retarget.RetargetedSwing`). The step's timing is kept: landing earlier when the limits
 cut the move short (after Khadiv et al.'s step timing adaptation, IEEE T-RO 2020) was tried and
 raised no push survived. What it does on Talos and G1: results/push_map.md.
@@ -110,12 +110,12 @@ class CaptureCheck:
 
 @dataclass(frozen=True)
 class Adaptation:
-    """New footsteps from `step_index` on, and the re-aimed swing of that step when it is in flight."""
+    """New footsteps from `step_index` on, and the re-aimed swing of that step (in flight)."""
 
     t_s: float
     step_index: int
     steps: tuple[Footstep, ...]
-    swing: RetargetedSwing | None
+    swing: RetargetedSwing
     displacement_m: np.ndarray
     """(2,) how far this adaptation moved the step (world frame)."""
     total_displacement_m: np.ndarray
@@ -173,15 +173,16 @@ class StepAdapter:
         return self.offset_m.copy()
 
     def adapt(self, cur: PlanState, phase: Phase, t_s: float, check: CaptureCheck) -> Adaptation | None:
-        """New steps when the checked point is out of the support (margin under the trigger) and
-        the wanted landing lies further out, in the same direction, than the step's present one
-        by more than the tolerance; None otherwise. In the double support before a step the
-        step is moved before it lifts off (no re-aim, no reach limit); in its single support
-        the swing is re-aimed in flight.
+        """New steps when the swing foot is in flight, the checked point is out of the support
+        (margin under the trigger) and the wanted landing lies further out, in the same direction,
+        than the step's present one by more than the tolerance; None otherwise.
 
-        A step's displacement only grows: once moved, a footstep is not pulled back when the
-        pattern's reference, replanned onto it, moves ahead of the robot for a while."""
-        if not check.margin_m < self.cfg.trigger_margin_m:
+        Only in single support: in the double support before a step the prediction would run over
+        the whole next single support (exp(omega T) of 10 to 20) and turn the jolt of the
+        touch-down into moves to the step limits; acting there too made fewer pushes survived on
+        both robots. A step's displacement only grows: once moved, a footstep is not pulled back
+        when the pattern's reference, replanned onto it, moves ahead of the robot for a while."""
+        if phase.kind != "single" or not check.margin_m < self.cfg.trigger_margin_m:
             return None
         i = check.step_index
         t_land = float(cur.timeline.single_end_s[i])
@@ -196,7 +197,7 @@ class StepAdapter:
                 or float(wanted @ moved) < 0.0:
             return None
         reach = self.cfg.swing_speed_max_mps * remaining / QUINTIC_PEAK_SPEED
-        if phase.kind == "single" and float(np.hypot(*extra)) > reach:
+        if float(np.hypot(*extra)) > reach:
             extra = extra * (reach / float(np.hypot(*extra)))
         steps = self._shifted_steps(cur, i, extra)
         if steps is None:
@@ -205,7 +206,7 @@ class StepAdapter:
         if math.hypot(steps[0].pose.x_m - old.x_m, steps[0].pose.y_m - old.y_m) < self.cfg.retarget_tolerance_m / 2:
             return None  # held at a limit
         done = self._record(cur, i, steps)
-        swing = RetargetedSwing(cur.swings[i], steps[0].pose, t_s, t_land) if phase.kind == "single" else None
+        swing = RetargetedSwing(cur.swings[i], steps[0].pose, t_s, t_land)
         reason = (f"capture point {-check.margin_m * 1e3:.0f} mm outside the {phase.support_side} sole; "
                   f"wanted ({wanted[0] * 1e3:.0f}, {wanted[1] * 1e3:.0f}) mm from the original plan for the "
                   f"DCM predicted at touch-down in {remaining:.2f} s")

@@ -84,7 +84,7 @@ def check_and_adapt(adapter: StepAdapter, feed: PlanFeed, trace: Trace, stabiliz
     if a is None:
         return
     plan = replace_steps_from(cur.plan, a.step_index, a.steps)
-    swings = {a.step_index: a.swing} if a.swing is not None else {}
+    swings = {a.step_index: a.swing}
     d = a.displacement_m
     try:
         feed.adapt(plan, swings, a.step_index,
