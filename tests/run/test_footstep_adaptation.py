@@ -18,9 +18,9 @@ from humanoid_walk.run.walk import run_walk
 
 pytestmark = pytest.mark.sim
 
-PUSHES = {  # robot: (impulse N s, heading deg, time s) of a push the adaptation acts on
-    "talos": (29.7, 0.0, 6.6),  # fells Talos on its fixed footsteps
-    "g1": (5.4, 90.0, 5.9),  # fells G1 on its fixed footsteps; with stepping it falls later (push map)
+PUSHES = {  # robot: (impulse N s, heading deg, time s) of a push that fells it on fixed footsteps
+    "talos": (29.7, 0.0, 6.6),  # forward, at the start of a double support
+    "g1": (7.9, 180.0, 6.46),  # backward, late in a single support
 }
 
 
@@ -45,25 +45,15 @@ def final_plan(result, sc, robot) -> FootstepPlan:
     return FootstepPlan(sc.plan.left_start, sc.plan.right_start, steps)
 
 
-def test_a_push_that_fells_talos_without_stepping_is_survived_with_it(robots):
-    robot = robots("talos")
+@pytest.mark.parametrize("name", sorted(PUSHES))
+def test_a_push_that_fells_the_robot_without_stepping_is_survived_with_it(robots, name):
+    robot = robots(name)
     without, _ = pushed_walk(robot, stepping=False, settle_s=1.0)
     assert without.fell and without.metrics["steps_adapted"] == 0
     with_, sc = pushed_walk(robot, stepping=True)
     m = with_.metrics
     assert not with_.fell and not with_.failure
     assert m["steps_completed"] == m["steps_planned"] == len(sc.plan.steps)  # the whole (shifted) walk
-    assert_adapted_within_limits(with_, sc, robot)
-
-
-def test_g1_adapts_within_its_limits(robots):
-    """G1 falls at this push either way (later with stepping): the adaptations it makes until
-    then still keep every limit."""
-    robot = robots("g1")
-    without, _ = pushed_walk(robot, stepping=False, settle_s=0.5)
-    assert without.fell
-    with_, sc = pushed_walk(robot, stepping=True, settle_s=0.5)
-    assert with_.metrics["sim_time_s"] > without.metrics["sim_time_s"]
     assert_adapted_within_limits(with_, sc, robot)
 
 
