@@ -154,11 +154,12 @@ def worst_by_kind(searches: list[ImpulseSearch], robot: str, stepping: bool) -> 
     return out
 
 
-def summary_table(searches: list[ImpulseSearch], robots: list[str], setups: dict, talos_mass: float) -> str:
+def summary_table(searches: list[ImpulseSearch], robots: list[str], masses_kg: dict[str, float],
+                  talos_mass: float) -> str:
     lines = ["| robot | direction | target N s | without stepping: worst phase N s | with stepping: worst phase N s "
              "| met |", "|---|---|---|---|---|---|"]
     for rb in robots:
-        targets = target_impulses(setups[rb][1], talos_mass)
+        targets = target_impulses(masses_kg[rb], talos_mass)
         off, on = worst_by_kind(searches, rb, False), worst_by_kind(searches, rb, True)
         for kind, tgt in targets.items():
             if kind not in off or kind not in on:
@@ -268,7 +269,6 @@ def load_json(path: Path) -> tuple[list[ImpulseSearch], list[dict], dict]:
 def write_report(searches: list[ImpulseSearch], targets: list[dict], meta: dict, args) -> int:
     """results/push_map.md, its JSON and one polar plot per robot."""
     robots = meta["robots"]
-    setups = {rb: (None, meta["masses_kg"][rb], None) for rb in robots}
     talos_mass = meta["talos_mass_kg"]
     args.directions = meta["directions"]
     n_runs, n_target = meta["search_runs"], meta["target_runs"]
@@ -284,7 +284,7 @@ def write_report(searches: list[ImpulseSearch], targets: list[dict], meta: dict,
           __doc__.split("\n\n", 2)[2].strip() + "\n",
           "## Worst phase against the targets\n",
           "Lateral pushes are outward or inward by the support foot at the push time (see "
-          "`experiments/push_map.py`).\n", summary_table(searches, robots, setups, talos_mass) + "\n",
+          "`experiments/push_map.py`).\n", summary_table(searches, robots, meta["masses_kg"], talos_mass) + "\n",
           "\n".join(f"- {cell_counts(searches, rb)}" for rb in robots) + "\n"]
     if targets:
         md += ["## Targets on the whole walk (stepping on)\n", target_table(targets) + "\n"]

@@ -15,6 +15,7 @@ from humanoid_walk.config import RunConfig
 from humanoid_walk.geometry import placed_rectangle_xy
 from humanoid_walk.measure.zmp import ZmpSeries, measure_trace
 from humanoid_walk.output.run_log import FootstepMark, RunLog
+from humanoid_walk.plan.plan_state import PlanState
 from humanoid_walk.plan.scenarios import Scenario
 from humanoid_walk.robot.robot import Robot
 from humanoid_walk.run.columns import EXTRA_COLUMNS, fill_commands, hold_forward, trace_columns
@@ -130,20 +131,19 @@ def capture_regions(w: Walk, robot: Robot) -> np.ndarray:
 
 
 def original_marks(w: Walk, robot: Robot) -> list[FootstepMark]:
-    """The footsteps of the plan the run started with (before any adaptation), for the recording."""
-    foot = robot.desc.foot
-    before = w.feed.unadapted or w.feed.cur
-    plan, tl = before.plan, before.timeline
-    return [FootstepMark(side=s.side, x_m=cx, y_m=cy, yaw_rad=s.pose.yaw_rad, length_m=foot.length_m,
-                         width_m=foot.width_m, t_land_s=float(tl.single_end_s[i]))
-            for i, s in enumerate(plan.steps) for cx, cy in [s.pose.sole_centre(foot)]]
+    """The footsteps of the plan before any adaptation, for the recording."""
+    return plan_marks(w.feed.unadapted or w.feed.cur, robot, set())
 
 
 def footstep_marks(w: Walk, robot: Robot) -> list[FootstepMark]:
     """The final plan's footsteps for the recording (replanned ones flagged)."""
+    return plan_marks(w.feed.cur, robot, w.feed.replanned_steps)
+
+
+def plan_marks(state: PlanState, robot: Robot, replanned: set[int]) -> list[FootstepMark]:
+    """A plan's footsteps as the recording draws them: sole centres, sizes, landing times."""
     foot = robot.desc.foot
-    cur = w.feed.cur
     return [FootstepMark(side=s.side, x_m=cx, y_m=cy, yaw_rad=s.pose.yaw_rad, length_m=foot.length_m,
-                         width_m=foot.width_m, t_land_s=float(cur.timeline.single_end_s[i]),
-                         replanned=i in w.feed.replanned_steps)
-            for i, s in enumerate(cur.plan.steps) for cx, cy in [s.pose.sole_centre(foot)]]
+                         width_m=foot.width_m, t_land_s=float(state.timeline.single_end_s[i]),
+                         replanned=i in replanned)
+            for i, s in enumerate(state.plan.steps) for cx, cy in [s.pose.sole_centre(foot)]]
