@@ -45,7 +45,7 @@ def physics_floor_s(repeat: int = 3) -> tuple[float, float, float]:
     from humanoid_walk.config import RunConfig
     from humanoid_walk.plan.scenarios import load_scenario
     from humanoid_walk.robot.robot import build_robot
-    from humanoid_walk.run.walk import run_walk
+    from humanoid_walk.runner.walk import run_walk
     from humanoid_walk.sim.simulation import Simulation
 
     cfg = RunConfig()

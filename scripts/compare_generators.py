@@ -84,7 +84,7 @@ def grid_rows(runs: Path) -> list[dict]:
 
 def series_results(runs: Path) -> list[dict]:
     """The time-series runs: spec, metrics and the ZMP series, read back from their run folders."""
-    from humanoid_walk.run.python_api import load_run
+    from humanoid_walk.runner.python_api import load_run
 
     out = []
     for case in series_sweep().cases:

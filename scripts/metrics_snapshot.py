@@ -8,7 +8,7 @@
 A change that is not meant to change behaviour must leave every metric identical (timing fields
 aside): `--compare` lists each difference of the metrics both snapshots have and exits 1 if there
 is any; metrics only the new snapshot has are listed as additions. `--reference` rewrites
-the small committed subset that tests/run/test_reference_metrics.py checks. `--stepping on` runs
+the small committed subset that tests/runner/test_reference_metrics.py checks. `--stepping on` runs
 every spec with footstep adaptation on: the comparison then leaves out what that setting itself
 changes (the `spec` and the `parameters` metric) and says which runs moved a footstep.
 """

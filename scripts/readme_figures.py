@@ -19,7 +19,7 @@ from humanoid_walk.config import RunConfig  # noqa: E402
 from humanoid_walk.output.video import CameraSpec, render_frame
 from humanoid_walk.plan.scenarios import load_scenario
 from humanoid_walk.robot.robot import build_robot
-from humanoid_walk.run.walk import run_walk
+from humanoid_walk.runner.walk import run_walk
 
 OUT = Path("results/readme")
 

@@ -74,6 +74,7 @@ def test_no_module_imports_a_later_stage():
 def test_the_check_sees_a_violation(tmp_path):
     """The walker finds lazy imports inside functions too."""
     f = tmp_path / "m.py"
-    f.write_text("def f():\n    from humanoid_walk.run.walk import run_walk\n")
-    assert imported_modules(f) == {"humanoid_walk.run.walk"}
-    assert stage_of("humanoid_walk.run.walk", stage_order()) > stage_of("humanoid_walk.plan.footsteps", stage_order())
+    f.write_text("def f():\n    from humanoid_walk.runner.walk import run_walk\n")
+    assert imported_modules(f) == {"humanoid_walk.runner.walk"}
+    order = stage_order()
+    assert stage_of("humanoid_walk.runner.walk", order) > stage_of("humanoid_walk.plan.footsteps", order)

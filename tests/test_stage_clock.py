@@ -9,7 +9,7 @@ from types import SimpleNamespace
 import pytest
 
 from humanoid_walk import stage_clock
-from humanoid_walk.run.walk import run_walk
+from humanoid_walk.runner.walk import run_walk
 from humanoid_walk.stage_clock import NO_CLOCK, NoClock, StageClock
 
 

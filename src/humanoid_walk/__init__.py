@@ -7,7 +7,7 @@ MuJoCo -> ZMP measured from the contact forces -> Rerun.
 The subpackages, in data-flow order (a module imports from its own subpackage, from an earlier
 one and from the shared modules, never from a later one; tests/test_architecture.py checks it):
 
-    robot -> plan -> pattern -> control -> sim -> measure -> output -> run -> experiments -> cli
+    robot -> plan -> pattern -> control -> sim -> measure -> output -> runner -> experiments -> cli
 
 The Python API, `import humanoid_walk as hw`: `hw.run(robot="talos", scenario="forward",
 **{"pattern.method": "preview"})` -> a `Run` (`.metrics`, `.timeseries`, `.fell`, `.save(dir)`),
@@ -20,8 +20,8 @@ stage_clock.
 
 __version__ = "0.1.0"
 
-_API = {"run": "humanoid_walk.run", "load_run": "humanoid_walk.run.python_api",
-        "Run": "humanoid_walk.run.python_api", "RunConfig": "humanoid_walk.config",
+_API = {"run": "humanoid_walk.runner.python_api", "load_run": "humanoid_walk.runner.python_api",
+        "Run": "humanoid_walk.runner.python_api", "RunConfig": "humanoid_walk.config",
         "UserError": "humanoid_walk.errors"}
 
 
@@ -31,4 +31,4 @@ def __getattr__(name: str):
     import importlib
 
     module = importlib.import_module(_API[name])
-    return module if name == "run" else getattr(module, name)
+    return getattr(module, name)

@@ -141,8 +141,8 @@ def test_a_numerical_failure_exits_3_with_the_reason_written(tmp_path, capsys, m
     from humanoid_walk.robot.description import FallBounds
     from humanoid_walk.robot.mujoco_model import MjOptions
     from humanoid_walk.robot.robot import build_robot
-    from humanoid_walk.run import one_run as run_command
-    from humanoid_walk.run.standing import run_stand
+    from humanoid_walk.runner import one_run as run_command
+    from humanoid_walk.runner.standing import run_stand
 
     def diverging(robot, cfg, scenario=None, progress=None):
         desc = robot.desc
@@ -165,7 +165,7 @@ def test_a_numerical_failure_exits_3_with_the_reason_written(tmp_path, capsys, m
 def short_stand():
     """A 0.5 s stand of G1 through `run_stand`, and its robot and configuration."""
     from humanoid_walk.robot.robot import build_robot
-    from humanoid_walk.run.standing import run_stand
+    from humanoid_walk.runner.standing import run_stand
 
     cfg = RunConfig(robot="g1", scenario="stand")
     cfg.sim.duration_s = 0.5
@@ -177,7 +177,7 @@ def test_stand_columns_are_the_walking_column_builder_on_the_same_trace(short_st
     """The stand's columns are, to the bit and in the same order, what the walking path's
     measurement and column builder give for a trace of the same ticks, stepped here."""
     from humanoid_walk.measure.zmp import measure_trace
-    from humanoid_walk.run.columns import EXTRA_COLUMNS, TRACE_COLUMNS, trace_columns
+    from humanoid_walk.runner.columns import EXTRA_COLUMNS, TRACE_COLUMNS, trace_columns
     from humanoid_walk.sim.simulation import Simulation
     from humanoid_walk.sim.trace import Trace
 

@@ -18,7 +18,7 @@ from humanoid_walk.experiments import bench
 from humanoid_walk.pattern.design import METHODS as LIPM_METHODS
 from humanoid_walk.plan.scenarios import load_scenario
 from humanoid_walk.robot.robot import build_robot
-from humanoid_walk.run.walk import run_walk
+from humanoid_walk.runner.walk import run_walk
 from humanoid_walk.stage_clock import StageClock
 
 DURATION_S = 1.5  # Talos forward: the first lift-off is inside this

@@ -6,7 +6,7 @@ import numpy as np
 import pytest
 
 from humanoid_walk.output.plot_series import PLOTS, Plot, PlotLine, plot_lines, support_centre, y_range
-from humanoid_walk.run.columns import EXTRA_COLUMNS, TRACE_COLUMNS
+from humanoid_walk.runner.columns import EXTRA_COLUMNS, TRACE_COLUMNS
 
 
 def test_every_walking_column_has_a_plot_or_a_3d_view():

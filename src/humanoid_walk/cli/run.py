@@ -17,7 +17,7 @@ from pathlib import Path
 
 from humanoid_walk.config import METHODS, RunConfig
 from humanoid_walk.errors import UserError
-from humanoid_walk.run.run_folder import execute
+from humanoid_walk.runner.run_folder import execute
 
 
 def add_arguments(parser: argparse.ArgumentParser) -> None:

@@ -195,7 +195,7 @@ class StageRun:
 
 def time_stages(robot, cfg: RunConfig, scenario) -> StageRun:
     """Run `scenario` once through `run_walk` with a `StageClock` and keep its laps."""
-    from humanoid_walk.run.walk import run_walk
+    from humanoid_walk.runner.walk import run_walk
 
     clock = StageClock()
     t0 = time.perf_counter()
@@ -211,7 +211,7 @@ def time_stages(robot, cfg: RunConfig, scenario) -> StageRun:
 def time_plain(robot, cfg: RunConfig, scenario) -> dict:
     """One plain `run_walk` (no clock): the call (s), its `loop_wall_time_s` (set-up, pre-pass
     and loop), `wall_time_s`, ticks, simulated time, fell."""
-    from humanoid_walk.run.walk import run_walk
+    from humanoid_walk.runner.walk import run_walk
 
     t0 = time.perf_counter()
     m = run_walk(cfg, scenario, robot).metrics
@@ -239,7 +239,7 @@ def time_execute(cfg: RunConfig, out_dir: Path, repeat: int) -> dict:
     model build, run_walk, parquet + metrics, recording through the recording process)."""
     import resource
 
-    from humanoid_walk.run.run_folder import execute
+    from humanoid_walk.runner.run_folder import execute
 
     def cpu(who):
         r = resource.getrusage(who)
@@ -342,7 +342,7 @@ class _CtrlRecorder:
 def capture_ctrl(robot, cfg: RunConfig, scenario) -> ServoLog:
     """Run the walk once (`run.walk`'s set-up and loop, as run_walk does) and log its initial
     state and servo targets, read at the loop's "physics" timing points (for the replay floor)."""
-    from humanoid_walk.run.walk import set_up, walk_periods
+    from humanoid_walk.runner.walk import set_up, walk_periods
 
     cfg.validate()
     rec = _CtrlRecorder()
@@ -396,7 +396,7 @@ def sim_costs(robot, seconds: float = STAND_SECONDS, repeat: int = 3, number: in
 
     from humanoid_walk.measure.cross_checks import foot_wrenches_from_contacts
     from humanoid_walk.measure.zmp import measure_zmp
-    from humanoid_walk.run.standing import run_stand
+    from humanoid_walk.runner.standing import run_stand
     from humanoid_walk.sim.simulation import Simulation
     from humanoid_walk.sim.trace import Trace
 
@@ -451,7 +451,7 @@ def pattern_costs(robot, cfg: RunConfig, scenario, repeat: int) -> list[dict]:
     from humanoid_walk.pattern.lipm import LipmParams
     from humanoid_walk.pattern.streaming import make_streaming
     from humanoid_walk.plan.desired_zmp import plan_to_zmp
-    from humanoid_walk.run.walk import planned_duration
+    from humanoid_walk.runner.walk import planned_duration
 
     dt = cfg.sim.control_dt_s
     z_c = cfg.pattern.com_height_m or robot.desc.walk.com_height_m
@@ -633,7 +633,7 @@ def profile_text(robot, cfg: RunConfig, scenario, interval_s: float = 0.0005) ->
     """pyinstrument profile of one run_walk: (call tree, flat self-time list)."""
     from pyinstrument import Profiler
 
-    from humanoid_walk.run.walk import run_walk
+    from humanoid_walk.runner.walk import run_walk
 
     prof = Profiler(interval=interval_s)
     prof.start()
@@ -731,7 +731,7 @@ def bench_robot(name: str, *, parts: tuple[str, ...] = PARTS, scenario_name: str
     the sim part's per-call costs; `placo_scenarios` limits the placo part's scenarios)."""
     from humanoid_walk.plan.scenarios import load_scenario
     from humanoid_walk.robot.robot import build_robot
-    from humanoid_walk.run.walk import planned_duration
+    from humanoid_walk.runner.walk import planned_duration
 
     cfg = RunConfig(robot=name, scenario=scenario_name)
     cfg.sim.duration_s = duration_s

@@ -73,7 +73,7 @@ def pin_threads() -> None:
 
 
 def run_case(task: CaseTask, robots: Any) -> CaseOutcome:
-    """Run one case with the worker's `robots` (a `run.one_run.Robots`); never raises an Exception."""
+    """Run one case with the worker's `robots` (a `runner.one_run.Robots`); never raises an Exception."""
     try:
         return _run(task, robots)
     except Exception as exc:  # noqa: BLE001 - any failure of one case is that case's outcome
@@ -89,11 +89,11 @@ def _run(task: CaseTask, robots: Any) -> CaseOutcome:
     cfg = RunConfig.from_dict(task.config, where=f"case {task.case_id}")
     folder = Path(task.runs_dir) / task.case_id if task.runs_dir else None
     if folder is not None and task.save == "all":
-        from humanoid_walk.run.run_folder import execute
+        from humanoid_walk.runner.run_folder import execute
 
         metrics = execute(cfg, folder)
     else:
-        from humanoid_walk.run.one_run import simulate
+        from humanoid_walk.runner.one_run import simulate
 
         result = simulate(cfg, robots)
         metrics = _jsonable(result.metrics)

@@ -56,10 +56,10 @@ def _spec_push(keys: Any, base: PushConfig, where: str) -> PushConfig:
 
 
 def run_one(spec: dict[str, Any], robots: Any = None) -> dict[str, Any]:
-    """Run one spec (in this process; `robots` a `run.one_run.Robots` kept between calls)."""
+    """Run one spec (in this process; `robots` a `runner.one_run.Robots` kept between calls)."""
     from humanoid_walk.plan.scenarios import load_scenario
-    from humanoid_walk.run.one_run import Robots
-    from humanoid_walk.run.walk import run_walk
+    from humanoid_walk.runner.one_run import Robots
+    from humanoid_walk.runner.walk import run_walk
 
     cfg = None
     try:

@@ -25,7 +25,7 @@ def _worker_main(conn: Connection, runner: Runner) -> None:
 
     pin_threads()
     signal.signal(signal.SIGINT, signal.SIG_IGN)  # Ctrl-C is the parent's to handle
-    from humanoid_walk.run.one_run import Robots
+    from humanoid_walk.runner.one_run import Robots
 
     robots = Robots()
     while True:

@@ -39,7 +39,7 @@ class _CaseActor:
 
     def __init__(self, runner: Any) -> None:
         from humanoid_walk.experiments.case_run import pin_threads
-        from humanoid_walk.run.one_run import Robots
+        from humanoid_walk.runner.one_run import Robots
 
         pin_threads()
         self.runner = runner

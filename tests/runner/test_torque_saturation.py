@@ -6,7 +6,7 @@ import numpy as np
 import pytest
 
 from humanoid_walk.robot.description import load_robot
-from humanoid_walk.run.torque_saturation import saturated_ticks, saturation_metrics
+from humanoid_walk.runner.torque_saturation import saturated_ticks, saturation_metrics
 
 
 def test_at_the_limit_counts_and_unlimited_joints_never_do():

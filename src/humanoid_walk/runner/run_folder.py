@@ -14,7 +14,7 @@ from humanoid_walk.config import RunConfig
 from humanoid_walk.errors import UserError
 from humanoid_walk.output.files import atomic_dir, write_json, write_parquet
 from humanoid_walk.robot.description import RobotDescription, load_robot
-from humanoid_walk.run.one_run import run_scenario, simulated_duration_s
+from humanoid_walk.runner.one_run import run_scenario, simulated_duration_s
 from humanoid_walk.toml_tables import read_toml
 
 if TYPE_CHECKING:

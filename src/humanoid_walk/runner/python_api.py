@@ -17,7 +17,7 @@ from typing import TYPE_CHECKING, Any
 
 from humanoid_walk.config import RunConfig, config_with
 from humanoid_walk.errors import UserError
-from humanoid_walk.run.one_run import Robots, simulate
+from humanoid_walk.runner.one_run import Robots, simulate
 
 if TYPE_CHECKING:
     import pyarrow as pa

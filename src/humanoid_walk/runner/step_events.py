@@ -7,7 +7,7 @@ from __future__ import annotations
 
 import numpy as np
 
-from humanoid_walk.run.plan_feed import PlanFeed
+from humanoid_walk.runner.plan_feed import PlanFeed
 
 
 class StepEvents:

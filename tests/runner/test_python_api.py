@@ -74,8 +74,9 @@ def test_load_run_of_a_folder_that_is_not_a_run(tmp_path):
         hw.load_run(tmp_path)
 
 
-def test_hw_run_is_callable_and_still_the_subpackage():
-    import humanoid_walk.run.walk  # importing a submodule binds hw.run to the subpackage
+def test_hw_run_is_the_api_function_after_every_submodule_is_imported():
+    import humanoid_walk.runner.python_api
+    import humanoid_walk.runner.walk  # noqa: F401 - no submodule import may rebind hw.run
 
-    assert callable(hw.run) and hw.run.walk is humanoid_walk.run.walk
-    assert hw.load_run is humanoid_walk.run.python_api.load_run
+    assert hw.run is humanoid_walk.runner.python_api.run
+    assert hw.load_run is humanoid_walk.runner.python_api.load_run

@@ -17,7 +17,7 @@ from humanoid_walk.config import RunConfig
 from humanoid_walk.plan.generators import lateral, straight, turn
 from humanoid_walk.plan.scenarios import Scenario, load_scenario, scenario_names
 from humanoid_walk.robot.description import load_robot
-from humanoid_walk.run.walk import run_walk
+from humanoid_walk.runner.walk import run_walk
 
 pytestmark = pytest.mark.sim
 
@@ -212,7 +212,7 @@ def test_servo_targets_have_no_step_at_the_solves(talos, sent_ctrl):
     """The servo's ctrl (q + kv/kp qd + tau/kp) changes at a whole-body solve by no more than
     inside a period: the velocity feedforward ramps between solves instead of stepping (a step of
     kv dv every 20 ms rippled the measured ZMP)."""
-    from humanoid_walk.run.walk import run_walk
+    from humanoid_walk.runner.walk import run_walk
 
     sent = sent_ctrl
     cfg = RunConfig()
@@ -233,7 +233,7 @@ def test_a_stop_inside_a_period_counts_only_the_simulated_ticks(talos, monkeypat
     """A fall (or a numerical failure) in the middle of a whole-body period: the touch-downs of
     the period's later ticks, never simulated, are not counted as completed steps."""
     from humanoid_walk.errors import RunFailed
-    from humanoid_walk.run.walk import run_walk
+    from humanoid_walk.runner.walk import run_walk
     from humanoid_walk.sim import simulation as sim_module
 
     cfg = RunConfig()

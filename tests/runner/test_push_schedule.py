@@ -7,7 +7,7 @@ import numpy as np
 import pytest
 
 from humanoid_walk.config import PushConfig
-from humanoid_walk.run.push_schedule import PushSchedule
+from humanoid_walk.runner.push_schedule import PushSchedule
 
 DT = 0.005
 

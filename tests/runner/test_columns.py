@@ -4,7 +4,7 @@ from __future__ import annotations
 
 import numpy as np
 
-from humanoid_walk.run.columns import hold_forward
+from humanoid_walk.runner.columns import hold_forward
 
 nan = np.nan
 

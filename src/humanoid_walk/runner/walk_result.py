@@ -18,14 +18,14 @@ from humanoid_walk.output.run_log import FootstepMark, RunLog
 from humanoid_walk.plan.plan_state import PlanState
 from humanoid_walk.plan.scenarios import Scenario
 from humanoid_walk.robot.robot import Robot
-from humanoid_walk.run.columns import EXTRA_COLUMNS, fill_commands, hold_forward, trace_columns
-from humanoid_walk.run.footstep_adaptation import CaptureLog
-from humanoid_walk.run.metrics import walking_metrics
-from humanoid_walk.run.result import RunResult
-from humanoid_walk.run.torque_saturation import saturation_metrics
+from humanoid_walk.runner.columns import EXTRA_COLUMNS, fill_commands, hold_forward, trace_columns
+from humanoid_walk.runner.footstep_adaptation import CaptureLog
+from humanoid_walk.runner.metrics import walking_metrics
+from humanoid_walk.runner.result import RunResult
+from humanoid_walk.runner.torque_saturation import saturation_metrics
 
 if TYPE_CHECKING:
-    from humanoid_walk.run.walk import Walk
+    from humanoid_walk.runner.walk import Walk
 
 
 @dataclass(frozen=True)

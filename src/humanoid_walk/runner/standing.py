@@ -19,8 +19,8 @@ from humanoid_walk.errors import RunFailed
 from humanoid_walk.measure.zmp import measure_trace
 from humanoid_walk.output.run_log import RunLog
 from humanoid_walk.robot.robot import Robot
-from humanoid_walk.run.columns import trace_columns
-from humanoid_walk.run.result import RunResult
+from humanoid_walk.runner.columns import trace_columns
+from humanoid_walk.runner.result import RunResult
 from humanoid_walk.sim.simulation import Simulation
 from humanoid_walk.sim.trace import Trace
 

@@ -15,7 +15,7 @@ from humanoid_walk.config import RunConfig
 if TYPE_CHECKING:
     from humanoid_walk.plan.scenarios import Scenario
     from humanoid_walk.robot.robot import Robot
-    from humanoid_walk.run.result import RunResult
+    from humanoid_walk.runner.result import RunResult
 
 
 @dataclass
@@ -36,14 +36,14 @@ class Robots:
 
 def _run_stand(robot: Robot, cfg: RunConfig, scenario: Scenario | None = None,
                progress: Callable[[float], None] | None = None) -> RunResult:
-    from humanoid_walk.run.standing import run_stand
+    from humanoid_walk.runner.standing import run_stand
 
     return run_stand(robot, cfg, progress=progress, scenario_s=None if scenario is None else scenario.duration_hint_s)
 
 
 def _run_walk(robot: Robot, cfg: RunConfig, scenario: Scenario,
               progress: Callable[[float], None] | None = None) -> RunResult:
-    from humanoid_walk.run.walk import run_walk
+    from humanoid_walk.runner.walk import run_walk
 
     return run_walk(cfg, scenario, robot, progress=progress)
 
@@ -61,10 +61,10 @@ def is_own_runner(scenario: Scenario) -> bool:
 def simulated_duration_s(cfg: RunConfig, scenario: Scenario) -> float:
     """Simulated seconds the run of `scenario` will last (for a progress bar)."""
     if is_own_runner(scenario):
-        from humanoid_walk.run.standing import stand_duration
+        from humanoid_walk.runner.standing import stand_duration
 
         return stand_duration(cfg, scenario.duration_hint_s)
-    from humanoid_walk.run.walk import planned_duration
+    from humanoid_walk.runner.walk import planned_duration
 
     return planned_duration(cfg, scenario)
 

@@ -44,12 +44,12 @@ from humanoid_walk.pattern.streaming import StreamingPattern
 from humanoid_walk.plan.plan_state import PlanState
 from humanoid_walk.plan.scenarios import Scenario
 from humanoid_walk.robot.robot import Robot
-from humanoid_walk.run.footstep_adaptation import CaptureLog, check_and_adapt
-from humanoid_walk.run.plan_feed import PlanFeed
-from humanoid_walk.run.push_schedule import PushSchedule
-from humanoid_walk.run.result import RunResult
-from humanoid_walk.run.step_events import StepEvents
-from humanoid_walk.run.walk_result import LoopOutcome, walk_result
+from humanoid_walk.runner.footstep_adaptation import CaptureLog, check_and_adapt
+from humanoid_walk.runner.plan_feed import PlanFeed
+from humanoid_walk.runner.push_schedule import PushSchedule
+from humanoid_walk.runner.result import RunResult
+from humanoid_walk.runner.step_events import StepEvents
+from humanoid_walk.runner.walk_result import LoopOutcome, walk_result
 from humanoid_walk.sim.simulation import Simulation
 from humanoid_walk.sim.trace import Trace
 from humanoid_walk.stage_clock import NO_CLOCK, Clock

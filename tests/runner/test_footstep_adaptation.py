@@ -14,7 +14,7 @@ from humanoid_walk.config import PushConfig, RunConfig
 from humanoid_walk.plan.footsteps import Footstep, FootstepPlan, Pose2D
 from humanoid_walk.plan.limits import check_plan
 from humanoid_walk.plan.scenarios import load_scenario
-from humanoid_walk.run.walk import run_walk
+from humanoid_walk.runner.walk import run_walk
 
 pytestmark = pytest.mark.sim
 

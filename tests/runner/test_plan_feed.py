@@ -11,7 +11,7 @@ from humanoid_walk.plan.footsteps import Footstep, Pose2D
 from humanoid_walk.plan.generators import straight
 from humanoid_walk.plan.plan_state import PlanState
 from humanoid_walk.plan.timeline import SINGLE
-from humanoid_walk.run.plan_feed import PlanFeed, kept_steps
+from humanoid_walk.runner.plan_feed import PlanFeed, kept_steps
 from tests.plan.talos_like import DT, FOOT, WALK
 
 LIPM = LipmParams(com_height_m=WALK.com_height_m, dt_s=DT)

@@ -18,7 +18,7 @@ from humanoid_walk.errors import UserError
 from humanoid_walk.plan.footsteps import Pose2D
 from humanoid_walk.plan.replan import replace_steps_from
 from humanoid_walk.plan.timeline import Phase
-from humanoid_walk.run.plan_feed import PlanFeed
+from humanoid_walk.runner.plan_feed import PlanFeed
 from humanoid_walk.sim.trace import Trace
 
 

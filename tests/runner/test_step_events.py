@@ -10,8 +10,8 @@ from humanoid_walk.pattern.lipm import LipmParams
 from humanoid_walk.pattern.streaming import make_streaming
 from humanoid_walk.plan.generators import straight
 from humanoid_walk.plan.plan_state import PlanState
-from humanoid_walk.run.plan_feed import PlanFeed
-from humanoid_walk.run.step_events import StepEvents
+from humanoid_walk.runner.plan_feed import PlanFeed
+from humanoid_walk.runner.step_events import StepEvents
 from tests.plan.talos_like import DT, FOOT, WALK
 
 PLAN = straight(4, 0.2, WALK)  # left 0.2, right 0.4, left 0.6, right closes at 0.6
