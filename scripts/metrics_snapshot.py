@@ -54,21 +54,37 @@ def snapshot(specs: list[dict], processes: int | None = None) -> list[dict]:
     return [{k: v for k, v in r.items() if k not in TIMING} for r in rows]
 
 
+def flat(metrics: dict) -> dict:
+    """The metrics with nested tables (the `parameters` block) flattened to dotted keys, so that
+    a parameter the new code adds is an addition, not a change of the whole block."""
+    out = {}
+    for key, value in metrics.items():
+        if isinstance(value, dict) and key != "spec":
+            out.update({f"{key}.{k}": v for k, v in flat(value).items()})
+        else:
+            out[key] = value
+    return out
+
+
 def differences(old: list[dict], new: list[dict], skip: frozenset[str] = frozenset()) -> list[str]:
-    """Every metric the two snapshots both have and that differs (or a removed one), but `skip`."""
+    """Every metric the two snapshots both have and that differs (or a removed one), but `skip`
+    (and what lies below a skipped table)."""
     if len(old) != len(new):
         return [f"{len(old)} runs before, {len(new)} after"]
     out = []
     for a, b in zip(old, new):
-        for key in sorted(set(a) - skip):
-            if a.get(key) != b.get(key):
-                out.append(f"{a.get('spec')}: {key}: {a.get(key)!r} -> {b.get(key, '(removed)')!r}")
+        fa, fb = flat(a), flat(b)
+        for key in sorted(fa):
+            if key in skip or key.split(".")[0] in skip:
+                continue
+            if fa[key] != fb.get(key, "(removed)"):
+                out.append(f"{a.get('spec')}: {key}: {fa[key]!r} -> {fb.get(key, '(removed)')!r}")
     return out
 
 
 def additions(old: list[dict], new: list[dict]) -> list[str]:
-    """The metric keys only the new snapshot has (new figures, not changed ones)."""
-    return sorted({k for a, b in zip(old, new) for k in set(b) - set(a)})
+    """The metric (and parameter) keys only the new snapshot has (new figures, not changed ones)."""
+    return sorted({k for a, b in zip(old, new) for k in set(flat(b)) - set(flat(a))})
 
 
 def main() -> int:

@@ -95,3 +95,28 @@ def test_push_from_dict_builds_and_validates():
     assert PushConfig.from_dict({"force_n": 10, "direction_deg": 30}) == PushConfig(10.0, direction_deg=30.0)
     with pytest.raises(UserError, match=r"^spec: push.force_n must be >= 0, got -1.0$"):
         PushConfig.from_dict({"force_n": -1}, "spec: push")
+
+
+@pytest.mark.parametrize("changes, want", [
+    ({}, (True, True, 0.2, 0.85)),
+    ({"enabled": False}, (False, False, 0.0, 1.0)),
+    ({"feedback": False}, (False, True, 0.2, 0.85)),
+    ({"feedforward": False}, (True, False, 0.2, 0.85)),
+    ({"feedforward_gain_x": 0.0, "feedforward_gain_y": 0.0}, (True, False, 0.2, 0.85)),
+    ({"foot_anchor": False}, (True, True, 0.0, 0.85)),
+    ({"velocity_ff": False}, (True, True, 0.2, 1.0)),
+])
+def test_stabilizer_parts_say_what_a_run_uses(changes, want):
+    """Each part has its own switch; the master switch turns them all off (the open loop)."""
+    from dataclasses import replace
+
+    from humanoid_walk.config import StabilizerConfig
+
+    p = replace(StabilizerConfig(), **changes).parts()
+    assert (p.feedback, p.feedforward, p.foot_anchor_s, p.velocity_ff_scale) == want
+
+
+def test_stepping_runs_only_with_the_stabilizer_on():
+    on = RunConfig.from_dict({"stepping": {"enabled": True}})
+    off = RunConfig.from_dict({"stepping": {"enabled": True}, "stabilizer": {"enabled": False}})
+    assert on.stepping_active and not off.stepping_active and not RunConfig().stepping_active

@@ -19,6 +19,8 @@ from typing import Any
 from humanoid_walk.errors import UserError
 
 METHODS = ("pzcsa", "pzcsa-basic", "preview", "zpetc", "placo")
+STABILIZER_KINDS = ("zmp-feedback",)
+"""The stabilizers `[stabilizer] kind` names (`control.stabilizer_selection` builds each)."""
 
 
 @dataclass
@@ -37,11 +39,35 @@ class PatternConfig:
     """CoM height of the LIPM; None takes the robot description's walking CoM height."""
 
 
+@dataclass(frozen=True)
+class StabilizerParts:
+    """Which parts of the stabilizer a run uses, each its own switch under the master `enabled`."""
+
+    feedback: bool
+    """The stabilizer of `kind` on the measured state (off: a zero CoM offset)."""
+    feedforward: bool
+    """The dynamics filter's feedforward of the multibody ZMP error (also off at zero gains)."""
+    foot_anchor_s: float
+    """The foot anchor's time constant, s (0: the IK's feet follow the plan as planned)."""
+    velocity_ff_scale: float
+    """The servos' joint-velocity feedforward scale (1: the IK's velocity as it is)."""
+
+
 @dataclass
 class StabilizerConfig:
-    """Closing the loop on the measured ZMP (see `stabilizer` and `dynamics_filter`)."""
+    """Closing the loop on the measured state (see `control.stabilizer` and `dynamics_filter`).
+
+    `enabled = false` turns every part off at once (the pattern open loop); each part also has a
+    switch of its own (`feedback`, `feedforward`, `foot_anchor`, `velocity_ff`), read through
+    `parts()`, the one place that says what a run uses."""
 
     enabled: bool = True
+    kind: str = "zmp-feedback"
+    """The feedback stabilizer, one of STABILIZER_KINDS."""
+    feedback: bool = True
+    feedforward: bool = True
+    foot_anchor: bool = True
+    velocity_ff: bool = True
     zmp_gain: float = 0.6
     """k_z: share of the estimated ZMP disturbance (measured minus commanded) cancelled."""
     dcm_gain: float = 1.5
@@ -62,6 +88,15 @@ class StabilizerConfig:
     """Low-pass time constant of the measured support-foot pose error fed to the IK (0: off)."""
     velocity_ff_scale: float = 0.85
     """Scale of the joint-velocity feedforward sent to the servos (empirical, measured best)."""
+
+    def parts(self) -> StabilizerParts:
+        """What the run uses: each part on when the master switch and its own are."""
+        on = self.enabled
+        return StabilizerParts(
+            feedback=on and self.feedback,
+            feedforward=on and self.feedforward and (self.feedforward_gain_x != 0 or self.feedforward_gain_y != 0),
+            foot_anchor_s=self.foot_anchor_s if on and self.foot_anchor else 0.0,
+            velocity_ff_scale=self.velocity_ff_scale if on and self.velocity_ff else 1.0)
 
 
 @dataclass
@@ -177,6 +212,12 @@ class RunConfig:
     stepping: SteppingConfig = field(default_factory=SteppingConfig)
     output: OutputConfig = field(default_factory=OutputConfig)
 
+    @property
+    def stepping_active(self) -> bool:
+        """Footstep adaptation runs: `[stepping] enabled` with the stabilizer on (it checks the
+        robot against the stabilized command)."""
+        return self.stepping.enabled and self.stabilizer.enabled
+
     def validate(self) -> None:
         """Raise UserError naming the first impossible value."""
         p = self.pattern
@@ -219,6 +260,8 @@ class RunConfig:
         if not (s.settle_s >= 0 and math.isfinite(s.settle_s)):
             raise UserError(f"sim.settle_s must be >= 0, got {s.settle_s}")
         st = self.stabilizer
+        if st.kind not in STABILIZER_KINDS:
+            raise UserError(f"unknown stabilizer.kind {st.kind!r} (choose from {', '.join(STABILIZER_KINDS)})")
         for name in ("dcm_gain", "zmp_gain", "max_offset_m", "feedforward_gain_x", "feedforward_gain_y",
                      "foot_anchor_s", "velocity_ff_scale"):
             v = getattr(st, name)

@@ -5,6 +5,8 @@ from __future__ import annotations
 import numpy as np
 import pytest
 
+from humanoid_walk.control.reference_stream import ReferenceStream
+from humanoid_walk.events import EventLog
 from humanoid_walk.pattern.lipm import LipmParams
 from humanoid_walk.pattern.streaming import make_streaming
 from humanoid_walk.plan.footsteps import Footstep, Pose2D
@@ -39,9 +41,10 @@ class RecordingPattern:
 
 def _feed(replans=(), extra_ticks=100):
     cur = PlanState(PLAN, FOOT, DT, WALK.step_height_m)
-    events = []
-    feed = PlanFeed(cur, replans, RecordingPattern(), None, cur.n + extra_ticks, FOOT, WALK.step_height_m, DT,
-                    events)
+    events = EventLog()
+    n = cur.n + extra_ticks
+    feed = PlanFeed(cur, replans, ReferenceStream(RecordingPattern(), None, n, DT, WALK.com_height_m), n, FOOT,
+                    WALK.step_height_m, DT, events)
     return feed, events
 
 
@@ -81,23 +84,31 @@ def test_without_a_replan_the_feed_fills_up_to_the_tick_asked_for_with_the_plans
     assert feed.single_planned.sum() == round(4 * 0.7 / DT)
     assert feed.timelines == [cur.timeline] and not feed.timeline_of.any()
     got = _streamed([(0, cur)])(n)
-    np.testing.assert_array_equal(feed.com_ref_xy, got[:, 0])
-    np.testing.assert_array_equal(feed.zmp_ref_xy, got[:, 1])
-    assert np.abs(feed.com_ref_xy[-1] - [0.6, 0.0]).max() < 1e-3  # the CoM ends between the final feet
-    assert events == [] and feed.pattern.replans == [] and feed.replanned_steps == set()
+    np.testing.assert_array_equal(feed.reference.com_ref_xy_m, got[:, 0])
+    np.testing.assert_array_equal(feed.reference.zmp_ref_xy_m, got[:, 1])
+    assert np.abs(feed.reference.com_ref_xy_m[-1] - [0.6, 0.0]).max() < 1e-3  # the CoM ends between the final feet
+    assert list(events) == [] and feed.reference.pattern.replans == [] and feed.replanned_steps == set()
     assert feed.phase_at(n - 1) is cur.timeline.phases[-1]
 
 
-def test_reference_is_the_solve_ticks_pattern_and_the_latest_simulated_ticks_zmp():
+def test_the_reference_sample_is_the_patterns_tick_with_the_lipm_height_and_a_backward_velocity():
     feed, _ = _feed()
     feed.feed(feed.n_ticks - 1)
-    zmp_ref, com_ref, zmp_measured_ref = feed.reference(400, 403)
-    np.testing.assert_array_equal(zmp_ref, feed.zmp_ref_xy[403])
-    np.testing.assert_array_equal(com_ref, feed.com_ref_xy[403])
-    np.testing.assert_array_equal(zmp_measured_ref, feed.zmp_ref_xy[399])
-    com_ref += 1.0  # a copy: the caller adds the stabilizer's offset to it
-    assert not np.array_equal(com_ref, feed.com_ref_xy[403])
-    np.testing.assert_array_equal(feed.reference(0, 3)[2], feed.zmp_ref_xy[0])
+    ref = feed.reference
+    s = ref.sample(403)
+    np.testing.assert_array_equal(s.zmp_xy_m, ref.zmp_ref_xy_m[403])
+    np.testing.assert_array_equal(s.com_m, [*ref.com_ref_xy_m[403], WALK.com_height_m])
+    np.testing.assert_array_equal(s.com_vel_mps[:2], (ref.com_ref_xy_m[403] - ref.com_ref_xy_m[402]) / DT)
+    assert s.com_vel_mps[2] == 0.0 and ref.sample(0).com_vel_mps.tolist() == [0.0, 0.0, 0.0]
+    s.com_m[:2] += 1.0  # copies: the caller adds the stabilizer's offset to them
+    s.zmp_xy_m[:] += 1.0
+    again = ref.sample(403)
+    assert again.com_m[0] == ref.com_ref_xy_m[403, 0] and again.zmp_xy_m[0] == ref.zmp_ref_xy_m[403, 0]
+    assert again.com_m[0] != s.com_m[0]
+    assert not ref.correction_xy_m.any()  # no dynamics filter: no correction
+    com, vel = ref.com_state(403)
+    np.testing.assert_array_equal(com, ref.sample(403).com_m[:2])
+    np.testing.assert_array_equal(vel, ref.sample(403).com_vel_mps[:2])
 
 
 def test_a_replan_waits_for_its_tick():
@@ -106,7 +117,7 @@ def test_a_replan_waits_for_its_tick():
     feed.feed(k_re - 1)
     assert feed.k_fed == k_re  # filled up to the replan, not beyond
     assert np.isfinite(feed.zmp_desired_xy[:k_re]).all() and np.isnan(feed.zmp_desired_xy[k_re:]).all()
-    assert events == [] and feed.pattern.replans == [] and feed.cur.plan is PLAN
+    assert list(events) == [] and feed.reference.pattern.replans == [] and feed.cur.plan is PLAN
 
 
 def test_a_replan_replaces_the_later_steps_and_is_recorded():
@@ -117,8 +128,8 @@ def test_a_replan_replaces_the_later_steps_and_is_recorded():
     new = feed.cur
     assert new.plan.steps[:3] == PLAN.steps[:3] and list(new.plan.steps[3:]) == NEW_STEPS
     assert feed.replanned_steps == {3, 4}
-    assert events == [(pytest.approx(T_REPLAN), "replan", "steps 3.. replaced (2 new)")]
-    (plan, timeline, t), = feed.pattern.replans
+    assert list(events) == [(pytest.approx(T_REPLAN), "replan", "steps 3.. replaced (2 new)")]
+    (plan, timeline, t), = feed.reference.pattern.replans
     assert plan is new.plan and timeline is new.timeline and t == pytest.approx(T_REPLAN)
     # the planned values: the old plan's before the replan's tick, the new plan's from it on
     np.testing.assert_array_equal(feed.zmp_desired_xy[:k_re], old.zmp.zmp_xy_m[:k_re])
@@ -129,7 +140,7 @@ def test_a_replan_replaces_the_later_steps_and_is_recorded():
     assert (feed.timeline_of[:k_re] == 0).all() and (feed.timeline_of[k_re:] == 1).all()
     # the pattern learns of the new steps only through its windows from the replan's tick on
     got = _streamed([(0, old), (k_re, new)])(feed.n_ticks)
-    np.testing.assert_array_equal(feed.com_ref_xy, got[:, 0])
+    np.testing.assert_array_equal(feed.reference.com_ref_xy_m, got[:, 0])
     assert feed.phase_at(feed.n_ticks - 1) is new.timeline.phases[-1]
 
 
@@ -138,12 +149,12 @@ def test_replanned_steps_are_all_those_after_the_first_change():
     plan = straight(6, 0.2, WALK)  # ... right 0.8 (step 3), left 1.0, right closes at 1.0
     cur = PlanState(plan, FOOT, DT, WALK.step_height_m)
     new_steps = [Footstep("right", Pose2D(0.75, -0.085), 0.7, 0.1), *plan.steps[4:]]
-    events = []
-    feed = PlanFeed(cur, [(T_REPLAN, new_steps)], RecordingPattern(), None, cur.n, FOOT, WALK.step_height_m, DT,
-                    events)
+    events = EventLog()
+    stream = ReferenceStream(RecordingPattern(), None, cur.n, DT, WALK.com_height_m)
+    feed = PlanFeed(cur, [(T_REPLAN, new_steps)], stream, cur.n, FOOT, WALK.step_height_m, DT, events)
     feed.feed(cur.n - 1)
     assert feed.cur.plan.steps[3] != plan.steps[3]
-    assert events[0][2] == "steps 3.. replaced (3 new)"
+    assert events.as_list()[0].text == "steps 3.. replaced (3 new)"
     assert feed.replanned_steps == {3, 4, 5}
 
 

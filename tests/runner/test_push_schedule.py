@@ -7,6 +7,7 @@ import numpy as np
 import pytest
 
 from humanoid_walk.config import PushConfig
+from humanoid_walk.events import EventLog
 from humanoid_walk.runner.push_schedule import PushSchedule
 
 DT = 0.005
@@ -23,14 +24,14 @@ class FakeSimulation:
 
 
 def _run(pushes, n_ticks=1000):
-    sim, events = FakeSimulation(), []
+    sim, events = FakeSimulation(), EventLog()
     schedule = PushSchedule(pushes, "torso", DT)
     ticks = []
     for k in range(n_ticks):
         before = len(sim.calls)
         schedule.apply_due(k, sim, events)
         ticks += [k] * (len(sim.calls) - before)
-    return sim.calls, events, ticks
+    return sim.calls, events.as_list(), ticks
 
 
 def test_a_push_starts_at_its_tick_with_the_force_along_its_direction():

@@ -6,6 +6,8 @@ from __future__ import annotations
 import numpy as np
 import pytest
 
+from humanoid_walk.control.reference_stream import ReferenceStream
+from humanoid_walk.events import EventLog
 from humanoid_walk.pattern.lipm import LipmParams
 from humanoid_walk.pattern.streaming import make_streaming
 from humanoid_walk.plan.generators import straight
@@ -23,15 +25,16 @@ SIDES = ["left", "right", "left", "right"]
 def _feed(n_ticks=None) -> PlanFeed:
     cur = PlanState(PLAN, FOOT, DT, WALK.step_height_m)
     pattern = make_streaming("zpetc", LipmParams(WALK.com_height_m, DT))  # any generator: not looked at here
-    feed = PlanFeed(cur, [], pattern, None, n_ticks or cur.n + 20, FOOT, WALK.step_height_m, DT, [])
+    n = n_ticks or cur.n + 20
+    feed = PlanFeed(cur, [], ReferenceStream(pattern, None, n, DT, WALK.com_height_m), n, FOOT, WALK.step_height_m,
+                    DT, EventLog())
     feed.feed(feed.n_ticks - 1)
     return feed
 
 
 def _book(feed: PlanFeed, every: int, k_end: int | None = None) -> StepEvents:
     """Book the ticks period by period, as the walking loop does (up to k_end, the last simulated tick)."""
-    events = []
-    steps = StepEvents(events, DT)
+    steps = StepEvents(EventLog(), DT)
     k_end = feed.n_ticks - 1 if k_end is None else k_end
     for k in range(0, k_end + 1, every):
         steps.book(k, min(k + every - 1, k_end), feed)
@@ -44,13 +47,13 @@ def test_lift_offs_and_touch_downs_at_the_planned_times():
     for i in range(4):
         want.append((pytest.approx(LIFT_OFF[i]), "liftoff", f"step {i}: {SIDES[i]} foot lifts off"))
         want.append((pytest.approx(TOUCH_DOWN[i]), "touchdown", f"step {i}: {SIDES[i]} foot touches down"))
-    assert steps.events == want
+    assert steps.events.as_list() == want
     assert steps.steps_completed == 4
 
 
 @pytest.mark.parametrize("every", [1, 3, 7, 160])
 def test_the_events_do_not_depend_on_the_booking_period(every):
-    assert _book(_feed(), every).events == _book(_feed(), 4).events
+    assert _book(_feed(), every).events.as_list() == _book(_feed(), 4).events.as_list()
 
 
 def test_a_run_that_stops_mid_swing_has_not_completed_that_step():

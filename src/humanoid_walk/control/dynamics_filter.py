@@ -24,7 +24,7 @@ from typing import TYPE_CHECKING
 
 import numpy as np
 
-from humanoid_walk.control.references import com_target, com_targets, feet_targets
+from humanoid_walk.control.references import com_targets, feet_targets
 from humanoid_walk.control.whole_body_ik import BodyTargets, WholeBodyIK
 from humanoid_walk.geometry import GRAVITY_MPS2, mean_angle, pose_matrix
 from humanoid_walk.plan.plan_state import PlanState
@@ -133,7 +133,7 @@ class DynamicsFilter:
             t = k * self.dt
             ph = cur.timeline.sample(min(k, last))
             (lp, rp), support, _ = feet_targets(cur, ph, t)
-            ik.solve(BodyTargets(com_m=com_target(self.com_ref[k], t, self.com0, self.z_c),
+            ik.solve(BodyTargets(com_m=com_targets(self.com_ref[k], t, self.com0, self.z_c),
                                  left_foot=pose_matrix(*lp), right_foot=pose_matrix(*rp),
                                  trunk_yaw_rad=mean_angle(lp[3], rp[3]), support=support, time_s=t),
                      predict=True)

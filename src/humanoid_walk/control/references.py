@@ -36,19 +36,22 @@ def feet_targets(cur: PlanState, ph: Phase, t_s: float
     return poses, "double", swing_u
 
 
-def com_target(com_ref_xy_m: np.ndarray, t_s: float, com0_m: np.ndarray, z_c_m: float) -> np.ndarray:
-    """(3,) CoM target: the reference at height z_c, blended in from the standing CoM com0 over
-    the first COM_FADE_S seconds (smoothstep)."""
-    fade = max(0.0, 1.0 - t_s / COM_FADE_S)
-    fade = fade * fade * (3 - 2 * fade)
-    xy = np.asarray(com_ref_xy_m) + fade * (com0_m[:2] - np.asarray(com_ref_xy_m))
-    return np.array([xy[0], xy[1], z_c_m + fade * (com0_m[2] - z_c_m)])
-
-
-def com_targets(com_ref_xy_m: np.ndarray, t_s: np.ndarray, com0_m: np.ndarray, z_c_m: float) -> np.ndarray:
-    """`com_target` for (n, 2) references at times (n,): (n, 3)."""
+def standing_weight(t_s: float | np.ndarray) -> np.ndarray:
+    """Weight of the standing CoM in the CoM target at time t (s): 1 at t = 0, 0 from
+    COM_FADE_S on, a smoothstep between (the target blends from the robot's standing CoM into
+    the pattern's)."""
     fade = np.clip(1.0 - np.asarray(t_s, dtype=float) / COM_FADE_S, 0.0, None)
-    fade = fade * fade * (3 - 2 * fade)
-    ref = np.asarray(com_ref_xy_m, dtype=float)
-    xy = ref + fade[:, None] * (np.asarray(com0_m)[:2] - ref)
-    return np.c_[xy, z_c_m + fade * (com0_m[2] - z_c_m)]
+    return fade * fade * (3 - 2 * fade)
+
+
+def com_targets(com_xy_m: np.ndarray, t_s: float | np.ndarray, com0_m: np.ndarray, z_c_m: float) -> np.ndarray:
+    """CoM target(s): the CoM (x, y) at height z_c, blended in from the standing CoM com0 by
+    `standing_weight`; (2,) at one time gives (3,), (n, 2) at times (n,) give (n, 3). The one
+    place the fade-in is written: the whole-body stage, the dynamics filter's pre-pass and the
+    run's com_cmd columns all call it."""
+    w = standing_weight(t_s)
+    ref = np.asarray(com_xy_m, dtype=float)
+    com0 = np.asarray(com0_m, dtype=float)
+    xy = ref + w[..., None] * (com0[:2] - ref)
+    z = z_c_m + w * (com0[2] - z_c_m)
+    return np.concatenate([xy, z[..., None]], axis=-1)

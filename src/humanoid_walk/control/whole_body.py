@@ -3,23 +3,26 @@
 targets of the period's last tick.
 
 In lipm_walking_controller's terms this is the stabilizer run plus the task update: the
-measured ZMP moves the CoM reference (`Stabilizer`), the feet follow the plan from where the
-soles really are (`FootAnchor`), the IK turns CoM, feet and trunk targets into joint angles,
-and inverse dynamics gives the torques of that motion with the ground wrench split between the
-soles by the reference ZMP.
+stabilizer (any `control.stabilizer.Stabilizer`) moves the CoM reference from the measured
+state, the feet follow the plan from where the soles really are (`FootAnchor`), the IK turns
+CoM, feet and trunk targets into joint angles, and inverse dynamics gives the torques of that
+motion with the ground wrench split between the soles (the stabilizer's split, or
+`force_distribution`'s from the reference ZMP).
 """
 
 from __future__ import annotations
 
-from collections.abc import Sequence
 from dataclasses import dataclass
 from typing import TYPE_CHECKING
 
 import numpy as np
 
+from humanoid_walk.control.feedback import Feedback
 from humanoid_walk.control.foot_anchor import FootAnchor
-from humanoid_walk.control.references import com_target, feet_targets
-from humanoid_walk.control.stabilizer import Stabilizer
+from humanoid_walk.control.force_distribution import left_share
+from humanoid_walk.control.reference_stream import ReferenceSample
+from humanoid_walk.control.references import com_targets, feet_targets
+from humanoid_walk.control.stabilizer import Stabilizer, StabilizerOutput
 from humanoid_walk.control.whole_body_ik import BodyTargets, WholeBodyIK
 from humanoid_walk.geometry import mean_angle, pose_matrix
 from humanoid_walk.plan.plan_state import PlanState
@@ -28,19 +31,6 @@ from humanoid_walk.robot.joint_map import QMap
 if TYPE_CHECKING:
     from humanoid_walk.plan.timeline import Phase
     from humanoid_walk.stage_clock import Clock
-
-
-@dataclass
-class Feedback:
-    """What the whole-body stage reads from the simulation: the latest measured ZMP (NaN without
-    contact) and sole poses."""
-
-    zmp_xy_m: np.ndarray
-    """(2,) measured ZMP, world frame."""
-    sole_pos_m: np.ndarray
-    """(2, 3) sole positions [left, right], world frame."""
-    sole_yaw_rad: np.ndarray
-    """(2,) sole yaws."""
 
 
 @dataclass
@@ -53,19 +43,8 @@ class WholeBodyCommand:
     """Joint torque feedforward, N m, MuJoCo's joint order."""
     planned_poses: list[tuple[float, float, float, float]]
     """Planned (x, y, z, yaw) of [left, right] at the solve's tick (before the anchor)."""
-    offset_xy_m: np.ndarray
-    """(2,) the stabilizer's CoM offset."""
-
-
-def left_share(support: str, left_pose: Sequence[float], right_pose: Sequence[float], zmp_ref_xy: np.ndarray) -> float:
-    """Share of the weight on the left foot: 1 or 0 in single support; in double support, from
-    where the reference ZMP projects onto the segment between the two sole centres."""
-    if support != "double":
-        return 1.0 if support == "left" else 0.0
-    ax, ay = left_pose[0], left_pose[1]
-    abx, aby = right_pose[0] - ax, right_pose[1] - ay
-    u = ((zmp_ref_xy[0] - ax) * abx + (zmp_ref_xy[1] - ay) * aby) / max(abx * abx + aby * aby, 1e-9)
-    return 1.0 - min(1.0, max(0.0, u))
+    stabilizer: StabilizerOutput
+    """What the stabilizer commanded for this solve."""
 
 
 class WholeBodyStage:
@@ -82,18 +61,17 @@ class WholeBodyStage:
         self.period_s = float(period_s)
         self._qd_prev: np.ndarray | None = None  # the IK's joint velocity at the previous solve
 
-    def solve(self, cur: PlanState, phase: Phase, t_s: float, reference: tuple[np.ndarray, np.ndarray, np.ndarray],
+    def solve(self, cur: PlanState, phase: Phase, t_s: float, target: ReferenceSample, measured: ReferenceSample,
               feedback: Feedback, clock: Clock) -> WholeBodyCommand:
-        """Targets for time t_s (the period's last tick) in `phase` of the plan `cur`; `reference`
-        is `PlanFeed.reference`'s (ZMP at t_s, CoM at t_s, ZMP of the latest simulated tick)."""
-        zmp_ref, com_ref, zmp_ref_measured = reference
+        """Targets for time t_s (the period's last tick) in `phase` of the plan `cur`: `target` is
+        the reference at t_s, `measured` the reference of the tick `feedback` measured."""
         poses, support, swing_u = feet_targets(cur, phase, t_s)
         left, right = (self.anchor.apply(j, poses[j], swing_u[j], feedback.sole_pos_m[j], feedback.sole_yaw_rad[j])
                        for j in (0, 1))
         clock.lap("feet")
-        offset = self.stabilizer.update(zmp_ref_measured, feedback.zmp_xy_m)
+        out = self.stabilizer.update(measured, feedback)
         clock.lap("stabilizer")
-        com_cmd = com_target(com_ref + offset, t_s, self.com0_m, self.com_height_m)
+        com_cmd = com_targets(target.com_m[:2] + out.com_offset_m, t_s, self.com0_m, self.com_height_m)
         q = self.ik.solve(BodyTargets(com_m=com_cmd, left_foot=pose_matrix(*left), right_foot=pose_matrix(*right),
                                       trunk_yaw_rad=mean_angle(left[3], right[3]), support=support, time_s=t_s),
                           predict=True)
@@ -102,7 +80,7 @@ class WholeBodyStage:
         qd = np.array(self.ik.robot.state.qd)
         qdd = None if self._qd_prev is None else (qd - self._qd_prev) / self.period_s
         self._qd_prev = qd
-        share = left_share(support, left, right, zmp_ref)
+        share = out.left_share if out.left_share is not None else left_share(support, left, right, target.zmp_xy_m)
         tau = self.qmap.placo_to_ctrl(np.concatenate([np.zeros(7), self.ik.feedforward_torques(qdd, share)]))
         clock.lap("feedforward")
-        return WholeBodyCommand(q_ctrl=q_ctrl, tau_ctrl=tau, planned_poses=poses, offset_xy_m=offset)
+        return WholeBodyCommand(q_ctrl=q_ctrl, tau_ctrl=tau, planned_poses=poses, stabilizer=out)

@@ -9,7 +9,7 @@ from __future__ import annotations
 
 import numpy as np
 
-from humanoid_walk.control.references import COM_FADE_S
+from humanoid_walk.control.references import com_targets
 from humanoid_walk.measure.zmp import ZmpSeries
 from humanoid_walk.sim.trace import Trace
 
@@ -75,7 +75,7 @@ def fill_commands(ts: dict[str, np.ndarray], cols: dict[str, np.ndarray], offset
 
     com_cmd_x/y: the pattern's CoM reference (`ts`) + the dynamics filter's correction `com_corr`
     (n, 2) + the stabilizer's offset `offset_xy` (n, 2, NaN between its solves, interpolated there
-    as the servo targets ramp), blended in from the standing CoM `com0` like `com_target`;
+    as the servo targets ramp), blended in from the standing CoM `com0` (`com_targets`);
     com_ref_z: the CoM height `z_c`; the planned sole poses: `cols`' values at the solves, linear
     in between (yaw unwrapped). `dt` is the control period, s."""
     have = np.flatnonzero(np.isfinite(offset_xy[:, 0]))
@@ -85,10 +85,7 @@ def fill_commands(ts: dict[str, np.ndarray], cols: dict[str, np.ndarray], offset
         for a in (0, 1):
             off[:, a] = np.interp(t_all, have, offset_xy[have, a], left=0.0)
     ref = np.c_[ts["com_ref_x"], ts["com_ref_y"]] + com_corr + off
-    t = np.arange(n) * dt
-    fade = np.clip(1.0 - t / COM_FADE_S, 0.0, None)
-    fade = fade * fade * (3 - 2 * fade)
-    xy = ref + fade[:, None] * (com0[:2] - ref)
+    xy = com_targets(ref, np.arange(n) * dt, com0, z_c)[:, :2]
     ts["com_cmd_x"], ts["com_cmd_y"] = xy[:, 0].copy(), xy[:, 1].copy()
     ts["com_ref_z"] = np.full(n, z_c)
     # planned sole poses: exact at the solves, linear in between (yaw unwrapped)

@@ -12,7 +12,7 @@ from dataclasses import dataclass, field
 
 import numpy as np
 
-from humanoid_walk.control.stabilizer import Stabilizer
+from humanoid_walk.control.stabilizer import StabilizerOutput
 from humanoid_walk.control.step_adaptation import Adaptation, StepAdapter, dcm
 from humanoid_walk.errors import UserError
 from humanoid_walk.plan.footsteps import Pose2D
@@ -59,16 +59,17 @@ def support_poses(feed: PlanFeed, trace: Trace, phase: Phase, row: int) -> tuple
     return real, before[j]
 
 
-def check_and_adapt(adapter: StepAdapter, feed: PlanFeed, trace: Trace, stabilizer: Stabilizer,
+def check_and_adapt(adapter: StepAdapter, feed: PlanFeed, trace: Trace, stabilizer: StabilizerOutput,
                     log: CaptureLog) -> None:
-    """The check on the trace's last row against the plan of the next tick to feed; an adaptation
-    it calls for goes into `feed` (in force from that tick)."""
+    """The check on the trace's last row against the plan of the next tick to feed, with the
+    commanded CoM moved by the stabilizer's latest output; an adaptation it calls for goes into
+    `feed` (in force from that tick)."""
     row = trace.n - 1
     k_next = feed.k_fed
     if row < 1 or k_next >= feed.n_ticks:
         return
-    com_cmd, vel_cmd = feed.com_command_state(row, unadapted=True)
-    com_cmd, vel_cmd = com_cmd + stabilizer.delta_m, vel_cmd + stabilizer.delta_vel
+    com_cmd, vel_cmd = feed.reference.com_state(row, unadapted=True)
+    com_cmd, vel_cmd = com_cmd + stabilizer.com_offset_m, vel_cmd + stabilizer.com_offset_vel_mps
     com, vel = trace.com_m[row, :2], trace.com_vel_m_s[row, :2]
     xi_cmd = dcm(com_cmd, vel_cmd, adapter.omega)
     xi = dcm(com, vel, adapter.omega)
@@ -91,6 +92,6 @@ def check_and_adapt(adapter: StepAdapter, feed: PlanFeed, trace: Trace, stabiliz
                    f"step {a.step_index} moved ({d[0] * 1e3:.0f}, {d[1] * 1e3:.0f}) mm: {a.reason}")
     except UserError as exc:  # the generator cannot replan here (PlaCo in a double support)
         adapter.moved = moved
-        feed.events.append((k_next * feed.dt_s, "adapt", f"step {a.step_index} not moved: {exc}"))
+        feed.events.add(k_next * feed.dt_s, "adapt", f"step {a.step_index} not moved: {exc}")
         return
     log.adaptations.append(a)

@@ -14,7 +14,6 @@ if TYPE_CHECKING:
     from humanoid_walk.plan.footsteps import FootstepPlan
     from humanoid_walk.plan.scenarios import Scenario
     from humanoid_walk.robot.robot import Robot
-    from humanoid_walk.sim.simulation import Simulation
 
 
 def jerk_rms(ts: Mapping[str, np.ndarray], dt: float, every: int = 1) -> float | None:
@@ -31,10 +30,11 @@ def jerk_rms(ts: Mapping[str, np.ndarray], dt: float, every: int = 1) -> float |
 def walking_metrics(cfg: RunConfig, scenario: Scenario, robot: Robot, ts: Mapping[str, np.ndarray],
                     single: np.ndarray, plan: FootstepPlan, steps_completed: int, placement_err: list[float],
                     fell_reason: str | None, failure: str | None, sim_time: float, wall: float,
-                    sim: Simulation) -> dict:
+                    fall_time_s: float | None) -> dict:
     """metrics.json of a walk, from its columns `ts`: `single` (n) bool marks the planned single
     support ticks, `plan` is the final footstep plan, `placement_err` the landed feet's distances
-    to their plan (m), `sim_time` / `wall` the simulated and the wall seconds of the run. NaN
+    to their plan (m), `sim_time` / `wall` the simulated and the wall seconds of the run,
+    `fall_time_s` the simulated time of the fall (if it fell). NaN
     figures are written as None."""
     zx, zy = ts["zmp_measured_x"], ts["zmp_measured_y"]
     contact = np.isfinite(zx) & np.isfinite(zy)
@@ -56,7 +56,7 @@ def walking_metrics(cfg: RunConfig, scenario: Scenario, robot: Robot, ts: Mappin
         "method": cfg.pattern.method,
         "stabilizer": "on" if cfg.stabilizer.enabled else "off",
         "fell": fell_reason is not None,
-        "fall_time_s": sim.fall_time_s if fell_reason is not None else None,
+        "fall_time_s": fall_time_s if fell_reason is not None else None,
         "fall_reason": fell_reason,
         "failed": failure is not None,
         "failure": failure,

@@ -1,9 +1,9 @@
 """The plan's side of the walking loop: per-tick planned values and pattern samples, and replans.
 
 `PlanFeed.feed(k)` makes sure every tick up to k has its desired ZMP, planned support, phase
-segment and (without a dynamics filter) its pattern sample; a replan whose time has come is
-applied first: the new plan goes to the pattern generator (`PatternGenerator.replan`) and to the
-dynamics filter, which restart from that tick (the paper's sudden change of footsteps, Fig. 10).
+segment and its reference (`control.reference_stream`); a replan whose time has come is applied
+first: the new plan goes to the reference stream (the pattern generator and the dynamics
+filter), which restarts from that tick (the paper's sudden change of footsteps, Fig. 10).
 The plan's samples do not depend on the robot, so they are filled a plan at a time.
 """
 
@@ -14,8 +14,8 @@ from collections.abc import Mapping, Sequence
 
 import numpy as np
 
-from humanoid_walk.control.dynamics_filter import DynamicsFilter
-from humanoid_walk.pattern.protocol import PatternGenerator
+from humanoid_walk.control.reference_stream import ReferenceStream
+from humanoid_walk.events import EventLog
 from humanoid_walk.plan.footsteps import Footstep, FootstepPlan
 from humanoid_walk.plan.plan_state import PlanState
 from humanoid_walk.plan.replan import replace_steps_after
@@ -30,13 +30,11 @@ Replan = tuple[float, Sequence[Footstep]]
 class PlanFeed:
     """Planned values per tick for `n_ticks` ticks, the plan in force (`cur`) and its replans."""
 
-    def __init__(self, cur: PlanState, replans: Sequence[Replan], pattern: PatternGenerator,
-                 dyn: DynamicsFilter | None, n_ticks: int, foot: FootGeometry, step_height_m: float,
-                 dt_s: float, events: list[tuple[float, str, str]]) -> None:
+    def __init__(self, cur: PlanState, replans: Sequence[Replan], reference: ReferenceStream, n_ticks: int,
+                 foot: FootGeometry, step_height_m: float, dt_s: float, events: EventLog) -> None:
         self.cur = cur
         self.replans = list(replans)
-        self.pattern = pattern
-        self.dyn = dyn
+        self.reference = reference
         self.n_ticks = int(n_ticks)
         self.foot = foot
         self.step_height_m = float(step_height_m)
@@ -45,10 +43,6 @@ class PlanFeed:
         n = self.n_ticks
         self.zmp_desired_xy = np.full((n, 2), np.nan)
         """(n, 2) desired ZMP from the footsteps, metres."""
-        self.com_ref_xy = np.full((n, 2), np.nan)
-        """(n, 2) the pattern's CoM (filled here only without a dynamics filter), metres."""
-        self.zmp_ref_xy = np.full((n, 2), np.nan)
-        """(n, 2) the pattern's reference ZMP (likewise), metres."""
         self.support_planned = np.full(n, "", dtype="<U6")
         self.single_planned = np.zeros(n, bool)
         """(n,) the tick is in the single support of a planned step."""
@@ -59,9 +53,6 @@ class PlanFeed:
         self.replanned_steps: set[int] = set()
         self.unadapted: PlanState | None = None
         """The plan in force before the first footstep adaptation (None: no adaptation)."""
-        self.unadapted_com_xy: np.ndarray | None = None
-        """(n, 2) that plan's CoM reference (with the dynamics filter's correction), kept at the
-        first adaptation: what the robot's CoM would follow had nothing been adapted."""
         self.k_fed = 0
         """Ticks before this one have their planned values."""
 
@@ -77,15 +68,6 @@ class PlanFeed:
             self._fill(self.k_fed, k1)
             self.k_fed = k1
 
-    def reference(self, k: int, kc: int) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
-        """For a whole-body solve at tick kc of the period starting at k: the reference ZMP at kc,
-        the reference CoM at kc (with the dynamics filter's correction) and the reference ZMP of
-        the latest simulated tick (what the stabilizer compares the measured ZMP with)."""
-        if self.dyn is not None:
-            d = self.dyn
-            return d.zmp_ref[kc], d.com_ref[kc] + d.correction[kc], d.zmp_ref[max(k - 1, 0)]
-        return self.zmp_ref_xy[kc], self.com_ref_xy[kc].copy(), self.zmp_ref_xy[max(k - 1, 0)]
-
     def phase_at(self, k: int) -> Phase:
         """The planned phase of tick k (held at the plan's end)."""
         return self.cur.timeline.sample(min(k, self.cur.n - 1))
@@ -96,10 +78,9 @@ class PlanFeed:
         first_new = kept_steps(cur.plan.steps, new_plan.steps)
         self.cur = PlanState(new_plan, self.foot, self.dt_s, self.step_height_m)
         self.replanned_steps.update(range(first_new, len(new_plan.steps)))
-        self.pattern.replan(self.cur.plan, self.cur.timeline, t)
-        if self.dyn is not None:
-            self.dyn.compute(self.cur, self.k_fed)
-        self.events.append((t, "replan", f"steps {first_new}.. replaced ({len(new_plan.steps) - first_new} new)"))
+        self.reference.replan(self.cur, t)
+        self.reference.recompute(self.cur, self.k_fed)
+        self.events.add(t, "replan", f"steps {first_new}.. replaced ({len(new_plan.steps) - first_new} new)")
 
     def adapt(self, plan: FootstepPlan, swings: Mapping[int, Swing], first_new: int, why: str) -> None:
         """The footstep adaptation's new plan (steps from `first_new` on replaced, `swings` re-aimed
@@ -108,30 +89,14 @@ class PlanFeed:
         replan there raises UserError and the plan stays as it was."""
         t = self.k_fed * self.dt_s
         new = PlanState(plan, self.foot, self.dt_s, self.step_height_m, swings)
-        self.pattern.replan(new.plan, new.timeline, t)  # may refuse (UserError): nothing changed then
+        self.reference.replan(new, t)  # may refuse (UserError): nothing changed then
         if self.unadapted is None:
             self.unadapted = self.cur
-            if self.dyn is not None:
-                self.unadapted_com_xy = self.dyn.com_ref + self.dyn.correction
+            self.reference.keep_unadapted()
         self.cur = new
         self.replanned_steps.update(range(first_new, len(plan.steps)))
-        if self.dyn is not None:
-            self.dyn.compute(self.cur, self.k_fed)
-        self.events.append((t, "adapt", why))
-
-    def com_command_state(self, k: int, unadapted: bool = False) -> tuple[np.ndarray, np.ndarray]:
-        """The pattern's CoM at tick k (with the dynamics filter's correction) and its velocity
-        (backward difference), metres and m/s; `unadapted`: those of the plan before the first
-        footstep adaptation, when the dynamics filter kept them (the current ones otherwise)."""
-        if unadapted and self.unadapted_com_xy is not None:
-            ref = self.unadapted_com_xy[k - 1:k + 1]
-        elif self.dyn is not None:
-            ref = self.dyn.com_ref[k - 1:k + 1] + self.dyn.correction[k - 1:k + 1]
-        else:
-            ref = self.com_ref_xy[k - 1:k + 1]
-        if k < 1:
-            return ref[-1].copy(), np.zeros(2)
-        return ref[1].copy(), (ref[1] - ref[0]) / self.dt_s
+        self.reference.recompute(self.cur, self.k_fed)
+        self.events.add(t, "adapt", why)
 
     def _fill(self, k0: int, k1: int) -> None:
         cur = self.cur
@@ -145,13 +110,7 @@ class PlanFeed:
         if not self.timelines or self.timelines[-1] is not tl:
             self.timelines.append(tl)
         self.timeline_of[k0:k1] = len(self.timelines) - 1
-        if self.dyn is None:
-            L = self.pattern.window_length
-            for k in range(k0, k1):
-                kk = min(k, cur.n - 1)
-                s = self.pattern.step(cur.zmp.zmp_xy_m[kk:kk + L])
-                self.com_ref_xy[k] = s.com_m
-                self.zmp_ref_xy[k] = s.zmp_ref_m
+        self.reference.fill(cur, k0, k1)
 
 
 def kept_steps(old: Sequence[Footstep], new: Sequence[Footstep]) -> int:

@@ -6,6 +6,7 @@ for the recording.
 from __future__ import annotations
 
 from humanoid_walk.config import PushConfig
+from humanoid_walk.events import EventLog
 from humanoid_walk.sim.simulation import Simulation
 
 
@@ -19,10 +20,10 @@ class PushSchedule:
         for p in pushes:
             self._by_tick.setdefault(int(round(p.time_s / dt_s)), []).append(p)
 
-    def apply_due(self, k: int, sim: Simulation, events: list[tuple[float, str, str]]) -> None:
+    def apply_due(self, k: int, sim: Simulation, events: EventLog) -> None:
         """Start the pushes of tick k, in the order given (before that tick's physics)."""
         for push in self._by_tick.get(k, ()):
             dx, dy = push.unit_xy()
             t = k * self.dt_s
             sim.apply_external_force(self.body, (push.force_n * dx, push.force_n * dy, 0.0), t + push.duration_s)
-            events.append((t, "push", push.describe()))
+            events.add(t, "push", push.describe())

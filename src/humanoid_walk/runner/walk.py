@@ -21,21 +21,25 @@ import functools
 import math
 import time
 from collections.abc import Callable
-from dataclasses import dataclass, field
+from dataclasses import dataclass
 from typing import TYPE_CHECKING
 
 import numpy as np
 
 from humanoid_walk.config import RunConfig
 from humanoid_walk.control.dynamics_filter import DynamicsFilter
+from humanoid_walk.control.feedback import Feedback
 from humanoid_walk.control.foot_anchor import FootAnchor
+from humanoid_walk.control.reference_stream import ReferenceStream
 from humanoid_walk.control.references import feet_targets
 from humanoid_walk.control.servo_ramp import ServoRamp
-from humanoid_walk.control.stabilizer import Stabilizer
+from humanoid_walk.control.stabilizer import StabilizerOutput, zero_output
+from humanoid_walk.control.stabilizer_selection import make_stabilizer
 from humanoid_walk.control.step_adaptation import StepAdapter
-from humanoid_walk.control.whole_body import Feedback, WholeBodyStage
+from humanoid_walk.control.whole_body import WholeBodyStage
 from humanoid_walk.control.whole_body_ik import BodyTargets, WholeBodyIK, make_whole_body_ik
 from humanoid_walk.errors import RunFailed
+from humanoid_walk.events import EventLog
 from humanoid_walk.geometry import mean_angle, pose_matrix
 from humanoid_walk.measure.zmp import zmp_from_wrenches
 from humanoid_walk.pattern.lipm import LipmParams
@@ -49,7 +53,8 @@ from humanoid_walk.runner.plan_feed import PlanFeed
 from humanoid_walk.runner.push_schedule import PushSchedule
 from humanoid_walk.runner.result import RunResult
 from humanoid_walk.runner.step_events import StepEvents
-from humanoid_walk.runner.walk_result import LoopOutcome, walk_result
+from humanoid_walk.runner.walk_record import LoopOutcome, PlannedSeries, SolveLog, WalkRecord
+from humanoid_walk.runner.walk_result import walk_result
 from humanoid_walk.sim.simulation import Simulation
 from humanoid_walk.sim.trace import Trace
 from humanoid_walk.stage_clock import NO_CLOCK, Clock
@@ -70,7 +75,7 @@ def planned_duration(cfg: RunConfig, scenario: Scenario) -> float:
 
 @dataclass
 class Walk:
-    """The stages of one walk and what the loop hands between them."""
+    """The stages of one walk, what the loop hands between them, and what it records."""
 
     n_ticks: int
     every: int
@@ -83,18 +88,33 @@ class Walk:
     trace: Trace
     pushes: PushSchedule
     steps: StepEvents
+    events: EventLog
     feedback: Feedback
+    """The latest simulated tick, for the next solve."""
+    stabilizer: StabilizerOutput
+    """The stabilizer's latest output, for footstep adaptation."""
+    adapter: StepAdapter | None
+    """Footstep adaptation (None: not active, `RunConfig.stepping_active`)."""
+    capture: CaptureLog
+    solves: SolveLog
     com0_m: np.ndarray
     """The standing CoM the CoM target blends in from."""
     com_height_m: float
-    events: list[tuple[float, str, str]]
-    planned_poses: dict[int, list] = field(default_factory=dict)
-    """Solve tick -> planned [left, right] (x, y, z, yaw)."""
-    offsets_xy_m: np.ndarray = field(default_factory=lambda: np.zeros((0, 2)))
-    """(n, 2) the stabilizer's CoM offset at the solve ticks (NaN elsewhere)."""
-    adapter: StepAdapter | None = None
-    """Footstep adaptation (None: `[stepping]` off)."""
-    capture: CaptureLog = field(default_factory=lambda: CaptureLog(0))
+
+    def record(self, outcome: LoopOutcome) -> WalkRecord:
+        """What the result is built from, once the loop has ended."""
+        feed, ref = self.feed, self.feed.reference
+        planned = PlannedSeries(zmp_desired_xy_m=feed.zmp_desired_xy, zmp_ref_xy_m=ref.zmp_ref_xy_m,
+                                com_ref_xy_m=ref.com_ref_xy_m, com_correction_xy_m=ref.correction_xy_m,
+                                support_planned=feed.support_planned, single_planned=feed.single_planned)
+        return WalkRecord(
+            n_ticks=self.n_ticks, every=self.every, dt_s=self.dt_s, com0_m=self.com0_m,
+            com_height_m=self.com_height_m, trace=self.trace, outcome=outcome,
+            fall_time_s=self.sim.fall_time_s, planned=planned, solves=self.solves, steps=self.steps,
+            final_plan=feed.cur, unadapted_plan=feed.unadapted, replanned_steps=frozenset(feed.replanned_steps),
+            stepping=self.adapter is not None, capture=self.capture,
+            moved_steps=dict(self.adapter.moved) if self.adapter is not None else {},
+            events=self.events.as_list())
 
 
 def run_walk(cfg: RunConfig, scenario: Scenario, robot: Robot,
@@ -111,12 +131,12 @@ def run_walk(cfg: RunConfig, scenario: Scenario, robot: Robot,
         outcome = walk_periods(walk, progress, clock)
     except RunFailed as exc:  # before the loop (the IK settling, the pre-pass): no tick simulated
         walk = set_up(cfg, scenario, robot, clock, prepass=False, settle=False)
-        walk.events.append((0.0, "failure", str(exc)))
+        walk.events.add(0.0, "failure", str(exc))
         outcome = LoopOutcome(failure=str(exc))
     wall_loop = time.perf_counter()
     if progress is not None:
         progress(walk.trace.n * walk.dt_s)
-    return walk_result(cfg, scenario, robot, walk, outcome, wall0, wall_loop)
+    return walk_result(cfg, scenario, robot, walk.record(outcome), wall0, wall_loop)
 
 
 def walk_periods(w: Walk, progress: Callable[[float], None] | None, clock: Clock) -> LoopOutcome:
@@ -127,21 +147,23 @@ def walk_periods(w: Walk, progress: Callable[[float], None] | None, clock: Clock
             kc = min(k + w.every - 1, w.n_ticks - 1)  # the period's last tick: the solve's target
             w.feed.feed(kc)
             clock.lap("plan")
-            cmd = w.whole_body.solve(w.feed.cur, w.feed.phase_at(kc), kc * w.dt_s, w.feed.reference(k, kc),
-                                     w.feedback, clock)
-            w.planned_poses[kc], w.offsets_xy_m[kc] = cmd.planned_poses, cmd.offset_xy_m
+            ref = w.feed.reference
+            cmd = w.whole_body.solve(w.feed.cur, w.feed.phase_at(kc), kc * w.dt_s, ref.sample(kc),
+                                     ref.sample(max(k - 1, 0)), w.feedback, clock)
+            w.solves.book(kc, cmd.planned_poses, cmd.stabilizer.com_offset_m)
+            w.stabilizer = cmd.stabilizer
             ctrl = w.sim.servo_ctrl(*w.ramp.ramp(cmd.q_ctrl, cmd.tau_ctrl, kc - k + 1))
             clock.lap("servo ramp")
             fell = simulate_period(w, k, ctrl, clock)
             w.steps.book(k, w.trace.n - 1, w.feed)
             clock.lap("events")
             if fell is not None:
-                w.events.append((w.sim.time_s, "fall", fell))
+                w.events.add(w.sim.time_s, "fall", fell)
                 return LoopOutcome(fell_reason=fell)
             w.feedback = latest_feedback(w.trace)
             clock.lap("feedback")
             if w.adapter is not None:
-                check_and_adapt(w.adapter, w.feed, w.trace, w.whole_body.stabilizer, w.capture)
+                check_and_adapt(w.adapter, w.feed, w.trace, w.stabilizer, w.capture)
             clock.lap("stepping")
             if progress is not None and (k // w.every) % 10 == 0:
                 progress(w.trace.t_s[w.trace.n - 1])
@@ -149,7 +171,7 @@ def walk_periods(w: Walk, progress: Callable[[float], None] | None, clock: Clock
     except RunFailed as exc:
         if w.trace.n > k:
             w.steps.book(k, w.trace.n - 1, w.feed)
-        w.events.append((w.trace.n * w.dt_s, "failure", str(exc)))
+        w.events.add(w.trace.n * w.dt_s, "failure", str(exc))
         return LoopOutcome(failure=str(exc))
     return LoopOutcome()
 
@@ -197,31 +219,33 @@ def set_up(cfg: RunConfig, scenario: Scenario, robot: Robot, clock: Clock = NO_C
     q0 = _settle_ik(ik, cur, com0) if settle else robot.nominal_q_placo.copy()
     sim = Simulation(robot.mj, dt)
     state = sim.reset(qpos=robot.qmap.placo_to_qpos(q0))
-    on = cfg.stabilizer.enabled
-    events: list[tuple[float, str, str]] = []
+    parts = cfg.stabilizer.parts()
     omega = LipmParams(com_height_m=z_c, dt_s=dt).omega  # the robot's own LIPM, without model error
-    whole_body = WholeBodyStage(ik, Stabilizer(cfg.stabilizer, omega, every * dt),
-                                FootAnchor(cfg.stabilizer.foot_anchor_s if on else 0.0, every * dt),
-                                robot.qmap, com0, z_c, every * dt)
+    period = every * dt
+    whole_body = WholeBodyStage(ik, make_stabilizer(cfg.stabilizer, omega, period),
+                                FootAnchor(parts.foot_anchor_s, period), robot.qmap, com0, z_c, period)
     clock.lap("set-up")
     dyn = _dynamics_filter(cfg, robot, pattern, lipm, cur, n_ticks, com0, z_c) if prepass else None
     clock.lap("prepass")
-    pushes = list(scenario.pushes) or ([cfg.push] if cfg.push.force_n > 0 else [])
+    events = EventLog()
+    reference = ReferenceStream(pattern, dyn, n_ticks, dt, z_c)
     return Walk(
         n_ticks=n_ticks, every=every, dt_s=dt,
-        feed=PlanFeed(cur, scenario.replans, pattern, dyn, n_ticks, desc.foot, desc.walk.step_height_m, dt, events),
-        whole_body=whole_body,
-        ramp=ServoRamp(robot.qmap.placo_to_ctrl(q0), cfg.stabilizer.velocity_ff_scale if on else 1.0, dt),
-        sim=sim, trace=Trace(sim, n_ticks),
-        pushes=PushSchedule(pushes, robot.mj.model.body(robot.mj.trunk_body).name, dt),
-        steps=StepEvents(events, dt),
+        feed=PlanFeed(cur, scenario.replans, reference, n_ticks, desc.foot, desc.walk.step_height_m, dt, events),
+        whole_body=whole_body, ramp=ServoRamp(robot.qmap.placo_to_ctrl(q0), parts.velocity_ff_scale, dt),
+        sim=sim, trace=Trace(sim, n_ticks), pushes=_push_schedule(cfg, scenario, robot, dt),
+        steps=StepEvents(events, dt), events=events,
         feedback=Feedback(zmp_xy_m=np.array([math.nan, math.nan]), sole_pos_m=state.sole_pos_m,
                           sole_yaw_rad=state.sole_yaw_rad),
-        com0_m=com0, com_height_m=z_c, events=events,
-        offsets_xy_m=np.full((n_ticks, 2), np.nan),
-        adapter=StepAdapter(cfg.stepping, desc.walk, desc.foot, omega, every * dt) if cfg.stepping.enabled and on
-        else None,
-        capture=CaptureLog(n_ticks))
+        stabilizer=zero_output(),
+        adapter=StepAdapter(cfg.stepping, desc.walk, desc.foot, omega, period) if cfg.stepping_active else None,
+        capture=CaptureLog(n_ticks), solves=SolveLog(n_ticks), com0_m=com0, com_height_m=z_c)
+
+
+def _push_schedule(cfg: RunConfig, scenario: Scenario, robot: Robot, dt_s: float) -> PushSchedule:
+    """The scenario's pushes, or the configuration's push when the scenario has none."""
+    pushes = list(scenario.pushes) or ([cfg.push] if cfg.push.force_n > 0 else [])
+    return PushSchedule(pushes, robot.mj.model.body(robot.mj.trunk_body).name, dt_s)
 
 
 def _settle_ik(ik: WholeBodyIK, cur: PlanState, com0: np.ndarray) -> np.ndarray:
@@ -240,7 +264,7 @@ def _dynamics_filter(cfg: RunConfig, robot: Robot, pattern: PatternGenerator, li
     for the streaming generators: PlaCo's trajectory cannot be copied into a second stage)."""
     s = cfg.stabilizer
     gains = (s.feedforward_gain_x, s.feedforward_gain_y)
-    if not (s.enabled and any(gains)) or not isinstance(pattern, StreamingPattern):
+    if not s.parts().feedforward or not isinstance(pattern, StreamingPattern):
         return None
     dt = cfg.sim.control_dt_s
     dyn = DynamicsFilter(functools.partial(make_whole_body_ik, robot), pattern,

@@ -1,12 +1,10 @@
 """What a walk gives after its loop: the time-series columns, the metrics and the `RunLog` for the
-recording, from the trace, the planned values and the stages' records.
+recording, from the loop's `WalkRecord` (the trace, the planned values and the stages' records).
 """
 
 from __future__ import annotations
 
 import time
-from dataclasses import dataclass
-from typing import TYPE_CHECKING
 
 import numpy as np
 
@@ -23,41 +21,31 @@ from humanoid_walk.runner.footstep_adaptation import CaptureLog
 from humanoid_walk.runner.metrics import walking_metrics
 from humanoid_walk.runner.result import RunResult
 from humanoid_walk.runner.torque_saturation import saturation_metrics
-
-if TYPE_CHECKING:
-    from humanoid_walk.runner.walk import Walk
+from humanoid_walk.runner.walk_record import WalkRecord
 
 
-@dataclass(frozen=True)
-class LoopOutcome:
-    """How the loop ended: at the run's end (both None), at a fall or at a failure."""
-
-    fell_reason: str | None = None
-    failure: str | None = None
-
-
-def walk_result(cfg: RunConfig, scenario: Scenario, robot: Robot, w: Walk, outcome: LoopOutcome,
-                wall0: float, wall_loop: float) -> RunResult:
+def walk_result(cfg: RunConfig, scenario: Scenario, robot: Robot, w: WalkRecord, wall0: float,
+                wall_loop: float) -> RunResult:
     """The run's columns, metrics and log; `wall0` / `wall_loop` are `time.perf_counter` at the
     run's start and at the loop's end."""
     n = w.trace.n
     trace = w.trace
+    outcome = w.outcome
     z = measure_trace(trace, robot.desc.foot)
     ts = walking_columns(w, z)
     sole_xy = trace.sole_pos_m[:, :, :2]
     placement_err = w.steps.placement_errors(sole_xy, fell=outcome.fell_reason is not None)
     wall = time.perf_counter() - wall0
-    cur = w.feed.cur
-    metrics = walking_metrics(cfg, scenario, robot, ts, w.feed.single_planned[:n], cur.plan,
+    metrics = walking_metrics(cfg, scenario, robot, ts, w.planned.single_planned[:n], w.final_plan.plan,
                               w.steps.steps_completed, placement_err, outcome.fell_reason, outcome.failure,
-                              n * w.dt_s, wall, w.sim)
+                              n * w.dt_s, wall, w.fall_time_s)
     metrics["loop_wall_time_s"] = wall_loop - wall0
-    metrics.update(stepping_metrics(w.capture, w.adapter.moved if w.adapter else {}, ts["cp_margin_m"]))
+    metrics.update(stepping_metrics(w.capture, w.moved_steps, ts["cp_margin_m"]))
     metrics.update(saturation_metrics(trace.actuator_force[:n], effort_limits(robot), robot.mj.joint_names,
                                       robot.desc))
     log = RunLog(t_s=ts["t"], qpos=trace.qpos[:n].copy(), series=ts, footsteps=footstep_marks(w, robot),
-                 original_footsteps=original_marks(w, robot) if w.feed.unadapted else [],
-                 capture_regions_xy_m=capture_regions(w, robot) if w.adapter is not None else None,
+                 original_footsteps=original_marks(w, robot) if w.unadapted_plan else [],
+                 capture_regions_xy_m=capture_regions(w, robot) if w.stepping else None,
                  support_polygons=[z.polygon(i) for i in range(n)], events=w.events,
                  metadata={"robot": robot.desc.name, "scenario": scenario.name, "method": cfg.pattern.method,
                            "stabilizer": "on" if cfg.stabilizer.enabled else "off",
@@ -74,24 +62,22 @@ def effort_limits(robot: Robot) -> np.ndarray:
     return m.jnt_actfrcrange[m.actuator_trnid[:, 0]].copy()
 
 
-def walking_columns(w: Walk, z: ZmpSeries) -> dict:
+def walking_columns(w: WalkRecord, z: ZmpSeries) -> dict:
     """timeseries.parquet's columns of a walk, in the file's order."""
     n = w.trace.n
-    feed = w.feed
+    planned = w.planned  # the samples the loop read (a replan rewrote only the ticks after it)
     cols = {name: np.full(w.n_ticks, np.nan) for name in EXTRA_COLUMNS}
-    com_ref, zmp_ref = feed.com_ref_xy, feed.zmp_ref_xy
-    com_corr = np.zeros((w.n_ticks, 2))
-    if feed.dyn is not None:  # the samples the loop read (a replan rewrote only the ticks after it)
-        com_ref, zmp_ref, com_corr = feed.dyn.com_ref, feed.dyn.zmp_ref, feed.dyn.correction
-    for name, xy in (("zmp_desired", feed.zmp_desired_xy), ("zmp_ref", zmp_ref), ("com_ref", com_ref)):
+    for name, xy in (("zmp_desired", planned.zmp_desired_xy_m), ("zmp_ref", planned.zmp_ref_xy_m),
+                     ("com_ref", planned.com_ref_xy_m)):
         cols[f"{name}_x"][:], cols[f"{name}_y"][:] = xy.T
-    for kc, poses in w.planned_poses.items():
+    for kc, poses in w.solves.planned_poses.items():
         for side, p in zip(("left", "right"), poses):
             (cols[f"{side}_sole_planned_x"][kc], cols[f"{side}_sole_planned_y"][kc],
              cols[f"{side}_sole_planned_z"][kc], cols[f"{side}_sole_planned_yaw"][kc]) = p
     ts = trace_columns(w.trace, z)
     ts.update({k: v[:n] for k, v in cols.items()})
-    fill_commands(ts, cols, w.offsets_xy_m[:n], com_corr[:n], w.com0_m, w.com_height_m, w.dt_s, n)
+    fill_commands(ts, cols, w.solves.offsets_xy_m[:n], planned.com_correction_xy_m[:n], w.com0_m, w.com_height_m,
+                  w.dt_s, n)
     f = w.trace.foot_force_N()
     for j, side in enumerate(("left", "right")):
         for a, axis in enumerate("xyz"):
@@ -102,7 +88,7 @@ def walking_columns(w: Walk, z: ZmpSeries) -> dict:
         held = hold_forward(v[:n], w.every)
         ts[f"{name}_x"], ts[f"{name}_y"] = held[:, 0].copy(), held[:, 1].copy()
     ts["cp_margin_m"] = hold_forward(c.margin_m[:n], w.every)
-    ts["support_planned"] = feed.support_planned[:n].tolist()
+    ts["support_planned"] = planned.support_planned[:n].tolist()
     return ts
 
 
@@ -118,7 +104,7 @@ def stepping_metrics(capture: CaptureLog, moved: dict[int, np.ndarray], margin_m
             "cp_margin_min_m": float(margin_m[have].min()) if have.any() else None}
 
 
-def capture_regions(w: Walk, robot: Robot) -> np.ndarray:
+def capture_regions(w: WalkRecord, robot: Robot) -> np.ndarray:
     """(n, 4, 2) the checked support sole's corners per tick (held over each check's period)."""
     n, foot = w.trace.n, robot.desc.foot
     c = w.capture
@@ -130,17 +116,17 @@ def capture_regions(w: Walk, robot: Robot) -> np.ndarray:
     return out
 
 
-def original_marks(w: Walk, robot: Robot) -> list[FootstepMark]:
+def original_marks(w: WalkRecord, robot: Robot) -> list[FootstepMark]:
     """The footsteps of the plan before any adaptation, for the recording."""
-    return plan_marks(w.feed.unadapted or w.feed.cur, robot, set())
+    return plan_marks(w.unadapted_plan or w.final_plan, robot, frozenset())
 
 
-def footstep_marks(w: Walk, robot: Robot) -> list[FootstepMark]:
+def footstep_marks(w: WalkRecord, robot: Robot) -> list[FootstepMark]:
     """The final plan's footsteps for the recording (replanned ones flagged)."""
-    return plan_marks(w.feed.cur, robot, w.feed.replanned_steps)
+    return plan_marks(w.final_plan, robot, w.replanned_steps)
 
 
-def plan_marks(state: PlanState, robot: Robot, replanned: set[int]) -> list[FootstepMark]:
+def plan_marks(state: PlanState, robot: Robot, replanned: frozenset[int]) -> list[FootstepMark]:
     """A plan's footsteps as the recording draws them: sole centres, sizes, landing times."""
     foot = robot.desc.foot
     return [FootstepMark(side=s.side, x_m=cx, y_m=cy, yaw_rad=s.pose.yaw_rad, length_m=foot.length_m,

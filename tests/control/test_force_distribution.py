@@ -1,11 +1,11 @@
-"""The whole-body stage's weight split between the soles (`left_share`), which the torque
+"""The weight split between the soles (`force_distribution.left_share`), which the torque
 feedforward uses to share the ground wrench."""
 
 from __future__ import annotations
 
 import pytest
 
-from humanoid_walk.control.whole_body import left_share
+from humanoid_walk.control.force_distribution import left_share
 
 # (x, y, z, yaw) of the sole frames (the sole centres too: no sole offset), the left foot a step
 # behind the right one

@@ -1,0 +1,35 @@
+"""The CoM target's fade-in from the standing CoM: one formula for one tick and for many."""
+
+from __future__ import annotations
+
+import numpy as np
+
+from humanoid_walk.control.references import COM_FADE_S, com_targets, standing_weight
+
+COM0 = np.array([0.01, -0.02, 0.90])  # the standing CoM, higher than the walking height
+Z_C = 0.87
+
+
+def test_the_weight_is_a_smoothstep_from_one_to_zero_over_the_fade():
+    t = np.array([0.0, COM_FADE_S / 4, COM_FADE_S / 2, COM_FADE_S, 2 * COM_FADE_S])
+    np.testing.assert_allclose(standing_weight(t), [1.0, 0.84375, 0.5, 0.0, 0.0], atol=1e-15)
+    w = standing_weight(np.linspace(0, COM_FADE_S, 101))
+    assert (np.diff(w) <= 0).all()  # never back towards the standing CoM
+
+
+def test_one_tick_and_many_ticks_give_the_same_bits():
+    rng = np.random.default_rng(3)
+    ref = rng.normal(0.0, 0.1, (50, 2))
+    t = np.linspace(0.0, 1.0, 50)
+    many = com_targets(ref, t, COM0, Z_C)
+    assert many.shape == (50, 3)
+    for k in range(50):
+        np.testing.assert_array_equal(com_targets(ref[k], float(t[k]), COM0, Z_C), many[k])
+
+
+def test_the_target_starts_at_the_standing_com_and_ends_on_the_reference_at_the_lipm_height():
+    ref = np.array([0.3, 0.05])
+    np.testing.assert_allclose(com_targets(ref, 0.0, COM0, Z_C), COM0, atol=1e-15)  # ref + (com0 - ref)
+    np.testing.assert_array_equal(com_targets(ref, COM_FADE_S, COM0, Z_C), [0.3, 0.05, Z_C])
+    half = com_targets(ref, COM_FADE_S / 2, COM0, Z_C)
+    np.testing.assert_allclose(half, [(0.3 + 0.01) / 2, (0.05 - 0.02) / 2, (Z_C + 0.90) / 2], atol=1e-15)
