@@ -16,6 +16,7 @@ import numpy as np
 from humanoid_walk import __version__
 from humanoid_walk.config import RunConfig
 from humanoid_walk.errors import RunFailed
+from humanoid_walk.events import Event
 from humanoid_walk.measure.zmp import measure_trace
 from humanoid_walk.output.run_log import RunLog
 from humanoid_walk.robot.robot import Robot
@@ -69,7 +70,7 @@ def run_stand(robot: Robot, cfg: RunConfig, progress: Callable[[float], None] | 
     cols = trace_columns(trace, z)
     wall = time.perf_counter() - t0
     metrics = _stand_metrics(robot, cfg, cols, sim, wall, failure)
-    events = [(sim.fall_time_s, "fall", sim.fall_reason)] if sim.fall_time_s is not None else []
+    events = [Event(sim.fall_time_s, "fall", sim.fall_reason)] if sim.fall_time_s is not None else []
     run_log = RunLog(t_s=cols["t"], qpos=trace.qpos[:n].copy(), series=cols,
                      support_polygons=[z.polygon(i) for i in range(n)], events=events,
                      metadata={"robot": robot.desc.name, "scenario": "stand", "package_version": __version__,
