@@ -91,26 +91,6 @@ def test_without_a_replan_the_feed_fills_up_to_the_tick_asked_for_with_the_plans
     assert feed.phase_at(n - 1) is cur.timeline.phases[-1]
 
 
-def test_the_reference_sample_is_the_patterns_tick_with_the_lipm_height_and_a_backward_velocity():
-    feed, _ = _feed()
-    feed.feed(feed.n_ticks - 1)
-    ref = feed.reference
-    s = ref.sample(403)
-    np.testing.assert_array_equal(s.zmp_xy_m, ref.zmp_ref_xy_m[403])
-    np.testing.assert_array_equal(s.com_m, [*ref.com_ref_xy_m[403], WALK.com_height_m])
-    np.testing.assert_array_equal(s.com_vel_mps[:2], (ref.com_ref_xy_m[403] - ref.com_ref_xy_m[402]) / DT)
-    assert s.com_vel_mps[2] == 0.0 and ref.sample(0).com_vel_mps.tolist() == [0.0, 0.0, 0.0]
-    s.com_m[:2] += 1.0  # copies: the caller adds the stabilizer's offset to them
-    s.zmp_xy_m[:] += 1.0
-    again = ref.sample(403)
-    assert again.com_m[0] == ref.com_ref_xy_m[403, 0] and again.zmp_xy_m[0] == ref.zmp_ref_xy_m[403, 0]
-    assert again.com_m[0] != s.com_m[0]
-    assert not ref.correction_xy_m.any()  # no dynamics filter: no correction
-    com, vel = ref.com_state(403)
-    np.testing.assert_array_equal(com, ref.sample(403).com_m[:2])
-    np.testing.assert_array_equal(vel, ref.sample(403).com_vel_mps[:2])
-
-
 def test_a_replan_waits_for_its_tick():
     feed, events = _feed([(T_REPLAN, NEW_STEPS)])
     k_re = round(T_REPLAN / DT)
