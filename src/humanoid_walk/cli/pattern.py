@@ -157,7 +157,8 @@ def write_pattern_csv(path: Path, t: np.ndarray, r: PatternResult) -> None:
 
 
 def main(args: argparse.Namespace) -> int:
-    from humanoid_walk.experiments import paper
+    from humanoid_walk.experiments.paper_cases import paper_case
+    from humanoid_walk.experiments.paper_loop import simulate_case
 
     if args.method not in METHODS:
         raise UserError(f"unknown method {args.method!r} (choose from {', '.join(METHODS)})")
@@ -165,10 +166,10 @@ def main(args: argparse.Namespace) -> int:
     poles = parse_poles(args.poles)
     d = design(args.method, params, args.n_order, poles, args.preview_qe, args.preview_r)
     if args.scenario is not None:
-        sc = paper.scenario(args.scenario, params.dt_s)
-        followed = sc.followed()
+        case = paper_case(args.scenario, params.dt_s)
+        followed = case.followed()
         t, single = followed.t_s, followed.single_support
-        result = paper.simulate(sc, args.method, params, args.n_order, poles, args.preview_qe, args.preview_r)
+        result = simulate_case(case, args.method, params, args.n_order, poles, args.preview_qe, args.preview_r)
         source = f"scenario {args.scenario}"
     else:
         t, zmp, single = read_zmp_csv(args.zmp_csv, params.dt_s)

@@ -489,9 +489,9 @@ def pattern_costs(robot, cfg: RunConfig, scenario, repeat: int) -> list[dict]:
 
 def paper_walking_profile(n: int) -> np.ndarray:
     """The paper's Fig. 8 desired ZMP repeated (each copy shifted forward) up to n samples."""
-    from humanoid_walk.experiments import paper
+    from humanoid_walk.experiments.paper_cases import paper_case
 
-    base = paper.scenario("paper-fig8").followed().zmp_xy_m
+    base = paper_case("paper-fig8").followed().zmp_xy_m
     reps = -(-n // len(base))
     tiles = [base + [i * (base[-1, 0] - base[0, 0] + 0.1), 0.0] for i in range(reps)]
     return np.concatenate(tiles)[:n]
@@ -505,23 +505,23 @@ def paper_pattern_costs(n_offline: int = PAPER_OFFLINE_SAMPLES, n_ticks: int = P
 
     Rows: method, window, offline_sps, tick_us (best of `repeat`), tick_us_median, first_ms.
     """
-    from humanoid_walk.experiments import paper
+    from humanoid_walk.experiments.paper_cases import N_ORDER, paper_params
     from humanoid_walk.pattern.design import METHODS, design
     from humanoid_walk.pattern.offline import run_offline
     from humanoid_walk.pattern.streaming import make_streaming
 
-    params = paper.paper_params()
+    params = paper_params()
     yd = paper_walking_profile(max(n_offline, n_ticks + 400))
     rows = []
     for method in METHODS:
-        d = design(method, params, paper.N_ORDER)
+        d = design(method, params, N_ORDER)
         run_offline(d, yd[:1000])  # warm caches and FFT plans
         t_off = math.inf
         for _ in range(repeat):
             t0 = time.perf_counter()
             run_offline(d, yd[:n_offline])
             t_off = min(t_off, time.perf_counter() - t0)
-        stream = make_streaming(method, params, paper.N_ORDER)
+        stream = make_streaming(method, params, N_ORDER)
         L = stream.window_length
         padded = np.concatenate([yd, np.repeat(yd[-1:], L, axis=0)])
         windows = [padded[k:k + L] for k in range(n_ticks + 1)]
@@ -1019,7 +1019,7 @@ def _pattern_markdown(results: list[RobotBench], paper_rows: list[dict] | None) 
                 out.append(f"| {r.robot} | {row['method']} | {row['window']} | {row['us_per_tick']:.2f} | "
                            f"{row['first_tick_ms']:.2f} | {row['batch_us_per_tick']:.2f} |")
     if paper_rows:
-        from humanoid_walk.experiments.paper import METHOD_LABELS
+        from humanoid_walk.experiments.paper_cases import METHOD_LABELS
 
         out += ["", "### The paper's parameters: offline and streaming", "",
                 ("z_c = 0.814 m, T = 5 ms, N_order = 320, both axes, default free poles (0.9, 0.9); input: the "
