@@ -13,7 +13,8 @@ from rerun.chunk import RrdReader
 
 from humanoid_walk.geometry import placed_rectangle_xy
 from humanoid_walk.output.plot_series import GREY, MAGENTA, TEAL
-from humanoid_walk.output.recording import viewer_url, write_recording
+from humanoid_walk.output.recording import write_recording
+from humanoid_walk.output.recording_stream import viewer_url
 from humanoid_walk.output.robot_scene import mesh_in_body_frame, visual_geom_ids
 from tests.output.small_scene import (
     CHECKED_TICKS,

@@ -79,7 +79,7 @@ def no_display_message(targets: list[str], paths: list[Path]) -> str:
 
 
 def main(args: argparse.Namespace) -> int:
-    from humanoid_walk.output.recording import has_display
+    from humanoid_walk.output.recording_stream import has_display
 
     targets = list(args.targets)
     paths = [recording_path(t) for t in targets]

@@ -67,26 +67,35 @@ def title_3d(marks: frozenset[str]) -> str:
     return "3D" + (f": {'; '.join(parts)}" if parts else "")
 
 
+def _under(prefix: str, path: str | None) -> str | None:
+    """`path` under a run's entity prefix (`""`: a single run, the path as it is)."""
+    return f"{prefix}/{path}" if prefix and path else path
+
+
+def _camera_unit_m(framing: Framing) -> float:
+    """The camera distances' unit: the pelvis height, 1 m when it is unknown (at or near zero)."""
+    z = framing.pelvis_xyz_m[2]
+    return z if z > 0.1 else 1.0
+
+
 def _eye_3d(framing: Framing, prefix: str) -> rrb.EyeControls3D:
     x, y, z = framing.pelvis_xyz_m
-    h = z if z > 0.1 else 1.0
+    h = _camera_unit_m(framing)
     position = [x + EYE_OFFSET[0] * h, y + EYE_OFFSET[1] * h, z + EYE_OFFSET[2] * h]
-    tracked = f"{prefix}/{framing.tracked_entity}" if prefix and framing.tracked_entity else framing.tracked_entity
     return rrb.EyeControls3D(kind=rrb.Eye3DKind.Orbital, position=position, look_target=[x, y, z],
-                             eye_up=[0.0, 0.0, 1.0], tracking_entity=tracked)
+                             eye_up=[0.0, 0.0, 1.0], tracking_entity=_under(prefix, framing.tracked_entity))
 
 
 def _eye_top(framing: Framing, prefix: str) -> rrb.EyeControls3D:
-    x, y, z = framing.pelvis_xyz_m
-    h = z if z > 0.1 else 1.0
-    return rrb.EyeControls3D(kind=rrb.Eye3DKind.Orbital, position=[x, y, TOP_EYE_HEIGHT * h],
+    x, y, _ = framing.pelvis_xyz_m
+    return rrb.EyeControls3D(kind=rrb.Eye3DKind.Orbital, position=[x, y, TOP_EYE_HEIGHT * _camera_unit_m(framing)],
                              look_target=[x, y, 0.0], eye_up=[0.0, 1.0, 0.0],
-                             tracking_entity=f"{prefix}/{GROUND_TRACKED}" if prefix else GROUND_TRACKED)
+                             tracking_entity=_under(prefix, GROUND_TRACKED))
 
 
 def spatial_views(run: RunViews, suffix: str = "") -> list[rrb.Spatial3DView]:
     """The 3D view following the robot and the top view of the feet of one run."""
-    world = f"{run.prefix}/world" if run.prefix else "world"
+    world = _under(run.prefix, "world")
     return [
         rrb.Spatial3DView(name=f"{title_3d(run.marks)}{suffix}", origin=world,
                           eye_controls=_eye_3d(run.framing, run.prefix), line_grid=rrb.LineGrid3D(visible=False)),

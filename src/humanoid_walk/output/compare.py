@@ -15,9 +15,9 @@ from pathlib import Path
 import numpy as np
 
 from humanoid_walk.output.blueprint import Framing, RunViews, default_blueprint
+from humanoid_walk.output.entity_paths import numbered, path_part
 from humanoid_walk.output.lazy_modules import rr
 from humanoid_walk.output.plot_series import PLOTS, PlotLine, Rgb, y_range
-from humanoid_walk.output.robot_scene import _path_part
 
 RUN_COLORS: tuple[Rgb, ...] = ((213, 94, 0), (0, 114, 178), (0, 158, 115), (204, 121, 167), (230, 159, 0),
                                (86, 180, 233), (30, 30, 30))
@@ -35,6 +35,11 @@ class _Series:
     name: str = ""
     width: float = 2.0
     values: list[np.ndarray] = field(default_factory=list)
+
+    @property
+    def plot(self) -> str:
+        """The plot's key (`/plots/<key>/...`)."""
+        return self.path.split("/")[2]
 
 
 @dataclass
@@ -54,11 +59,8 @@ def run_labels(paths: Sequence[Path]) -> list[str]:
     labels: list[str] = []
     for p in paths:
         p = Path(p)
-        base = _path_part(p.parent.name if p.name == "recording.rrd" and p.parent.name else p.stem)
-        label, k = base, 2
-        while label in labels:
-            label, k = f"{base}_{k}", k + 1
-        labels.append(label)
+        base = path_part(p.parent.name if p.name == "recording.rrd" and p.parent.name else p.stem)
+        labels.append(numbered(base, labels))
     return labels
 
 
@@ -139,7 +141,7 @@ def combined_recording(paths: Sequence[Path], out: Path, labels: Sequence[str] |
     labels = list(labels) if labels is not None else run_labels(paths)
     if len(labels) != len(paths) or len(set(labels)) != len(labels):
         raise ValueError(f"need one distinct label per run, got {labels}")
-    labels = [_path_part(lb) for lb in labels]
+    labels = [path_part(lb) for lb in labels]
     zero_lines: set[str] = set()
     runs = [_read_run(p, lb, zero_lines) for p, lb in zip(paths, labels)]
     for run in runs[1:]:
@@ -148,7 +150,7 @@ def combined_recording(paths: Sequence[Path], out: Path, labels: Sequence[str] |
     by_plot: dict[str, list] = {}
     for run in runs:
         for s in run.series.values():
-            key = s.path.split("/")[2]
+            key = s.plot
             if key in PLOTS and s.values:
                 by_plot.setdefault(key, []).append(s)
     ranges = {}
@@ -166,7 +168,7 @@ def combined_recording(paths: Sequence[Path], out: Path, labels: Sequence[str] |
         color = RUN_COLORS[i % len(RUN_COLORS)]
         by_key: dict[str, list[_Series]] = {}
         for s in run.series.values():
-            by_key.setdefault(s.path.split("/")[2], []).append(s)
+            by_key.setdefault(s.plot, []).append(s)
         for lines in by_key.values():
             lines = sorted((s for s in lines if "/axis/" not in s.path), key=lambda s: s.path)
             for rank, s in enumerate(lines):  # draw order: the last (measured) in the run's full colour

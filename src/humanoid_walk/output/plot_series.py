@@ -14,7 +14,7 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from humanoid_walk.output.robot_scene import _path_part
+from humanoid_walk.output.entity_paths import path_part
 
 Rgb = tuple[int, int, int]
 
@@ -244,7 +244,7 @@ def plot_lines(series: Mapping[str, object], foot_offset_xy_m: Sequence[float] =
     for column in series:
         values = col(column)
         if column not in used and values is not None:
-            add(f"other/sim/{_path_part(column)}", values, column, GREY)
+            add(f"other/sim/{path_part(column)}", values, column, GREY)
     return out
 
 

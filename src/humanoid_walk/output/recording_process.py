@@ -12,11 +12,11 @@ import warnings
 from pathlib import Path
 from typing import Self
 
-import numpy as np
-
 from humanoid_walk.output.lazy_modules import mujoco
-from humanoid_walk.output.recording import _finite_rows, _validate, finish_recording, start_recording
-from humanoid_walk.output.robot_scene import RobotScene, log_body_poses, robot_scene
+from humanoid_walk.output.recording import finish_recording
+from humanoid_walk.output.recording_input import recorded_body_poses
+from humanoid_walk.output.recording_stream import start_recording
+from humanoid_walk.output.robot_scene import RobotScene, robot_scene
 from humanoid_walk.output.run_log import RunLog
 
 
@@ -39,11 +39,11 @@ def _child_main() -> None:
                 return
             pending = start_recording(path, scene, **kwargs)
             try:
-                _, (log, rows, pos, quat) = pickle.load(sys.stdin.buffer)
+                _, (log, poses) = pickle.load(sys.stdin.buffer)
             except EOFError:  # started but never finished: nothing was written
                 pending.rec.disconnect()
                 return
-            finish_recording(pending, log, rows, pos, quat)
+            finish_recording(pending, log, poses)
             result = ("ok", [str(w.message) for w in caught if issubclass(w.category, RuntimeWarning)])
         except Exception as exc:  # noqa: BLE001 (any failure is reported to the parent)
             result = ("error", f"{type(exc).__name__}: {exc}")
@@ -96,13 +96,10 @@ class RecordingProcess:
         """Send the run's log to the child started with `start`; `wait()` for the file."""
         if self._model is None or self._submitted:
             raise RuntimeError("finish() needs one start() before it")
-        _validate(self._model, log)
-        qpos = np.asarray(log.qpos, dtype=float)
-        rows = np.flatnonzero(_finite_rows(qpos)) if len(qpos) else np.zeros(0, dtype=int)
-        pos, quat = log_body_poses(self._model, log, rows, self._scene.bodies)
+        poses = recorded_body_poses(self._model, log, self._scene)
         self._submitted = True
-        light = dataclasses.replace(log, body_pos_m=None, body_quat_wxyz=None)  # the poses go as pos, quat
-        self._send(("finish", (light, rows, pos, quat)))
+        light = dataclasses.replace(log, body_pos_m=None, body_quat_wxyz=None)  # the poses go as `poses`
+        self._send(("finish", (light, poses)))
         self._close_stdin()
 
     def submit(self, path: Path | None, model: mujoco.MjModel, log: RunLog, *, spawn: bool = False,

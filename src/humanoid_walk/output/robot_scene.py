@@ -9,6 +9,7 @@ from dataclasses import dataclass
 
 import numpy as np
 
+from humanoid_walk.output.entity_paths import numbered, path_part
 from humanoid_walk.output.lazy_modules import mujoco
 from humanoid_walk.output.run_log import RunLog
 
@@ -33,17 +34,12 @@ def root_body_id(model: mujoco.MjModel) -> int:
     return 1 if model.nbody > 1 else 0
 
 
-def _path_part(name: str) -> str:
-    """An entity path part: characters other than letters, digits, `_`, `-` and `.` become `_`."""
-    return "".join(c if c.isascii() and (c.isalnum() or c in "_-.") else "_" for c in name) or "_"
-
-
 def body_entity_names(model: mujoco.MjModel) -> list[str]:
     """One entity path part per body (its name, or `body_<i>` when unnamed or duplicated)."""
     names: list[str] = []
     seen: set[str] = set()
     for b in range(model.nbody):
-        name = _path_part(mujoco.mj_id2name(model, mujoco.mjtObj.mjOBJ_BODY, b) or f"body_{b}")
+        name = path_part(mujoco.mj_id2name(model, mujoco.mjtObj.mjOBJ_BODY, b) or f"body_{b}")
         if name in seen:
             name = f"{name}_{b}"
         seen.add(name)
@@ -63,7 +59,7 @@ def _rgba8(rgba: np.ndarray) -> list[int]:
     return [round(255 * min(max(c, 0.0), 1.0)) for c in rgba]
 
 
-def _quat_xyzw(wxyz: np.ndarray) -> np.ndarray:
+def quat_xyzw(wxyz: np.ndarray) -> np.ndarray:
     """MuJoCo quaternions are w, x, y, z; Rerun wants x, y, z, w."""
     return np.asarray(wxyz)[..., [1, 2, 3, 0]]
 
@@ -83,18 +79,6 @@ def mesh_in_body_frame(model: mujoco.MjModel, g: int) -> tuple[np.ndarray, np.nd
     faces = np.asarray(model.mesh_face[f0:f0 + nf], dtype=np.uint32)
     verts = verts @ _rotation(model.geom_quat[g]).T + model.geom_pos[g]
     return verts, faces
-
-
-def _vertex_normals(verts: np.ndarray, faces: np.ndarray) -> np.ndarray:
-    """Area-weighted vertex normals (unit; zero where a vertex has no face)."""
-    idx = faces.astype(np.int64)
-    tri = verts[idx]
-    fn = np.cross(tri[:, 1] - tri[:, 0], tri[:, 2] - tri[:, 0])  # length = twice the area
-    corners = idx.ravel()
-    normals = np.stack([np.bincount(corners, weights=np.repeat(fn[:, c], 3), minlength=len(verts))
-                        for c in range(3)], axis=1)
-    norm = np.linalg.norm(normals, axis=1, keepdims=True)
-    return np.divide(normals, norm, out=np.zeros_like(normals), where=norm > 0)
 
 
 @dataclass
@@ -132,7 +116,7 @@ def _geom_shape(model: mujoco.MjModel, g: int, entity: str) -> GeomShape | None:
     kind = int(model.geom_type[g])
     size = np.asarray(model.geom_size[g], dtype=float)
     pos = np.asarray(model.geom_pos[g], dtype=float)
-    quat = _quat_xyzw(model.geom_quat[g])
+    quat = quat_xyzw(model.geom_quat[g])
     color = _rgba8(_geom_rgba(model, g))
     T = mujoco.mjtGeom
     if kind == T.mjGEOM_MESH:
@@ -170,7 +154,7 @@ def geom_entity_part(model: mujoco.MjModel, g: int, archetype: str) -> str:
     name = mujoco.mj_id2name(model, mujoco.mjtObj.mjOBJ_GEOM, g)
     if not name and int(model.geom_type[g]) == mujoco.mjtGeom.mjGEOM_MESH:
         name = mujoco.mj_id2name(model, mujoco.mjtObj.mjOBJ_MESH, int(model.geom_dataid[g]))
-    return _path_part(name) if name else _GEOM_KIND.get(archetype, "geom")
+    return path_part(name) if name else _GEOM_KIND.get(archetype, "geom")
 
 
 def _body_depth(model: mujoco.MjModel, b: int) -> int:
@@ -193,9 +177,7 @@ def robot_scene(model: mujoco.MjModel) -> RobotScene:
         if shape is None:
             continue
         base = f"world/robot/{names[body]}/{geom_entity_part(model, g, shape.archetype)}"
-        entity, k = base, 2
-        while entity in taken:
-            entity, k = f"{base}_{k}", k + 1
+        entity = numbered(base, taken)
         taken.add(entity)
         shape.entity = entity
         shapes.append(shape)
