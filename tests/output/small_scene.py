@@ -174,3 +174,14 @@ def in_view(entity: str, view: dict) -> bool:
         if hit:
             included = sign == "+"
     return included
+
+
+def rgba_u32(rgb) -> int:
+    """A colour as Rerun stores it (0xRRGGBBAA)."""
+    r, g, b = rgb
+    return (r << 24) | (g << 16) | (b << 8) | 0xFF
+
+
+def strip_centres(strips: list) -> np.ndarray:
+    """The centre of each closed strip (its vertices but the closing one)."""
+    return np.array([np.mean(np.array(s)[:-1, :2], axis=0) for s in strips])
