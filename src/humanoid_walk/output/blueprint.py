@@ -156,3 +156,11 @@ def framing_property(framing: Framing) -> rr.AnyValues:
     """The framing as a recording property, for layouts built later over several runs."""
     return rr.AnyValues(tracked_entity=framing.tracked_entity or "", pelvis_x_m=framing.pelvis_xyz_m[0],
                         pelvis_y_m=framing.pelvis_xyz_m[1], pelvis_z_m=framing.pelvis_xyz_m[2])
+
+
+def framing_from_property(values: Mapping[str, object]) -> Framing:
+    """The framing read back from its recording property (`framing_property`'s fields; the
+    defaults where one is missing)."""
+    return Framing(values.get("tracked_entity") or None,
+                   (float(values.get("pelvis_x_m", 0.0)), float(values.get("pelvis_y_m", 0.0)),
+                    float(values.get("pelvis_z_m", 1.0))))

@@ -14,9 +14,9 @@ from pathlib import Path
 
 import numpy as np
 
-from humanoid_walk.output.blueprint import Framing, RunViews, default_blueprint
+from humanoid_walk.output.blueprint import Framing, RunViews, default_blueprint, framing_from_property
 from humanoid_walk.output.entity_paths import numbered, path_part
-from humanoid_walk.output.lazy_modules import rr
+from humanoid_walk.output.lazy_modules import rr, rrb
 from humanoid_walk.output.plot_series import PLOTS, PlotLine, Rgb, y_range
 
 RUN_COLORS: tuple[Rgb, ...] = ((213, 94, 0), (0, 114, 178), (0, 158, 115), (204, 121, 167), (230, 159, 0),
@@ -64,6 +64,24 @@ def run_labels(paths: Sequence[Path]) -> list[str]:
     return labels
 
 
+def _first_row(batch) -> dict[str, object]:
+    """The first row of a property chunk: column name -> its value (one-element lists unwrapped)."""
+    row = {n: batch.column(n).to_pylist()[0] for n in batch.schema.names if n != "rerun.controls.RowId"}
+    return {k: (v[0] if isinstance(v, list) and v else v) for k, v in row.items()}
+
+
+def _read_series(s: _Series, batch) -> None:
+    """A plotted line's legend name and width (its style chunk) or values (a Scalars chunk)."""
+    names = batch.schema.names
+    if "SeriesLines:names" in names:
+        s.name = (batch.column("SeriesLines:names").to_pylist()[0] or [""])[0]
+        widths = batch.column("SeriesLines:widths").to_pylist()[0] if "SeriesLines:widths" in names else None
+        s.width = float(widths[0]) if widths else s.width
+    if "Scalars:scalars" in names:
+        s.values.append(np.array([v[0] if v else np.nan for v in batch.column("Scalars:scalars").to_pylist()],
+                                 dtype=float))
+
+
 def _read_run(path: Path, label: str, zero_lines: set[str]) -> _Run:
     """A run's chunks under `/<label>`, its camera framing and its plotted lines (values, names).
     `zero_lines`: the plots whose zero line an earlier run brings (one per plot is enough, and a
@@ -77,14 +95,8 @@ def _read_run(path: Path, label: str, zero_lines: set[str]) -> _Run:
     earlier = set(zero_lines)
     for chunk in RrdReader(path).stream():
         entity = chunk.entity_path
-        batch = chunk.to_record_batch()
-        names = batch.schema.names
         if entity == "/__properties/framing":
-            row = {n: batch.column(n).to_pylist()[0] for n in names if n != "rerun.controls.RowId"}
-            unwrap = {k: (v[0] if isinstance(v, list) and v else v) for k, v in row.items()}
-            framing = Framing(unwrap.get("tracked_entity") or None,
-                              (float(unwrap.get("pelvis_x_m", 0.0)), float(unwrap.get("pelvis_y_m", 0.0)),
-                               float(unwrap.get("pelvis_z_m", 1.0))))
+            framing = framing_from_property(_first_row(chunk.to_record_batch()))
         if entity.startswith("/plots/"):
             parts = entity.split("/")
             if "axis" in parts[3:4]:
@@ -93,14 +105,7 @@ def _read_run(path: Path, label: str, zero_lines: set[str]) -> _Run:
                 zero_lines.add(parts[2])
             if "events" in parts[3:4]:
                 continue  # step events stay in the Events view: markers of every run would crowd the legend
-            s = series.setdefault(entity, _Series(entity))
-            if "SeriesLines:names" in names:
-                s.name = (batch.column("SeriesLines:names").to_pylist()[0] or [""])[0]
-                widths = batch.column("SeriesLines:widths").to_pylist()[0] if "SeriesLines:widths" in names else None
-                s.width = float(widths[0]) if widths else s.width
-            if "Scalars:scalars" in names:
-                s.values.append(np.array([v[0] if v else np.nan for v in batch.column("Scalars:scalars").to_pylist()],
-                                         dtype=float))
+            _read_series(series.setdefault(entity, _Series(entity)), chunk.to_record_batch())
         if entity.startswith("/__properties") and entity != "/__properties/metadata":
             continue  # the combined recording has its own name and start time
         chunks.append(chunk.with_entity_path(f"/{label}{entity}"))
@@ -134,6 +139,36 @@ def _shade(color: Rgb, lightness: float) -> list[int]:
     return [round(c + (255 - c) * lightness) for c in color]
 
 
+def _blueprint(runs: Sequence[_Run]) -> rrb.Blueprint:
+    """The layout over `runs`: the plots that have lines in some run, their y ranges over all runs."""
+    by_plot: dict[str, list[_Series]] = {}
+    for run in runs:
+        for s in run.series.values():
+            if s.plot in PLOTS and s.values:
+                by_plot.setdefault(s.plot, []).append(s)
+    ranges = {}
+    for key, lines in by_plot.items():
+        plotted = [PlotLine(s.path[len("/plots/"):], np.concatenate(s.values), s.name, (0, 0, 0)) for s in lines]
+        ranges[key] = y_range(plotted, PLOTS[key], len(lines))
+    return default_blueprint([RunViews(r.prefix, r.label, r.framing, r.marks) for r in runs], plots=list(by_plot),
+                             y_ranges=ranges)
+
+
+def _log_line_styles(rec: rr.RecordingStream, run: _Run, color: Rgb) -> None:
+    """The run's lines in its colour, named after it: in each plot the last drawn (measured) in
+    the full colour, the ones before it lighter."""
+    by_key: dict[str, list[_Series]] = {}
+    for s in run.series.values():
+        by_key.setdefault(s.plot, []).append(s)
+    for lines in by_key.values():
+        lines = sorted((s for s in lines if "/axis/" not in s.path), key=lambda s: s.path)
+        for rank, s in enumerate(lines):
+            light = 0.0 if rank == len(lines) - 1 else min(0.3 + 0.25 * (len(lines) - 2 - rank), 0.7)
+            rec.log(f"/{run.label}{s.path}", rr.SeriesLines(colors=[_shade(color, light)],
+                                                            names=[f"{run.label} {s.name}"], widths=[s.width]),
+                    static=True)
+
+
 def combined_recording(paths: Sequence[Path], out: Path, labels: Sequence[str] | None = None) -> Path:
     """Write the recordings at `paths` as one recording at `out`, each under `/<label>/`, with a
     layout where every plot shows every run; returns `out`."""
@@ -146,36 +181,12 @@ def combined_recording(paths: Sequence[Path], out: Path, labels: Sequence[str] |
     runs = [_read_run(p, lb, zero_lines) for p, lb in zip(paths, labels)]
     for run in runs[1:]:
         _drop_repeated_plan_lines(run, runs[0])
-
-    by_plot: dict[str, list] = {}
-    for run in runs:
-        for s in run.series.values():
-            key = s.plot
-            if key in PLOTS and s.values:
-                by_plot.setdefault(key, []).append(s)
-    ranges = {}
-    for key, lines in by_plot.items():
-        plotted = [PlotLine(s.path[len("/plots/"):], np.concatenate(s.values), s.name, (0, 0, 0)) for s in lines]
-        ranges[key] = y_range(plotted, PLOTS[key], len(lines))
-    blueprint = default_blueprint([RunViews(r.prefix, r.label, r.framing, r.marks) for r in runs], plots=list(by_plot),
-                                  y_ranges=ranges)
-
     rec = rr.RecordingStream(COMPARE_APPLICATION_ID, recording_id=str(uuid.uuid4()))
-    rec.save(str(out), default_blueprint=blueprint)
+    rec.save(str(out), default_blueprint=_blueprint(runs))
     rec.send_recording_name(" vs ".join(labels))
     for i, run in enumerate(runs):
         rec.send_chunks(run.chunks)
-        color = RUN_COLORS[i % len(RUN_COLORS)]
-        by_key: dict[str, list[_Series]] = {}
-        for s in run.series.values():
-            by_key.setdefault(s.plot, []).append(s)
-        for lines in by_key.values():
-            lines = sorted((s for s in lines if "/axis/" not in s.path), key=lambda s: s.path)
-            for rank, s in enumerate(lines):  # draw order: the last (measured) in the run's full colour
-                light = 0.0 if rank == len(lines) - 1 else min(0.3 + 0.25 * (len(lines) - 2 - rank), 0.7)
-                rec.log(f"/{run.label}{s.path}", rr.SeriesLines(colors=[_shade(color, light)],
-                                                                names=[f"{run.label} {s.name}"], widths=[s.width]),
-                        static=True)
+        _log_line_styles(rec, run, RUN_COLORS[i % len(RUN_COLORS)])
     rec.flush()
     rec.disconnect()
     return out
