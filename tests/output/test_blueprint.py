@@ -7,6 +7,7 @@ import pytest
 import rerun as rr
 from rerun.chunk import RrdReader
 
+from humanoid_walk.output.blueprint import Framing, framing_from_property
 from tests.output.small_scene import CHECKED_TICKS, in_view, read_blueprint, views
 
 
@@ -101,3 +102,10 @@ def test_the_views_show_and_name_the_stepping_marks(stepped):
     assert np.isnan(got[:CHECKED_TICKS.start]).all() and np.nanmin(got) == pytest.approx(-58.0)
     assert lo < np.nanmin(got) < 0 < np.nanmax(got) < hi
     assert ents["/plots/cp_margin/axis/zero"]["Scalars:scalars"] == [[0.0], [0.0]]
+
+
+def test_the_framing_is_read_back_from_its_property():
+    framing = framing_from_property({"tracked_entity": "world/robot/base/box", "pelvis_x_m": 0.5, "pelvis_y_m": -0.1,
+                                     "pelvis_z_m": 0.8})
+    assert framing == Framing("world/robot/base/box", (0.5, -0.1, 0.8))
+    assert framing_from_property({"tracked_entity": ""}) == Framing(None, (0.0, 0.0, 1.0))  # none tracked: the defaults
