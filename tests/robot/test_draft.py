@@ -8,7 +8,8 @@ import pytest
 
 from humanoid_walk.robot import description as robots
 from humanoid_walk.robot import robot_data_files as erd
-from humanoid_walk.robot.draft import draft_description, draft_toml
+from humanoid_walk.robot.draft import draft_description
+from humanoid_walk.robot.draft_toml import draft_toml
 from humanoid_walk.robot.frame_checks import check_frames
 from humanoid_walk.robot.mujoco_model import build_mj_model
 from tests.robot import synthetic

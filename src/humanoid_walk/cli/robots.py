@@ -8,19 +8,17 @@ import xml.etree.ElementTree as ET
 
 from humanoid_walk.errors import UserError
 from humanoid_walk.robot.description import load_robot, robot_names
-
-_MOVING = ("revolute", "continuous", "prismatic")
+from humanoid_walk.robot.urdf_model import ONE_DOF_TYPES, parse_urdf
 
 
 def urdf_summary(text: str) -> tuple[int, float]:
     """(number of moving joints, total mass in kg) of a URDF text."""
     try:
-        root = ET.fromstring(text)
+        model = parse_urdf(text)
     except ET.ParseError as exc:
         raise UserError(f"URDF is not valid XML: {exc}") from None
-    dof = sum(1 for j in root.iter("joint") if j.get("type") in _MOVING)
-    mass = sum(float(m.get("value", 0.0)) for link in root.iter("link")
-               for m in link.findall("inertial/mass"))
+    dof = sum(1 for j in model.joints if j.type in ONE_DOF_TYPES)
+    mass = sum(link.inertial.mass_kg for link in model.links.values() if link.inertial is not None)
     return dof, mass
 
 
@@ -36,7 +34,8 @@ def init(args: argparse.Namespace) -> int:
     from pathlib import Path
 
     from humanoid_walk.robot.description import resolve_urdf_path
-    from humanoid_walk.robot.draft import draft_description, draft_toml
+    from humanoid_walk.robot.draft import draft_description
+    from humanoid_walk.robot.draft_toml import draft_toml
 
     if not args.urdf:
         raise UserError("robots init needs a URDF path")

@@ -7,7 +7,6 @@ kinematics library is needed.
 
 from __future__ import annotations
 
-import xml.etree.ElementTree as ET
 from functools import cache
 
 import numpy as np
@@ -15,7 +14,7 @@ import numpy as np
 from humanoid_walk.errors import UserError
 from humanoid_walk.robot import description as robots
 from humanoid_walk.robot.description import RobotDescription
-from humanoid_walk.robot.urdf_inertia import joint_origin
+from humanoid_walk.robot.urdf_model import parse_urdf
 
 REFERENCE_ROBOT = "talos"
 """The robot whose numbers the built-in scenarios' top level carries."""
@@ -28,16 +27,11 @@ def leg_length_m(desc: RobotDescription) -> float:
 
 @cache
 def _leg_length(urdf: str, hip_joint: str, sole: str) -> float:
-    root = ET.fromstring(urdf)
-    parent_joint = {j.find("child").get("link"): j for j in root.iter("joint") if j.find("child") is not None}
-    t = np.eye(4)
-    link = sole
-    while link in parent_joint:
-        j = parent_joint[link]
-        if j.get("name") == hip_joint:  # t: the sole in the hip joint's frame
+    t = np.eye(4)  # the sole in the frame of the joint `j` (its child link), walking up
+    for j in reversed(parse_urdf(urdf).chain(sole)):
+        if j.name == hip_joint:
             return float(np.linalg.norm(t[:3, 3]))
-        t = joint_origin(j) @ t
-        link = j.find("parent").get("link")
+        t = j.origin @ t
     raise UserError(f"leg joint {hip_joint!r} is not above {sole!r} in the URDF")
 
 

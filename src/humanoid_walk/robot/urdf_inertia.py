@@ -15,10 +15,11 @@ link hanging from it through fixed joints: what MuJoCo ends up with as one body.
 from __future__ import annotations
 
 import re
-import xml.etree.ElementTree as ET
 from dataclasses import dataclass
 
 import numpy as np
+
+from humanoid_walk.robot.urdf_model import Joint, Link, UrdfModel, parse_urdf
 
 MIN_VALUE = 1e-15
 """MuJoCo's mjMINVAL: masses and principal moments must be larger."""
@@ -54,78 +55,37 @@ class GroupInertia:
         return not self.massless and not self.zero_inertia and a + b < c * (1 - 1e-9)
 
 
-def _floats(text: str | None, n: int = 3) -> np.ndarray:
-    values = [float(x) for x in (text or "").split()] or [0.0] * n
-    return np.array(values, dtype=float)
-
-
-def _rpy_matrix(rpy: np.ndarray) -> np.ndarray:
-    r, p, y = rpy
-    cr, sr, cp, sp, cy, sy = np.cos(r), np.sin(r), np.cos(p), np.sin(p), np.cos(y), np.sin(y)
-    rx = np.array([[1, 0, 0], [0, cr, -sr], [0, sr, cr]])
-    ry = np.array([[cp, 0, sp], [0, 1, 0], [-sp, 0, cp]])
-    rz = np.array([[cy, -sy, 0], [sy, cy, 0], [0, 0, 1]])
-    return rz @ ry @ rx
-
-
-def _transform(origin: ET.Element | None) -> np.ndarray:
-    t = np.eye(4)
-    if origin is not None:
-        t[:3, :3] = _rpy_matrix(_floats(origin.get("rpy")))
-        t[:3, 3] = _floats(origin.get("xyz"))
-    return t
-
-
-def joint_origin(joint: ET.Element) -> np.ndarray:
-    """The 4x4 transform of a URDF joint's <origin> (parent link frame -> child link frame)."""
-    return _transform(joint.find("origin"))
-
-
-def _link_inertial(link: ET.Element) -> tuple[float, np.ndarray, np.ndarray]:
+def _link_inertial(link: Link | None) -> tuple[float, np.ndarray, np.ndarray]:
     """(mass, com in the link frame, inertia about the com in the link frame)."""
-    inertial = link.find("inertial")
-    if inertial is None:
+    if link is None or link.inertial is None:
         return 0.0, np.zeros(3), np.zeros((3, 3))
-    mass_el = inertial.find("mass")
-    mass = float(mass_el.get("value", 0.0)) if mass_el is not None else 0.0
-    frame = _transform(inertial.find("origin"))
-    i = inertial.find("inertia")
-    get = (lambda k: float(i.get(k, 0.0))) if i is not None else (lambda k: 0.0)
-    inertia = np.array([[get("ixx"), get("ixy"), get("ixz")],
-                        [get("ixy"), get("iyy"), get("iyz")],
-                        [get("ixz"), get("iyz"), get("izz")]])
+    frame = link.inertial.origin
     rot = frame[:3, :3]
-    return mass, frame[:3, 3], rot @ inertia @ rot.T
+    return link.inertial.mass_kg, frame[:3, 3], rot @ link.inertial.inertia_kgm2 @ rot.T
 
 
 def moving_groups(urdf: str) -> list[GroupInertia]:
     """The lumped mass properties of every moving group of a URDF text."""
-    root = ET.fromstring(urdf)
-    links = {link.get("name"): link for link in root.iter("link")}
-    children: dict[str, list[ET.Element]] = {}
-    parent_of: dict[str, ET.Element] = {}
-    for j in root.iter("joint"):
-        p, c = j.find("parent"), j.find("child")
-        if p is None or c is None:
-            continue
-        children.setdefault(p.get("link"), []).append(j)
-        parent_of[c.get("link")] = j
+    return moving_groups_of(parse_urdf(urdf))
+
+
+def moving_groups_of(model: UrdfModel) -> list[GroupInertia]:
+    """The lumped mass properties of every moving group of a URDF model, in link order."""
     groups = []
-    for name in links:
-        joint = parent_of.get(name)
-        if joint is not None and joint.get("type") == "fixed":
+    for name in model.links:
+        joint = model.joint_of.get(name)
+        if joint is not None and joint.fixed:
             continue
         parts = []  # (mass, com, inertia) in the group link's frame
-        stack = [(name, np.eye(4))]
-        while stack:
-            link, t = stack.pop()
-            mass, com, inertia = _link_inertial(links[link]) if link in links else (0.0, np.zeros(3), np.zeros((3, 3)))
+        for link, t in model.rigid_subtree(name, _fused):
+            mass, com, inertia = _link_inertial(model.links.get(link))
             parts.append((mass, t[:3, :3] @ com + t[:3, 3], t[:3, :3] @ inertia @ t[:3, :3].T))
-            for j in children.get(link, []):
-                if j.get("type") == "fixed":
-                    stack.append((j.find("child").get("link"), t @ _transform(j.find("origin"))))
-        groups.append(_lump(name, "" if joint is None else joint.get("name", ""), parts))
+        groups.append(_lump(name, "" if joint is None else joint.name, parts))
     return groups
+
+
+def _fused(joint: Joint) -> bool:
+    return joint.fixed
 
 
 def _lump(link: str, joint: str, parts: list[tuple[float, np.ndarray, np.ndarray]]) -> GroupInertia:

@@ -1,0 +1,90 @@
+"""The nominal posture of `robots init`'s draft: the SRDF's `half_sitting` if it leaves the soles
+flat, else knees bent with any SRDF values for the other joints kept.
+
+The SRDF is looked for in the `srdf/` folder beside the URDF's folder (example-robot-data's
+layout), the one named like the URDF (without `_reduced`) first. Knees bent: in each leg the first
+two pitch joints (hip, knee) and the last (ankle), a pitch joint being one whose axis lies within
+about 25 degrees of the lateral axis at zero angles, turned so that hip + knee + ankle = 0 about
+that axis, so the soles stay flat.
+"""
+
+from __future__ import annotations
+
+import math
+import xml.etree.ElementTree as ET
+from pathlib import Path
+
+import numpy as np
+
+from humanoid_walk.errors import UserError
+from humanoid_walk.robot.draft_feet import Feet
+from humanoid_walk.robot.urdf_kinematics import link_poses, tilt_rad
+from humanoid_walk.robot.urdf_model import UrdfModel
+
+BEND_RAD = 0.35
+"""Hip pitch of the bent-knee posture (the knee bends twice as much, the ankle as much)."""
+FLAT_RAD = 0.01
+"""A sole tilted less than this is flat."""
+PITCH_ALIGNMENT = 0.9
+"""A joint whose world axis has a larger component along the lateral axis is a pitch joint."""
+
+
+def draft_posture(model: UrdfModel, urdf_path: Path, feet: Feet, poses0: dict[str, np.ndarray],
+                  notes: list[str]) -> tuple[dict[str, float], bool]:
+    """(joint angles in rad, whether they are the SRDF's half_sitting), as the module docstring
+    says. `poses0`: the links' world poses at zero angles."""
+    srdf = srdf_half_sitting(urdf_path, {j.name for j in model.joints if j.rotates})
+    if srdf:
+        poses = link_poses(model, srdf)
+        if all(tilt_rad(feet.sole_pose(poses, s)) < FLAT_RAD for s in feet.soles):
+            return srdf, True
+        notes.append("the SRDF's half_sitting leaves the soles tilted: its leg angles replaced by bent knees")
+    posture = {k: v for k, v in (srdf or {}).items() if not any(k in leg for leg in feet.legs)}
+    y_axis = np.array([-math.sin(feet.heading_rad), math.cos(feet.heading_rad), 0.0])  # lateral when facing +x
+    for leg in feet.legs:
+        pitch = _pitch_joints(model, leg, poses0, y_axis)
+        if len(pitch) < 3:
+            raise UserError(f"leg {leg[0]}...: fewer than 3 pitch joints (hip, knee, ankle)")
+        (hip, sh), (knee, sk), (ankle, sa) = pitch[0], pitch[1], pitch[-1]
+        posture[hip], posture[knee], posture[ankle] = -BEND_RAD * sh, 2 * BEND_RAD * sk, -BEND_RAD * sa
+    return posture, False
+
+
+def _pitch_joints(model: UrdfModel, leg: list[str], poses0: dict[str, np.ndarray],
+                  y_axis: np.ndarray) -> list[tuple[str, float]]:
+    """The leg's pitch joints, each with the sign (+1 or -1) of its world axis along `y_axis`."""
+    pitch = []
+    for name in leg:
+        j = model.joint(name)
+        s = float((poses0[j.child][:3, :3] @ np.array(j.axis)) @ y_axis)
+        if abs(s) > PITCH_ALIGNMENT:
+            pitch.append((name, math.copysign(1.0, s)))
+    return pitch
+
+
+def srdf_half_sitting(urdf_path: Path, joints: set[str]) -> dict[str, float]:
+    """The `half_sitting` group state of the SRDF beside the URDF, for the named joints ({} if none)."""
+    folder = urdf_path.parent.parent / "srdf"
+    files = sorted(folder.glob("*.srdf")) if folder.is_dir() else []
+    files.sort(key=lambda p: p.stem != urdf_path.stem.replace("_reduced", ""))
+    for f in files:
+        try:
+            root = ET.fromstring(f.read_text())
+        except ET.ParseError:
+            continue
+        for state in root.iter("group_state"):
+            if state.get("name") == "half_sitting":
+                values = _state_values(state, joints)
+                if values:
+                    return values
+    return {}
+
+
+def _state_values(state: ET.Element, joints: set[str]) -> dict[str, float]:
+    """A group state's single-valued joint values, for the named joints."""
+    values = {}
+    for j in state.findall("joint"):
+        v = j.get("value", "").split()
+        if j.get("name") in joints and len(v) == 1:
+            values[j.get("name")] = float(v[0])
+    return values
