@@ -1,0 +1,69 @@
+"""The draft's nominal posture: the SRDF's half_sitting when it keeps the soles flat, else bent knees."""
+
+from __future__ import annotations
+
+from pathlib import Path
+
+import pytest
+
+from humanoid_walk.errors import UserError
+from humanoid_walk.robot.draft_feet import find_feet
+from humanoid_walk.robot.draft_posture import draft_posture, srdf_half_sitting
+from humanoid_walk.robot.urdf_kinematics import link_poses
+from humanoid_walk.robot.urdf_model import parse_urdf
+from tests.robot import synthetic
+
+BENT = {"hip_pitch": -0.35, "knee": 0.7, "ankle_pitch": -0.35}
+
+
+def _layout(tmp_path: Path, text: str, srdf_joints: dict[str, str] | None) -> Path:
+    """example-robot-data's layout: robot/urdf/synthetic.urdf, robot/srdf/synthetic.srdf."""
+    (tmp_path / "urdf").mkdir()
+    urdf = tmp_path / "urdf" / "synthetic.urdf"
+    urdf.write_text(text)
+    if srdf_joints is not None:
+        (tmp_path / "srdf").mkdir()
+        joints = "".join(f'<joint name="{k}" value="{v}"/>' for k, v in srdf_joints.items())
+        (tmp_path / "srdf" / "synthetic.srdf").write_text(
+            f'<robot><group_state name="half_sitting" group="all">{joints}</group_state></robot>')
+    return urdf
+
+
+def _posture(urdf: Path) -> tuple[dict[str, float], bool, list[str]]:
+    model, notes = parse_urdf(urdf.read_text()), []
+    poses0 = link_poses(model, {})
+    posture, from_srdf = draft_posture(model, urdf, find_feet(model, urdf.parent, poses0, notes), poses0, notes)
+    return posture, from_srdf, notes
+
+
+def test_without_an_srdf_the_knees_bend_about_the_lateral_axis(tmp_path):
+    posture, from_srdf, notes = _posture(_layout(tmp_path, synthetic.urdf(), None))
+    assert posture == {f"{s}_{j}": v for s in ("left", "right") for j, v in BENT.items()}
+    assert not from_srdf and notes == []
+
+
+def test_a_flat_srdf_half_sitting_is_the_posture(tmp_path):
+    flat = {"left_hip_pitch": "-0.2", "left_knee": "0.4", "left_ankle_pitch": "-0.2", "hip_yaw": "1 2", "x": "1"}
+    posture, from_srdf, _ = _posture(_layout(tmp_path, synthetic.urdf(), flat))
+    assert from_srdf and posture == {"left_hip_pitch": -0.2, "left_knee": 0.4, "left_ankle_pitch": -0.2}
+
+
+def test_a_tilting_srdf_half_sitting_is_replaced_by_bent_knees_keeping_the_other_joints(tmp_path):
+    posture, from_srdf, notes = _posture(_layout(tmp_path, synthetic.urdf(finger=True),
+                                                 {"left_knee": "0.4", "finger": "0.5"}))
+    assert not from_srdf and posture["finger"] == 0.5 and posture["left_knee"] == 0.7
+    assert notes == ["the SRDF's half_sitting leaves the soles tilted: its leg angles replaced by bent knees"]
+
+
+def test_a_leg_without_three_pitch_joints_is_an_error(tmp_path):
+    limit = '<limit lower="-2" upper="2" effort="100" velocity="10"/></joint><link name="left_knee_link">'
+    no_hip_pitch = synthetic.urdf().replace(f'<axis xyz="0 1 0"/>{limit}', f'<axis xyz="1 0 0"/>{limit}')
+    assert no_hip_pitch != synthetic.urdf()
+    with pytest.raises(UserError, match=r"leg left_hip_yaw\.\.\.: fewer than 3 pitch joints"):
+        _posture(_layout(tmp_path, no_hip_pitch, None))
+
+
+def test_srdf_values_are_read_for_the_named_joints_only(tmp_path):
+    urdf = _layout(tmp_path, synthetic.urdf(), {"a": "0.1", "b": "0.2 0.3", "c": "0.4"})
+    assert srdf_half_sitting(urdf, {"a", "b"}) == {"a": 0.1}
+    assert srdf_half_sitting(tmp_path / "a" / "b" / "r.urdf", {"a"}) == {}
