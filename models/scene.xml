@@ -1,5 +1,6 @@
-<!-- The world a robot description is attached into (humanoid_walk.mjmodel): a floor at z = 0,
-     lights and a camera that follows the robot. Simulation options are set in code. -->
+<!-- What the pictures of the world need (humanoid_walk.world.mujoco_world): the floor's
+     material, lights and cameras that follow the robot. The floor geom itself, and any other
+     world geom, is built in code from the world description; simulation options too. -->
 <mujoco model="humanoid-walk scene">
   <visual>
     <headlight ambient="0.35 0.35 0.35" diffuse="0.5 0.5 0.5" specular="0.1 0.1 0.1"/>
@@ -14,10 +15,6 @@
              width="256" height="256"/>
   </asset>
   <worldbody>
-    <!-- contype 0 / conaffinity 1: the floor collides with the robot's foot boxes
-         (contype 1 / conaffinity 0) and with nothing else. -->
-    <geom name="floor" type="plane" size="0 0 0.05" material="floor" contype="0" conaffinity="1"
-          condim="3" friction="1 0.01 0.0001" group="0"/>
     <light name="sun" pos="2 -2 6" dir="-0.3 0.3 -1" directional="true" castshadow="true"
            diffuse="0.6 0.6 0.6" specular="0.2 0.2 0.2"/>
     <light name="fill" pos="-3 3 4" dir="0.5 -0.5 -1" directional="true" castshadow="false"

@@ -7,7 +7,7 @@ MuJoCo -> ZMP measured from the contact forces -> Rerun.
 The subpackages, in data-flow order (a module imports from its own subpackage, from an earlier
 one and from the shared modules, never from a later one; tests/test_architecture.py checks it):
 
-    robot -> plan -> pattern -> control -> sim -> measure -> output -> runner -> experiments -> cli
+    world -> robot -> plan -> pattern -> control -> sim -> measure -> output -> runner -> experiments -> cli
 
 The Python API, `import humanoid_walk as hw`: `hw.run(robot="talos", scenario="forward",
 **{"pattern.method": "preview"})` -> a `Run` (`.metrics`, `.timeseries`, `.fell`, `.save(dir)`),

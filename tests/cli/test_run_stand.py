@@ -139,7 +139,7 @@ def test_a_numerical_failure_exits_3_with_the_reason_written(tmp_path, capsys, m
     import dataclasses
 
     from humanoid_walk.robot.description import FallBounds
-    from humanoid_walk.robot.mujoco_model import MjOptions
+    from humanoid_walk.robot.mj_options import MjOptions
     from humanoid_walk.robot.robot import build_robot
     from humanoid_walk.runner import one_run as run_command
     from humanoid_walk.runner.standing import run_stand

@@ -17,7 +17,9 @@ import pytest
 from humanoid_walk.robot import description as robots
 from humanoid_walk.robot import model_cache, placo_model
 from humanoid_walk.robot import mujoco_model as mjmodel
-from humanoid_walk.robot.mujoco_model import MjOptions, build_mj_model
+from humanoid_walk.robot.mj_options import MjOptions
+from humanoid_walk.robot.mj_robot_model import MjRobotModel
+from humanoid_walk.robot.mujoco_model import build_mj_model
 from humanoid_walk.sim.simulation import Simulation
 
 pytestmark = pytest.mark.sim
@@ -57,14 +59,14 @@ def _stand_qpos(robot, steps: int = 200) -> np.ndarray:
     return st.qpos
 
 
-def assert_same_model(a: mjmodel.MjRobotModel, b: mjmodel.MjRobotModel) -> None:
+def assert_same_model(a: MjRobotModel, b: MjRobotModel) -> None:
     for name in ARRAYS:
         x, y = getattr(a.model, name), getattr(b.model, name)
         assert x.shape == y.shape and np.array_equal(x, y), name
     for name in ("timestep", "integrator", "cone", "solver", "iterations", "ls_iterations", "tolerance"):
         assert getattr(a.model.opt, name) == getattr(b.model.opt, name), name
     assert np.array_equal(model_cache.model_bytes(a.model), model_cache.model_bytes(b.model))  # all of it
-    for f in dataclasses.fields(mjmodel.MjRobotModel):
+    for f in dataclasses.fields(MjRobotModel):
         if f.name != "model":
             x, y = getattr(a, f.name), getattr(b, f.name)
             assert np.array_equal(x, y) if isinstance(x, np.ndarray) else x == y, f.name

@@ -12,7 +12,9 @@ from humanoid_walk.errors import UserError
 from humanoid_walk.measure.zmp import measure_zmp
 from humanoid_walk.robot import description as robots
 from humanoid_walk.robot import mujoco_model as mjmodel
-from humanoid_walk.robot.mujoco_model import MjOptions, build_mj_model
+from humanoid_walk.robot.mj_options import MjOptions
+from humanoid_walk.robot.mujoco_model import build_mj_model
+from humanoid_walk.robot.servos import servo_for
 from humanoid_walk.sim.simulation import Simulation
 from tests.sway import ROLL, sway_targets
 
@@ -59,7 +61,7 @@ def test_one_position_servo_per_joint_with_its_group_gains(robot):
     for i, name in enumerate(robot.joint_names):
         assert m.actuator(i).name == name
         assert m.joint(int(m.actuator_trnid[i, 0])).name == name
-        g = mjmodel.servo_for(robot.desc, name)
+        g = servo_for(robot.desc, name)
         assert m.actuator_gainprm[i, 0] == g.kp
         assert m.actuator_biasprm[i, 1] == -g.kp and m.actuator_biasprm[i, 2] == -g.kv
         assert m.dof_armature[robot.dof_adr[i]] == g.armature
@@ -263,5 +265,5 @@ def test_the_loader_rules_are_part_of_the_cache_key():
     desc = robots.load_robot("talos")
     text = robots.urdf_text(desc)
     key = mjmodel.cache_key(desc, text)
-    assert mjmodel.CACHE_SCHEMA == 2
+    assert mjmodel.CACHE_SCHEMA == 3
     assert key != mjmodel.cache_key(desc, text.replace("</robot>", "<!-- -->\n</robot>"))

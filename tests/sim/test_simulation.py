@@ -10,7 +10,8 @@ import pytest
 
 from humanoid_walk.errors import RunFailed, UserError
 from humanoid_walk.robot import description as robots
-from humanoid_walk.robot.mujoco_model import MjOptions, build_mj_model
+from humanoid_walk.robot.mj_options import MjOptions
+from humanoid_walk.robot.mujoco_model import build_mj_model
 from humanoid_walk.robot.robot import build_robot
 from humanoid_walk.sim.simulation import Simulation
 

@@ -12,7 +12,7 @@ import numpy as np
 
 from humanoid_walk.geometry import GRAVITY_MPS2, cross3
 from humanoid_walk.measure.zmp import cop_from_wrench
-from humanoid_walk.robot.mujoco_model import MjRobotModel
+from humanoid_walk.robot.mj_robot_model import MjRobotModel
 
 
 def foot_wrenches_from_contacts(mj: MjRobotModel, data: mujoco.MjData) -> tuple[np.ndarray, np.ndarray, np.ndarray]:

@@ -17,7 +17,7 @@ import mujoco
 import numpy as np
 
 from humanoid_walk.errors import UserError
-from humanoid_walk.robot.mujoco_model import MjRobotModel, posture_qpos
+from humanoid_walk.robot.mj_robot_model import MjRobotModel, posture_qpos
 
 TILT_TOLERANCE_RAD = 0.05
 """Largest angle between a sole's or the trunk's z axis and the vertical."""

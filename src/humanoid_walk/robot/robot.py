@@ -14,7 +14,8 @@ from humanoid_walk.robot import frame_checks, placo_model
 from humanoid_walk.robot import mujoco_model as mjmodel
 from humanoid_walk.robot.description import RobotDescription, load_robot
 from humanoid_walk.robot.joint_map import QMap
-from humanoid_walk.robot.mujoco_model import MjOptions, MjRobotModel
+from humanoid_walk.robot.mj_options import MjOptions
+from humanoid_walk.robot.mj_robot_model import MjRobotModel
 
 if TYPE_CHECKING:
     import placo

@@ -13,7 +13,7 @@ from collections.abc import Sequence
 import numpy as np
 
 from humanoid_walk.robot.description import RobotDescription
-from humanoid_walk.robot.mujoco_model import servo_for
+from humanoid_walk.robot.servos import servo_for
 
 AT_LIMIT = 0.999
 """Fraction of the effort limit from which a torque counts as saturated."""

@@ -24,7 +24,7 @@ import mujoco
 import numpy as np
 
 from humanoid_walk.errors import RunFailed, UserError
-from humanoid_walk.robot.mujoco_model import MjRobotModel
+from humanoid_walk.robot.mj_robot_model import MjRobotModel
 
 LEFT, RIGHT = 0, 1
 

@@ -1,0 +1,75 @@
+"""The world built into a MuJoCo scene with `MjSpec`, beside the robot.
+
+`add_world(spec, world)` attaches, under the name prefix `scene/`, the scene file (materials,
+lights, cameras, the `<visual>` settings) and the world's geoms: today the floor plane. Every
+world geom collides with the robot's foot boxes and with nothing else (contype 0 /
+conaffinity 1 against the feet's 1 / 0), so a contact of a foot is always a foot against the
+world, whatever world geom it touches.
+
+The compiled order is the one a robot model had when the floor was part of its scene file: the
+world's geoms belong to MuJoCo's world body, which comes first.
+"""
+
+from __future__ import annotations
+
+import hashlib
+from pathlib import Path
+
+import mujoco
+
+from humanoid_walk.paths import models_dir
+from humanoid_walk.world.world import World
+
+PREFIX = "scene/"
+
+
+FLOOR_GEOM = PREFIX + "floor"
+
+
+WORLD_CONTYPE, WORLD_CONAFFINITY = 0, 1
+"""Collision bits of every world geom (the foot boxes have 1 / 0)."""
+
+
+def scene_path(world: World) -> Path:
+    return models_dir() / world.scene_file
+
+
+def add_world(spec: mujoco.MjSpec, world: World) -> None:
+    """Attach the world's scene and geoms to `spec`'s world body (see the module docstring)."""
+    scene = mujoco.MjSpec.from_file(str(scene_path(world)))
+    _add_floor(scene, world)
+    _copy_visual(spec, scene)
+    spec.attach(scene, frame=spec.worldbody.add_frame(), prefix=PREFIX)
+
+
+def _add_floor(scene: mujoco.MjSpec, world: World) -> None:
+    """The floor: an infinite plane at the world's floor height (size 0 0: infinite; 0.05 is the
+    grid spacing of its rendering), textured by the scene file's `floor` material."""
+    c = world.contact
+    scene.worldbody.add_geom(
+        name="floor", type=mujoco.mjtGeom.mjGEOM_PLANE, size=[0.0, 0.0, 0.05],
+        pos=[0.0, 0.0, world.floor_height_m], material="floor",
+        contype=WORLD_CONTYPE, conaffinity=WORLD_CONAFFINITY, condim=c.condim, friction=list(c.friction), group=0,
+    )
+
+
+def _copy_visual(dst: mujoco.MjSpec, src: mujoco.MjSpec) -> None:
+    """The scene file's `<visual>` settings (headlight, offscreen size, shadows) into `dst`."""
+    for part in ("global_", "headlight", "map", "quality", "rgba", "scale"):
+        a, b = getattr(dst.visual, part), getattr(src.visual, part)
+        for attr in dir(b):
+            if not attr.startswith("_"):
+                try:
+                    setattr(a, attr, getattr(b, attr))
+                except (AttributeError, TypeError):
+                    pass
+
+
+def world_cache_key_parts(world: World) -> dict:
+    """Everything `add_world` reads: the description, the scene file's text, this builder's
+    source (a part of a compiled scene's cache key)."""
+    return {
+        "world": world.description(),
+        "scene": scene_path(world).read_text(),
+        "builder": hashlib.blake2b(Path(__file__).read_bytes(), digest_size=16).hexdigest(),
+    }
