@@ -176,7 +176,7 @@ def short_stand():
 def test_stand_columns_are_the_walking_column_builder_on_the_same_trace(short_stand):
     """The stand's columns are, to the bit and in the same order, what the walking path's
     measurement and column builder give for a trace of the same ticks, stepped here."""
-    from humanoid_walk.measure.zmp import measure_trace
+    from humanoid_walk.measure.contact import measure_trace
     from humanoid_walk.runner.columns import EXTRA_COLUMNS, TRACE_COLUMNS, trace_columns
     from humanoid_walk.sim.simulation import Simulation
     from humanoid_walk.sim.trace import Trace
@@ -201,30 +201,36 @@ def test_stand_columns_are_the_walking_column_builder_on_the_same_trace(short_st
             assert np.array_equal(got[name], col, equal_nan=True), name
 
 
-def test_stand_measures_what_measure_zmp_gives_per_tick(short_stand):
-    """The stand's after-the-loop measurement against `measure_zmp` of each tick's `SimState`
-    (the per-tick path): equal to rounding, polygons and labels exactly."""
-    from humanoid_walk.measure.zmp import measure_zmp
+def test_stand_measures_what_the_per_tick_functions_give(short_stand):
+    """The stand's after-the-loop measurement against each tick's `tick_contacts` (the walking
+    loop's feedback), `support_polygon` and `signed_margin` on a trace stepped here: equal to
+    rounding, polygons and labels exactly."""
+    from humanoid_walk.measure.contact import SUPPORT_LABELS, trace_tick_contacts
+    from humanoid_walk.measure.support_polygon import signed_margin, support_polygon
     from humanoid_walk.sim.simulation import Simulation
+    from tests.ticks import Ticks
 
     robot, cfg, result = short_stand
     sim = Simulation(robot.mj, cfg.sim.control_dt_s)
     hold = sim.data.ctrl.copy()
-    states = [sim.state()] + [sim.step(hold) for _ in range(len(result.columns["t"]) - 1)]
-    z = [measure_zmp(st, robot.desc.foot) for st in states]
+    ticks = Ticks(sim, len(result.columns["t"]))
+    for _ in range(len(result.columns["t"]) - 1):
+        ticks.step(hold)
+    tr = ticks.trace
+    z = [trace_tick_contacts(tr, k) for k in range(tr.n)]
+    contact = [c.force_N[:, 2] > 5.0 for c in z]
+    polys = [support_polygon(tr.sole_pos_m[k], tr.sole_rot[k], robot.desc.foot, contact[k]) for k in range(tr.n)]
     ts = result.columns
     per_tick = {
-        "t": [st.t_s for st in states], "base_z": [st.qpos[2] for st in states],
-        "com_x": [st.com_m[0] for st in states], "com_vy": [st.com_vel_m_s[1] for st in states],
-        "left_sole_yaw": [st.sole_yaw_rad[0] for st in states], "trunk_tilt_rad": [st.trunk_tilt_rad for st in states],
-        "fz_left": [m.fz_left_N for m in z], "fz_right": [m.fz_right_N for m in z],
-        "zmp_measured_x": [m.zmp_xy_m[0] for m in z], "zmp_measured_y": [m.zmp_xy_m[1] for m in z],
-        "cop_left_x": [m.cop_xy_m[0, 0] for m in z], "cop_right_y": [m.cop_xy_m[1, 1] for m in z],
-        "zmp_margin_m": [m.margin_m for m in z],
+        "t": tr.t_s[:tr.n], "base_z": tr.qpos[:tr.n, 2], "com_x": tr.com_m[:tr.n, 0],
+        "fz_left": [c.force_N[0, 2] for c in z], "fz_right": [c.force_N[1, 2] for c in z],
+        "zmp_measured_x": [c.zmp_xy_m[0] for c in z], "zmp_measured_y": [c.zmp_xy_m[1] for c in z],
+        "cop_left_x": [c.cop_xy_m[0, 0] for c in z], "cop_right_y": [c.cop_xy_m[1, 1] for c in z],
+        "zmp_margin_m": [signed_margin(c.zmp_xy_m, p) for c, p in zip(z, polys)],
     }
     for name, want in per_tick.items():
         np.testing.assert_allclose(ts[name], want, rtol=0, atol=1e-12, err_msg=name)
-    assert ts["support"] == [m.support for m in z]
+    assert ts["support"] == [SUPPORT_LABELS[int(a) + 2 * int(b)] for a, b in contact]
     assert len(result.log.support_polygons) == len(z)
-    for poly, m in zip(result.log.support_polygons, z):
-        assert np.array_equal(poly, m.polygon_xy_m)
+    for poly, want in zip(result.log.support_polygons, polys):
+        assert np.array_equal(poly, want)

@@ -8,11 +8,12 @@ import mujoco
 import numpy as np
 import pytest
 
+from humanoid_walk.measure.contact import cop_from_wrench, trace_tick_contacts
 from humanoid_walk.measure.cross_checks import foot_wrenches_from_contacts, momentum, zmp_from_momentum
-from humanoid_walk.measure.zmp import cop_from_wrench, measure_zmp
 from humanoid_walk.robot import description as robots
 from humanoid_walk.robot.mujoco_model import build_mj_model
 from humanoid_walk.sim.simulation import Simulation
+from humanoid_walk.sim.trace import Trace
 from tests.sway import ROLL, sway_targets
 
 pytestmark = pytest.mark.sim
@@ -34,18 +35,20 @@ def _cross_check_during_sway(mj, seconds=3.0, amplitude=None):
     ih, ia = mj.joint_index(hips), mj.joint_index(ankles)
     q0 = sim.data.ctrl.copy()
     trial = mujoco.MjData(m)
+    trace = Trace(sim, 1)
     loop_err, mom_err, zmps, torques = 0.0, 0.0, [], 0.0
     for k in range(int(round(seconds / 0.005))):
         t = (k + 1) * 0.005
         q = sway_targets(q0, ih, ia, t, amplitude)
-        sim.step(q)
+        sim.advance(q)
         mujoco.mj_forward(m, d)  # contacts and forces of this instant, for all three methods
-        st = sim.state()
-        z = measure_zmp(st, mj.desc.foot)
+        trace.n = 0
+        trace.add()
+        z = trace_tick_contacts(trace, 0)
         force, moment, count = foot_wrenches_from_contacts(mj, d)
         zl = cop_from_wrench(force.sum(axis=0), moment.sum(axis=0))
-        loop_err = max(loop_err, np.abs(force - st.foot_force_N).max(), np.abs(zl - z.zmp_xy_m).max())
-        assert count.tolist() == st.foot_contacts.tolist()
+        loop_err = max(loop_err, np.abs(force - z.force_N).max(), np.abs(zl - z.zmp_xy_m).max())
+        assert count.tolist() == trace.contact_row(0)[:, 0].astype(int).tolist()
         before = momentum(mj, d)
         mujoco.mj_copyData(trial, m, d)
         mujoco.mj_step(m, trial)

@@ -55,8 +55,8 @@ def _stand_qpos(robot, steps: int = 200) -> np.ndarray:
     sim = Simulation(robot, robot.model.opt.timestep)
     hold = sim.data.ctrl.copy()
     for _ in range(steps):
-        st = sim.step(hold)
-    return st.qpos
+        sim.advance(hold)
+    return sim.data.qpos.copy()
 
 
 def assert_same_model(a: MjRobotModel, b: MjRobotModel) -> None:

@@ -9,7 +9,7 @@ import numpy as np
 import pytest
 
 from humanoid_walk.errors import UserError
-from humanoid_walk.measure.zmp import measure_zmp
+from humanoid_walk.measure.contact import measure_trace
 from humanoid_walk.robot import description as robots
 from humanoid_walk.robot import mujoco_model as mjmodel
 from humanoid_walk.robot.mj_options import MjOptions
@@ -17,6 +17,7 @@ from humanoid_walk.robot.mujoco_model import build_mj_model
 from humanoid_walk.robot.servos import servo_for
 from humanoid_walk.sim.simulation import Simulation
 from tests.sway import ROLL, sway_targets
+from tests.ticks import Ticks
 
 pytestmark = pytest.mark.sim
 
@@ -93,9 +94,10 @@ def test_stand_keyframe_puts_the_soles_on_the_floor(robot):
     # box feet: 4 corner contacts per foot once standing (Talos' half-sitting rolls the soles by
     # 1.7 mrad, so at the keyframe itself only the inner or outer edge touches)
     sim = Simulation(robot, 0.005)
+    ticks = Ticks(sim)
     for _ in range(100):
-        st = sim.step(sim.data.ctrl)
-    assert st.foot_contacts.tolist() == [4, 4]
+        row = ticks.step(sim.data.ctrl.copy())
+    assert ticks.contact_count(row) == [4, 4]
     d = sim.data
     feet = [sorted(int(g) for g in d.contact[i].geom) for i in range(d.ncon)]
     assert feet.count(sorted([robot.floor_geom, robot.foot_geoms[0]])) == 4
@@ -107,9 +109,10 @@ def test_mass_scale_scales_the_simulated_robot():
     heavy = build_mj_model(desc, mass_scale=1.1)
     assert heavy.mass_kg == pytest.approx(1.1 * URDF_MASS["g1"])
     sim = Simulation(heavy, 0.005)
+    ticks = Ticks(sim)
     for _ in range(200):
-        st = sim.step(sim.data.ctrl)
-    assert st.foot_force_N[:, 2].sum() == pytest.approx(heavy.mass_kg * 9.81, rel=1e-3)
+        row = ticks.step(sim.data.ctrl.copy())
+    assert ticks.force(row)[:, 2].sum() == pytest.approx(heavy.mass_kg * 9.81, rel=1e-3)
     with pytest.raises(UserError, match="mass_scale"):
         build_mj_model(desc, mass_scale=0.0)
 
@@ -121,15 +124,15 @@ def _sway(name: str, options: MjOptions, seconds: float = 3.0, amplitude: float 
     hips, ankles = ROLL[name]
     ih, ia = mj.joint_index(hips), mj.joint_index(ankles)
     q0 = sim.data.ctrl.copy()
-    com, zmp, fell = [], [], False
-    for k in range(int(round(seconds / 0.005))):
+    n = int(round(seconds / 0.005))
+    ticks = Ticks(sim, n + 1)
+    fell = False
+    for k in range(n):
         t = (k + 1) * 0.005
-        q = sway_targets(q0, ih, ia, t, amplitude)
-        st = sim.step(q)
-        com.append(st.com_m)
-        zmp.append(measure_zmp(st, mj.desc.foot).zmp_xy_m)
-        fell = fell or st.fall is not None
-    return np.array(com), np.array(zmp), fell
+        ticks.step(sway_targets(q0, ih, ia, t, amplitude))
+        fell = fell or ticks.fall is not None
+    z = measure_trace(ticks.trace, mj.desc.foot)
+    return ticks.trace.com_m[1:ticks.trace.n], z.zmp_xy_m[1:], fell
 
 
 def test_solver_settings():

@@ -1,11 +1,11 @@
-"""The raw per-tick trace the walking loop keeps: equal to the per-tick state readout."""
+"""The raw per-tick trace the run loops keep: the simulation's data of each tick, copied."""
 
 from __future__ import annotations
 
 import numpy as np
 import pytest
 
-from humanoid_walk.measure.zmp import DEFAULT_FZ_MIN_N, measure_zmp, measure_zmp_series, zmp_from_wrenches
+from humanoid_walk.measure.contact import foot_wrenches, measure_trace, trace_tick_contacts
 from humanoid_walk.robot.robot import build_robot
 from humanoid_walk.sim.simulation import Simulation
 from humanoid_walk.sim.trace import Trace
@@ -19,34 +19,36 @@ def talos():
     return build_robot("talos")
 
 
-def test_trace_equals_the_state_readout(talos):
-    """advance(servo_ctrl(q, qd, tau)) + Trace is step(q, qd, tau) + SimState, bit for bit, and
-    the trace's wrenches give measure_zmp's ZMP (swaying, so the ZMP moves)."""
+def test_trace_rows_are_the_simulation_data_of_each_tick(talos):
+    """Each row holds the data after its tick (swaying with velocity and torque feedforward, so
+    the ZMP moves), and the loop's per-row feedback equals the after-the-loop measurement."""
     robot = talos
-    a, b = Simulation(robot.mj, 0.005), Simulation(robot.mj, 0.005)
+    sim = Simulation(robot.mj, 0.005)
     q0 = robot.mj.nominal_ctrl.copy()
     (hl, hr), (al, ar) = ROLL["talos"]
     hips, ankles = robot.mj.joint_index([hl, hr]), robot.mj.joint_index([al, ar])
-    trace = Trace(b, 300)
-    states = []
+    trace = Trace(sim, 300)
     rng = np.random.default_rng(3)
+    qpos, sensors, soles = [], [], []
     for k in range(300):
         q = sway_targets(q0, hips, ankles, k * 0.005, 0.05)
-        qd = rng.normal(0, 0.01, q.shape)
-        tau = rng.normal(0, 1.0, q.shape)
-        states.append(a.step(q, qd, tau))
-        b.advance(b.servo_ctrl(q, qd, tau))
-        trace.add()
+        sim.advance(sim.servo_ctrl(q, rng.normal(0, 0.01, q.shape), rng.normal(0, 1.0, q.shape)))
+        assert trace.add() == k
+        qpos.append(sim.data.qpos.copy())
+        sensors.append(sim.data.sensordata.copy())
+        soles.append(sim.sole_pose()[0])
     assert trace.n == 300
-    np.testing.assert_array_equal(trace.qpos, np.array([s.qpos for s in states]))
-    np.testing.assert_array_equal(trace.foot_force_N(), np.array([s.foot_force_N for s in states]))
-    np.testing.assert_allclose(trace.foot_moment_Nm(), np.array([s.foot_moment_Nm for s in states]), atol=1e-12)
-    np.testing.assert_array_equal(trace.sole_pos_m, np.array([s.sole_pos_m for s in states]))
-    z = measure_zmp_series(trace.foot_force_N(), trace.foot_moment_Nm(), trace.sole_pos_m, trace.sole_rot,
-                           robot.desc.foot)
-    want = np.array([measure_zmp(s, robot.desc.foot).zmp_xy_m for s in states])
-    np.testing.assert_allclose(z.zmp_xy_m, want, atol=1e-12)
-    assert np.ptp(want[:, 1]) > 0.01  # the sway moved the ZMP by more than a centimetre
+    np.testing.assert_array_equal(trace.qpos, np.array(qpos))
+    np.testing.assert_array_equal(trace.sensordata, np.array(sensors))
+    np.testing.assert_array_equal(trace.sole_pos_m, np.array(soles))
+    adr = robot.mj.contact_sensor_adr
+    np.testing.assert_array_equal(trace.contact_row(7), np.array(sensors)[7][[range(a, a + 10) for a in adr]])
+    z = measure_trace(trace, robot.desc.foot)
+    assert np.ptp(z.zmp_xy_m[:, 1]) > 0.01  # the sway moved the ZMP by more than a centimetre
+    force, _ = foot_wrenches(trace.wrench)
     for k in (0, 150, 299):
-        np.testing.assert_allclose(zmp_from_wrenches(*trace.foot_wrench(k), DEFAULT_FZ_MIN_N), want[k], atol=1e-12)
-    assert a.check_fall() is None and b.check_fall() is None
+        c = trace_tick_contacts(trace, k)
+        np.testing.assert_array_equal(c.zmp_xy_m, z.zmp_xy_m[k])
+        np.testing.assert_array_equal(c.cop_xy_m, z.cop_xy_m[k])
+        np.testing.assert_array_equal(c.force_N, force[k])
+    assert sim.check_fall() is None

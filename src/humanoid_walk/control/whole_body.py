@@ -12,7 +12,7 @@ soles by the reference ZMP.
 from __future__ import annotations
 
 from collections.abc import Sequence
-from dataclasses import dataclass
+from dataclasses import dataclass, field
 from typing import TYPE_CHECKING
 
 import numpy as np
@@ -33,7 +33,7 @@ if TYPE_CHECKING:
 @dataclass
 class Feedback:
     """What the whole-body stage reads from the simulation: the latest measured ZMP (NaN without
-    contact) and sole poses."""
+    contact), each foot's ground force and CoP, and the sole poses."""
 
     zmp_xy_m: np.ndarray
     """(2,) measured ZMP, world frame."""
@@ -41,6 +41,10 @@ class Feedback:
     """(2, 3) sole positions [left, right], world frame."""
     sole_yaw_rad: np.ndarray
     """(2,) sole yaws."""
+    foot_force_N: np.ndarray = field(default_factory=lambda: np.zeros((2, 3)))
+    """(2, 3) ground force on each foot [left, right], world frame."""
+    cop_xy_m: np.ndarray = field(default_factory=lambda: np.full((2, 2), np.nan))
+    """(2, 2) each foot's CoP on the ZMP plane, world frame (NaN for a foot not in contact)."""
 
 
 @dataclass

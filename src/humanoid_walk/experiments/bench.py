@@ -394,8 +394,8 @@ def sim_costs(robot, seconds: float = STAND_SECONDS, repeat: int = 3, number: in
     timestep_s, substeps, dof, mass_kg."""
     import mujoco
 
+    from humanoid_walk.measure.contact import trace_tick_contacts
     from humanoid_walk.measure.cross_checks import foot_wrenches_from_contacts
-    from humanoid_walk.measure.zmp import measure_zmp
     from humanoid_walk.runner.standing import run_stand
     from humanoid_walk.sim.simulation import Simulation
     from humanoid_walk.sim.trace import Trace
@@ -412,12 +412,11 @@ def sim_costs(robot, seconds: float = STAND_SECONDS, repeat: int = 3, number: in
     sim = Simulation(robot.mj, cfg.sim.control_dt_s)
     hold = sim.data.ctrl.copy()
     for _ in range(400):
-        st = sim.step(hold)
+        sim.advance(hold)
     d = sim.data
     mujoco.mj_forward(m, d)
     adr = list(robot.mj.contact_sensor_adr)
     trace = Trace(sim, 1)
-    foot = robot.desc.foot
 
     def add():
         trace.n = 0
@@ -427,10 +426,9 @@ def sim_costs(robot, seconds: float = STAND_SECONDS, repeat: int = 3, number: in
         "mj_step (one physics step)": best_us(lambda: mujoco.mj_step(m, d), number),
         "mj_forward": best_us(lambda: mujoco.mj_forward(m, d), number),
         "Simulation.advance (one control tick, the loop's path)": best_us(lambda: sim.advance(hold), number),
-        "Simulation.step (one control tick + the SimState readout)": best_us(lambda: sim.step(hold), number),
-        "Simulation.state()": best_us(sim.state, number),
         "Trace.add (raw copies of one tick)": best_us(add, number),
-        "measure_zmp (sensor wrenches, polygon, margin)": best_us(lambda: measure_zmp(st, foot), number),
+        "trace_tick_contacts (the loop's feedback: forces, CoPs, ZMP)": best_us(
+            lambda: trace_tick_contacts(trace, 0), number),
         "contact sensors: read both feet's sensordata": best_us(
             lambda: (d.sensordata[adr[0]:adr[0] + 10].copy(), d.sensordata[adr[1]:adr[1] + 10].copy()), number),
         "contact loop: foot_wrenches_from_contacts": best_us(lambda: foot_wrenches_from_contacts(robot.mj, d), number),
@@ -982,8 +980,8 @@ def _sim_markdown(results: list[RobotBench]) -> list[str]:
     s0 = rows[0].sim
     out = ["## Simulation layer: standing against the raw physics", "",
            (f"Standing = `run_stand` ({s0['seconds']:g} s simulated, what `humanoid-walk run --scenario stand` "
-           "simulates without the files): per control tick `Simulation.step` (the physics steps and the state "
-           "readout), `measure_zmp` and the per-tick log. Raw = plain `mj_step` from the stand keyframe, "
+           "simulates without the files): per control tick `Simulation.advance` (the physics steps) and "
+           "`Trace.add`, the measurement once after the loop. Raw = plain `mj_step` from the stand keyframe, "
            "targets held. Best of the repeats."), "",
            ("| robot | DOF | mass kg | timestep | raw mj_step (sim s / wall s) | standing (sim s / wall s) | "
            "standing / raw |"),

@@ -11,19 +11,19 @@ import mujoco
 import numpy as np
 
 from humanoid_walk.geometry import GRAVITY_MPS2, cross3
-from humanoid_walk.measure.zmp import cop_from_wrench
+from humanoid_walk.measure.contact import cop_from_wrench, moment_about_origin
 from humanoid_walk.robot.mj_robot_model import MjRobotModel
 
 
 def foot_wrenches_from_contacts(mj: MjRobotModel, data: mujoco.MjData) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
     """The cross-check: per-foot ground wrenches from the contact loop.
 
-    For each contact between the floor and a foot box, `mj_contactForce` gives
-    [f_normal, f_tangent1, f_tangent2, torque_normal, torque_t1, torque_t2] in the contact frame,
-    whose axes are the rows of `contact.frame` (normal first, pointing from geom1 to geom2); it
-    is the force geom1 exerts on geom2. World force on the foot: s * frame.T @ f[:3] with s = +1
-    when the floor is geom1, -1 when the foot is geom1; moment about the origin:
-    pos x f_world + s * frame.T @ f[3:].
+    For each contact of a foot box with any world geom (the feet touch nothing else),
+    `mj_contactForce` gives [f_normal, f_tangent1, f_tangent2, torque_normal, torque_t1,
+    torque_t2] in the contact frame, whose axes are the rows of `contact.frame` (normal first,
+    pointing from geom1 to geom2); it is the force geom1 exerts on geom2. World force on the
+    foot: s * frame.T @ f[:3] with s = +1 when the foot is geom2, -1 when it is geom1; moment
+    about the origin: pos x f_world + s * frame.T @ f[3:].
 
     Needs `data` after a full `mj_forward` (contacts and constraint forces of the same instant).
     Returns force (2, 3), moment about the world origin (2, 3), contact count (2,).
@@ -37,12 +37,12 @@ def foot_wrenches_from_contacts(mj: MjRobotModel, data: mujoco.MjData) -> tuple[
         return force, moment, count
     con = data.contact  # struct-of-arrays views over the n active contacts
     geom = con.geom[:n]
-    floor = mj.floor_geom
+    feet = np.array(mj.foot_geoms)
     side = np.full(n, -1)
     sign = np.zeros(n)
     for k, g in enumerate(mj.foot_geoms):
-        as2 = (geom[:, 0] == floor) & (geom[:, 1] == g)  # floor is geom1: force on the foot
-        as1 = (geom[:, 1] == floor) & (geom[:, 0] == g)  # foot is geom1: reverse it
+        as2 = (geom[:, 1] == g) & ~np.isin(geom[:, 0], feet)  # the world geom is geom1: force on the foot
+        as1 = (geom[:, 0] == g) & ~np.isin(geom[:, 1], feet)  # the foot is geom1: reverse it
         side[as2 | as1] = k
         sign[as2], sign[as1] = 1.0, -1.0
     use = np.flatnonzero((side >= 0) & (con.efc_address[:n] >= 0))  # efc < 0: no force (gap zone)
@@ -53,7 +53,7 @@ def foot_wrenches_from_contacts(mj: MjRobotModel, data: mujoco.MjData) -> tuple[
     s = sign[use][:, None]
     fw = s * np.einsum("kji,kj->ki", frames, f6[:, :3])  # frame.T @ f
     tw = s * np.einsum("kji,kj->ki", frames, f6[:, 3:])
-    mw = cross3(con.pos[:n][use], fw) + tw
+    mw = moment_about_origin(tw, con.pos[:n][use], fw)
     for k in (0, 1):
         sel = side[use] == k
         force[k] = fw[sel].sum(axis=0)

@@ -1,5 +1,6 @@
-"""The support polygon (convex hull of the contacting feet's rectangles) and the signed distance of
-a point to its edge, per tick and vectorised over a whole run.
+"""The support polygon (convex hull of the contacting feet's rectangles, from the soles' corners in
+3D world coordinates seen from above) and the signed distance of a point to its edge, per tick
+and vectorised over a whole run.
 """
 
 from __future__ import annotations
@@ -22,6 +23,12 @@ if TYPE_CHECKING:
 def local_corners(foot: FootGeometry) -> np.ndarray:
     """(4, 3) corners of the foot rectangle in the sole frame (cached per foot)."""
     return rectangle_corners(foot.length_m, foot.width_m, foot.offset_x_m, foot.offset_y_m)
+
+
+def sole_corners_world(sole_pos_m: np.ndarray, sole_rot: np.ndarray, foot: FootGeometry) -> np.ndarray:
+    """(..., 3, 4) world coordinates (rows x, y, z) of each sole's four corners, from its pose
+    ((..., 3) origin, (..., 3, 3) rotation): R @ corners + p."""
+    return sole_rot @ local_corners(foot).T + sole_pos_m[..., :, None]
 
 
 def convex_hull(points: npt.ArrayLike) -> np.ndarray:
@@ -53,8 +60,7 @@ def support_polygon(sole_pos_m: np.ndarray, sole_rot: np.ndarray, foot: FootGeom
     left, right = bool(in_contact[0]), bool(in_contact[1])
     if not (left or right):
         return np.zeros((0, 2))
-    # corners of both feet at once: (2, 3, 4) = R @ local.T + p
-    world = sole_rot @ local_corners(foot).T + sole_pos_m[:, :, None]
+    world = sole_corners_world(sole_pos_m, sole_rot, foot)  # both feet at once: (2, 3, 4)
     if left and right:
         return convex_hull(np.concatenate([world[0, :2].T, world[1, :2].T]))
     return np.ascontiguousarray(world[0 if left else 1, :2].T)

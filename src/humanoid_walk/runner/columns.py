@@ -10,7 +10,7 @@ from __future__ import annotations
 import numpy as np
 
 from humanoid_walk.control.references import COM_FADE_S
-from humanoid_walk.measure.zmp import ZmpSeries
+from humanoid_walk.measure.contact import ZmpSeries
 from humanoid_walk.sim.trace import Trace
 
 TRACE_COLUMNS = (

@@ -16,7 +16,7 @@ import numpy as np
 from humanoid_walk import __version__
 from humanoid_walk.config import RunConfig
 from humanoid_walk.errors import RunFailed
-from humanoid_walk.measure.zmp import measure_trace
+from humanoid_walk.measure.contact import measure_trace
 from humanoid_walk.output.run_log import RunLog
 from humanoid_walk.robot.robot import Robot
 from humanoid_walk.runner.columns import trace_columns

@@ -37,7 +37,7 @@ from humanoid_walk.control.whole_body import Feedback, WholeBodyStage
 from humanoid_walk.control.whole_body_ik import BodyTargets, WholeBodyIK, make_whole_body_ik
 from humanoid_walk.errors import RunFailed
 from humanoid_walk.geometry import mean_angle, pose_matrix
-from humanoid_walk.measure.zmp import zmp_from_wrenches
+from humanoid_walk.measure.contact import trace_tick_contacts
 from humanoid_walk.pattern.lipm import LipmParams
 from humanoid_walk.pattern.selection import make_pattern, make_streaming_pattern
 from humanoid_walk.pattern.streaming import StreamingPattern
@@ -171,10 +171,12 @@ def simulate_period(w: Walk, k: int, ctrl: np.ndarray, clock: Clock) -> str | No
 
 
 def latest_feedback(trace: Trace) -> Feedback:
-    """The measured ZMP and the sole poses of the trace's last row."""
+    """The measured ZMP, the feet's forces and CoPs and the sole poses of the trace's last row."""
     row = trace.n - 1
     sole_pos, sole_yaw = trace.sole_pose(row)
-    return Feedback(zmp_xy_m=zmp_from_wrenches(*trace.foot_wrench(row)), sole_pos_m=sole_pos, sole_yaw_rad=sole_yaw)
+    c = trace_tick_contacts(trace, row)
+    return Feedback(zmp_xy_m=c.zmp_xy_m, sole_pos_m=sole_pos, sole_yaw_rad=sole_yaw, foot_force_N=c.force_N,
+                    cop_xy_m=c.cop_xy_m)
 
 
 def set_up(cfg: RunConfig, scenario: Scenario, robot: Robot, clock: Clock = NO_CLOCK, *,
@@ -196,7 +198,8 @@ def set_up(cfg: RunConfig, scenario: Scenario, robot: Robot, clock: Clock = NO_C
     com0 = np.array(ik.robot.com_world())
     q0 = _settle_ik(ik, cur, com0) if settle else robot.nominal_q_placo.copy()
     sim = Simulation(robot.mj, dt)
-    state = sim.reset(qpos=robot.qmap.placo_to_qpos(q0))
+    sim.reset(qpos=robot.qmap.placo_to_qpos(q0))
+    sole_pos0, sole_yaw0 = sim.sole_pose()
     on = cfg.stabilizer.enabled
     events: list[tuple[float, str, str]] = []
     omega = LipmParams(com_height_m=z_c, dt_s=dt).omega  # the robot's own LIPM, without model error
@@ -215,8 +218,7 @@ def set_up(cfg: RunConfig, scenario: Scenario, robot: Robot, clock: Clock = NO_C
         sim=sim, trace=Trace(sim, n_ticks),
         pushes=PushSchedule(pushes, robot.mj.model.body(robot.mj.trunk_body).name, dt),
         steps=StepEvents(events, dt),
-        feedback=Feedback(zmp_xy_m=np.array([math.nan, math.nan]), sole_pos_m=state.sole_pos_m,
-                          sole_yaw_rad=state.sole_yaw_rad),
+        feedback=Feedback(zmp_xy_m=np.array([math.nan, math.nan]), sole_pos_m=sole_pos0, sole_yaw_rad=sole_yaw0),
         com0_m=com0, com_height_m=z_c, events=events,
         offsets_xy_m=np.full((n_ticks, 2), np.nan),
         adapter=StepAdapter(cfg.stepping, desc.walk, desc.foot, omega, every * dt) if cfg.stepping.enabled and on

@@ -13,7 +13,7 @@ import numpy as np
 from humanoid_walk import __version__
 from humanoid_walk.config import RunConfig
 from humanoid_walk.geometry import placed_rectangle_xy
-from humanoid_walk.measure.zmp import ZmpSeries, measure_trace
+from humanoid_walk.measure.contact import ZmpSeries, measure_trace
 from humanoid_walk.output.run_log import FootstepMark, RunLog
 from humanoid_walk.plan.plan_state import PlanState
 from humanoid_walk.plan.scenarios import Scenario

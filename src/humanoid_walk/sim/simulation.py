@@ -2,14 +2,17 @@
 
 `build_robot(desc, cfg)` gives a `Robot`: the MuJoCo model, the PlaCo factory, the joint mapping
 and the nominal configuration. `Simulation(robot.mj, control_dt_s)` owns MjModel/MjData and
-advances one control tick (several physics steps) per `step(...)`, returning a `SimState`.
+advances one control tick (several physics steps) per `advance(ctrl)`; a run's loop copies each
+tick's data into a `sim.trace.Trace`, which the measurement reads after the loop.
 
 Timing inside a tick (mj_step1/mj_step2 split, the same cost as mj_step): the targets are set,
 then `n_substeps` times [mj_step2 (forces at t, integrate to t + h); mj_step1 (positions,
-velocities, contacts at t + h)]. So in the returned state the kinematic quantities (qpos, qvel,
-base, CoM, soles, trunk) are at `t_s`, and the contact wrenches are the ground forces of the last
-physics step, computed at `t_s - h` and acting over [t_s - h, t_s] (what integrated the
-velocity to t_s). The plain `mj_step` would leave xpos/subtree_com one step behind qpos.
+velocities, contacts at t + h)]. So after a tick the kinematic quantities (qpos, qvel, base,
+CoM, soles, trunk) are at `data.time`, and the contact wrenches are the ground forces of the
+last physics step, computed at `data.time - h` and acting over [t - h, t] (what integrated the
+velocity to t). The plain `mj_step` would leave xpos/subtree_com one step behind qpos.
+
+The fall check measures the base height above the world's ground under the base.
 """
 
 from __future__ import annotations
@@ -17,7 +20,6 @@ from __future__ import annotations
 import collections
 import math
 from collections.abc import Sequence
-from dataclasses import dataclass
 from typing import NoReturn
 
 import mujoco
@@ -51,51 +53,13 @@ def _install_warning_handler() -> None:
         mujoco.set_mju_user_warning(lambda msg: _MJ_WARNINGS.append(str(msg).strip()))
 
 
-@dataclass(slots=True)
-class SimState:
-    """The simulated robot at one control tick. Arrays are copies (treat them as read-only);
-    index 0 = left, 1 = right.
-
-    Kinematics at `t_s`; contact wrenches from the last physics step (see the module docstring).
-    """
-
-    t_s: float
-    qpos: np.ndarray
-    """(7 + n) MuJoCo order: root xyz (m), root quaternion wxyz, joints (rad, `joint_names` order)."""
-    qvel: np.ndarray
-    """(6 + n) root linear velocity (world, m/s), root angular velocity (base frame, rad/s), joints."""
-    ctrl: np.ndarray
-    """(n) servo position targets in force during the tick (rad), after velocity/torque feedforward."""
-    base_pos_m: np.ndarray
-    base_quat_wxyz: np.ndarray
-    com_m: np.ndarray
-    """(3) whole-robot centre of mass, world, metres."""
-    com_vel_m_s: np.ndarray
-    sole_pos_m: np.ndarray
-    """(2, 3) sole frame origins, world."""
-    sole_rot: np.ndarray
-    """(2, 3, 3) sole frame orientations (columns = sole axes in world)."""
-    sole_yaw_rad: np.ndarray
-    """(2) yaw of each sole's x axis."""
-    foot_force_N: np.ndarray
-    """(2, 3) net ground force on each foot, world frame."""
-    foot_moment_Nm: np.ndarray
-    """(2, 3) net ground moment on each foot about the world origin, world frame."""
-    foot_contacts: np.ndarray
-    """(2) number of contact points of each foot box with the floor."""
-    trunk_tilt_rad: float
-    """Angle between the trunk link's z axis and the vertical."""
-    fall: str | None = None
-    """Why the robot counts as fallen at this tick (None while standing/walking)."""
-
-
 class Simulation:
     """MuJoCo model + data, advanced one control tick at a time.
 
     Joint targets are arrays in `mj.joint_names` order (radians); `Robot.qmap` converts from
     PlaCo's order. The servo is MuJoCo's position actuator: torque = kp (ctrl - q) - kv qdot,
-    clamped to the URDF effort; `step(q, qd, tau)` sets ctrl = q + kv/kp qd + tau/kp, which gives
-    torque = kp (q - q_sim) + kv (qd - qd_sim) + tau (velocity and torque feedforward).
+    clamped to the URDF effort; `advance(servo_ctrl(q, qd, tau))` sets ctrl = q + kv/kp qd + tau/kp,
+    which gives torque = kp (q - q_sim) + kv (qd - qd_sim) + tau (velocity and torque feedforward).
     """
 
     def __init__(self, mj: MjRobotModel, control_dt_s: float = 0.005) -> None:
@@ -118,6 +82,7 @@ class Simulation:
         self._wrench_idx = np.array(mj.contact_sensor_adr)[:, None] + np.arange(10)
         self._comvel = slice(mj.com_vel_sensor_adr, mj.com_vel_sensor_adr + 3)
         self._fall = mj.desc.fall
+        self._world = mj.world
         self._cos_tilt_max = math.cos(self._fall.trunk_tilt_max_rad)
         self._pushes: list[tuple[int, np.ndarray, float]] = []
         self.fall_time_s: float | None = None
@@ -125,7 +90,7 @@ class Simulation:
         self.reset()
 
     # ---- state ---------------------------------------------------------------------------------
-    def reset(self, qpos: np.ndarray | None = None, ctrl: np.ndarray | None = None) -> SimState:
+    def reset(self, qpos: np.ndarray | None = None, ctrl: np.ndarray | None = None) -> None:
         """Back to t = 0 at the `stand` keyframe, or at `qpos` (MuJoCo order), at rest.
         Servo targets default to the joint angles of the configuration (hold still)."""
         m, d = self.model, self.data
@@ -146,39 +111,21 @@ class Simulation:
         self._warn = d.warning.number  # a live view of mjData's warning counters
         self._warnings = int(self._warn.sum())
         self._ticks = 0
-        return self.state()
+        self.check_fall()
 
-    def state(self) -> SimState:
-        """The current state (kinematics at data.time, contact forces of the last step)."""
-        d = self.data
-        mj = self.mj
-        sens = d.sensordata
-        w = sens[self._wrench_idx]  # (2, 10): found, force(3), torque(3), pos(3) per foot
-        (_, fx0, fy0, fz0, tx0, ty0, tz0, px0, py0, pz0), (_, fx1, fy1, fz1, tx1, ty1, tz1, px1, py1, pz1) = w.tolist()
-        moment = np.array([  # torque about the centroid + pos x force: about the world origin
-            [tx0 + py0 * fz0 - pz0 * fy0, ty0 + pz0 * fx0 - px0 * fz0, tz0 + px0 * fy0 - py0 * fx0],
-            [tx1 + py1 * fz1 - pz1 * fy1, ty1 + pz1 * fx1 - px1 * fz1, tz1 + px1 * fy1 - py1 * fx1]])
-        force = w[:, 1:4]
-        rot = d.site_xmat[self._sole].reshape(2, 3, 3)
-        tz = float(d.site_xmat[mj.trunk_site, 8])
-        qpos = d.qpos.copy()
-        return SimState(
-            t_s=float(d.time), qpos=qpos, qvel=d.qvel.copy(), ctrl=d.ctrl.copy(),
-            base_pos_m=qpos[0:3], base_quat_wxyz=qpos[3:7],
-            com_m=d.subtree_com[mj.root_body].copy(), com_vel_m_s=sens[self._comvel].copy(),
-            sole_pos_m=d.site_xpos[self._sole], sole_rot=rot,
-            sole_yaw_rad=np.arctan2(rot[:, 1, 0], rot[:, 0, 0]),
-            foot_force_N=force, foot_moment_Nm=moment, foot_contacts=w[:, 0].astype(int),
-            trunk_tilt_rad=math.acos(min(1.0, max(-1.0, tz))),
-            fall=self._check_fall(float(qpos[2]), tz),
-        )
+    def sole_pose(self) -> tuple[np.ndarray, np.ndarray]:
+        """The soles' current positions (2, 3), m, world frame, and yaws (2,), rad."""
+        rot = self.data.site_xmat[self._sole]
+        return self.data.site_xpos[self._sole].copy(), np.arctan2(rot[:, 3], rot[:, 0])
 
-    def _check_fall(self, base_z: float, trunk_z_axis_z: float) -> str | None:
+    def _check_fall(self, base_xyz: np.ndarray, trunk_z_axis_z: float) -> str | None:
         if self.fall_reason is not None:
             return self.fall_reason
         reason = None
-        if base_z < self._fall.base_height_min_m:
-            reason = f"base height {base_z:.3f} m below {self._fall.base_height_min_m} m"
+        x, y, z = base_xyz.tolist()
+        height = z - self._world.ground_height_m(x, y)
+        if height < self._fall.base_height_min_m:
+            reason = f"base height {height:.3f} m below {self._fall.base_height_min_m} m"
         elif trunk_z_axis_z < self._cos_tilt_max:
             tilt = math.acos(min(1.0, max(-1.0, float(trunk_z_axis_z))))
             reason = f"trunk tilt {tilt:.3f} rad above {self._fall.trunk_tilt_max_rad} rad"
@@ -199,29 +146,15 @@ class Simulation:
         out[self.mj.joint_index(list(joints))] = list(joints.values())
         return out
 
-    def step(self, q_target: np.ndarray, qd_target: np.ndarray | None = None,
-             tau_ff: np.ndarray | None = None) -> SimState:
-        """Advance one control tick with joint targets (rad, `joint_names` order), optional target
-        velocities (rad/s) and feedforward torques (N m). Raises RunFailed on numerical failure."""
-        ctrl = np.asarray(q_target, dtype=float)
-        if qd_target is not None:
-            ctrl = ctrl + self._kv / self._kp * np.asarray(qd_target, dtype=float)
-        if tau_ff is not None:
-            ctrl = ctrl + np.asarray(tau_ff, dtype=float) / self._kp
-        if ctrl.shape != (self.model.nu,):
-            raise UserError(f"joint targets must have {self.model.nu} values (joint_names order), "
-                            f"got shape {ctrl.shape}")
-        self.advance(ctrl)
-        return self.state()
-
     def servo_ctrl(self, q_target: np.ndarray, qd_target: np.ndarray, tau_ff: np.ndarray) -> np.ndarray:
-        """The ctrl that `step(q, qd, tau)` sets: q + kv/kp qd + tau/kp (see the class docstring)."""
+        """The servo targets for joint targets q (rad), target velocities qd (rad/s) and feedforward
+        torques tau (N m): q + kv/kp qd + tau/kp (see the class docstring)."""
         return q_target + self._kv_over_kp * qd_target + tau_ff / self._kp
 
     def advance(self, ctrl: np.ndarray, check: bool = True) -> None:
-        """One control tick with the final servo targets `ctrl` (from `servo_ctrl`), without the
-        `SimState` readout: the fast path of the run loops (walking, standing), which read `data`
-        into a `Trace`. Same physics as `step`; raises RunFailed on a non-finite target or a numerical
+        """One control tick with the final servo targets `ctrl` (from `servo_ctrl`, radians,
+        `joint_names` order); the run loops (walking, standing) copy `data` into a `Trace` after
+        it. Raises RunFailed on a non-finite target or a numerical
         failure (MuJoCo's warning counters are read only with `check`: a caller may check once
         every few ticks, and a failure is then reported up to that many ticks late, its rows
         already traced; a reset state is seen at once). Call `check_fall()` after it."""
@@ -245,7 +178,7 @@ class Simulation:
     def check_fall(self) -> str | None:
         """Why the robot counts as fallen now (sticky: the first reason), or None."""
         d = self.data
-        return self._check_fall(float(d.qpos[2]), float(d.site_xmat[self.mj.trunk_site, 8]))
+        return self._check_fall(d.qpos[0:3], float(d.site_xmat[self.mj.trunk_site, 8]))
 
     def _numerical_failure(self, t_end: float) -> NoReturn:
         d = self.data

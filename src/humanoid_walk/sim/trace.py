@@ -6,7 +6,6 @@ from __future__ import annotations
 
 import numpy as np
 
-from humanoid_walk.geometry import cross3
 from humanoid_walk.sim.simulation import Simulation
 
 
@@ -15,9 +14,8 @@ class Trace:
     run's loop keeps (plain array copies) so that the measurement and the columns are computed
     once, vectorised, after the loop. Index 0 = left sole, 1 = right sole.
 
-    Call `add()` after `Simulation.reset` or `advance`: a row holds the same instant as
-    `Simulation.state()` would then (kinematics at t_s, the contact wrenches of the last physics
-    step).
+    Call `add()` after `Simulation.reset` or `advance`: a row holds the kinematics at t_s and the
+    contact wrenches of the last physics step (see `sim.simulation`).
 
     Rows 0..n-1 of: t_s (T,); qpos (T, nq); com_m (T, 3) whole-robot CoM; sensordata (T, ns);
     site_xpos (T, nsite, 3), site_xmat (T, nsite, 9); body_pos_m (T, nbody, 3), body_quat_wxyz
@@ -98,13 +96,7 @@ class Trace:
         """(T, 2, 3) net ground force on each foot, world frame."""
         return self.wrench[:, :, 1:4]
 
-    def foot_moment_Nm(self) -> np.ndarray:
-        """(T, 2, 3) net ground moment on each foot about the world origin (torque about the
-        contact centroid + centroid x force), world frame."""
-        w = self.wrench
-        return w[:, :, 4:7] + cross3(w[:, :, 7:10], w[:, :, 1:4])
-
-    def foot_wrench(self, k: int) -> tuple[np.ndarray, np.ndarray]:
-        """Row k's per-foot ground force (2, 3), N, and moment about the world origin (2, 3), N m."""
-        w = self.sensordata[k, self._wrench_idx]
-        return w[:, 1:4], w[:, 4:7] + cross3(w[:, 7:10], w[:, 1:4])
+    def contact_row(self, k: int) -> np.ndarray:
+        """Row k's per-foot contact sensors (2, 10), as `wrench` (`measure.contact` turns them
+        into wrenches about the origin, CoPs and the ZMP)."""
+        return self.sensordata[k, self._wrench_idx]

@@ -1,20 +1,34 @@
-"""The measured ZMP: the CoP of a wrench, per tick (`measure_zmp`) on known wrenches and on a standing
-robot, and the vectorised series against the per-tick functions."""
+"""Contact measurement: the CoP of a wrench, the wrench in a sole's frame, the ZMP on a stated
+plane, per tick (`tick_contacts` + `support_polygon` + `signed_margin`) on known wrenches and on
+a standing robot, and the vectorised series against the per-tick functions."""
 
 from __future__ import annotations
+
+from types import SimpleNamespace
 
 import numpy as np
 import pytest
 
 from humanoid_walk.errors import UserError
+from humanoid_walk.measure.contact import (
+    SUPPORT_LABELS,
+    ZmpSeries,
+    cop_from_wrench,
+    foot_wrenches,
+    measure_zmp_series,
+    moment_about_origin,
+    sole_cop,
+    tick_contacts,
+    wrench_in_sole,
+)
 from humanoid_walk.measure.support_polygon import signed_margin, support_polygon
-from humanoid_walk.measure.zmp import ZmpSeries, cop_from_wrench, measure_zmp, measure_zmp_series, zmp_from_wrenches
 from humanoid_walk.robot import description as robots
 from humanoid_walk.robot.description import FootGeometry
 from humanoid_walk.robot.mujoco_model import build_mj_model
 from humanoid_walk.robot.robot import build_robot
-from humanoid_walk.sim.simulation import SimState, Simulation
+from humanoid_walk.sim.simulation import Simulation
 from tests.sway import ROLL
+from tests.ticks import Ticks
 
 FOOT = FootGeometry(length_m=0.2, width_m=0.1, offset_x_m=0.02)
 
@@ -34,12 +48,30 @@ def _rot(yaw, roll=0.0, pitch=0.0):
     return rz @ ry @ rx
 
 
-def _state(force, moment, pos, rot) -> SimState:
-    z = np.zeros(3)
-    return SimState(t_s=0.0, qpos=np.zeros(7), qvel=np.zeros(6), ctrl=np.zeros(0), base_pos_m=z,
-                    base_quat_wxyz=np.array([1.0, 0, 0, 0]), com_m=z, com_vel_m_s=z, sole_pos_m=pos,
-                    sole_rot=rot, sole_yaw_rad=np.zeros(2), foot_force_N=force, foot_moment_Nm=moment,
-                    foot_contacts=np.array([4, 4]), trunk_tilt_rad=0.0)
+def _state(force, moment, pos, rot) -> SimpleNamespace:
+    return SimpleNamespace(foot_force_N=np.asarray(force, float), foot_moment_Nm=np.asarray(moment, float),
+                           sole_pos_m=np.asarray(pos, float), sole_rot=np.asarray(rot, float))
+
+
+def _step(ticks: Ticks, q) -> SimpleNamespace:
+    """One tick of `ticks` with targets q: its row's wrenches, sole poses, CoM, time and fall."""
+    k = ticks.step(q)
+    tr = ticks.trace
+    force, moment = foot_wrenches(tr.contact_row(k))
+    return SimpleNamespace(foot_force_N=force, foot_moment_Nm=moment, sole_pos_m=tr.sole_pos_m[k],
+                           sole_rot=tr.sole_rot[k], com_m=tr.com_m[k], t_s=float(tr.t_s[k]), fall=ticks.fall)
+
+
+def _measure(st, foot: FootGeometry, fz_min: float = 5.0) -> SimpleNamespace:
+    """The per-tick reference: `tick_contacts`, the support label, `support_polygon` and
+    `signed_margin` of one tick's wrenches and sole poses."""
+    c = tick_contacts(st.foot_force_N, st.foot_moment_Nm, fz_min)
+    fzl, fzr = float(c.force_N[0, 2]), float(c.force_N[1, 2])
+    in_contact = np.array([fzl > fz_min, fzr > fz_min])
+    poly = support_polygon(st.sole_pos_m, st.sole_rot, foot, in_contact)
+    return SimpleNamespace(zmp_xy_m=c.zmp_xy_m, cop_xy_m=c.cop_xy_m, fz_left_N=fzl, fz_right_N=fzr,
+                           in_contact=in_contact, support=SUPPORT_LABELS[int(in_contact[0]) + 2 * int(in_contact[1])],
+                           polygon_xy_m=poly, margin_m=signed_margin(c.zmp_xy_m, poly))
 
 
 def _same_nan(a, b, tol=0.0):
@@ -57,7 +89,7 @@ def _compare(force, moment, pos, rot, foot, fz_min=5.0) -> ZmpSeries:
     assert s.zmp_xy_m.shape == (n, 2) and s.cop_xy_m.shape == (n, 2, 2) and s.polygon_xy_m.shape == (n, 8, 2)
     assert len(s.support) == n
     for i in range(n):
-        z = measure_zmp(_state(force[i], moment[i], pos[i], rot[i]), foot, fz_min)
+        z = _measure(_state(force[i], moment[i], pos[i], rot[i]), foot, fz_min)
         _same_nan(s.zmp_xy_m[i], z.zmp_xy_m)  # the same float operations: equal to the bit
         _same_nan(s.cop_xy_m[i], z.cop_xy_m)
         assert s.fz_N[i].tolist() == [z.fz_left_N, z.fz_right_N]
@@ -68,8 +100,6 @@ def _compare(force, moment, pos, rot, foot, fz_min=5.0) -> ZmpSeries:
         assert int(s.polygon_count[i]) == len(z.polygon_xy_m)
         assert np.isnan(s.polygon_xy_m[i, len(z.polygon_xy_m):]).all()
         _same_nan(s.margin_m[i], z.margin_m, tol=1e-12)
-        zz = zmp_from_wrenches(force[i], moment[i], fz_min)
-        _same_nan(zz, z.zmp_xy_m)
     return s
 
 
@@ -212,17 +242,18 @@ def test_bad_shapes_raise_user_error():
 
 
 @pytest.mark.sim
-def test_simulated_ticks_match_measure_zmp():
+def test_simulated_ticks_match__measure():
     robot = build_robot("talos")
     sim = Simulation(robot.mj, 0.005)
+    ticks = Ticks(sim)
     hold = robot.mj.nominal_ctrl
-    states = [sim.step(hold) for _ in range(200)]
+    states = [_step(ticks, hold) for _ in range(200)]
     s = measure_zmp_series(np.array([st.foot_force_N for st in states]),
                            np.array([st.foot_moment_Nm for st in states]),
                            np.array([st.sole_pos_m for st in states]),
                            np.array([st.sole_rot for st in states]), robot.desc.foot)
     for i, st in enumerate(states):
-        z = measure_zmp(st, robot.desc.foot)
+        z = _measure(st, robot.desc.foot)
         _same_nan(s.zmp_xy_m[i], z.zmp_xy_m)
         _same_nan(s.cop_xy_m[i], z.cop_xy_m)
         assert s.support[i] == z.support
@@ -230,7 +261,6 @@ def test_simulated_ticks_match_measure_zmp():
         assert np.array_equal(s.polygon(i), support_polygon(st.sole_pos_m, st.sole_rot, robot.desc.foot,
                                                             z.in_contact))
         _same_nan(s.margin_m[i], signed_margin(z.zmp_xy_m, z.polygon_xy_m), tol=1e-12)
-        _same_nan(zmp_from_wrenches(st.foot_force_N, st.foot_moment_Nm), z.zmp_xy_m)
     assert s.support[-1] == "double" and s.margin_m[-1] > 0.02  # standing: ZMP well inside
 
 
@@ -253,7 +283,7 @@ def test_margin_changes_sign_when_the_zmp_leaves_the_polygon():
         f = np.array([[0, 0, 400.0], [0, 0, 0.0]])
         p = np.array([x, 0.1, 0.0])
         m = np.stack([np.cross(p, f[0]), np.zeros(3)])
-        z = measure_zmp(_state(f, m, pos, rot), foot)
+        z = _measure(_state(f, m, pos, rot), foot)
         assert z.zmp_xy_m == pytest.approx([x, 0.1])
         margins.append(z.margin_m)
         labels.append(z.support)
@@ -262,19 +292,20 @@ def test_margin_changes_sign_when_the_zmp_leaves_the_polygon():
     assert margins[0] == pytest.approx(0.05) and margins[-1] == pytest.approx(-0.1)
     assert np.all(np.diff(margins[5:]) < 0)
     assert margins[9] > 0 > margins[11] and abs(margins[10]) < 1e-12  # the toe is at x = 0.1
-    none = measure_zmp(_state(np.zeros((2, 3)), np.zeros((2, 3)), pos, rot), foot)
+    none = _measure(_state(np.zeros((2, 3)), np.zeros((2, 3)), pos, rot), foot)
     assert none.support == "none" and np.isnan(none.zmp_xy_m).all() and np.isnan(none.margin_m)
 
 
 @pytest.mark.sim
 def test_standing_still_zmp_is_the_com_projection(mj):
     sim = Simulation(mj, 0.005)
+    ticks = Ticks(sim)
     hold = sim.data.ctrl.copy()
     for _ in range(400):
-        st = sim.step(hold)
+        st = _step(ticks, hold)
     for _ in range(200):  # t in [2, 3] s
-        st = sim.step(hold)
-        z = measure_zmp(st, mj.desc.foot)
+        st = _step(ticks, hold)
+        z = _measure(st, mj.desc.foot)
         assert np.abs(z.zmp_xy_m - st.com_m[:2]).max() < 0.002
         assert (z.fz_left_N + z.fz_right_N) == pytest.approx(mj.mass_kg * 9.81, rel=0.005)
         assert z.support == "double" and z.margin_m > 0.02
@@ -289,17 +320,18 @@ def test_shifting_the_com_over_one_foot_moves_the_zmp_there(mj):
     measured CoM, slowly), hold, and check the measured ZMP: on the left sole, under the CoM;
     its margin to the left foot's rectangle goes from negative (between the feet) to positive."""
     sim = Simulation(mj, 0.005)
+    ticks = Ticks(sim)
     foot = mj.desc.foot
     hips, ankles = ROLL[mj.desc.name]
     ih, ia = mj.joint_index(hips), mj.joint_index(ankles)
     hold = sim.data.ctrl.copy()
     for _ in range(200):
-        st = sim.step(hold)
+        st = _step(ticks, hold)
 
     def left_margin(state, z):
         return signed_margin(z.zmp_xy_m, support_polygon(state.sole_pos_m, state.sole_rot, foot, [True, False]))
 
-    z = measure_zmp(st, foot)
+    z = _measure(st, foot)
     start_margin = left_margin(st, z)
     inside = {"talos": 0.03, "g1": 0.015}[mj.desc.name]
     target = st.sole_pos_m[0, 1] - foot.width_m / 2 + inside
@@ -309,12 +341,12 @@ def test_shifting_the_com_over_one_foot_moves_the_zmp_there(mj):
         q = hold.copy()
         q[ih] += delta
         q[ia] -= delta
-        st = sim.step(q)
-        margins.append(left_margin(st, measure_zmp(st, foot)))
+        st = _step(ticks, q)
+        margins.append(left_margin(st, _measure(st, foot)))
     assert st.com_m[1] >= target
     for _ in range(400):  # hold 2 s
-        st = sim.step(q)
-    z = measure_zmp(st, foot)
+        st = _step(ticks, q)
+    z = _measure(st, foot)
     assert st.fall is None
     assert start_margin < -0.01 < 0.005 < left_margin(st, z)
     assert np.abs(z.zmp_xy_m - st.com_m[:2]).max() < 0.002
@@ -322,3 +354,62 @@ def test_shifting_the_com_over_one_foot_moves_the_zmp_there(mj):
     margins = np.array(margins)
     crossing = np.flatnonzero(np.diff(np.sign(margins)) > 0)
     assert len(crossing) >= 1  # the sign change is observed on the way
+
+
+def test_the_moment_about_the_origin_of_a_force_at_a_point():
+    # 100 N up at (0.2, -0.1, 0): M = p x f = (-0.1 * 100, -0.2 * 100, 0) plus the torque about p
+    m = moment_about_origin(np.array([0.0, 0.0, 2.0]), np.array([0.2, -0.1, 0.0]), np.array([0.0, 0.0, 100.0]))
+    assert m.tolist() == pytest.approx([-10.0, -20.0, 2.0])
+    rows = np.zeros((2, 10))
+    rows[0, 1:4], rows[0, 7:10] = [0, 0, 100.0], [0.2, -0.1, 0.0]
+    force, moment = foot_wrenches(rows)
+    assert force[0].tolist() == [0, 0, 100.0] and moment[0].tolist() == pytest.approx([-10.0, -20.0, 0.0])
+    assert cop_from_wrench(force[0], moment[0]).tolist() == pytest.approx([0.2, -0.1])
+
+
+def test_the_zmp_on_a_raised_plane():
+    """A force along a slanted line: the plane z = h is pierced at p + (h - p_z) f / f_z."""
+    f = np.array([40.0, -30.0, 400.0])
+    p = np.array([0.1, 0.05, 0.0])
+    m = np.cross(p, f)
+    for h in (0.0, 0.15, -0.2):
+        want = p[:2] + (h - p[2]) * f[:2] / f[2]
+        assert cop_from_wrench(f, m, plane_z_m=h) == pytest.approx(want, abs=1e-12)
+        c = tick_contacts(np.stack([f, np.zeros(3)]), np.stack([m, np.zeros(3)]), plane_z_m=h)
+        assert c.zmp_xy_m == pytest.approx(want, abs=1e-12) and c.cop_xy_m[0] == pytest.approx(want, abs=1e-12)
+        assert np.isnan(c.cop_xy_m[1]).all()
+        s = measure_zmp_series(np.stack([f, np.zeros(3)])[None], np.stack([m, np.zeros(3)])[None],
+                               np.zeros((1, 2, 3)), np.tile(np.eye(3), (1, 2, 1, 1)), FOOT, plane_z_m=h)
+        assert s.zmp_xy_m[0] == pytest.approx(want, abs=1e-12) and s.plane_z_m == h
+
+
+def test_tick_contacts_gives_each_foot_and_the_zmp():
+    # left 300 N at (0.1, 0.1), right 100 N at (0.1, -0.1): ZMP at (0.1, 0.05)
+    f = np.array([[0, 0, 300.0], [0, 0, 100.0]])
+    m = np.cross(np.array([[0.1, 0.1, 0.0], [0.1, -0.1, 0.0]]), f)
+    c = tick_contacts(f, m)
+    assert c.force_N.tolist() == f.tolist()
+    assert c.cop_xy_m == pytest.approx(np.array([[0.1, 0.1], [0.1, -0.1]]))
+    assert c.zmp_xy_m == pytest.approx([0.1, 0.05])
+    light = tick_contacts(np.array([[0, 0, 300.0], [0, 0, 4.0]]), m)  # 4 N: below the contact threshold
+    assert np.isnan(light.cop_xy_m[1]).all() and np.isfinite(light.zmp_xy_m).all()
+
+
+def test_the_wrench_in_a_tilted_sole_frame():
+    """A sole pitched 0.3 rad nose-down at (0.5, 0.2, 0.1), pressed by a force normal to it at a
+    point 3 cm ahead and 1 cm left of its origin: in the sole frame the force is (0, 0, 500) and
+    the CoP (0.03, 0.01); in the world, that point."""
+    rot = _rot(0.4, pitch=0.3)
+    origin = np.array([0.5, 0.2, 0.1])
+    local = np.array([0.03, 0.01, 0.0])
+    point = origin + rot @ local
+    f = rot @ np.array([0.0, 0.0, 500.0])
+    m = np.cross(point, f)
+    fs, ms = wrench_in_sole(f, m, origin, rot)
+    assert fs == pytest.approx([0.0, 0.0, 500.0], abs=1e-9)
+    assert ms == pytest.approx(np.cross(local, [0.0, 0.0, 500.0]), abs=1e-9)  # (5, -15, 0) N m
+    cop_local, cop_world = sole_cop(f, m, origin, rot)
+    assert cop_local == pytest.approx([0.03, 0.01], abs=1e-12)
+    assert cop_world == pytest.approx(point, abs=1e-12)
+    pulled = sole_cop(-f, -m, origin, rot)[0]  # pulling the sole off: no CoP
+    assert np.isnan(pulled).all()
