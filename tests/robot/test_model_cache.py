@@ -284,3 +284,20 @@ def test_prune_drops_the_least_recently_used(tmp_path):
     model_cache.prune(d, max_bytes=10)
     assert sorted(p.name for p in d.iterdir()) == [".a.mjb.x2.tmp", "d.mjb", "keep.txt"]  # newest stays
     model_cache.prune(tmp_path / "missing")  # no error
+
+
+def test_the_world_is_a_key_part_of_its_own(talos, tmp_path, monkeypatch):
+    """The robot's key does not read the world; the compiled scene's key is the robot's key and
+    the world's parts (its description and its scene file)."""
+    from humanoid_walk.world import mujoco_world
+    from humanoid_walk.world.world import FLAT_FLOOR, World
+
+    robot = mjmodel.cache_key(talos, "x")
+    scene = mjmodel.scene_cache_key(robot, FLAT_FLOOR)
+    assert mjmodel.scene_cache_key(robot, World()) == scene
+    assert mjmodel.scene_cache_key(robot, World(floor_height_m=0.1)) != scene
+    assert mjmodel.scene_cache_key(mjmodel.cache_key(talos, "y"), FLAT_FLOOR) != scene
+    (tmp_path / "scene.xml").write_text("<mujoco/>")
+    monkeypatch.setattr(mujoco_world, "models_dir", lambda: tmp_path)
+    assert mjmodel.cache_key(talos, "x") == robot
+    assert mjmodel.scene_cache_key(robot, FLAT_FLOOR) != scene

@@ -265,3 +265,28 @@ def test_a_stop_inside_a_period_counts_only_the_simulated_ticks(talos, monkeypat
     simulated = sum(1 for t, kind, _ in r.log.events if kind == "touchdown" and round(t / 0.005) < n)
     assert r.metrics["steps_completed"] == simulated
     assert all(round(t / 0.005) <= n for t, kind, _ in r.log.events if kind in ("touchdown", "liftoff"))
+
+
+def test_the_feedback_carries_each_foot_s_force_and_cop(robots):
+    """`latest_feedback` of a standing tick: the feet carry the weight between them, each CoP on
+    its own sole, the ZMP between them, as the after-the-loop measurement gives it."""
+    from humanoid_walk.measure.contact import measure_trace
+    from humanoid_walk.runner.walk import latest_feedback
+    from humanoid_walk.sim.simulation import Simulation
+    from humanoid_walk.sim.trace import Trace
+
+    robot = robots("talos")
+    sim = Simulation(robot.mj, 0.005)
+    trace = Trace(sim, 101)
+    hold = sim.data.ctrl.copy()
+    for _ in range(100):
+        sim.advance(hold)
+        trace.add()
+    fb = latest_feedback(trace)
+    z = measure_trace(trace, robot.desc.foot)
+    assert fb.foot_force_N.shape == (2, 3) and fb.cop_xy_m.shape == (2, 2)
+    assert fb.foot_force_N[:, 2].sum() == pytest.approx(robot.mj.mass_kg * 9.81, rel=5e-3)
+    assert np.array_equal(fb.zmp_xy_m, z.zmp_xy_m[-1]) and np.array_equal(fb.cop_xy_m, z.cop_xy_m[-1])
+    for j in (0, 1):  # each CoP within 6 cm of its sole (the soles are 20 x 11 cm)
+        assert np.hypot(*(fb.cop_xy_m[j] - fb.sole_pos_m[j, :2])) < 0.06
+    assert fb.cop_xy_m[0, 1] > fb.zmp_xy_m[1] > fb.cop_xy_m[1, 1]  # left at +y

@@ -14,6 +14,7 @@ from humanoid_walk.robot.mj_options import MjOptions
 from humanoid_walk.robot.mujoco_model import build_mj_model
 from humanoid_walk.robot.robot import build_robot
 from humanoid_walk.sim.simulation import Simulation
+from humanoid_walk.world.world import World
 from tests.ticks import Ticks
 
 pytestmark = pytest.mark.sim
@@ -177,3 +178,20 @@ def test_divergence_is_a_clean_failure():
         for _ in range(500):
             q[0] += 0.05
             sim.advance(q)
+
+
+def test_the_fall_check_measures_the_base_height_above_the_ground():
+    """On a floor 0.8 m below z = 0 Talos stands with its base at about 0.2 m, below the 0.6 m
+    bound if it were measured from z = 0: no fall, since it is measured from the ground."""
+    desc = robots.load_robot("talos")
+    mj = build_mj_model(desc, world=World(floor_height_m=-0.8))
+    sim = Simulation(mj, 0.005)
+    soles, _ = sim.sole_pose()
+    assert soles[:, 2].min() == pytest.approx(-0.8, abs=1e-12)  # the stand keyframe is on the ground
+    assert sim.data.qpos[2] < desc.fall.base_height_min_m < sim.data.qpos[2] + 0.8
+    ticks = Ticks(sim)
+    hold = sim.data.ctrl.copy()
+    for _ in range(200):
+        row = ticks.step(hold)
+        assert ticks.fall is None
+    assert ticks.force(row)[:, 2].sum() == pytest.approx(mj.mass_kg * 9.81, rel=5e-3)

@@ -31,10 +31,15 @@ _CONTACT_INTPRM = [23, 3, 1]
 def add_sensors(spec: mujoco.MjSpec, desc: RobotDescription, foot_geoms: tuple[str, str]) -> None:
     """The per-foot contact sensors on the (left, right) foot geoms, the CoM velocity and the
     angular momentum of the root's subtree."""
-    for name, geom in zip(CONTACT_SENSORS, foot_geoms):
-        spec.add_sensor(name=name, type=mujoco.mjtSensor.mjSENS_CONTACT,
-                        reftype=mujoco.mjtObj.mjOBJ_GEOM, refname=geom, intprm=_CONTACT_INTPRM)
+    add_contact_sensors(spec, foot_geoms)
     spec.add_sensor(name="com_vel", type=mujoco.mjtSensor.mjSENS_SUBTREELINVEL,
                     objtype=mujoco.mjtObj.mjOBJ_BODY, objname=desc.root_link)
     spec.add_sensor(name="angmom", type=mujoco.mjtSensor.mjSENS_SUBTREEANGMOM,
                     objtype=mujoco.mjtObj.mjOBJ_BODY, objname=desc.root_link)
+
+
+def add_contact_sensors(spec: mujoco.MjSpec, foot_geoms: tuple[str, str]) -> None:
+    """`CONTACT_SENSORS` on the (left, right) foot geoms, each against any other geom."""
+    for name, geom in zip(CONTACT_SENSORS, foot_geoms):
+        spec.add_sensor(name=name, type=mujoco.mjtSensor.mjSENS_CONTACT,
+                        reftype=mujoco.mjtObj.mjOBJ_GEOM, refname=geom, intprm=_CONTACT_INTPRM)
