@@ -3,5 +3,5 @@ pole cancelling the stable zero, PZCSA and advanced PZCSA feedforward, eq. 9-14)
 preview control, ZPETC, and PlaCo's generator as an adapter, all behind the `PatternGenerator`
 protocol (streaming `step`, batched `run_profile`, `replan`).
 
-May import `robot` and `plan`.
+May import `world`, `robot` and `plan`.
 """

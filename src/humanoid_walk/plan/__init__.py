@@ -2,5 +2,5 @@
 timeline, generators (straight, lateral, turn, curve), limit checks, TOML plans, replanning, the
 desired ZMP, swing-foot trajectories and the built-in scenarios.
 
-May import `robot` (foot geometry, step limits).
+May import `world` and `robot` (foot geometry, step limits).
 """

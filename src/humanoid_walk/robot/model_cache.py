@@ -12,6 +12,7 @@ is a miss, never an error. Files are written under a temporary name in the same 
 
 from __future__ import annotations
 
+import functools
 import hashlib
 import json
 import os
@@ -57,6 +58,13 @@ def digest(parts: Any) -> str:
     """A hex digest of `parts` (anything JSON can write; other objects by `repr`)."""
     text = json.dumps(parts, sort_keys=True, default=repr, separators=(",", ":"))
     return hashlib.blake2b(text.encode(), digest_size=20).hexdigest()
+
+
+@functools.lru_cache(maxsize=64)
+def source_digest(path: str) -> str:
+    """A digest of a source file's bytes, read once per process (a builder's code is part of the
+    key of what it builds; it does not change while the process runs)."""
+    return hashlib.blake2b(Path(path).read_bytes(), digest_size=16).hexdigest()
 
 
 def file_stamp(path: str | os.PathLike) -> list:

@@ -16,7 +16,6 @@ import dataclasses
 import hashlib
 import platform
 import re
-from pathlib import Path
 
 import mujoco
 import numpy as np
@@ -38,6 +37,7 @@ from humanoid_walk.robot import (
 from humanoid_walk.robot.description import RobotDescription
 from humanoid_walk.robot.mj_options import MjOptions, apply_options, check_options
 from humanoid_walk.robot.mj_robot_model import KEY_STAND, MjRobotModel, robot_model, set_stand_key
+from humanoid_walk.robot.model_cache import source_digest
 from humanoid_walk.world.mujoco_world import add_world, world_cache_key_parts
 from humanoid_walk.world.world import FLAT_FLOOR, World
 
@@ -92,14 +92,14 @@ def cache_key(desc: RobotDescription, urdf_text: str) -> str:
     meshes = sorted(set(_MESH_FILE.findall(urdf_text)))
     return model_cache.digest({
         "schema": CACHE_SCHEMA,
-        "builder": [_source_digest(mod.__file__) for mod in (*_BUILDER_MODULES, robots)] + [_source_digest(__file__)],
+        "builder": [source_digest(mod.__file__) for mod in _BUILDER_MODULES] + [source_digest(__file__)],
         "mujoco": mujoco.__version__,
         "humanoid_walk": __version__,
         "machine": platform.machine(),
         "desc": content,
         "urdf": hashlib.blake2b(urdf_text.encode(), digest_size=20).hexdigest(),
         "meshes": [model_cache.file_stamp(p) for p in meshes],
-        "mesh_conversion": [mesh_conversion.RULES_VERSION, _source_digest(mesh_conversion.__file__)],
+        "mesh_conversion": [mesh_conversion.RULES_VERSION, source_digest(mesh_conversion.__file__)],
     })
 
 
@@ -108,8 +108,6 @@ def scene_cache_key(robot_key: str, world: World) -> str:
     return model_cache.digest({"robot": robot_key, "world": world_cache_key_parts(world)})
 
 
-def _source_digest(path: str | None) -> str:
-    return hashlib.blake2b(Path(str(path)).read_bytes(), digest_size=16).hexdigest()
 
 
 _MESH_FILE = re.compile(r"""<mesh\b[^>]*?\bfilename\s*=\s*["']([^"']+)["']""")

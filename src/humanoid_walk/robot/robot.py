@@ -16,6 +16,7 @@ from humanoid_walk.robot.description import RobotDescription, load_robot
 from humanoid_walk.robot.joint_map import QMap
 from humanoid_walk.robot.mj_options import MjOptions
 from humanoid_walk.robot.mj_robot_model import MjRobotModel
+from humanoid_walk.world.world import FLAT_FLOOR, World
 
 if TYPE_CHECKING:
     import placo
@@ -38,9 +39,10 @@ class Robot:
 
 
 def build_robot(desc: RobotDescription | str, cfg: RunConfig | None = None,
-                options: MjOptions | None = None) -> Robot:
-    """Build the MuJoCo model (cfg.sim.timestep_s, cfg.model_error.mass_scale), check its frames
-    in the nominal posture (`frame_checks`: UserError naming the key to fix) and the q mapping.
+                options: MjOptions | None = None, world: World = FLAT_FLOOR) -> Robot:
+    """Build the MuJoCo model of the robot in `world` (cfg.sim.timestep_s,
+    cfg.model_error.mass_scale), check its frames in the nominal posture (`frame_checks`:
+    UserError naming the key to fix) and the q mapping.
 
     PlaCo itself is built on demand (`Robot.make_placo()`); the mapping uses pinocchio's joint
     order of the same URDF text, which is PlaCo's.
@@ -49,7 +51,7 @@ def build_robot(desc: RobotDescription | str, cfg: RunConfig | None = None,
         desc = load_robot(desc)
     cfg = cfg or RunConfig(robot=desc.name)
     opts = options or MjOptions(timestep_s=cfg.sim.timestep_s)
-    mj = mjmodel.build_mj_model(desc, opts, mass_scale=cfg.model_error.mass_scale)
+    mj = mjmodel.build_mj_model(desc, opts, mass_scale=cfg.model_error.mass_scale, world=world)
     frame_checks.check_frames(mj)
     qm = QMap.from_names(placo_model.placo_joint_names(desc), mj.joint_names)
     return Robot(desc=desc, mj=mj, qmap=qm, nominal_q_placo=qm.qpos_to_placo(mj.nominal_qpos))

@@ -1,5 +1,6 @@
 """The MuJoCo simulation under joint position servos, advanced per control tick, and its per-tick
 trace.
 
-May import `robot`, `plan`, `pattern` and `control`.
+May import `world` (the ground height of the fall check), `robot`, `plan`, `pattern` and
+`control`.
 """

@@ -23,6 +23,10 @@ from humanoid_walk.world.world import World
 PREFIX = "scene/"
 
 
+_SOURCE = Path(__file__).read_bytes()
+"""This builder's source (a part of the key of the scenes it builds), read at import."""
+
+
 FLOOR_GEOM = PREFIX + "floor"
 
 
@@ -71,5 +75,5 @@ def world_cache_key_parts(world: World) -> dict:
     return {
         "world": world.description(),
         "scene": scene_path(world).read_text(),
-        "builder": hashlib.blake2b(Path(__file__).read_bytes(), digest_size=16).hexdigest(),
+        "builder": hashlib.blake2b(_SOURCE, digest_size=16).hexdigest(),
     }
