@@ -17,7 +17,9 @@ import pytest
 from humanoid_walk.robot import description as robots
 from humanoid_walk.robot import model_cache, placo_model
 from humanoid_walk.robot import mujoco_model as mjmodel
-from humanoid_walk.robot.mujoco_model import MjOptions, build_mj_model
+from humanoid_walk.robot.mj_options import MjOptions
+from humanoid_walk.robot.mj_robot_model import MjRobotModel
+from humanoid_walk.robot.mujoco_model import build_mj_model
 from humanoid_walk.sim.simulation import Simulation
 
 pytestmark = pytest.mark.sim
@@ -53,18 +55,18 @@ def _stand_qpos(robot, steps: int = 200) -> np.ndarray:
     sim = Simulation(robot, robot.model.opt.timestep)
     hold = sim.data.ctrl.copy()
     for _ in range(steps):
-        st = sim.step(hold)
-    return st.qpos
+        sim.advance(hold)
+    return sim.data.qpos.copy()
 
 
-def assert_same_model(a: mjmodel.MjRobotModel, b: mjmodel.MjRobotModel) -> None:
+def assert_same_model(a: MjRobotModel, b: MjRobotModel) -> None:
     for name in ARRAYS:
         x, y = getattr(a.model, name), getattr(b.model, name)
         assert x.shape == y.shape and np.array_equal(x, y), name
     for name in ("timestep", "integrator", "cone", "solver", "iterations", "ls_iterations", "tolerance"):
         assert getattr(a.model.opt, name) == getattr(b.model.opt, name), name
     assert np.array_equal(model_cache.model_bytes(a.model), model_cache.model_bytes(b.model))  # all of it
-    for f in dataclasses.fields(mjmodel.MjRobotModel):
+    for f in dataclasses.fields(MjRobotModel):
         if f.name != "model":
             x, y = getattr(a, f.name), getattr(b, f.name)
             assert np.array_equal(x, y) if isinstance(x, np.ndarray) else x == y, f.name
@@ -282,3 +284,20 @@ def test_prune_drops_the_least_recently_used(tmp_path):
     model_cache.prune(d, max_bytes=10)
     assert sorted(p.name for p in d.iterdir()) == [".a.mjb.x2.tmp", "d.mjb", "keep.txt"]  # newest stays
     model_cache.prune(tmp_path / "missing")  # no error
+
+
+def test_the_world_is_a_key_part_of_its_own(talos, tmp_path, monkeypatch):
+    """The robot's key does not read the world; the compiled scene's key is the robot's key and
+    the world's parts (its description and its scene file)."""
+    from humanoid_walk.world import mujoco_world
+    from humanoid_walk.world.world import FLAT_FLOOR, World
+
+    robot = mjmodel.cache_key(talos, "x")
+    scene = mjmodel.scene_cache_key(robot, FLAT_FLOOR)
+    assert mjmodel.scene_cache_key(robot, World()) == scene
+    assert mjmodel.scene_cache_key(robot, World(floor_height_m=0.1)) != scene
+    assert mjmodel.scene_cache_key(mjmodel.cache_key(talos, "y"), FLAT_FLOOR) != scene
+    (tmp_path / "scene.xml").write_text("<mujoco/>")
+    monkeypatch.setattr(mujoco_world, "models_dir", lambda: tmp_path)
+    assert mjmodel.cache_key(talos, "x") == robot
+    assert mjmodel.scene_cache_key(robot, FLAT_FLOOR) != scene

@@ -2,7 +2,7 @@
 
 from __future__ import annotations
 
-from dataclasses import dataclass
+from dataclasses import dataclass, field
 
 import numpy as np
 
@@ -10,7 +10,7 @@ import numpy as np
 @dataclass
 class Feedback:
     """The latest simulated tick as the whole-body stage and the stabilizer see it: the measured
-    ZMP (NaN without contact) and the sole poses."""
+    ZMP (NaN without contact), each foot's ground force and CoP, and the sole poses."""
 
     zmp_xy_m: np.ndarray
     """(2,) measured ZMP, world frame."""
@@ -18,3 +18,7 @@ class Feedback:
     """(2, 3) sole positions [left, right], world frame."""
     sole_yaw_rad: np.ndarray
     """(2,) sole yaws."""
+    foot_force_N: np.ndarray = field(default_factory=lambda: np.zeros((2, 3)))
+    """(2, 3) ground force on each foot [left, right], world frame."""
+    cop_xy_m: np.ndarray = field(default_factory=lambda: np.full((2, 2), np.nan))
+    """(2, 2) each foot's CoP on the ZMP plane, world frame (NaN for a foot not in contact)."""

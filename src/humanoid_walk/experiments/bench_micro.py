@@ -1,7 +1,6 @@
 """Micro-benchmarks: the cost of one call of each simulation and measurement function on a
 standing robot (the sim part's per-call table). Every call the benchmark times one by one is
-here, the per-tick state readout (`Simulation.step`, `Simulation.state`, `SimState`) and
-`measure_zmp` with them, so that a change to those touches this module alone.
+here, so that a change to those functions touches this module alone.
 """
 
 from __future__ import annotations
@@ -46,8 +45,8 @@ def call_costs(robot, control_dt_s: float, number: int = 2000) -> CallCosts:
     simulation, so that each finds the state the previous ones left."""
     import mujoco
 
+    from humanoid_walk.measure.contact import trace_tick_contacts
     from humanoid_walk.measure.cross_checks import foot_wrenches_from_contacts
-    from humanoid_walk.measure.zmp import measure_zmp
     from humanoid_walk.sim.simulation import Simulation
     from humanoid_walk.sim.trace import Trace
 
@@ -55,20 +54,18 @@ def call_costs(robot, control_dt_s: float, number: int = 2000) -> CallCosts:
     sim = Simulation(robot.mj, control_dt_s)
     hold = sim.data.ctrl.copy()
     for _ in range(SETTLE_TICKS):
-        st = sim.step(hold)
+        sim.advance(hold)
     d = sim.data
     mujoco.mj_forward(m, d)
     adr = list(robot.mj.contact_sensor_adr)
     trace = Trace(sim, 1)
-    foot = robot.desc.foot
     costs = {
         "mj_step (one physics step)": best_us(lambda: mujoco.mj_step(m, d), number),
         "mj_forward": best_us(lambda: mujoco.mj_forward(m, d), number),
         "Simulation.advance (one control tick, the loop's path)": best_us(lambda: sim.advance(hold), number),
-        "Simulation.step (one control tick + the SimState readout)": best_us(lambda: sim.step(hold), number),
-        "Simulation.state()": best_us(sim.state, number),
         "Trace.add (raw copies of one tick)": best_us(lambda: _add_one_tick(trace), number),
-        "measure_zmp (sensor wrenches, polygon, margin)": best_us(lambda: measure_zmp(st, foot), number),
+        "trace_tick_contacts (the loop's feedback: forces, CoPs, ZMP)": best_us(
+            lambda: trace_tick_contacts(trace, 0), number),
         "contact sensors: read both feet's sensordata": best_us(
             lambda: (d.sensordata[adr[0]:adr[0] + 10].copy(), d.sensordata[adr[1]:adr[1] + 10].copy()), number),
         "contact loop: foot_wrenches_from_contacts": best_us(lambda: foot_wrenches_from_contacts(robot.mj, d), number),

@@ -19,8 +19,8 @@ def _sim_markdown(results: list[RobotBench]) -> list[str]:
     s0 = rows[0].sim
     out = ["## Simulation layer: standing against the raw physics", "",
            (f"Standing = `run_stand` ({s0['seconds']:g} s simulated, what `humanoid-walk run --scenario stand` "
-           "simulates without the files): per control tick `Simulation.step` (the physics steps and the state "
-           "readout), `measure_zmp` and the per-tick log. Raw = plain `mj_step` from the stand keyframe, "
+           "simulates without the files): per control tick `Simulation.advance` (the physics steps) and "
+           "`Trace.add`, the measurement once after the loop. Raw = plain `mj_step` from the stand keyframe, "
            "targets held. Best of the repeats."), "",
            ("| robot | DOF | mass kg | timestep | raw mj_step (sim s / wall s) | standing (sim s / wall s) | "
            "standing / raw |"),
