@@ -1,5 +1,5 @@
-"""Geometry that several stages share: angle wrapping, the mean of two angles, pose matrices,
-foot-rectangle corners, the 3-vector cross product; and gravity, from this one place.
+"""Geometry that several stages share: foot-rectangle corners, the 3-vector cross product; and
+gravity, from this one place (poses, rotations and angles: `frames`).
 
 Frames: world z up, the floor is z = 0; a sole frame has x forward and z up; yaw is about z.
 """
@@ -9,26 +9,6 @@ from __future__ import annotations
 import math
 
 import numpy as np
-
-
-def wrap_angle(a: float) -> float:
-    """Angle in [-pi, pi), radians."""
-    return (a + math.pi) % (2.0 * math.pi) - math.pi
-
-
-def mean_angle(a: float, b: float) -> float:
-    return math.atan2(math.sin(a) + math.sin(b), math.cos(a) + math.cos(b))
-
-
-def yaw_rotation(yaw_rad: float) -> np.ndarray:
-    c, s = np.cos(yaw_rad), np.sin(yaw_rad)
-    return np.array([[c, -s, 0.0], [s, c, 0.0], [0.0, 0.0, 1.0]])
-
-
-def pose_matrix(x_m: float, y_m: float, z_m: float, yaw_rad: float) -> np.ndarray:
-    """Homogeneous transform of a frame at (x, y, z) with yaw only."""
-    c, s = math.cos(yaw_rad), math.sin(yaw_rad)
-    return np.array([[c, -s, 0.0, x_m], [s, c, 0.0, y_m], [0.0, 0.0, 1.0, z_m], [0.0, 0.0, 0.0, 1.0]])
 
 
 def cross3(a: np.ndarray, b: np.ndarray) -> np.ndarray:

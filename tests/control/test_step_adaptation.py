@@ -19,7 +19,8 @@ from humanoid_walk.control.step_adaptation import (
     offset_at_touchdown,
     rectangle_margin,
 )
-from humanoid_walk.plan.footsteps import FootstepPlan, Pose2D
+from humanoid_walk.frames import ContactPose
+from humanoid_walk.plan.footsteps import FootstepPlan
 from humanoid_walk.plan.generators import straight
 from humanoid_walk.plan.limits import check_plan
 from humanoid_walk.plan.plan_state import PlanState
@@ -305,7 +306,7 @@ def test_the_offset_is_taken_against_the_unadapted_plan_from_the_real_support_fo
     adapter = StepAdapter(UNFILTERED, WALK, FOOT, OMEGA, PERIOD)
     ph = cur.timeline.at(3.05)
     nominal = ph.support_pose
-    real = Pose2D(nominal.x_m + 0.1, nominal.y_m, nominal.yaw_rad)
+    real = ContactPose(nominal.x_m + 0.1, nominal.y_m, nominal.yaw_rad)
     cmd = np.array([0.45, -0.02])
     check = adapter.check(cur, ph, cmd + (0.1, 0.0), cmd, real, nominal)
     np.testing.assert_allclose(check.offset_m, [0.0, 0.0], atol=1e-12)

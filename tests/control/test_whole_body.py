@@ -6,11 +6,11 @@ from __future__ import annotations
 import pytest
 
 from humanoid_walk.control.whole_body import left_share
+from humanoid_walk.frames import ContactPose
 
-# (x, y, z, yaw) of the sole frames (the sole centres too: no sole offset), the left foot a step
-# behind the right one
-LEFT = (0.1, 0.1, 0.0, 0.0)
-RIGHT = (0.3, -0.1, 0.0, 0.0)
+# the sole frames (the sole centres too: no sole offset), the left foot a step behind the right one
+LEFT = ContactPose(0.1, 0.1)
+RIGHT = ContactPose(0.3, -0.1)
 
 
 @pytest.mark.parametrize("support, share", [("left", 1.0), ("right", 0.0)])

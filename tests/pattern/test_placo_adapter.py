@@ -6,9 +6,10 @@ import numpy as np
 import pytest
 
 from humanoid_walk.errors import UserError
+from humanoid_walk.frames import ContactPose
 from humanoid_walk.pattern.placo_adapter import G_MPS2, G_PLACO_MPS2, PlacoPattern, placo_support_durations_s
 from humanoid_walk.plan.desired_zmp import plan_to_zmp
-from humanoid_walk.plan.footsteps import Footstep, FootstepPlan, Pose2D
+from humanoid_walk.plan.footsteps import Footstep, FootstepPlan
 from humanoid_walk.plan.replan import replace_steps_after
 from humanoid_walk.plan.scenarios import load_scenario
 from humanoid_walk.plan.timeline import PlanTimeline
@@ -38,7 +39,7 @@ def forward(talos):
     return sc.plan, tl, pat, _run(pat, tl.n_samples + 200)  # 1 s past the plan's end
 
 
-def _margin(p_xy, pose: Pose2D, foot) -> float:
+def _margin(p_xy, pose: ContactPose, foot) -> float:
     """Distance of p inside the sole rectangle of `pose` (negative: outside), metres."""
     cx, cy = pose.sole_centre(foot)
     c, s = math.cos(pose.yaw_rad), math.sin(pose.yaw_rad)
@@ -200,7 +201,7 @@ def test_replan_after_the_end_and_bad_plans_are_refused(talos, forward):
     pat = PlacoPattern(talos, plan, tl, talos.desc.walk.com_height_m, DT)
     with pytest.raises(UserError, match="after the plan's end"):
         pat.replan(plan, tl, plan.duration_s + 0.5)
-    steps = list(plan.steps[:2]) + [Footstep("right", Pose2D(0.45, -0.085), 0.7, 0.1)]
+    steps = list(plan.steps[:2]) + [Footstep("right", ContactPose(0.45, -0.085), 0.7, 0.1)]
     bad = FootstepPlan(plan.left_start, plan.right_start, steps)
     with pytest.raises(UserError, match="alternate feet: step 2 moves the right foot again"):
         PlacoPattern(talos, bad, PlanTimeline(bad, DT), 0.85, DT)

@@ -8,8 +8,9 @@ import numpy as np
 import pytest
 
 from humanoid_walk.errors import UserError
+from humanoid_walk.frames import ContactPose
 from humanoid_walk.plan.desired_zmp import desired_zmp, plan_to_zmp
-from humanoid_walk.plan.footsteps import Footstep, FootstepPlan, Pose2D
+from humanoid_walk.plan.footsteps import Footstep, FootstepPlan
 from humanoid_walk.plan.generators import straight
 from humanoid_walk.robot.description import FootGeometry
 from tests.plan.talos_like import DT, FOOT, WALK
@@ -114,8 +115,8 @@ def test_plan_to_zmp_values_at_known_times():
 def test_zmp_uses_sole_centre_offset_rotated_by_yaw():
     foot = FootGeometry(0.205, 0.122, offset_x_m=0.02, offset_y_m=0.0)
     # facing +y, the right foot is on the +x side; step the left foot 0.2 m ahead (+y)
-    left, right = Pose2D(-0.1, 0.0, math.pi / 2), Pose2D(0.1, 0.0, math.pi / 2)
-    plan = FootstepPlan(left, right, [Footstep("left", Pose2D(-0.1, 0.2, math.pi / 2), 0.7, 0.1)])
+    left, right = ContactPose(-0.1, 0.0, math.pi / 2), ContactPose(0.1, 0.0, math.pi / 2)
+    plan = FootstepPlan(left, right, [Footstep("left", ContactPose(-0.1, 0.2, math.pi / 2), 0.7, 0.1)])
     dz = plan_to_zmp(plan, foot, DT)
     np.testing.assert_allclose(zmp_at(dz, 0.5), [0.0, 0.02], atol=1e-12)
     np.testing.assert_allclose(zmp_at(dz, 1.4), [0.1, 0.02], atol=1e-12)  # right sole centre

@@ -7,8 +7,9 @@ import math
 import numpy as np
 import pytest
 
+from humanoid_walk.frames import ContactPose
 from humanoid_walk.plan.desired_zmp import plan_to_zmp
-from humanoid_walk.plan.footsteps import Pose2D, transform_plan, transform_steps
+from humanoid_walk.plan.footsteps import transform_plan, transform_steps
 from humanoid_walk.plan.generators import curve
 from humanoid_walk.plan.limits import check_plan
 from tests.plan.talos_like import DT, FOOT, WALK
@@ -16,7 +17,7 @@ from tests.plan.talos_like import DT, FOOT, WALK
 
 def test_transform_plan_moves_the_zmp_rigidly():
     plan = curve(6, 0.15, WALK, radius_m=1.0)
-    frame = Pose2D(1.0, -2.0, 0.7)
+    frame = ContactPose(1.0, -2.0, 0.7)
     moved = transform_plan(plan, frame)
     check_plan(moved, WALK, FOOT)
     a, b = plan_to_zmp(plan, FOOT, DT).zmp_xy_m, plan_to_zmp(moved, FOOT, DT).zmp_xy_m

@@ -10,15 +10,15 @@ import numpy as np
 import pytest
 
 from humanoid_walk.errors import UserError
-from humanoid_walk.geometry import wrap_angle
-from humanoid_walk.plan.footsteps import Footstep, FootstepPlan, Pose2D
+from humanoid_walk.frames import ContactPose, wrap_angle
+from humanoid_walk.plan.footsteps import Footstep, FootstepPlan
 from humanoid_walk.plan.generators import straight
 from humanoid_walk.plan.limits import check_plan, nearest_feasible_pose
 from humanoid_walk.robot.description import FootGeometry
 from tests.plan.talos_like import FOOT, WALK
 
 
-def _plan_with(pose: Pose2D, side="left", index=2, **durations) -> FootstepPlan:
+def _plan_with(pose: ContactPose, side="left", index=2, **durations) -> FootstepPlan:
     """A 4-step straight plan whose step `index` is replaced (support from the earlier steps)."""
     base = straight(4, 0.2, WALK)
     steps = list(base.steps)
@@ -29,13 +29,13 @@ def _plan_with(pose: Pose2D, side="left", index=2, **durations) -> FootstepPlan:
 
 
 @pytest.mark.parametrize("pose, message", [
-    (Pose2D(0.75, 0.085), r"step 2 \(left foot\): step length 0.35 m .* step_length_max_m 0.3"),
-    (Pose2D(0.45, -0.185), r"step 2 \(left foot\): feet cross"),
-    (Pose2D(0.6, 0.0), r"step 2 \(left foot\): lateral distance 0.085 m is under step_width_min_m 0.12"),
-    (Pose2D(0.6, 0.4), r"step 2 \(left foot\): lateral distance 0.485 m is over step_width_max_m 0.4"),
-    (Pose2D(0.6, 0.085, 0.6), r"step 2 \(left foot\): yaw change 0.6 rad .* step_yaw_max_rad 0.5"),
-    (Pose2D(0.6, 0.085, -0.6), r"step 2 \(left foot\): yaw change -0.6 rad"),
-    (Pose2D(math.nan, 0.085), r"step 2 \(left foot\): pose .* not finite"),
+    (ContactPose(0.75, 0.085), r"step 2 \(left foot\): step length 0.35 m .* step_length_max_m 0.3"),
+    (ContactPose(0.45, -0.185), r"step 2 \(left foot\): feet cross"),
+    (ContactPose(0.6, 0.0), r"step 2 \(left foot\): lateral distance 0.085 m is under step_width_min_m 0.12"),
+    (ContactPose(0.6, 0.4), r"step 2 \(left foot\): lateral distance 0.485 m is over step_width_max_m 0.4"),
+    (ContactPose(0.6, 0.085, 0.6), r"step 2 \(left foot\): yaw change 0.6 rad .* step_yaw_max_rad 0.5"),
+    (ContactPose(0.6, 0.085, -0.6), r"step 2 \(left foot\): yaw change -0.6 rad"),
+    (ContactPose(math.nan, 0.085), r"step 2 \(left foot\): pose .* not finite"),
 ])
 def test_check_plan_rejects_bad_steps(pose, message):
     plan = _plan_with(pose)
@@ -46,25 +46,25 @@ def test_check_plan_rejects_bad_steps(pose, message):
 def test_check_plan_rejects_overlap_durations_and_start():
     loose = replace(WALK, step_width_min_m=0.05)
     # 0.13 m apart sideways but turned 0.45 rad in: the toe corner reaches into the other foot
-    plan = _plan_with(Pose2D(0.4, 0.045, -0.45), index=2)
+    plan = _plan_with(ContactPose(0.4, 0.045, -0.45), index=2)
     with pytest.raises(UserError, match=r"step 2 \(left foot\): the foot rectangles overlap"):
         check_plan(plan, loose, FOOT)
-    check_plan(_plan_with(Pose2D(0.4, 0.045, 0.0)), loose, FOOT)  # same place, parallel: fine
+    check_plan(_plan_with(ContactPose(0.4, 0.045, 0.0)), loose, FOOT)  # same place, parallel: fine
     with pytest.raises(UserError, match=r"step 1 \(right foot\): single_support_s must be > 0, got 0"):
-        check_plan(_plan_with(Pose2D(0.4, -0.085), side="right", index=1, ss=0.0), WALK, FOOT)
+        check_plan(_plan_with(ContactPose(0.4, -0.085), side="right", index=1, ss=0.0), WALK, FOOT)
     with pytest.raises(UserError, match=r"step 3 \(right foot\): double_support_s must be > 0, got nan"):
-        check_plan(_plan_with(Pose2D(0.6, -0.085), side="right", index=3, ds=math.nan), WALK, FOOT)
+        check_plan(_plan_with(ContactPose(0.6, -0.085), side="right", index=3, ds=math.nan), WALK, FOOT)
     with pytest.raises(UserError, match=r"step 0 \(left foot\): single_support_s must be > 0, got -0.1"):
-        check_plan(_plan_with(Pose2D(0.2, 0.085), index=0, ss=-0.1), WALK, FOOT)
+        check_plan(_plan_with(ContactPose(0.2, 0.085), index=0, ss=-0.1), WALK, FOOT)
     base = straight(4, 0.2, WALK)
     with pytest.raises(UserError, match="end_double_support_s must be > 0"):
         check_plan(replace(base, end_double_support_s=0.0), WALK, FOOT)
     with pytest.raises(UserError, match="start stance: feet cross"):
-        check_plan(replace(base, left_start=Pose2D(0, -0.2)), WALK, FOOT)
+        check_plan(replace(base, left_start=ContactPose(0, -0.2)), WALK, FOOT)
     with pytest.raises(UserError, match="left_start pose .* not finite"):
-        check_plan(replace(base, left_start=Pose2D(0, math.inf)), WALK, FOOT)
+        check_plan(replace(base, left_start=ContactPose(0, math.inf)), WALK, FOOT)
     with pytest.raises(UserError, match="side 'middle'"):
-        Footstep("middle", Pose2D(0, 0), 0.7, 0.1)
+        Footstep("middle", ContactPose(0, 0), 0.7, 0.1)
     # a plan too long for the robot: every generator output is checked the same way
     with pytest.raises(UserError, match=r"step 0 \(left foot\): step length 0.35"):
         check_plan(straight(4, 0.35, WALK), WALK, FOOT)
@@ -76,14 +76,14 @@ OFFSET_FOOT = FootGeometry(length_m=0.18, width_m=0.07, offset_x_m=0.035, offset
 """A G1-like sole whose centre is ahead of the sole frame (and a little to the left)."""
 
 
-def _one_step(side: str, support: Pose2D, pose: Pose2D) -> FootstepPlan:
+def _one_step(side: str, support: ContactPose, pose: ContactPose) -> FootstepPlan:
     """A one-step plan: the `side` foot steps to `pose` beside `support` (start stance 0.17 m apart)."""
     if side == "left":
         return FootstepPlan(support.offset(0.0, 0.17), support, [Footstep("left", pose, 0.7, 0.1)])
     return FootstepPlan(support, support.offset(0.0, -0.17), [Footstep("right", pose, 0.7, 0.1)])
 
 
-def _feasible(side: str, support: Pose2D, pose: Pose2D, foot: FootGeometry) -> bool:
+def _feasible(side: str, support: ContactPose, pose: ContactPose, foot: FootGeometry) -> bool:
     try:
         check_plan(_one_step(side, support, pose), WALK, foot)
     except UserError:
@@ -91,7 +91,7 @@ def _feasible(side: str, support: Pose2D, pose: Pose2D, foot: FootGeometry) -> b
     return True
 
 
-def _same_pose(a: Pose2D, b: Pose2D) -> float:
+def _same_pose(a: ContactPose, b: ContactPose) -> float:
     return max(abs(a.x_m - b.x_m), abs(a.y_m - b.y_m), abs(wrap_angle(a.yaw_rad - b.yaw_rad)))
 
 
@@ -100,12 +100,12 @@ def test_nearest_feasible_pose_passes_check_plan(foot):
     rng = np.random.default_rng(1)
     counts = {"none": 0, "moved": 0, "kept": 0}
     for yaw in (0.0, 0.5, -2.0, 3.1):
-        support = Pose2D(0.3, -0.2, yaw)
+        support = ContactPose(0.3, -0.2, yaw)
         for side in ("left", "right"):
             for _ in range(150):
                 rel = rng.uniform((-0.5, -0.6, -1.2), (0.5, 0.6, 1.2))
                 target = support.offset(*rel)
-                target = Pose2D(target.x_m, target.y_m, target.yaw_rad + 2 * math.pi * rng.integers(-1, 2))
+                target = ContactPose(target.x_m, target.y_m, target.yaw_rad + 2 * math.pi * rng.integers(-1, 2))
                 pose = nearest_feasible_pose(target, side, support, WALK, foot)
                 if pose is None:
                     counts["none"] += 1
@@ -114,7 +114,7 @@ def test_nearest_feasible_pose_passes_check_plan(foot):
                 check_plan(_one_step(side, support, pose), WALK, foot)
                 # within the limits box around the support sole centre
                 sc, pc = np.array(pose.sole_centre(foot)), np.array(support.sole_centre(foot))
-                d = Pose2D(*sc, pose.yaw_rad).relative_to(Pose2D(*pc, support.yaw_rad))
+                d = ContactPose(*sc, pose.yaw_rad).relative_to(ContactPose(*pc, support.yaw_rad))
                 assert abs(d.x_m) <= WALK.step_length_max_m + 1e-12
                 assert WALK.step_width_min_m - 1e-12 <= abs(d.y_m) <= WALK.step_width_max_m + 1e-12
                 assert abs(d.yaw_rad) <= WALK.step_yaw_max_rad + 1e-12
@@ -129,13 +129,13 @@ def test_nearest_feasible_pose_returns_a_feasible_target_unchanged(foot):
     rng = np.random.default_rng(2)
     n = 0
     for yaw in (0.0, 0.5, -2.0, 3.1):
-        support = Pose2D(-0.1, 0.4, yaw)
+        support = ContactPose(-0.1, 0.4, yaw)
         for side in ("left", "right"):
             sign = 1.0 if side == "left" else -1.0
             for _ in range(100):
                 dx, lat, dyaw = rng.uniform((-0.3, 0.12, -0.5), (0.3, 0.4, 0.5))
                 # a pose whose sole centre is there in the support sole's frame
-                centre = Pose2D(*support.sole_centre(foot), support.yaw_rad).offset(dx, sign * lat, dyaw)
+                centre = ContactPose(*support.sole_centre(foot), support.yaw_rad).offset(dx, sign * lat, dyaw)
                 target = centre.offset(-foot.offset_x_m, -foot.offset_y_m)
                 if not _feasible(side, support, target, foot):
                     continue  # overlapping
@@ -146,7 +146,7 @@ def test_nearest_feasible_pose_returns_a_feasible_target_unchanged(foot):
 
 
 def test_nearest_feasible_pose_examples():
-    support = Pose2D(1.0, 0.5, 0.5)  # a right foot, turned 0.5 rad
+    support = ContactPose(1.0, 0.5, 0.5)  # a right foot, turned 0.5 rad
     # too long: clipped to 0.3 m along the support foot, the rest kept
     got = nearest_feasible_pose(support.offset(0.45, 0.2, 0.1), "left", support, WALK, FOOT)
     assert _same_pose(got, support.offset(0.3, 0.2, 0.1)) < 1e-12
@@ -161,7 +161,7 @@ def test_nearest_feasible_pose_examples():
     assert nearest_feasible_pose(support.offset(0.0, 0.12, 0.5), "left", support, WALK, FOOT) is None
     # with the sole's centre ahead of the frame, the limits apply to the centres
     got = nearest_feasible_pose(support.offset(0.5, 0.2, 0.3), "left", support, WALK, OFFSET_FOOT)
-    sc = Pose2D(*got.sole_centre(OFFSET_FOOT), got.yaw_rad)
-    rel = sc.relative_to(Pose2D(*support.sole_centre(OFFSET_FOOT), support.yaw_rad))
+    sc = ContactPose(*got.sole_centre(OFFSET_FOOT), got.yaw_rad)
+    rel = sc.relative_to(ContactPose(*support.sole_centre(OFFSET_FOOT), support.yaw_rad))
     assert rel.x_m == pytest.approx(0.3, abs=1e-12) and rel.yaw_rad == pytest.approx(0.3, abs=1e-12)
     check_plan(_one_step("left", support, got), WALK, OFFSET_FOOT)

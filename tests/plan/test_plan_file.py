@@ -8,8 +8,8 @@ import numpy as np
 import pytest
 
 from humanoid_walk.errors import UserError
+from humanoid_walk.frames import ContactPose
 from humanoid_walk.plan.desired_zmp import plan_to_zmp
-from humanoid_walk.plan.footsteps import Pose2D
 from humanoid_walk.plan.generators import straight, turn
 from humanoid_walk.plan.plan_file import load_plan_toml, plan_to_toml
 from tests.plan.talos_like import DT, FOOT, WALK
@@ -30,7 +30,7 @@ def test_toml_defaults_and_generator(tmp_path):
                  '[[steps]]\nside = "left"\nx_m = 0.2\ny_m = 0.085\n'
                  '[[steps]]\nside = "right"\nx_m = 0.2\ny_m = -0.085\ndouble_support_s = 0.3\n')
     plan = load_plan_toml(p, WALK, FOOT)
-    assert plan.left_start == Pose2D(0.0, 0.085, 0.0) and plan.start_hold_s == 0.5
+    assert plan.left_start == ContactPose(0.0, 0.085, 0.0) and plan.start_hold_s == 0.5
     assert [(s.single_support_s, s.double_support_s) for s in plan.steps] == [(0.9, 0.1), (0.9, 0.3)]
     p.write_text('[generator]\nkind = "straight"\nn_steps = 16\nstep_length_m = 0.2\n')
     assert load_plan_toml(p, WALK, FOOT) == straight(16, 0.2, WALK)

@@ -4,7 +4,7 @@ from __future__ import annotations
 
 import numpy as np
 
-from humanoid_walk.plan.footsteps import Pose2D
+from humanoid_walk.frames import ContactPose
 from humanoid_walk.plan.generators import straight
 from humanoid_walk.plan.plan_state import PlanState
 from humanoid_walk.plan.retarget import RetargetedSwing
@@ -31,7 +31,7 @@ def test_plan_state_plans_every_swing():
 
 def test_plan_state_uses_a_given_swing_and_plans_the_others():
     plain = PlanState(PLAN, FOOT, DT, WALK.step_height_m)
-    re = RetargetedSwing(plain.swings[1], Pose2D(0.45, -0.1), 2.2, 2.6)  # step 1: 1.9 - 2.6 s
+    re = RetargetedSwing(plain.swings[1], ContactPose(0.45, -0.1), 2.2, 2.6)  # step 1: 1.9 - 2.6 s
     cur = PlanState(PLAN, FOOT, DT, WALK.step_height_m, {1: re})
     assert cur.swings[1] is re
     for i in (0, 2, 3):

@@ -7,8 +7,9 @@ import numpy as np
 import pytest
 
 from humanoid_walk.errors import UserError
+from humanoid_walk.frames import ContactPose
 from humanoid_walk.plan.desired_zmp import plan_to_zmp
-from humanoid_walk.plan.footsteps import Footstep, FootstepPlan, Pose2D
+from humanoid_walk.plan.footsteps import Footstep, FootstepPlan
 from humanoid_walk.plan.generators import straight
 from humanoid_walk.plan.limits import check_plan
 from humanoid_walk.plan.replan import replace_steps_after, replace_steps_from
@@ -71,7 +72,7 @@ def test_replan_during_double_support():
     k = int(round(t / DT))
     a, b = plan_to_zmp(plan, FOOT, DT), plan_to_zmp(re, FOOT, DT)
     np.testing.assert_array_equal(a.zmp_xy_m[:k + 1], b.zmp_xy_m[:k + 1])
-    wrong = [Footstep("left", Pose2D(0.75, 0.085), 0.7, 0.1)]
+    wrong = [Footstep("left", ContactPose(0.75, 0.085), 0.7, 0.1)]
     with pytest.raises(UserError, match="step 3 is in its double support .* must swing the right foot"):
         replace_steps_after(plan, t, wrong, DT)
     with pytest.raises(UserError, match="too late"):
@@ -102,7 +103,7 @@ def _moved(plan: FootstepPlan, i: int, dx: float, **first) -> list[Footstep]:
     """Steps i.. of `plan` with step i moved dx forward (its durations from `first`, if given)."""
     steps = list(plan.steps[i:])
     st = steps[0]
-    steps[0] = Footstep(st.side, Pose2D(st.pose.x_m + dx, st.pose.y_m, st.pose.yaw_rad),
+    steps[0] = Footstep(st.side, ContactPose(st.pose.x_m + dx, st.pose.y_m, st.pose.yaw_rad),
                         first.get("ss", st.single_support_s), first.get("ds", st.double_support_s))
     return steps
 
@@ -128,7 +129,7 @@ def test_replace_steps_from_keeps_the_earlier_steps_and_the_double_support():
 
 def test_replace_steps_from_rejects_another_foot_and_bad_indices():
     plan = straight(8, 0.2, WALK)
-    other = [Footstep("right", Pose2D(0.7, -0.085), 0.7, 0.1)]
+    other = [Footstep("right", ContactPose(0.7, -0.085), 0.7, 0.1)]
     with pytest.raises(UserError, match="step 2 swings the left foot: the first new step must swing it too"):
         replace_steps_from(plan, 2, other)
     with pytest.raises(UserError, match="step 2 swings the left foot"):

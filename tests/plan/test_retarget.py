@@ -10,15 +10,14 @@ import pytest
 from numpy.polynomial import polynomial as P
 
 from humanoid_walk.errors import UserError
-from humanoid_walk.geometry import wrap_angle
-from humanoid_walk.plan.footsteps import Pose2D
+from humanoid_walk.frames import ContactPose, wrap_angle
 from humanoid_walk.plan.retarget import RetargetedSwing, quintic_coefficients
 from humanoid_walk.plan.swing import SwingTrajectory
 
 # a 0.4 m swing with a 0.2 rad turn over 1.0 - 1.7 s, re-aimed at u = 0.21 (near the peak of the
 # minimum-jerk acceleration, 5.77 h / T^2 = 4.7 m/s^2 along x) to 0.1 m further and 35 mm out
-BASE = SwingTrajectory(Pose2D(0.4, -0.085, 0.0), Pose2D(0.8, -0.085, 0.2), 1.0, 1.7, 0.05)
-T_FROM, TARGET = 1.15, Pose2D(0.9, -0.12, 0.3)
+BASE = SwingTrajectory(ContactPose(0.4, -0.085, 0.0), ContactPose(0.8, -0.085, 0.2), 1.0, 1.7, 0.05)
+T_FROM, TARGET = 1.15, ContactPose(0.9, -0.12, 0.3)
 EPS = 1e-5
 
 
@@ -104,21 +103,21 @@ def test_re_aimed_swing_with_another_touch_down_time_lands_at_rest_on_the_floor(
 
 def test_re_aimed_yaw_takes_the_short_way_across_pi():
     # planned: 3.0 rad to -3.0 rad the short way (through pi, to 3.283); re-aimed to -2.9 (= 3.383)
-    base = SwingTrajectory(Pose2D(0.0, 0.0, 3.0), Pose2D(-0.3, 0.0, -3.0), 0.0, 0.7, 0.05)
-    re = RetargetedSwing(base, Pose2D(-0.35, 0.02, -2.9), 0.2, 0.7)
+    base = SwingTrajectory(ContactPose(0.0, 0.0, 3.0), ContactPose(-0.3, 0.0, -3.0), 0.0, 0.7, 0.05)
+    re = RetargetedSwing(base, ContactPose(-0.35, 0.02, -2.9), 0.2, 0.7)
     yaws = np.array([re.sample(t)[2] for t in np.linspace(0.0, 0.7, 141)])
     assert yaws.min() >= 3.0 - 1e-12 and yaws.max() <= 2 * math.pi - 2.9 + 1e-9
     assert wrap_angle(yaws[-1] - (-2.9)) == pytest.approx(0.0, abs=1e-12)
     # and the other way round: from -3.0 turning to 3.0 goes down through -pi
-    base = SwingTrajectory(Pose2D(0.0, 0.0, -3.0), Pose2D(0.3, 0.0, -3.1), 0.0, 0.7, 0.05)
-    re = RetargetedSwing(base, Pose2D(0.3, 0.0, 3.0), 0.3, 0.7)
+    base = SwingTrajectory(ContactPose(0.0, 0.0, -3.0), ContactPose(0.3, 0.0, -3.1), 0.0, 0.7, 0.05)
+    re = RetargetedSwing(base, ContactPose(0.3, 0.0, 3.0), 0.3, 0.7)
     yaws = np.array([re.sample(t)[2] for t in np.linspace(0.3, 0.7, 81)])
     assert yaws.max() <= -3.0 + 1e-12 and yaws.min() >= 3.0 - 2 * math.pi - 1e-9
 
 
 def test_re_aim_of_a_re_aimed_swing_is_continuous():
     first = RetargetedSwing(BASE, TARGET, T_FROM, BASE.t_end_s)
-    second = RetargetedSwing(first, Pose2D(0.95, -0.14, 0.25), 1.3, BASE.t_end_s)
+    second = RetargetedSwing(first, ContactPose(0.95, -0.14, 0.25), 1.3, BASE.t_end_s)
     for got, want in zip(second.sample(1.25), first.sample(1.25)):
         np.testing.assert_array_equal(got, want)
     np.testing.assert_allclose(_acc(second, 1.3, +1)[0], _acc(second, 1.3, -1)[0], atol=0.02)
@@ -129,7 +128,7 @@ def test_re_aim_of_a_re_aimed_swing_is_continuous():
     (1.2, 1.2, TARGET, "t_from < t_end"),
     (1.3, 1.2, TARGET, "t_from < t_end"),
     (math.nan, 1.7, TARGET, "t_from < t_end"),
-    (1.2, 1.7, Pose2D(math.inf, 0.0), "not finite"),
+    (1.2, 1.7, ContactPose(math.inf, 0.0), "not finite"),
 ])
 def test_re_aimed_swing_rejects_bad_times_and_targets(t_from, t_end, target, message):
     with pytest.raises(UserError, match=message):

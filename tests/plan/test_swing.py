@@ -8,15 +8,21 @@ import numpy as np
 import pytest
 
 from humanoid_walk.errors import UserError
-from humanoid_walk.plan.footsteps import Pose2D
+from humanoid_walk.frames import ContactPose
+from humanoid_walk.plan.footsteps import Footstep, FootstepPlan
 from humanoid_walk.plan.generators import straight, turn
-from humanoid_walk.plan.swing import FootPose, SwingTrajectory, swing_for_step
+from humanoid_walk.plan.swing import SwingTrajectory, swing_for_step
 from humanoid_walk.plan.timeline import PlanTimeline
 from humanoid_walk.robot.description import WalkParams
 
 WALK = WalkParams(com_height_m=0.87, foot_spacing_m=0.17, step_height_m=0.05,
                   single_support_s=0.7, double_support_s=0.1, step_length_max_m=0.3,
                   step_width_min_m=0.12, step_width_max_m=0.4, step_yaw_max_rad=0.5)
+
+
+def _p(x, y, z, yaw):
+    """A sole pose from (x, y, z, yaw), level."""
+    return ContactPose(x, y, yaw, z_m=z)
 
 
 def _fd(tr, t, h=1e-6):
@@ -26,7 +32,7 @@ def _fd(tr, t, h=1e-6):
 
 
 def test_rest_at_lift_off_and_touch_down_and_exact_landing():
-    start, end = FootPose(-0.2, 0.085, 0.0, 0.1), FootPose(0.2, 0.11, 0.0, 0.3)
+    start, end = _p(-0.2, 0.085, 0.0, 0.1), _p(0.2, 0.11, 0.0, 0.3)
     tr = SwingTrajectory(start, end, 1.1, 1.8, 0.05)
     for t in (1.1, 1.8):
         _, vel, _, yaw_rate = tr.sample(t)
@@ -45,7 +51,7 @@ def test_rest_at_lift_off_and_touch_down_and_exact_landing():
 
 
 def test_apex_height_and_velocity_consistency():
-    tr = SwingTrajectory((0.0, 0.0, 0.0, 0.0), (0.4, 0.0, 0.0, 0.0), 0.0, 0.7, 0.05)
+    tr = SwingTrajectory(_p(0.0, 0.0, 0.0, 0.0), _p(0.4, 0.0, 0.0, 0.0), 0.0, 0.7, 0.05)
     pos, vel, _, _ = tr.sample(0.35)
     assert pos[2] == pytest.approx(0.05, abs=1e-15) and pos[0] == pytest.approx(0.2)
     assert vel[2] == pytest.approx(0.0, abs=1e-12)
@@ -61,7 +67,7 @@ def test_apex_height_and_velocity_consistency():
 
 @pytest.mark.parametrize("z0, z1", [(0.0, 0.1), (0.15, 0.0), (0.0, 0.2)])
 def test_apex_above_the_higher_end_for_steps_up_and_down(z0, z1):
-    tr = SwingTrajectory((0, 0, z0, 0), (0.3, 0, z1, 0), 0.0, 1.0, 0.05)
+    tr = SwingTrajectory(_p(0, 0, z0, 0), _p(0.3, 0, z1, 0), 0.0, 1.0, 0.05)
     ts = np.linspace(0.0, 1.0, 10001)
     z = np.array([tr.sample(t)[0][2] for t in ts])
     assert z.max() == pytest.approx(max(z0, z1) + 0.05, abs=1e-9)
@@ -70,7 +76,7 @@ def test_apex_above_the_higher_end_for_steps_up_and_down(z0, z1):
 
 
 def test_yaw_along_the_shortest_angle():
-    tr = SwingTrajectory((0, 0, 0, 3.0), (0.1, 0, 0, -3.0), 0.0, 1.0, 0.05)
+    tr = SwingTrajectory(_p(0, 0, 0, 3.0), _p(0.1, 0, 0, -3.0), 0.0, 1.0, 0.05)
     _, _, yaw_mid, rate_mid = tr.sample(0.5)
     assert yaw_mid == pytest.approx(3.0 + (2 * math.pi - 6.0) / 2)  # through pi, not through 0
     assert rate_mid == pytest.approx(1.875 * (2 * math.pi - 6.0))  # the minimum-jerk peak rate, through pi
@@ -79,7 +85,7 @@ def test_yaw_along_the_shortest_angle():
     for t in (0.1, 0.5, 0.9):
         _, dyaw = _fd(tr, t)
         assert tr.sample(t)[3] == pytest.approx(dyaw, rel=1e-6)
-    plain = SwingTrajectory((0, 0, 0, 0.2), (0.1, 0, 0, -0.3), 0.0, 1.0, 0.05)
+    plain = SwingTrajectory(_p(0, 0, 0, 0.2), _p(0.1, 0, 0, -0.3), 0.0, 1.0, 0.05)
     assert plain.sample(1.0)[2] == -0.3
 
 
@@ -97,13 +103,13 @@ def test_swing_for_step_follows_the_plan_and_bad_inputs():
     with pytest.raises(UserError, match="out of range"):
         swing_for_step(tl, 8, 0.05)
     with pytest.raises(UserError, match="t_start < t_end"):
-        SwingTrajectory((0, 0, 0, 0), (1, 0, 0, 0), 1.0, 1.0, 0.05)
+        SwingTrajectory(_p(0, 0, 0, 0), _p(1, 0, 0, 0), 1.0, 1.0, 0.05)
     with pytest.raises(UserError, match="height_m must be >= 0"):
-        SwingTrajectory((0, 0, 0, 0), (1, 0, 0, 0), 0.0, 1.0, -0.01)
-    with pytest.raises(UserError, match="4 finite numbers"):
-        SwingTrajectory((0, 0, math.nan, 0), (1, 0, 0, 0), 0.0, 1.0, 0.05)
-    st = SwingTrajectory(Pose2D(0.1, 0.2, 0.3), Pose2D(0.4, 0.2, 0.3), 0.0, 1.0, 0.05)
-    assert st.start == FootPose(0.1, 0.2, 0.0, 0.3)
+        SwingTrajectory(_p(0, 0, 0, 0), _p(1, 0, 0, 0), 0.0, 1.0, -0.01)
+    with pytest.raises(UserError, match="finite ContactPose"):
+        SwingTrajectory(_p(0, 0, math.nan, 0), _p(1, 0, 0, 0), 0.0, 1.0, 0.05)
+    st = SwingTrajectory(ContactPose(0.1, 0.2, 0.3), ContactPose(0.4, 0.2, 0.3), 0.0, 1.0, 0.05)
+    assert st.start == ContactPose(0.1, 0.2, 0.3)
 
 
 def test_straight_swing_clears_the_floor_only_in_single_support():
@@ -117,3 +123,31 @@ def test_straight_swing_clears_the_floor_only_in_single_support():
             assert 0.0 <= z <= 0.05 + 1e-12
     # step 1 (right foot) travels from behind to 0.2 m ahead of the left foot
     assert trs[1].start.x_m == 0.0 and trs[1].end.x_m == pytest.approx(0.4)
+
+
+def test_a_swing_between_sole_heights_and_tilts_starts_and_ends_on_the_poses():
+    """A step up onto a sloped sole: the height profile runs from the start pose's z to the
+    footstep's, roll and pitch follow the minimum-jerk scaling, and the ends are the poses."""
+    start = ContactPose(0.0, -0.085, 0.0, z_m=0.02)
+    end = ContactPose(0.25, -0.085, 0.1, z_m=0.08, roll_rad=0.04, pitch_rad=-0.1)
+    plan = FootstepPlan(ContactPose(0.0, 0.085), start, [Footstep("right", end, 0.7, 0.1)])
+    tl = PlanTimeline(plan, 0.005)
+    tr = swing_for_step(tl, 0, 0.05)
+    assert tr.start == start and tr.end == end
+    assert tr.pose(tr.t_start_s) == start
+    assert tr.pose(tr.t_end_s) == end and tr.pose(tr.t_end_s + 1.0) == end
+    mid = tr.pose((tr.t_start_s + tr.t_end_s) / 2)
+    assert mid.z_m == pytest.approx(0.08 + 0.05, abs=1e-12)  # apex above the higher sole
+    assert (mid.roll_rad, mid.pitch_rad) == pytest.approx((0.02, -0.05), abs=1e-15)  # s(1/2) = 1/2
+    quarter = tr.pose(tr.t_start_s + 0.25 * 0.7)
+    s = 0.25 ** 3 * (10 - 15 * 0.25 + 6 * 0.25 ** 2)
+    assert quarter.pitch_rad == pytest.approx(-0.1 * s, rel=1e-9)
+    pos, _, yaw, _ = tr.sample(tr.t_start_s + 0.25 * 0.7)
+    assert (quarter.x_m, quarter.y_m, quarter.z_m, quarter.yaw_rad) == (pos[0], pos[1], pos[2], yaw)
+
+
+def test_a_level_swing_stays_level():
+    tr = SwingTrajectory(_p(0.0, 0.0, 0.0, 0.1), _p(0.3, 0.0, 0.0, 0.2), 0.0, 0.7, 0.05)
+    for t in np.linspace(-0.1, 0.8, 19):
+        pose = tr.pose(t)
+        assert pose.roll_rad == 0.0 and pose.pitch_rad == 0.0 and pose.is_level

@@ -5,8 +5,8 @@ from __future__ import annotations
 import numpy as np
 import pytest
 
+from humanoid_walk.frames import ContactPose
 from humanoid_walk.plan.desired_zmp import plan_to_zmp
-from humanoid_walk.plan.footsteps import Pose2D
 from humanoid_walk.plan.generators import straight
 from humanoid_walk.plan.timeline import SINGLE, PlanTimeline
 from tests.plan.talos_like import DT, FOOT, WALK
@@ -22,7 +22,7 @@ def test_timeline_phases_labels_and_poses():
     assert (ph.kind, ph.step_index, ph.support_side, ph.swing_side, ph.support_label) == \
         ("single", 0, "right", "left", "right")
     assert ph.start_s == pytest.approx(1.1) and ph.end_s == pytest.approx(1.8)
-    assert ph.left_start == Pose2D(0.0, 0.085, 0.0) and ph.target == plan.steps[0].pose
+    assert ph.left_start == ContactPose(0.0, 0.085, 0.0) and ph.target == plan.steps[0].pose
     assert ph.swing_start == plan.left_start and ph.support_pose == plan.right_start
     ph = tl.at(1.85)  # double support before step 1 (right foot will swing)
     assert (ph.kind, ph.step_index, ph.support_side, ph.swing_side, ph.support_label) == \

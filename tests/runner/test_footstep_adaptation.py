@@ -11,7 +11,8 @@ import numpy as np
 import pytest
 
 from humanoid_walk.config import PushConfig, RunConfig
-from humanoid_walk.plan.footsteps import Footstep, FootstepPlan, Pose2D
+from humanoid_walk.frames import ContactPose
+from humanoid_walk.plan.footsteps import Footstep, FootstepPlan
 from humanoid_walk.plan.limits import check_plan
 from humanoid_walk.plan.scenarios import load_scenario
 from humanoid_walk.runner.walk import run_walk
@@ -39,7 +40,7 @@ def final_plan(result, sc, robot) -> FootstepPlan:
     foot = robot.desc.foot
     steps = []
     for mark, st in zip(result.log.footsteps, sc.plan.steps):
-        centre = Pose2D(mark.x_m, mark.y_m, mark.yaw_rad)
+        centre = ContactPose(mark.x_m, mark.y_m, mark.yaw_rad)
         origin = centre.offset(-foot.offset_x_m, -foot.offset_y_m)
         steps.append(Footstep(mark.side, origin, st.single_support_s, st.double_support_s))
     return FootstepPlan(sc.plan.left_start, sc.plan.right_start, steps)

@@ -5,9 +5,10 @@ from __future__ import annotations
 import numpy as np
 import pytest
 
+from humanoid_walk.frames import ContactPose
 from humanoid_walk.pattern.lipm import LipmParams
 from humanoid_walk.pattern.streaming import make_streaming
-from humanoid_walk.plan.footsteps import Footstep, Pose2D
+from humanoid_walk.plan.footsteps import Footstep
 from humanoid_walk.plan.generators import straight
 from humanoid_walk.plan.plan_state import PlanState
 from humanoid_walk.plan.timeline import SINGLE
@@ -18,7 +19,7 @@ LIPM = LipmParams(com_height_m=WALK.com_height_m, dt_s=DT)
 N_ORDER = 120  # a shorter window than the default 320: the same code, a faster test
 PLAN = straight(4, 0.2, WALK)  # left 0.2, right 0.4, left 0.6, right closes at 0.6; 5.3 s
 T_REPLAN = 3.4  # step 2 lands: steps 0-2 are kept, step 3 on is replaced
-NEW_STEPS = [Footstep("right", Pose2D(0.8, -0.085), 0.7, 0.1), Footstep("left", Pose2D(0.8, 0.085), 0.7, 0.1)]
+NEW_STEPS = [Footstep("right", ContactPose(0.8, -0.085), 0.7, 0.1), Footstep("left", ContactPose(0.8, 0.085), 0.7, 0.1)]
 
 
 class RecordingPattern:
@@ -137,7 +138,7 @@ def test_replanned_steps_are_all_those_after_the_first_change():
     """Replace step 3 only (the steps after it equal the old ones): steps 3, 4, 5 are replanned."""
     plan = straight(6, 0.2, WALK)  # ... right 0.8 (step 3), left 1.0, right closes at 1.0
     cur = PlanState(plan, FOOT, DT, WALK.step_height_m)
-    new_steps = [Footstep("right", Pose2D(0.75, -0.085), 0.7, 0.1), *plan.steps[4:]]
+    new_steps = [Footstep("right", ContactPose(0.75, -0.085), 0.7, 0.1), *plan.steps[4:]]
     events = []
     feed = PlanFeed(cur, [(T_REPLAN, new_steps)], RecordingPattern(), None, cur.n, FOOT, WALK.step_height_m, DT,
                     events)

@@ -26,7 +26,8 @@ import numpy as np
 
 from humanoid_walk.control.references import com_target, com_targets, feet_targets
 from humanoid_walk.control.whole_body_ik import BodyTargets, WholeBodyIK
-from humanoid_walk.geometry import GRAVITY_MPS2, mean_angle, pose_matrix
+from humanoid_walk.frames import mean_angle
+from humanoid_walk.geometry import GRAVITY_MPS2
 from humanoid_walk.plan.plan_state import PlanState
 
 if TYPE_CHECKING:
@@ -134,8 +135,8 @@ class DynamicsFilter:
             ph = cur.timeline.sample(min(k, last))
             (lp, rp), support, _ = feet_targets(cur, ph, t)
             ik.solve(BodyTargets(com_m=com_target(self.com_ref[k], t, self.com0, self.z_c),
-                                 left_foot=pose_matrix(*lp), right_foot=pose_matrix(*rp),
-                                 trunk_yaw_rad=mean_angle(lp[3], rp[3]), support=support, time_s=t),
+                                 left_foot=lp.transform(), right_foot=rp.transform(),
+                                 trunk_yaw_rad=mean_angle(lp.yaw_rad, rp.yaw_rad), support=support, time_s=t),
                      predict=True)
             com[j] = r.com_world()
             ang[j] = (np.asarray(r.centroidal_map()) @ np.asarray(r.state.qd))[3:6]

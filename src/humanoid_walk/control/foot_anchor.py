@@ -4,10 +4,9 @@ accumulate into the placement error (the stabilizer's second part).
 
 from __future__ import annotations
 
-import math
-from collections.abc import Sequence
-
 import numpy as np
+
+from humanoid_walk.frames import ContactPose, wrap_angle
 
 
 class FootAnchor:
@@ -26,13 +25,15 @@ class FootAnchor:
         self.lift = [np.zeros(3), np.zeros(3)]   # err at lift-off
         self.swinging = [False, False]
 
-    def apply(self, j: int, planned_pose: Sequence[float], swing_u: float | None, sole_xy_m: np.ndarray,
-              sole_yaw_rad: float) -> tuple[float, ...]:
-        """Corrected (x, y, z, yaw) target of foot j (0 left, 1 right). swing_u: the swing's
-        normalised time in [0, 1], None when the foot is on the ground."""
+    def apply(self, j: int, planned_pose: ContactPose, swing_u: float | None, sole_xy_m: np.ndarray,
+              sole_yaw_rad: float) -> ContactPose:
+        """Corrected target of foot j (0 left, 1 right): the planned pose moved in x, y and yaw
+        (its height and tilt kept). swing_u: the swing's normalised time in [0, 1], None when the
+        foot is on the ground."""
         if self.tau <= 0:
-            return tuple(planned_pose)
-        px, py, pz, pyaw = (float(v) for v in planned_pose)
+            return planned_pose
+        p = planned_pose
+        px, py, pyaw = float(p.x_m), float(p.y_m), float(p.yaw_rad)
         if swing_u is not None:
             if not self.swinging[j]:
                 self.swinging[j] = True
@@ -48,7 +49,7 @@ class FootAnchor:
             ex, ey, eyaw = self.err[j].tolist()
             ex += a * ((float(sole_xy_m[0]) - px) - ex)
             ey += a * ((float(sole_xy_m[1]) - py) - ey)
-            eyaw += a * (((float(sole_yaw_rad) - pyaw + math.pi) % (2 * math.pi) - math.pi) - eyaw)
+            eyaw += a * (wrap_angle(float(sole_yaw_rad) - pyaw) - eyaw)
             self.err[j][:] = (ex, ey, eyaw)
             cx, cy, cyaw = ex, ey, eyaw
-        return (px + cx, py + cy, pz, pyaw + cyaw)
+        return ContactPose(px + cx, py + cy, pyaw + cyaw, z_m=float(p.z_m), roll_rad=p.roll_rad, pitch_rad=p.pitch_rad)

@@ -10,6 +10,7 @@ from typing import TYPE_CHECKING
 
 import numpy as np
 
+from humanoid_walk.frames import ContactPose
 from humanoid_walk.plan.plan_state import PlanState
 
 if TYPE_CHECKING:
@@ -19,18 +20,16 @@ COM_FADE_S = 0.5
 """The CoM target blends from the robot's standing CoM into the pattern over this time (s)."""
 
 
-def feet_targets(cur: PlanState, ph: Phase, t_s: float
-                 ) -> tuple[list[tuple[float, float, float, float]], str, list[float | None]]:
-    """Planned (x, y, z, yaw) of [left, right] at time t (metres, radians), the IK support label
-    ('double', 'left', 'right') and each foot's normalised swing time (None on the ground)."""
-    left, right = ph.left_start, ph.right_start
-    poses = [(left.x_m, left.y_m, 0.0, left.yaw_rad), (right.x_m, right.y_m, 0.0, right.yaw_rad)]
+def feet_targets(cur: PlanState, ph: Phase, t_s: float) -> tuple[list[ContactPose], str, list[float | None]]:
+    """Planned poses of [left, right] at time t (the phase's, with their height and tilt; the
+    swing's in flight), the IK support label ('double', 'left', 'right') and each foot's
+    normalised swing time (None on the ground)."""
+    poses = [ph.left_start, ph.right_start]
     swing_u: list[float | None] = [None, None]
     if ph.kind == "single" and ph.swing_side is not None:
         sw = cur.swings[ph.step_index]
-        pos, _vel, yaw, _ = sw.sample(t_s)
         j = 0 if ph.swing_side == "left" else 1
-        poses[j] = (pos[0], pos[1], pos[2], yaw)
+        poses[j] = sw.pose(t_s)
         swing_u[j] = (t_s - sw.t_start_s) / (sw.t_end_s - sw.t_start_s)
         return poses, ph.support_side, swing_u
     return poses, "double", swing_u

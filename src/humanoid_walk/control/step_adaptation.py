@@ -31,12 +31,13 @@ raised no push survived. What it does on Talos and G1: results/push_map.md.
 from __future__ import annotations
 
 import math
-from dataclasses import dataclass
+from dataclasses import dataclass, replace
 
 import numpy as np
 
 from humanoid_walk.config import SteppingConfig
-from humanoid_walk.plan.footsteps import Footstep, Pose2D
+from humanoid_walk.frames import ContactPose
+from humanoid_walk.plan.footsteps import Footstep
 from humanoid_walk.plan.limits import nearest_feasible_pose
 from humanoid_walk.plan.plan_state import PlanState
 from humanoid_walk.plan.retarget import RetargetedSwing
@@ -142,7 +143,7 @@ class StepAdapter:
         """Step index -> its displacement from the original plan, metres."""
 
     def check(self, cur: PlanState, phase: Phase, dcm_m: np.ndarray, dcm_cmd_m: np.ndarray,
-              support_m: Pose2D | None = None, nominal_support: Pose2D | None = None) -> CaptureCheck | None:
+              support_m: ContactPose | None = None, nominal_support: ContactPose | None = None) -> CaptureCheck | None:
         """The check during a step (its double or single support); None outside the steps.
 
         `dcm_cmd_m` is the DCM of the commanded CoM of the plan *before* any adaptation, whose
@@ -229,7 +230,7 @@ class StepAdapter:
         out: list[Footstep] = []
         for st in plan.steps[i:]:
             sup = right if st.side == "left" else left
-            want = Pose2D(st.pose.x_m + shift[0], st.pose.y_m + shift[1], st.pose.yaw_rad)
+            want = replace(st.pose, x_m=st.pose.x_m + shift[0], y_m=st.pose.y_m + shift[1])
             pose = nearest_feasible_pose(want, st.side, sup, self.walk, self.foot)
             if pose is None:
                 return None

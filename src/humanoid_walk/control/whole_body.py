@@ -11,7 +11,6 @@ soles by the reference ZMP.
 
 from __future__ import annotations
 
-from collections.abc import Sequence
 from dataclasses import dataclass
 from typing import TYPE_CHECKING
 
@@ -21,7 +20,7 @@ from humanoid_walk.control.foot_anchor import FootAnchor
 from humanoid_walk.control.references import com_target, feet_targets
 from humanoid_walk.control.stabilizer import Stabilizer
 from humanoid_walk.control.whole_body_ik import BodyTargets, WholeBodyIK
-from humanoid_walk.geometry import mean_angle, pose_matrix
+from humanoid_walk.frames import ContactPose, mean_angle
 from humanoid_walk.plan.plan_state import PlanState
 from humanoid_walk.robot.joint_map import QMap
 
@@ -51,19 +50,19 @@ class WholeBodyCommand:
     """Joint position targets, rad, MuJoCo's joint order."""
     tau_ctrl: np.ndarray
     """Joint torque feedforward, N m, MuJoCo's joint order."""
-    planned_poses: list[tuple[float, float, float, float]]
-    """Planned (x, y, z, yaw) of [left, right] at the solve's tick (before the anchor)."""
+    planned_poses: list[ContactPose]
+    """Planned poses of [left, right] at the solve's tick (before the anchor)."""
     offset_xy_m: np.ndarray
     """(2,) the stabilizer's CoM offset."""
 
 
-def left_share(support: str, left_pose: Sequence[float], right_pose: Sequence[float], zmp_ref_xy: np.ndarray) -> float:
+def left_share(support: str, left_pose: ContactPose, right_pose: ContactPose, zmp_ref_xy: np.ndarray) -> float:
     """Share of the weight on the left foot: 1 or 0 in single support; in double support, from
     where the reference ZMP projects onto the segment between the two sole centres."""
     if support != "double":
         return 1.0 if support == "left" else 0.0
-    ax, ay = left_pose[0], left_pose[1]
-    abx, aby = right_pose[0] - ax, right_pose[1] - ay
+    ax, ay = left_pose.x_m, left_pose.y_m
+    abx, aby = right_pose.x_m - ax, right_pose.y_m - ay
     u = ((zmp_ref_xy[0] - ax) * abx + (zmp_ref_xy[1] - ay) * aby) / max(abx * abx + aby * aby, 1e-9)
     return 1.0 - min(1.0, max(0.0, u))
 
@@ -94,8 +93,9 @@ class WholeBodyStage:
         offset = self.stabilizer.update(zmp_ref_measured, feedback.zmp_xy_m)
         clock.lap("stabilizer")
         com_cmd = com_target(com_ref + offset, t_s, self.com0_m, self.com_height_m)
-        q = self.ik.solve(BodyTargets(com_m=com_cmd, left_foot=pose_matrix(*left), right_foot=pose_matrix(*right),
-                                      trunk_yaw_rad=mean_angle(left[3], right[3]), support=support, time_s=t_s),
+        q = self.ik.solve(BodyTargets(com_m=com_cmd, left_foot=left.transform(), right_foot=right.transform(),
+                                      trunk_yaw_rad=mean_angle(left.yaw_rad, right.yaw_rad), support=support,
+                                      time_s=t_s),
                           predict=True)
         q_ctrl = self.qmap.placo_to_ctrl(q)
         clock.lap("ik")

@@ -20,7 +20,7 @@ from typing import TYPE_CHECKING
 import numpy as np
 
 from humanoid_walk.errors import RunFailed
-from humanoid_walk.geometry import yaw_rotation
+from humanoid_walk.frames import yaw_rotation
 from humanoid_walk.robot.robot import Robot
 
 if TYPE_CHECKING:

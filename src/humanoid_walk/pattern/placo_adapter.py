@@ -43,8 +43,9 @@ import time
 import numpy as np
 
 from humanoid_walk.errors import UserError
+from humanoid_walk.frames import ContactPose, mean_angle
 from humanoid_walk.pattern.streaming import PatternSample
-from humanoid_walk.plan.footsteps import FootstepPlan, Pose2D
+from humanoid_walk.plan.footsteps import FootstepPlan
 from humanoid_walk.plan.timeline import PlanTimeline
 from humanoid_walk.robot.description import FootGeometry
 
@@ -102,14 +103,9 @@ def check_alternating(plan: FootstepPlan) -> None:
                             f"{plan.steps[i].side} foot again (after step {i - 1})")
 
 
-def _frame(pose: Pose2D, foot: FootGeometry) -> np.ndarray:
-    """4x4 world frame at the sole centre of `pose`, with its yaw."""
-    x, y = pose.sole_centre(foot)
-    c, s = math.cos(pose.yaw_rad), math.sin(pose.yaw_rad)
-    T = np.eye(4)
-    T[:2, :2] = [[c, -s], [s, c]]
-    T[0, 3], T[1, 3] = x, y
-    return T
+def _frame(pose: ContactPose, foot: FootGeometry) -> np.ndarray:
+    """4x4 world frame at the sole centre of `pose`, with its orientation."""
+    return pose.offset(foot.offset_x_m, foot.offset_y_m).transform()
 
 
 class PlacoPattern:
@@ -206,12 +202,11 @@ class PlacoPattern:
         """The robot's standing CoM (nominal posture, soles' midpoint at the origin, yaw 0) moved
         to the plan's start stance (midpoint of the start sole frames, mean yaw)."""
         left, right = plan.left_start, plan.right_start
-        yaw = math.atan2(math.sin(left.yaw_rad) + math.sin(right.yaw_rad),
-                         math.cos(left.yaw_rad) + math.cos(right.yaw_rad))
-        mid = Pose2D((left.x_m + right.x_m) / 2, (left.y_m + right.y_m) / 2, yaw)
+        yaw = mean_angle(left.yaw_rad, right.yaw_rad)
+        mid = ContactPose((left.x_m + right.x_m) / 2, (left.y_m + right.y_m) / 2, yaw)
         return np.array(mid.point(float(com0_xy[0]), float(com0_xy[1])))
 
-    def _footstep(self, side: str, pose: Pose2D):
+    def _footstep(self, side: str, pose: ContactPose):
         placo = self._placo
         f = placo.Footstep(self.foot.width_m, self.foot.length_m)
         f.side = placo.HumanoidRobot_Side.left if side == "left" else placo.HumanoidRobot_Side.right

@@ -10,7 +10,8 @@ from typing import TYPE_CHECKING
 import numpy as np
 
 from humanoid_walk.errors import UserError
-from humanoid_walk.plan.footsteps import FootstepPlan, Pose2D
+from humanoid_walk.frames import ContactPose
+from humanoid_walk.plan.footsteps import FootstepPlan
 from humanoid_walk.robot.description import FootGeometry
 
 if TYPE_CHECKING:
@@ -19,7 +20,7 @@ if TYPE_CHECKING:
 # ---- desired ZMP and timeline -----------------------------------------------------------------
 
 
-def _mid(a: Pose2D, b: Pose2D, foot: FootGeometry) -> tuple[float, float]:
+def _mid(a: ContactPose, b: ContactPose, foot: FootGeometry) -> tuple[float, float]:
     (ax, ay), (bx, by) = a.sole_centre(foot), b.sole_centre(foot)
     return (ax + bx) / 2.0, (ay + by) / 2.0
 

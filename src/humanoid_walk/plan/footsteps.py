@@ -5,8 +5,9 @@ footstep then has a double support of `double_support_s` that transfers the ZMP 
 foot (the other side's current pose), and a single support of `single_support_s` with the ZMP held
 on the support foot while the `side` foot swings to `pose`. After the last step the ZMP moves to the
 middle of the final feet in `end_double_support_s` and stays there for `end_hold_s`. This is the
-paper's desired ZMP (Sec. II), built in the world frame from 2D poses with yaw, so any walking
-direction and turning work.
+paper's desired ZMP (Sec. II), built in the world frame from the poses' ground points and yaws, so
+any walking direction and turning work. Poses are `frames.ContactPose`s: a flat plan's have z = 0
+and level soles.
 
 Segment numbering (shared with `zmp_plan.desired_zmp`): 0 start hold; 2i+1 double support before
 step i; 2i+2 single support of step i; 2n+1 final transfer; 2n+2 final hold (n steps).
@@ -21,8 +22,7 @@ from dataclasses import dataclass, field
 import numpy as np
 
 from humanoid_walk.errors import UserError
-from humanoid_walk.geometry import wrap_angle
-from humanoid_walk.robot.description import FootGeometry
+from humanoid_walk.frames import ContactPose
 
 SIDES = ("left", "right")
 
@@ -41,47 +41,12 @@ def other_side(side: str) -> str:
 
 
 @dataclass(frozen=True, slots=True)
-class Pose2D:
-    """A sole frame on the floor: position (metres) and yaw (radians) in the world frame."""
-
-    x_m: float
-    y_m: float
-    yaw_rad: float = 0.0
-
-    def point(self, dx_m: float, dy_m: float) -> tuple[float, float]:
-        """World coordinates of the point (dx, dy) given in this frame."""
-        c, s = math.cos(self.yaw_rad), math.sin(self.yaw_rad)
-        return self.x_m + c * dx_m - s * dy_m, self.y_m + s * dx_m + c * dy_m
-
-    def offset(self, dx_m: float, dy_m: float, dyaw_rad: float = 0.0) -> Pose2D:
-        """The pose (dx, dy, dyaw) expressed in this frame, as a world pose."""
-        x, y = self.point(dx_m, dy_m)
-        return Pose2D(x, y, self.yaw_rad + dyaw_rad)
-
-    def relative_to(self, ref: Pose2D) -> Pose2D:
-        """This pose in the frame of `ref` (yaw wrapped to [-pi, pi))."""
-        c, s = math.cos(ref.yaw_rad), math.sin(ref.yaw_rad)
-        dx, dy = self.x_m - ref.x_m, self.y_m - ref.y_m
-        return Pose2D(c * dx + s * dy, -s * dx + c * dy, wrap_angle(self.yaw_rad - ref.yaw_rad))
-
-    def sole_centre(self, foot: FootGeometry) -> tuple[float, float]:
-        """Centre of the sole rectangle: origin plus the foot offset rotated by yaw."""
-        return self.point(foot.offset_x_m, foot.offset_y_m)
-
-    def as_tuple(self) -> tuple[float, float, float]:
-        return (self.x_m, self.y_m, self.yaw_rad)
-
-    def is_finite(self) -> bool:
-        return all(math.isfinite(v) for v in (self.x_m, self.y_m, self.yaw_rad))
-
-
-@dataclass(frozen=True, slots=True)
 class Footstep:
     """The `side` foot swings to `pose` during `single_support_s`, after a double support of
     `double_support_s` (which comes *before* this step's single support)."""
 
     side: str
-    pose: Pose2D
+    pose: ContactPose
     single_support_s: float
     double_support_s: float
 
@@ -95,8 +60,8 @@ class FootstepPlan:
     """Start feet, footsteps in order (any sequence, stored as a tuple), and the start hold, final
     transfer and final hold durations (seconds). Immutable: replanning builds a new plan."""
 
-    left_start: Pose2D
-    right_start: Pose2D
+    left_start: ContactPose
+    right_start: ContactPose
     steps: tuple[Footstep, ...]
     start_hold_s: float = DEFAULT_START_HOLD_S
     end_double_support_s: float = 0.1
@@ -115,15 +80,15 @@ class FootstepPlan:
             stances.append((left, right))
         object.__setattr__(self, "_stances", tuple(stances))
 
-    def feet_before(self, i: int) -> tuple[Pose2D, Pose2D]:
+    def feet_before(self, i: int) -> tuple[ContactPose, ContactPose]:
         """(left, right) poses before step i; i = len(steps) gives the final feet."""
         return self._stances[i]
 
     @property
-    def final_feet(self) -> tuple[Pose2D, Pose2D]:
+    def final_feet(self) -> tuple[ContactPose, ContactPose]:
         return self._stances[-1]
 
-    def support_pose(self, i: int) -> Pose2D:
+    def support_pose(self, i: int) -> ContactPose:
         """The support foot of step i (the other side's current pose)."""
         left, right = self._stances[i]
         return right if self.steps[i].side == "left" else left
@@ -150,16 +115,15 @@ class FootstepPlan:
         return math.hypot((l1.x_m + r1.x_m - l0.x_m - r0.x_m) / 2, (l1.y_m + r1.y_m - l0.y_m - r0.y_m) / 2)
 
 
-def transform_steps(steps: Sequence[Footstep], frame: Pose2D) -> list[Footstep]:
+def transform_steps(steps: Sequence[Footstep], frame: ContactPose) -> list[Footstep]:
     """Steps given in `frame` (a world pose), expressed in the world frame."""
-    return [Footstep(st.side, frame.offset(*st.pose.as_tuple()), st.single_support_s,
-                     st.double_support_s) for st in steps]
+    return [Footstep(st.side, frame.compose(st.pose), st.single_support_s, st.double_support_s)
+            for st in steps]
 
 
-def transform_plan(plan: FootstepPlan, frame: Pose2D) -> FootstepPlan:
+def transform_plan(plan: FootstepPlan, frame: ContactPose) -> FootstepPlan:
     """A plan written about the origin, moved to `frame` (e.g. the robot's initial mid-feet pose).
     Apply the same `frame` to replanned steps (`transform_steps`)."""
-    return FootstepPlan(frame.offset(*plan.left_start.as_tuple()),
-                        frame.offset(*plan.right_start.as_tuple()),
+    return FootstepPlan(frame.compose(plan.left_start), frame.compose(plan.right_start),
                         transform_steps(plan.steps, frame), plan.start_hold_s,
                         plan.end_double_support_s, plan.end_hold_s)

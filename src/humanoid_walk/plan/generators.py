@@ -6,17 +6,18 @@ from __future__ import annotations
 
 import math
 from collections.abc import Sequence
+from dataclasses import replace
 
 import numpy as np
 
 from humanoid_walk.errors import UserError
+from humanoid_walk.frames import ContactPose
 from humanoid_walk.plan.footsteps import (
     DEFAULT_END_HOLD_S,
     DEFAULT_START_HOLD_S,
     SIDES,
     Footstep,
     FootstepPlan,
-    Pose2D,
     other_side,
 )
 from humanoid_walk.robot.description import WalkParams
@@ -33,7 +34,7 @@ def _per_step(value: float | Sequence[float], n: int, name: str) -> list[float]:
     return vals
 
 
-def _stance(start: Pose2D, spacing_m: float) -> tuple[Pose2D, Pose2D]:
+def _stance(start: ContactPose, spacing_m: float) -> tuple[ContactPose, ContactPose]:
     return start.offset(0.0, spacing_m / 2.0), start.offset(0.0, -spacing_m / 2.0)
 
 
@@ -43,7 +44,8 @@ def _check_side(side: str) -> str:
     return side
 
 
-def _make_plan(left: Pose2D, right: Pose2D, sides: Sequence[str], poses: Sequence[Pose2D], walk: WalkParams,
+def _make_plan(left: ContactPose, right: ContactPose, sides: Sequence[str], poses: Sequence[ContactPose],
+               walk: WalkParams,
                single_support_s: float | Sequence[float] | None, double_support_s: float | Sequence[float] | None,
                start_hold_s: float, end_double_support_s: float | None, end_hold_s: float) -> FootstepPlan:
     n = len(sides)
@@ -56,7 +58,7 @@ def _make_plan(left: Pose2D, right: Pose2D, sides: Sequence[str], poses: Sequenc
     return FootstepPlan(left, right, steps, float(start_hold_s), end_ds, float(end_hold_s))
 
 
-def stand(duration_s: float, walk: WalkParams, *, start: Pose2D = Pose2D(0.0, 0.0, 0.0),
+def stand(duration_s: float, walk: WalkParams, *, start: ContactPose = ContactPose(0.0, 0.0, 0.0),
           foot_spacing_m: float | None = None) -> FootstepPlan:
     """No step: double support with the ZMP between the feet for `duration_s`."""
     td = walk.double_support_s
@@ -68,7 +70,7 @@ def stand(duration_s: float, walk: WalkParams, *, start: Pose2D = Pose2D(0.0, 0.
 
 def straight(n_steps: int, step_length_m: float | Sequence[float], walk: WalkParams, *,
              foot_spacing_m: float | Sequence[float] | None = None, first_side: str = "left", close: bool = True,
-             start: Pose2D = Pose2D(0.0, 0.0, 0.0), single_support_s: float | Sequence[float] | None = None,
+             start: ContactPose = ContactPose(0.0, 0.0, 0.0), single_support_s: float | Sequence[float] | None = None,
              double_support_s: float | Sequence[float] | None = None, start_hold_s: float = DEFAULT_START_HOLD_S,
              end_double_support_s: float | None = None,
              end_hold_s: float = DEFAULT_END_HOLD_S) -> FootstepPlan:
@@ -102,7 +104,7 @@ def straight(n_steps: int, step_length_m: float | Sequence[float], walk: WalkPar
 
 
 def lateral(n_steps: int, step_width_m: float, walk: WalkParams, *, foot_spacing_m: float | None = None,
-            start: Pose2D = Pose2D(0.0, 0.0, 0.0), single_support_s: float | Sequence[float] | None = None,
+            start: ContactPose = ContactPose(0.0, 0.0, 0.0), single_support_s: float | Sequence[float] | None = None,
             double_support_s: float | Sequence[float] | None = None,
             start_hold_s: float = DEFAULT_START_HOLD_S, end_double_support_s: float | None = None,
             end_hold_s: float = DEFAULT_END_HOLD_S) -> FootstepPlan:
@@ -128,7 +130,7 @@ def lateral(n_steps: int, step_width_m: float, walk: WalkParams, *, foot_spacing
 
 
 def turn(total_yaw_rad: float, walk: WalkParams, *, yaw_per_step_rad: float | None = None,
-         foot_spacing_m: float | None = None, start: Pose2D = Pose2D(0.0, 0.0, 0.0),
+         foot_spacing_m: float | None = None, start: ContactPose = ContactPose(0.0, 0.0, 0.0),
          single_support_s: float | Sequence[float] | None = None,
          double_support_s: float | Sequence[float] | None = None, start_hold_s: float = DEFAULT_START_HOLD_S,
          end_double_support_s: float | None = None,
@@ -152,7 +154,7 @@ def turn(total_yaw_rad: float, walk: WalkParams, *, yaw_per_step_rad: float | No
     left, right = _stance(start, w)
     sides, poses = [], []
     for p in range(1, pairs + 1):
-        centre = Pose2D(start.x_m, start.y_m, start.yaw_rad + dyaw * p)
+        centre = replace(start, yaw_rad=start.yaw_rad + dyaw * p)
         sides += [lead, other_side(lead)]
         poses += [centre.offset(0.0, sgn * w / 2), centre.offset(0.0, -sgn * w / 2)]
     return _make_plan(left, right, sides, poses, walk, single_support_s, double_support_s,
@@ -161,7 +163,7 @@ def turn(total_yaw_rad: float, walk: WalkParams, *, yaw_per_step_rad: float | No
 
 def curve(n_steps: int, step_length_m: float, walk: WalkParams, *, radius_m: float | None = None,
           yaw_per_step_rad: float | None = None, foot_spacing_m: float | None = None, first_side: str = "left",
-          start: Pose2D = Pose2D(0.0, 0.0, 0.0), single_support_s: float | Sequence[float] | None = None,
+          start: ContactPose = ContactPose(0.0, 0.0, 0.0), single_support_s: float | Sequence[float] | None = None,
           double_support_s: float | Sequence[float] | None = None,
           start_hold_s: float = DEFAULT_START_HOLD_S, end_double_support_s: float | None = None,
           end_hold_s: float = DEFAULT_END_HOLD_S) -> FootstepPlan:

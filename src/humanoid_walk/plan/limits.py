@@ -9,14 +9,15 @@ import math
 import numpy as np
 
 from humanoid_walk.errors import UserError
-from humanoid_walk.geometry import placed_rectangle_xy, wrap_angle
-from humanoid_walk.plan.footsteps import FootstepPlan, Pose2D, other_side
+from humanoid_walk.frames import ContactPose, wrap_angle
+from humanoid_walk.geometry import placed_rectangle_xy
+from humanoid_walk.plan.footsteps import FootstepPlan, other_side
 from humanoid_walk.robot.description import FootGeometry, WalkParams
 
 # ---- validation -------------------------------------------------------------------------------
 
 
-def _rect(pose: Pose2D, foot: FootGeometry) -> np.ndarray:
+def _rect(pose: ContactPose, foot: FootGeometry) -> np.ndarray:
     """(4, 2) world corners of the sole rectangle at `pose`."""
     cx, cy = pose.sole_centre(foot)
     return placed_rectangle_xy(cx, cy, pose.yaw_rad, foot.length_m, foot.width_m)
@@ -34,7 +35,7 @@ def rectangles_overlap(a: np.ndarray, b: np.ndarray) -> bool:
     return True
 
 
-def _check_pair(what: str, swing_side: str, swing: Pose2D, support: Pose2D, walk: WalkParams,
+def _check_pair(what: str, swing_side: str, swing: ContactPose, support: ContactPose, walk: WalkParams,
                 foot: FootGeometry, check_length: bool = True) -> None:
     sx, sy = swing.sole_centre(foot)
     px, py = support.sole_centre(foot)
@@ -94,8 +95,8 @@ def check_plan(plan: FootstepPlan, walk: WalkParams, foot: FootGeometry) -> None
         _check_pair(what, st.side, st.pose, plan.support_pose(i), walk, foot)
 
 
-def nearest_feasible_pose(target: Pose2D, side: str, support: Pose2D, walk: WalkParams,
-                          foot: FootGeometry) -> Pose2D | None:
+def nearest_feasible_pose(target: ContactPose, side: str, support: ContactPose, walk: WalkParams,
+                          foot: FootGeometry) -> ContactPose | None:
     """The pose nearest `target` (per coordinate of the support foot's frame, sole centres) that
     `check_plan` accepts for a `side` foot stepping beside `support`: length clipped to
     +-step_length_max_m, lateral distance to [step_width_min_m, step_width_max_m] on the foot's
@@ -113,7 +114,7 @@ def nearest_feasible_pose(target: Pose2D, side: str, support: Pose2D, walk: Walk
     cx, cy = px + c * dx - s * sign * lat, py + s * dx + c * sign * lat
     ox, oy = foot.offset_x_m, foot.offset_y_m
     cy_, sy_ = math.cos(yaw), math.sin(yaw)
-    pose = Pose2D(cx - (cy_ * ox - sy_ * oy), cy - (sy_ * ox + cy_ * oy), yaw)
+    pose = ContactPose(cx - (cy_ * ox - sy_ * oy), cy - (sy_ * ox + cy_ * oy), yaw)
     if rectangles_overlap(_rect(pose, foot), _rect(support, foot)):
         return None
     return pose

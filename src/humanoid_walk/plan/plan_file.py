@@ -10,7 +10,8 @@ from pathlib import Path
 from typing import Any
 
 from humanoid_walk.errors import UserError
-from humanoid_walk.plan.footsteps import DEFAULT_END_HOLD_S, DEFAULT_START_HOLD_S, SIDES, Footstep, FootstepPlan, Pose2D
+from humanoid_walk.frames import ContactPose
+from humanoid_walk.plan.footsteps import DEFAULT_END_HOLD_S, DEFAULT_START_HOLD_S, SIDES, Footstep, FootstepPlan
 from humanoid_walk.plan.generators import GENERATORS, _stance
 from humanoid_walk.plan.limits import check_plan
 from humanoid_walk.robot.description import FootGeometry, WalkParams
@@ -40,14 +41,14 @@ def _positive(v: Any, where: str, allow_zero: bool = False) -> float:
     return x
 
 
-def _pose(table: Any, where: str) -> Pose2D:
+def _pose(table: Any, where: str) -> ContactPose:
     if not isinstance(table, dict):
         raise UserError(f"{where} must be a table with x_m, y_m, yaw_rad, got {table!r}")
     check_keys(table, ("x_m", "y_m", "yaw_rad"), where)
     for key in ("x_m", "y_m"):
         if key not in table:
             raise UserError(f"{where}: missing key {key!r}")
-    return Pose2D(_number(table["x_m"], f"{where}.x_m"), _number(table["y_m"], f"{where}.y_m"),
+    return ContactPose(_number(table["x_m"], f"{where}.x_m"), _number(table["y_m"], f"{where}.y_m"),
                   _number(table.get("yaw_rad", 0.0), f"{where}.yaw_rad"))
 
 
@@ -67,7 +68,7 @@ def steps_from_toml(items: Any, where: str, single_support_s: float,
                 raise UserError(f"{w}: missing key {key!r}")
         if item["side"] not in SIDES:
             raise UserError(f"{w}.side must be 'left' or 'right', got {item['side']!r}")
-        pose = Pose2D(_number(item["x_m"], f"{w}.x_m"), _number(item["y_m"], f"{w}.y_m"),
+        pose = ContactPose(_number(item["x_m"], f"{w}.x_m"), _number(item["y_m"], f"{w}.y_m"),
                       _number(item.get("yaw_rad", 0.0), f"{w}.yaw_rad"))
         ss = _positive(item.get("single_support_s", single_support_s), f"{w}.single_support_s")
         ds = _positive(item.get("double_support_s", double_support_s), f"{w}.double_support_s")
@@ -95,7 +96,7 @@ def _generator_from_toml(table: Any, walk: WalkParams, where: str) -> FootstepPl
     check_keys(table, known, f"{where} (kind {kind!r})")
     kwargs: dict[str, Any] = {}
     start = [table.pop(k, 0.0) for k in ("start_x_m", "start_y_m", "start_yaw_rad")]
-    kwargs["start"] = Pose2D(*(_number(v, f"{where}.start") for v in start))
+    kwargs["start"] = ContactPose(*(_number(v, f"{where}.start") for v in start))
     for key, value in table.items():
         w = f"{where}.{key}"
         if key in ("first_side",):
@@ -147,7 +148,7 @@ def plan_from_dict(data: dict, walk: WalkParams, foot: FootGeometry, where: str 
         w = f"{where}:"
         ss = _positive(data.get("single_support_s", walk.single_support_s), f"{w} single_support_s")
         ds = _positive(data.get("double_support_s", walk.double_support_s), f"{w} double_support_s")
-        left0, right0 = _stance(Pose2D(0.0, 0.0, 0.0), walk.foot_spacing_m)
+        left0, right0 = _stance(ContactPose(0.0, 0.0, 0.0), walk.foot_spacing_m)
         left = _pose(data["left_start"], f"{w} left_start") if "left_start" in data else left0
         right = _pose(data["right_start"], f"{w} right_start") if "right_start" in data else right0
         plan = FootstepPlan(
@@ -170,7 +171,7 @@ def load_plan_toml(path: Path | str, walk: WalkParams, foot: FootGeometry) -> Fo
     return plan_from_dict(read_toml(path, "plan file"), walk, foot, where=str(path))
 
 
-def _pose_dict(p: Pose2D) -> dict:
+def _pose_dict(p: ContactPose) -> dict:
     return {"x_m": p.x_m, "y_m": p.y_m, "yaw_rad": p.yaw_rad}
 
 

@@ -5,7 +5,8 @@ Each horizontal coordinate (x, y, yaw) follows the quintic with those six bounda
 (position, velocity and acceleration at both ends), so the foot's target is continuous up to
 its acceleration: no jump for the IK, whatever the displacement. The height keeps the old
 swing's profile when the touch-down time is unchanged (the lift and the landing stay those of
-the plan), and is a quintic too when the landing moves in time.
+the plan), and is a quintic to the target's z too when the landing moves in time; the sole's
+roll and pitch move to the target's with the minimum-jerk scaling.
 """
 
 from __future__ import annotations
@@ -17,7 +18,8 @@ from typing import Protocol
 import numpy as np
 
 from humanoid_walk.errors import UserError
-from humanoid_walk.plan.footsteps import Pose2D
+from humanoid_walk.frames import ContactPose
+from humanoid_walk.plan.swing import in_flight_pose, min_jerk
 
 _H_S = 1e-4
 """Half-step of the central difference that gives the old swing's acceleration, seconds."""
@@ -31,6 +33,10 @@ class Swing(Protocol):
 
     def sample(self, t_s: float) -> tuple[np.ndarray, np.ndarray, float, float]:
         """(position (3,) m, velocity (3,) m/s, yaw rad, yaw rate rad/s) at time t (clamped)."""
+        ...
+
+    def pose(self, t_s: float) -> ContactPose:
+        """The foot's pose at time t (clamped): position and yaw as `sample`, with roll and pitch."""
         ...
 
 
@@ -60,11 +66,13 @@ class RetargetedSwing:
     from the plan's lift-off to the new touch-down."""
 
     base: Swing
-    target: Pose2D
+    target: ContactPose
     t_from_s: float
     t_end_s: float
     t_start_s: float = field(init=False)
     _coef: tuple[np.ndarray, ...] = field(init=False, repr=False)
+    _tilt_from: ContactPose = field(init=False, repr=False)
+    _keeps_height: bool = field(init=False, repr=False)
 
     def __post_init__(self) -> None:
         if not (math.isfinite(self.t_from_s) and math.isfinite(self.t_end_s) and self.t_end_s > self.t_from_s):
@@ -83,14 +91,18 @@ class RetargetedSwing:
         T = self.t_end_s - t
         coef = [quintic_coefficients(pos[0], vel[0], acc[0], self.target.x_m, T),
                 quintic_coefficients(pos[1], vel[1], acc[1], self.target.y_m, T),
-                quintic_coefficients(pos[2], vel[2], acc[2], 0.0, T),
+                quintic_coefficients(pos[2], vel[2], acc[2], self.target.z_m, T),
                 quintic_coefficients(yaw, yaw_rate, yaw_acc, yaw1, T)]
         object.__setattr__(self, "_coef", tuple(coef))
+        object.__setattr__(self, "_tilt_from", self.base.pose(t))
+        same_landing = abs(self.t_end_s - self.base.t_end_s) < 1e-9
+        object.__setattr__(self, "_keeps_height", same_landing
+                           and self.base.pose(self.base.t_end_s).z_m == self.target.z_m)
 
     @property
     def keeps_height(self) -> bool:
-        """The touch-down time is the base's: the height follows the base swing."""
-        return abs(self.t_end_s - self.base.t_end_s) < 1e-9
+        """The touch-down time and height are the base's: the height follows the base swing."""
+        return self._keeps_height
 
     def sample(self, t_s: float) -> tuple[np.ndarray, np.ndarray, float, float]:
         if t_s <= self.t_from_s:
@@ -108,3 +120,12 @@ class RetargetedSwing:
         if t_s >= self.t_end_s:
             return np.array([x, y, z]), np.zeros(3), yaw, 0.0
         return np.array([x, y, z]), np.array([vx, vy, dz]), yaw, rate
+
+    def pose(self, t_s: float) -> ContactPose:
+        """The base's pose until the re-aim; then `sample`'s position and yaw, the roll and pitch
+        moving from the base's at the re-aim to the target's (minimum-jerk time scaling)."""
+        if t_s <= self.t_from_s:
+            return self.base.pose(t_s)
+        pos, _, yaw, _ = self.sample(t_s)
+        s = min_jerk((t_s - self.t_from_s) / (self.t_end_s - self.t_from_s))
+        return in_flight_pose(pos, yaw, self._tilt_from, self.target, s)

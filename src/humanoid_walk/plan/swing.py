@@ -1,8 +1,8 @@
 """Swing-foot trajectories: lift-off at rest, apex at a set height, touch-down at rest on target.
 
-Horizontal position and yaw follow the minimum-jerk time scaling s(u) = 10u^3 - 15u^4 + 6u^5
-(Flash & Hogan, J. Neurosci. 1985), u = (t - t_start) / (t_end - t_start): zero velocity and
-acceleration at both ends. Height is the degree-7 polynomial
+Horizontal position and yaw (and the sole's roll and pitch, `pose`) follow the minimum-jerk time
+scaling s(u) = 10u^3 - 15u^4 + 6u^5 (Flash & Hogan, J. Neurosci. 1985), u = (t - t_start) /
+(t_end - t_start): zero velocity and acceleration at both ends. Height is the degree-7 polynomial
 
     z(u) = z0 (1 - s(u)) + z1 s(u) + u^3 (1 - u)^3 (a + b (u - 1/2)),
 
@@ -15,46 +15,50 @@ target exactly at u = 1. Per tick: a few dozen flops.
 from __future__ import annotations
 
 import math
-from collections.abc import Sequence
 from dataclasses import dataclass
-from typing import NamedTuple
 
 import numpy as np
 
 from humanoid_walk.errors import UserError
-from humanoid_walk.plan.footsteps import Pose2D
+from humanoid_walk.frames import ContactPose
 from humanoid_walk.plan.timeline import PlanTimeline
 
 
-class FootPose(NamedTuple):
-    """A foot pose for the swing: position (metres) and yaw (radians), world frame."""
-
-    x_m: float
-    y_m: float
-    z_m: float
-    yaw_rad: float
+def min_jerk(u: float) -> float:
+    """The minimum-jerk time scaling s(u) = 10u^3 - 15u^4 + 6u^5, u clamped to [0, 1]."""
+    u = min(1.0, max(0.0, u))
+    return u * u * u * (10.0 + u * (-15.0 + 6.0 * u))
 
 
-def _as_pose(p: Pose2D | Sequence[float], where: str) -> FootPose:
-    if isinstance(p, Pose2D):
-        return FootPose(p.x_m, p.y_m, 0.0, p.yaw_rad)
-    vals = tuple(float(v) for v in p)
-    if len(vals) != 4 or not all(math.isfinite(v) for v in vals):
-        raise UserError(f"swing {where} pose must be 4 finite numbers (x, y, z, yaw), got {p!r}")
-    return FootPose(*vals)
+def in_flight_pose(pos: np.ndarray, yaw_rad: float, tilt_from: ContactPose, tilt_to: ContactPose,
+                   s: float) -> ContactPose:
+    """The swing foot's pose at position `pos` (3,) and yaw, its roll and pitch blended from
+    `tilt_from`'s to `tilt_to`'s by s in [0, 1] (level when both are)."""
+    r = 1.0 - s
+    return ContactPose(pos[0], pos[1], yaw_rad, z_m=pos[2], roll_rad=tilt_from.roll_rad * r + tilt_to.roll_rad * s,
+                       pitch_rad=tilt_from.pitch_rad * r + tilt_to.pitch_rad * s)
+
+
+def _checked(p: ContactPose, where: str) -> ContactPose:
+    if not isinstance(p, ContactPose) or not p.is_finite():
+        raise UserError(f"swing {where} pose must be a finite ContactPose, got {p!r}")
+    return p
 
 
 @dataclass(frozen=True, init=False)
 class SwingTrajectory:
-    start: FootPose
-    end: FootPose
+    """The swing from `start` to `end` (their heights are the profile's z0 and z1) over
+    [t_start_s, t_end_s], `height_m` above the higher of the two at mid-swing."""
+
+    start: ContactPose
+    end: ContactPose
     t_start_s: float
     t_end_s: float
     height_m: float
 
-    def __init__(self, start: Pose2D | Sequence[float], end: Pose2D | Sequence[float], t_start_s: float,
-                 t_end_s: float, height_m: float) -> None:
-        s0, s1 = _as_pose(start, "start"), _as_pose(end, "end")
+    def __init__(self, start: ContactPose, end: ContactPose, t_start_s: float, t_end_s: float,
+                 height_m: float) -> None:
+        s0, s1 = _checked(start, "start"), _checked(end, "end")
         if not (math.isfinite(t_start_s) and math.isfinite(t_end_s) and t_end_s > t_start_s):
             raise UserError(f"swing times must satisfy t_start < t_end, got {t_start_s}, {t_end_s}")
         if not (height_m >= 0 and math.isfinite(height_m)):
@@ -101,11 +105,16 @@ class SwingTrajectory:
         vel = np.array([(p1.x_m - p0.x_m) * ds, (p1.y_m - p0.y_m) * ds, dz])
         return pos, vel, p0.yaw_rad * r + self._yaw1 * s, (self._yaw1 - p0.yaw_rad) * ds
 
+    def pose(self, t_s: float) -> ContactPose:
+        """The foot's pose at time t (clamped): `sample`'s position and yaw, roll and pitch moving
+        from the start's to the end's with the same time scaling."""
+        pos, _, yaw, _ = self.sample(t_s)
+        return in_flight_pose(pos, yaw, self.start, self.end, min_jerk((t_s - self.t_start_s) / self._T))
 
-def swing_for_step(timeline: PlanTimeline, i: int, height_m: float, z_start_m: float = 0.0,
-                   z_end_m: float = 0.0) -> SwingTrajectory:
+
+def swing_for_step(timeline: PlanTimeline, i: int, height_m: float) -> SwingTrajectory:
     """The swing of step i over its single support: from the foot's pose before the step to the
-    planned footstep (soles at the given heights)."""
+    planned footstep (the height profile from the one's z to the other's)."""
     plan = timeline.plan
     if not 0 <= i < len(plan.steps):
         raise UserError(f"step index {i} out of range (plan has {len(plan.steps)} steps)")
@@ -113,7 +122,4 @@ def swing_for_step(timeline: PlanTimeline, i: int, height_m: float, z_start_m: f
     left, right = plan.feet_before(i)
     p0 = left if step.side == "left" else right
     p1 = step.pose
-    return SwingTrajectory(FootPose(p0.x_m, p0.y_m, z_start_m, p0.yaw_rad),
-                           FootPose(p1.x_m, p1.y_m, z_end_m, p1.yaw_rad),
-                           float(timeline.single_start_s[i]), float(timeline.single_end_s[i]),
-                           height_m)
+    return SwingTrajectory(p0, p1, float(timeline.single_start_s[i]), float(timeline.single_end_s[i]), height_m)

@@ -10,7 +10,8 @@ from dataclasses import dataclass
 import numpy as np
 
 from humanoid_walk.errors import UserError
-from humanoid_walk.plan.footsteps import FootstepPlan, Pose2D, other_side
+from humanoid_walk.frames import ContactPose
+from humanoid_walk.plan.footsteps import FootstepPlan, other_side
 
 DOUBLE, SINGLE = 0, 1
 """Phase codes of `PlanTimeline.phase_code`."""
@@ -32,22 +33,22 @@ class Phase:
     the start and final holds/transfer."""
     swing_side: str | None
     """The `side` of step i (swinging in 'single', about to swing in 'double'); None otherwise."""
-    left_start: Pose2D
+    left_start: ContactPose
     """Left foot pose at the start of this step (before it)."""
-    right_start: Pose2D
-    target: Pose2D | None
+    right_start: ContactPose
+    target: ContactPose | None
     """Step i's landing pose, None outside steps."""
     support_label: str
     """'double', 'left' or 'right' (the supporting foot in single support)."""
 
     @property
-    def support_pose(self) -> Pose2D | None:
+    def support_pose(self) -> ContactPose | None:
         if self.support_side is None:
             return None
         return self.left_start if self.support_side == "left" else self.right_start
 
     @property
-    def swing_start(self) -> Pose2D | None:
+    def swing_start(self) -> ContactPose | None:
         if self.swing_side is None:
             return None
         return self.left_start if self.swing_side == "left" else self.right_start

@@ -15,7 +15,7 @@ import numpy as np
 from humanoid_walk.control.stabilizer import Stabilizer
 from humanoid_walk.control.step_adaptation import Adaptation, StepAdapter, dcm
 from humanoid_walk.errors import UserError
-from humanoid_walk.plan.footsteps import Pose2D
+from humanoid_walk.frames import ContactPose
 from humanoid_walk.plan.replan import replace_steps_from
 from humanoid_walk.plan.timeline import Phase
 from humanoid_walk.runner.plan_feed import PlanFeed
@@ -47,14 +47,15 @@ class CaptureLog:
         self.margin_m = np.full(n, np.nan)
 
 
-def support_poses(feed: PlanFeed, trace: Trace, phase: Phase, row: int) -> tuple[Pose2D | None, Pose2D | None]:
+def support_poses(feed: PlanFeed, trace: Trace, phase: Phase,
+                  row: int) -> tuple[ContactPose | None, ContactPose | None]:
     """The phase's support sole as simulated at `row` and as the plan before any adaptation put
     it (None outside the steps)."""
     if phase.support_side is None or not 0 <= phase.step_index < len(feed.cur.plan.steps):
         return None, None
     j = 0 if phase.support_side == "left" else 1
     pos, yaw = trace.sole_pose(row)
-    real = Pose2D(float(pos[j, 0]), float(pos[j, 1]), float(yaw[j]))
+    real = ContactPose(float(pos[j, 0]), float(pos[j, 1]), float(yaw[j]))
     before = (feed.unadapted or feed.cur).plan.feet_before(phase.step_index)
     return real, before[j]
 

@@ -36,7 +36,7 @@ from humanoid_walk.control.step_adaptation import StepAdapter
 from humanoid_walk.control.whole_body import Feedback, WholeBodyStage
 from humanoid_walk.control.whole_body_ik import BodyTargets, WholeBodyIK, make_whole_body_ik
 from humanoid_walk.errors import RunFailed
-from humanoid_walk.geometry import mean_angle, pose_matrix
+from humanoid_walk.frames import mean_angle
 from humanoid_walk.measure.zmp import zmp_from_wrenches
 from humanoid_walk.pattern.lipm import LipmParams
 from humanoid_walk.pattern.selection import make_pattern, make_streaming_pattern
@@ -228,8 +228,8 @@ def _settle_ik(ik: WholeBodyIK, cur: PlanState, com0: np.ndarray) -> np.ndarray:
     """IK solves on the t = 0 targets (its first solves move the posture); its q, at rest."""
     (lp0, rp0), sup0, _ = feet_targets(cur, cur.timeline.sample(0), 0.0)
     for _ in range(IK_WARM_TICKS):
-        q0 = ik.solve(BodyTargets(com_m=com0.copy(), left_foot=pose_matrix(*lp0), right_foot=pose_matrix(*rp0),
-                                  trunk_yaw_rad=mean_angle(lp0[3], rp0[3]), support=sup0, time_s=0.0))
+        q0 = ik.solve(BodyTargets(com_m=com0.copy(), left_foot=lp0.transform(), right_foot=rp0.transform(),
+                                  trunk_yaw_rad=mean_angle(lp0.yaw_rad, rp0.yaw_rad), support=sup0, time_s=0.0))
     ik.robot.state.qd[:] = 0.0
     return q0
 

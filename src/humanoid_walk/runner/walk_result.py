@@ -87,8 +87,8 @@ def walking_columns(w: Walk, z: ZmpSeries) -> dict:
         cols[f"{name}_x"][:], cols[f"{name}_y"][:] = xy.T
     for kc, poses in w.planned_poses.items():
         for side, p in zip(("left", "right"), poses):
-            (cols[f"{side}_sole_planned_x"][kc], cols[f"{side}_sole_planned_y"][kc],
-             cols[f"{side}_sole_planned_z"][kc], cols[f"{side}_sole_planned_yaw"][kc]) = p
+            for a, v in (("x", p.x_m), ("y", p.y_m), ("z", p.z_m), ("yaw", p.yaw_rad)):
+                cols[f"{side}_sole_planned_{a}"][kc] = v
     ts = trace_columns(w.trace, z)
     ts.update({k: v[:n] for k, v in cols.items()})
     fill_commands(ts, cols, w.offsets_xy_m[:n], com_corr[:n], w.com0_m, w.com_height_m, w.dt_s, n)
