@@ -128,6 +128,17 @@ class ContactPose:
         same surface: a tilted frame keeps its tilt)."""
         return self.compose(ContactPose(dx_m, dy_m, dyaw_rad))
 
+    def with_point_at_origin(self, dx_m: float, dy_m: float) -> ContactPose:
+        """The same orientation, moved so that its point (dx, dy) lies at this pose's origin (a
+        sole frame from the pose of its sole centre)."""
+        if self.is_level:
+            c, s = math.cos(self.yaw_rad), math.sin(self.yaw_rad)
+            return ContactPose(self.x_m - (c * dx_m - s * dy_m), self.y_m - (s * dx_m + c * dy_m), self.yaw_rad,
+                               z_m=self.z_m)
+        d = self.rotation() @ (dx_m, dy_m, 0.0)
+        return ContactPose(self.x_m - float(d[0]), self.y_m - float(d[1]), self.yaw_rad, z_m=self.z_m - float(d[2]),
+                           roll_rad=self.roll_rad, pitch_rad=self.pitch_rad)
+
     def relative_to(self, ref: ContactPose) -> ContactPose:
         """This pose in the frame of `ref` (T_ref^-1 T_self; yaw wrapped to [-pi, pi))."""
         if ref.is_level:

@@ -11,6 +11,7 @@ import numpy as np
 import pyarrow as pa
 from rerun.chunk import RrdReader
 
+from humanoid_walk.frames import ContactPose
 from humanoid_walk.geometry import placed_rectangle_xy
 from humanoid_walk.output.run_log import FootstepMark, RunLog
 
@@ -80,9 +81,9 @@ def fabricated_log(model: mujoco.MjModel, n: int = 200, dt: float = 0.005, with_
     series["zmp_measured_x"][50:55] = np.nan  # no contact: no measured ZMP
     square = np.array([[0.1, 0.1], [-0.1, 0.1], [-0.1, -0.1], [0.1, -0.1]])
     polys = [square if i < 100 else (square[:3] if i < 150 else np.zeros((0, 2))) for i in range(n)]
-    steps = [FootstepMark("left", 0.0, 0.1, 0.0, 0.2, 0.1, 0.0),
-             FootstepMark("right", 0.15, -0.1, 0.1, 0.2, 0.1, 0.6),
-             FootstepMark("left", 0.30, 0.1, 0.0, 0.2, 0.1, 1.2, replanned=True)]
+    steps = [FootstepMark("left", ContactPose(0.0, 0.1, 0.0), 0.2, 0.1, 0.0),
+             FootstepMark("right", ContactPose(0.15, -0.1, 0.1), 0.2, 0.1, 0.6),
+             FootstepMark("left", ContactPose(0.30, 0.1, 0.0), 0.2, 0.1, 1.2, replanned=True)]
     events = [(0.5, "liftoff", "right"), (0.8, "touchdown", "right"), (0.9, "replan", "push at 0.9 s")]
     meta = {"robot": "tiny", "scenario": "forward", "method": "advanced", "parameters": {"kp": 3000.0, "dt": dt},
             "version": "0.1.0"}
@@ -100,7 +101,8 @@ def with_stepping(log: RunLog) -> RunLog:
     n = len(log.t_s)
     log.original_footsteps = [dataclasses.replace(f, replanned=False) for f in log.footsteps]
     last = log.footsteps[-1]
-    log.footsteps = [*log.footsteps[:-1], dataclasses.replace(last, x_m=last.x_m + 0.02, y_m=last.y_m + 0.1)]
+    moved = last.pose.offset(0.02, 0.1)  # the step's yaw is 0: 0.02 m on, 0.1 m left
+    log.footsteps = [*log.footsteps[:-1], dataclasses.replace(last, pose=moved)]
     log.capture_regions_xy_m = np.full((n, 4, 2), np.nan)
     log.capture_regions_xy_m[CHECKED_TICKS] = placed_rectangle_xy(0.0, 0.1, 0.0, 0.2, 0.1)
     k = np.arange(n)[CHECKED_TICKS]

@@ -4,12 +4,11 @@ from __future__ import annotations
 
 import math
 
-import numpy as np
 import pytest
 
 from humanoid_walk.errors import UserError
 from humanoid_walk.robot import description as robots
-from humanoid_walk.robot.frame_checks import check_frames, rpy_of
+from humanoid_walk.robot.frame_checks import check_frames
 from humanoid_walk.robot.mujoco_model import build_mj_model
 from tests.robot import synthetic
 
@@ -75,10 +74,3 @@ def test_swapped_soles_are_named(tmp_path):
 def test_the_shipped_robots_pass(name):
     check_frames(build_mj_model(robots.load_robot(name)))
 
-
-def test_rpy_of_inverts_the_urdf_convention():
-    r, p, y = 0.3, -0.2, 1.1
-    cr, sr, cp, sp, cy, sy = math.cos(r), math.sin(r), math.cos(p), math.sin(p), math.cos(y), math.sin(y)
-    rot = (np.array([[cy, -sy, 0], [sy, cy, 0], [0, 0, 1]]) @ np.array([[cp, 0, sp], [0, 1, 0], [-sp, 0, cp]])
-           @ np.array([[1, 0, 0], [0, cr, -sr], [0, sr, cr]]))
-    assert rpy_of(rot) == pytest.approx((r, p, y), abs=1e-12)

@@ -11,7 +11,6 @@ import numpy as np
 import pytest
 
 from humanoid_walk.config import PushConfig, RunConfig
-from humanoid_walk.frames import ContactPose
 from humanoid_walk.plan.footsteps import Footstep, FootstepPlan
 from humanoid_walk.plan.limits import check_plan
 from humanoid_walk.plan.scenarios import load_scenario
@@ -40,8 +39,7 @@ def final_plan(result, sc, robot) -> FootstepPlan:
     foot = robot.desc.foot
     steps = []
     for mark, st in zip(result.log.footsteps, sc.plan.steps):
-        centre = ContactPose(mark.x_m, mark.y_m, mark.yaw_rad)
-        origin = centre.offset(-foot.offset_x_m, -foot.offset_y_m)
+        origin = mark.pose.offset(-foot.offset_x_m, -foot.offset_y_m)
         steps.append(Footstep(mark.side, origin, st.single_support_s, st.double_support_s))
     return FootstepPlan(sc.plan.left_start, sc.plan.right_start, steps)
 
@@ -67,7 +65,8 @@ def assert_adapted_within_limits(result, sc, robot) -> None:
     assert any(kind == "adapt" for _, kind, _ in result.log.events)
     assert len(result.log.original_footsteps) == len(result.log.footsteps)
     log = result.log
-    moved = [np.hypot(a.x_m - b.x_m, a.y_m - b.y_m) for a, b in zip(log.footsteps, log.original_footsteps)]
+    moved = [np.hypot(a.pose.x_m - b.pose.x_m, a.pose.y_m - b.pose.y_m)
+             for a, b in zip(log.footsteps, log.original_footsteps)]
     assert max(moved) == pytest.approx(m["step_displacement_max_m"], abs=1e-9)
     check_plan(final_plan(result, sc, robot), robot.desc.walk, robot.desc.foot)  # every limit kept
 

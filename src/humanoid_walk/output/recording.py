@@ -35,7 +35,7 @@ from pathlib import Path
 
 import numpy as np
 
-from humanoid_walk.geometry import placed_rectangle_xy
+from humanoid_walk.geometry import placed_rectangle_xy, rectangle_corners
 from humanoid_walk.output.blueprint import TIMELINE, Framing, RunViews, default_blueprint, framing_property
 from humanoid_walk.output.lazy_modules import mujoco, rr
 from humanoid_walk.output.plot_series import (
@@ -171,7 +171,13 @@ def _closed_strip(poly: np.ndarray, z: float) -> np.ndarray:
 
 
 def _rectangle(step: FootstepMark, z: float) -> np.ndarray:
-    return _closed_strip(placed_rectangle_xy(step.x_m, step.y_m, step.yaw_rad, step.length_m, step.width_m), z)
+    """The step's sole outline, closed, `z` above its sole plane."""
+    p = step.pose
+    if p.is_level:
+        return _closed_strip(placed_rectangle_xy(p.x_m, p.y_m, p.yaw_rad, step.length_m, step.width_m), p.z_m + z)
+    corners = rectangle_corners(step.length_m, step.width_m) @ p.rotation().T + (p.x_m, p.y_m, p.z_m)
+    corners += z * p.rotation()[:, 2]
+    return np.vstack([corners, corners[:1]]).astype(np.float32)
 
 
 def _metadata_values(meta: Mapping[str, object], prefix: str = "") -> dict[str, object]:
@@ -270,7 +276,7 @@ def _log_robot_transforms(rec: rr.RecordingStream, scene: RobotScene, t_s: np.nd
 def _log_ground(rec: rr.RecordingStream, log: RunLog, base_xy: np.ndarray) -> None:
     """A grey floor quad 1 m beyond the base track and the footsteps."""
     pts = np.vstack([np.asarray(base_xy, dtype=float).reshape(-1, 2), np.zeros((1, 2))]
-                    + [[[f.x_m, f.y_m]] for f in [*log.footsteps, *log.original_footsteps]])
+                    + [[[f.pose.x_m, f.pose.y_m]] for f in [*log.footsteps, *log.original_footsteps]])
     pts = pts[np.isfinite(pts).all(axis=1)]
     (x0, y0), (x1, y1) = pts.min(axis=0) - 1.0, pts.max(axis=0) + 1.0
     quad = np.array([[x0, y0, 0], [x1, y0, 0], [x1, y1, 0], [x0, y1, 0]], dtype=np.float32)
@@ -290,8 +296,7 @@ def _step_names(steps: Sequence[FootstepMark]) -> list[str]:
 
 
 def _same_place(a: FootstepMark, b: FootstepMark) -> bool:
-    return a.side == b.side and abs(a.x_m - b.x_m) < 1e-6 and abs(a.y_m - b.y_m) < 1e-6 \
-        and abs(a.yaw_rad - b.yaw_rad) < 1e-6
+    return a.side == b.side and all(abs(u - v) < 1e-6 for u, v in zip(a.pose.as_tuple(), b.pose.as_tuple()))
 
 
 def _adapted_indices(steps: Sequence[FootstepMark], original: Sequence[FootstepMark]) -> list[int]:

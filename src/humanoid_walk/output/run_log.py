@@ -8,15 +8,16 @@ from dataclasses import dataclass, field
 
 import numpy as np
 
+from humanoid_walk.frames import ContactPose
+
 
 @dataclass
 class FootstepMark:
-    """A planned footstep: sole centre (m), yaw (rad), sole size (m), landing time (s)."""
+    """A planned footstep: the pose of its sole centre (position, yaw, height and tilt), the sole
+    size (m), the landing time (s)."""
 
     side: str  # 'left' | 'right'
-    x_m: float
-    y_m: float
-    yaw_rad: float
+    pose: ContactPose
     length_m: float
     width_m: float
     t_land_s: float

@@ -5,11 +5,12 @@ overlap) and its durations, before anything runs.
 from __future__ import annotations
 
 import math
+from dataclasses import replace
 
 import numpy as np
 
 from humanoid_walk.errors import UserError
-from humanoid_walk.frames import ContactPose, wrap_angle
+from humanoid_walk.frames import ContactPose
 from humanoid_walk.geometry import placed_rectangle_xy
 from humanoid_walk.plan.footsteps import FootstepPlan, other_side
 from humanoid_walk.robot.description import FootGeometry, WalkParams
@@ -35,14 +36,16 @@ def rectangles_overlap(a: np.ndarray, b: np.ndarray) -> bool:
     return True
 
 
+def _centre(pose: ContactPose, foot: FootGeometry) -> ContactPose:
+    """The pose of the sole rectangle's centre."""
+    return pose.offset(foot.offset_x_m, foot.offset_y_m)
+
+
 def _check_pair(what: str, swing_side: str, swing: ContactPose, support: ContactPose, walk: WalkParams,
                 foot: FootGeometry, check_length: bool = True) -> None:
-    sx, sy = swing.sole_centre(foot)
-    px, py = support.sole_centre(foot)
-    c, s = math.cos(support.yaw_rad), math.sin(support.yaw_rad)
-    dx, dy = c * (sx - px) + s * (sy - py), -s * (sx - px) + c * (sy - py)
+    rel = _centre(swing, foot).relative_to(_centre(support, foot))
+    dx, dy, dyaw = rel.x_m, rel.y_m, rel.yaw_rad
     lat = dy if swing_side == "left" else -dy
-    dyaw = wrap_angle(swing.yaw_rad - support.yaw_rad)
     tol = 1e-9
     if check_length and abs(dx) > walk.step_length_max_m + tol:
         raise UserError(f"{what}: step length {dx:.4g} m in the support foot's frame exceeds "
@@ -101,20 +104,17 @@ def nearest_feasible_pose(target: ContactPose, side: str, support: ContactPose, 
     `check_plan` accepts for a `side` foot stepping beside `support`: length clipped to
     +-step_length_max_m, lateral distance to [step_width_min_m, step_width_max_m] on the foot's
     own side, yaw to +-step_yaw_max_rad. None when the clipped pose still overlaps the support
-    foot (a turn at the width limit)."""
-    sx, sy = target.sole_centre(foot)
-    px, py = support.sole_centre(foot)
-    c, s = math.cos(support.yaw_rad), math.sin(support.yaw_rad)
-    dx, dy = c * (sx - px) + s * (sy - py), -s * (sx - px) + c * (sy - py)
+    foot (a turn at the width limit). The clipping moves the step in the support's sole plane;
+    the pose keeps the target's height and tilt."""
+    support_centre = _centre(support, foot)
+    rel = _centre(target, foot).relative_to(support_centre)
     sign = 1.0 if side == "left" else -1.0
-    dx = min(max(dx, -walk.step_length_max_m), walk.step_length_max_m)
-    lat = min(max(sign * dy, walk.step_width_min_m), walk.step_width_max_m)
-    dyaw = min(max(wrap_angle(target.yaw_rad - support.yaw_rad), -walk.step_yaw_max_rad), walk.step_yaw_max_rad)
-    yaw = support.yaw_rad + dyaw
-    cx, cy = px + c * dx - s * sign * lat, py + s * dx + c * sign * lat
-    ox, oy = foot.offset_x_m, foot.offset_y_m
-    cy_, sy_ = math.cos(yaw), math.sin(yaw)
-    pose = ContactPose(cx - (cy_ * ox - sy_ * oy), cy - (sy_ * ox + cy_ * oy), yaw)
+    dx = min(max(rel.x_m, -walk.step_length_max_m), walk.step_length_max_m)
+    lat = min(max(sign * rel.y_m, walk.step_width_min_m), walk.step_width_max_m)
+    dyaw = min(max(rel.yaw_rad, -walk.step_yaw_max_rad), walk.step_yaw_max_rad)
+    centre = support_centre.offset(dx, sign * lat, dyaw)
+    pose = replace(centre.with_point_at_origin(foot.offset_x_m, foot.offset_y_m), z_m=target.z_m,
+                   roll_rad=target.roll_rad, pitch_rad=target.pitch_rad)
     if rectangles_overlap(_rect(pose, foot), _rect(support, foot)):
         return None
     return pose

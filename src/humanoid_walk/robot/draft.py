@@ -26,6 +26,7 @@ from pathlib import Path
 import numpy as np
 
 from humanoid_walk.errors import UserError
+from humanoid_walk.frames import wrap_angle
 from humanoid_walk.robot import mesh_conversion, urdf_inertia
 from humanoid_walk.robot import robot_data_files as erd
 
@@ -177,10 +178,6 @@ class Draft:
     urdf: str
     values: dict
     notes: list[str] = field(default_factory=list)
-
-
-def _wrap(a: float) -> float:
-    return (a + math.pi) % (2 * math.pi) - math.pi
 
 
 def _yaw(t: np.ndarray) -> float:
@@ -370,7 +367,7 @@ def _values(u, root, soles, frames, legs, posture, heading, mass, com_h, spacing
         "name": None, "description": f"drafted by robots init from {Path(u.folder).name}",
         "urdf": None, "root_link": root, "left_sole": soles[0], "right_sole": soles[1],
         "trunk_link": "trunk_level" if abs(heading) > 1e-6 else root,
-        "root_yaw_rad": round(-_wrap(heading), 6), "leg_joints": leg_names,
+        "root_yaw_rad": round(-wrap_angle(heading), 6), "leg_joints": leg_names,
         "frames": dict(frames), "mujoco": mujoco,
         "foot": {"length_m": round(length, 4), "width_m": round(width, 4),
                  "offset_x_m": round(off_x, 4), "offset_y_m": round(off_y, 4)},
@@ -387,7 +384,7 @@ def _values(u, root, soles, frames, legs, posture, heading, mass, com_h, spacing
         kp = round(3.0 * mass, 0)
         values["servo"]["rest"] = {"joints": ["*"], "kp": kp, "kv": round(0.07 * kp, 2), "armature": 0.005}
     if abs(heading) > 1e-6:
-        values["frames"]["trunk_level"] = {"parent": root, "rpy": [0.0, 0.0, round(_wrap(heading), 6)]}
+        values["frames"]["trunk_level"] = {"parent": root, "rpy": [0.0, 0.0, round(wrap_angle(heading), 6)]}
         notes.append(f"the URDF faces yaw {heading:.3f} rad: root_yaw_rad turns it to +x")
     notes.append(f"servo gains from the mass (legs kp {kp_leg:g}): the first thing to tune")
     return values

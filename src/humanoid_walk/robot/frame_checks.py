@@ -17,6 +17,7 @@ import mujoco
 import numpy as np
 
 from humanoid_walk.errors import UserError
+from humanoid_walk.frames import rpy_of, wrap_angle, yaw_rotation
 from humanoid_walk.robot.mujoco_model import MjRobotModel, posture_qpos
 
 TILT_TOLERANCE_RAD = 0.05
@@ -35,22 +36,9 @@ def tilt_of(rotation: np.ndarray) -> float:
     return math.acos(max(-1.0, min(1.0, float(rotation[2, 2]))))
 
 
-def rpy_of(rotation: np.ndarray) -> tuple[float, float, float]:
-    """URDF roll-pitch-yaw of a rotation matrix (R = Rz(yaw) Ry(pitch) Rx(roll))."""
-    pitch = math.asin(max(-1.0, min(1.0, -float(rotation[2, 0]))))
-    roll = math.atan2(rotation[2, 1], rotation[2, 2])
-    yaw = math.atan2(rotation[1, 0], rotation[0, 0])
-    return roll, pitch, yaw
-
-
-def _rz(yaw: float) -> np.ndarray:
-    c, s = math.cos(yaw), math.sin(yaw)
-    return np.array([[c, -s, 0.0], [s, c, 0.0], [0.0, 0.0, 1.0]])
-
-
 def _frame_hint(key: str, name: str, parent_rot: np.ndarray, heading: float, what: str) -> str:
     """The `[frames]` entry that gives `name`'s parent link a z-up frame facing `heading`."""
-    r, p, y = rpy_of(parent_rot.T @ _rz(heading))
+    r, p, y = rpy_of(parent_rot.T @ yaw_rotation(heading))
     return (f"add [frames.{name}_level] parent = \"{name}\", rpy = [{r:.4f}, {p:.4f}, {y:.4f}] "
             f"and set {key} = \"{name}_level\" ({what})")
 
@@ -76,20 +64,20 @@ def check_frames(robot: MjRobotModel) -> None:
             raise UserError(f"{name}: {key} {link!r} is tilted {tilt:.3f} rad from z-up in the nominal posture: "
                             + _frame_hint(key, link, r, heading, "a sole frame must be flat, z up"))
     if abs(heading) > YAW_TOLERANCE_RAD:
-        fix = _wrap(robot.desc.root_yaw_rad - heading)
+        fix = wrap_angle(robot.desc.root_yaw_rad - heading)
         raise UserError(f"{name}: the robot faces yaw {heading:.3f} rad in its nominal posture (its soles' x axes), "
                         f"not +x: set root_yaw_rad = {fix:.4f}")
-    spread = _wrap(yaw_of(soles["left_sole"]) - yaw_of(soles["right_sole"]))
+    spread = wrap_angle(yaw_of(soles["left_sole"]) - yaw_of(soles["right_sole"]))
     if abs(spread) > YAW_TOLERANCE_RAD:
         raise UserError(f"{name}: the sole frames differ in yaw by {spread:.3f} rad in the nominal posture: "
                         f"check left_sole, right_sole and the hip yaw angles of [posture]")
-    left_y = (_rz(-heading) @ d.site_xpos[robot.sole_sites[0]])[1]
-    right_y = (_rz(-heading) @ d.site_xpos[robot.sole_sites[1]])[1]
+    left_y = (yaw_rotation(-heading) @ d.site_xpos[robot.sole_sites[0]])[1]
+    right_y = (yaw_rotation(-heading) @ d.site_xpos[robot.sole_sites[1]])[1]
     if left_y <= right_y:
         raise UserError(f"{name}: left_sole {robot.desc.left_sole!r} is not at the left (+y) of right_sole "
                         f"{robot.desc.right_sole!r} when facing +x: swap left_sole and right_sole")
     trunk = rot(robot.trunk_site)
-    tilt, yaw = tilt_of(trunk), _wrap(yaw_of(trunk) - heading)
+    tilt, yaw = tilt_of(trunk), wrap_angle(yaw_of(trunk) - heading)
     if tilt > TILT_TOLERANCE_RAD or abs(yaw) > YAW_TOLERANCE_RAD:
         parent = robot.desc.trunk_link
         raise UserError(f"{name}: trunk_link {parent!r} is {tilt:.3f} rad from z-up and {yaw:.3f} rad from the feet's "
@@ -103,7 +91,3 @@ def _sole_rotations(robot: MjRobotModel, qpos: np.ndarray) -> list[np.ndarray]:
     d.qpos[:] = qpos
     mujoco.mj_kinematics(m, d)
     return [d.site_xmat[s].reshape(3, 3).copy() for s in robot.sole_sites]
-
-
-def _wrap(angle: float) -> float:
-    return (angle + math.pi) % (2 * math.pi) - math.pi

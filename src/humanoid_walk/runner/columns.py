@@ -10,6 +10,7 @@ from __future__ import annotations
 import numpy as np
 
 from humanoid_walk.control.references import COM_FADE_S
+from humanoid_walk.frames import wrap_angle
 from humanoid_walk.measure.zmp import ZmpSeries
 from humanoid_walk.sim.trace import Trace
 
@@ -102,7 +103,7 @@ def fill_commands(ts: dict[str, np.ndarray], cols: dict[str, np.ndarray], offset
                 continue
             known = np.unwrap(v[have]) if a == "yaw" else v[have]
             out = np.interp(np.arange(n, dtype=float), have, known)
-            ts[name] = (out + np.pi) % (2 * np.pi) - np.pi if a == "yaw" else out
+            ts[name] = wrap_angle(out) if a == "yaw" else out
 
 
 def hold_forward(v: np.ndarray, max_rows: int) -> np.ndarray:
