@@ -77,3 +77,11 @@ def test_a_swing_starts_at_the_lift_off_error_and_lands_exactly_on_the_plan():
     # back on the ground: the filter restarts from zero at the planned landing
     x, y, _, _ = _support(a, 0, plan=landing)
     np.testing.assert_allclose([x - landing.x_m, y - landing.y_m], DT / TAU * ERR[:2], rtol=1e-12)
+
+
+def test_the_anchor_moves_x_y_and_yaw_and_keeps_height_and_tilt():
+    a = FootAnchor(TAU, DT)
+    raised = ContactPose(0.2, 0.085, 0.1, z_m=0.07, roll_rad=0.02, pitch_rad=-0.03)
+    t = a.apply(0, raised, None, np.array([0.21, 0.08, 0.07]), 0.12)
+    assert (t.z_m, t.roll_rad, t.pitch_rad) == (0.07, 0.02, -0.03)
+    assert (t.x_m, t.y_m, t.yaw_rad) == pytest.approx((0.2 + 0.001, 0.085 - 0.0005, 0.1 + 0.002), abs=1e-15)

@@ -165,3 +165,11 @@ def test_nearest_feasible_pose_examples():
     rel = sc.relative_to(ContactPose(*support.sole_centre(OFFSET_FOOT), support.yaw_rad))
     assert rel.x_m == pytest.approx(0.3, abs=1e-12) and rel.yaw_rad == pytest.approx(0.3, abs=1e-12)
     check_plan(_one_step("left", support, got), WALK, OFFSET_FOOT)
+
+
+def test_nearest_feasible_pose_keeps_the_targets_height_and_tilt():
+    support = ContactPose(1.0, 0.5, 0.5)
+    target = replace(support.offset(0.45, 0.2, 0.1), z_m=0.06, roll_rad=0.02, pitch_rad=-0.05)
+    got = nearest_feasible_pose(target, "left", support, WALK, FOOT)
+    assert (got.z_m, got.roll_rad, got.pitch_rad) == (0.06, 0.02, -0.05)
+    assert _same_pose(got, support.offset(0.3, 0.2, 0.1)) < 1e-12  # clipped as on the floor

@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 import math
+from dataclasses import replace
 
 import numpy as np
 import pytest
@@ -10,6 +11,7 @@ import pytest
 from humanoid_walk.errors import UserError
 from humanoid_walk.frames import ContactPose
 from humanoid_walk.plan.desired_zmp import plan_to_zmp
+from humanoid_walk.plan.footsteps import FootstepPlan
 from humanoid_walk.plan.generators import straight, turn
 from humanoid_walk.plan.plan_file import load_plan_toml, plan_to_toml
 from tests.plan.talos_like import DT, FOOT, WALK
@@ -76,3 +78,14 @@ def test_toml_file_errors(tmp_path):
     p.write_text("steps = [\n")
     with pytest.raises(UserError, match="not valid TOML"):
         load_plan_toml(p, WALK, FOOT)
+
+
+def test_a_pose_off_the_floor_is_not_written_without_its_height():
+    plan = straight(2, 0.2, WALK)
+    raised = FootstepPlan(plan.left_start, plan.right_start,
+                          [plan.steps[0], replace(plan.steps[1], pose=replace(plan.steps[1].pose, z_m=0.05))])
+    with pytest.raises(UserError, match="z_m 0.05.*x_m, y_m, yaw_rad only"):
+        plan_to_toml(raised)
+    tilted = FootstepPlan(replace(plan.left_start, pitch_rad=0.1), plan.right_start, plan.steps)
+    with pytest.raises(UserError, match="pitch_rad 0.1"):
+        plan_to_toml(tilted)

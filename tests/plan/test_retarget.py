@@ -133,3 +133,20 @@ def test_re_aim_of_a_re_aimed_swing_is_continuous():
 def test_re_aimed_swing_rejects_bad_times_and_targets(t_from, t_end, target, message):
     with pytest.raises(UserError, match=message):
         RetargetedSwing(BASE, target, t_from, t_end)
+
+
+def test_re_aim_to_a_raised_tilted_footstep_lands_on_its_height_and_tilt():
+    """Another sole height: the height cannot follow the planned profile (which lands at 0) and is
+    a quintic to the target's z; roll and pitch go from the planned swing's to the target's."""
+    target = ContactPose(0.9, -0.12, 0.3, z_m=0.04, roll_rad=0.03, pitch_rad=-0.06)
+    re = RetargetedSwing(BASE, target, T_FROM, 1.7)
+    assert not re.keeps_height
+    assert RetargetedSwing(BASE, TARGET, T_FROM, 1.7).keeps_height  # same landing time and height
+    landed = re.pose(1.7)
+    assert landed.as_tuple() == pytest.approx(target.as_tuple(), abs=1e-12)
+    assert re.pose(T_FROM).is_level  # the planned swing is level until the re-aim
+    assert re.pose(T_FROM + 1e-6).pitch_rad == pytest.approx(0.0, abs=1e-12)  # no jump in tilt
+    mid = re.pose((T_FROM + 1.7) / 2)
+    assert (mid.roll_rad, mid.pitch_rad) == pytest.approx((0.015, -0.03), abs=1e-15)
+    _, vel, _, _ = re.sample(1.7 - 1e-4)
+    assert abs(vel[2]) < 1e-3  # at rest on the raised sole

@@ -172,6 +172,11 @@ def load_plan_toml(path: Path | str, walk: WalkParams, foot: FootGeometry) -> Fo
 
 
 def _pose_dict(p: ContactPose) -> dict:
+    """x_m, y_m, yaw_rad of a pose on the floor (the file has no height or tilt: refused rather than
+    dropped)."""
+    if p.z_m != 0.0 or not p.is_level:
+        raise UserError(f"plan file: a pose off the floor (z_m {p.z_m:g}, roll_rad {p.roll_rad:g}, "
+                        f"pitch_rad {p.pitch_rad:g}) cannot be written: the format has x_m, y_m, yaw_rad only")
     return {"x_m": p.x_m, "y_m": p.y_m, "yaw_rad": p.yaw_rad}
 
 
