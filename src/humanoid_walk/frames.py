@@ -15,13 +15,16 @@ from __future__ import annotations
 
 import math
 from dataclasses import dataclass, field
-from typing import Protocol
+from typing import Protocol, TypeVar
 
 import numpy as np
 
+Angle = TypeVar("Angle", float, np.ndarray)
+"""An angle in radians or an array of them."""
 
-def wrap_angle(a):
-    """Angle in [-pi, pi), radians (a float or an array of them)."""
+
+def wrap_angle(a: Angle) -> Angle:
+    """Angle in [-pi, pi), radians (elementwise on an array)."""
     return (a + math.pi) % (2.0 * math.pi) - math.pi
 
 

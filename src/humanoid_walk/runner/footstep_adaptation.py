@@ -55,7 +55,7 @@ def support_poses(feed: PlanFeed, trace: Trace, phase: Phase,
         return None, None
     j = 0 if phase.support_side == "left" else 1
     pos, yaw = trace.sole_pose(row)
-    real = ContactPose(float(pos[j, 0]), float(pos[j, 1]), float(yaw[j]))
+    real = ContactPose(float(pos[j, 0]), float(pos[j, 1]), float(yaw[j]), z_m=float(pos[j, 2]))
     before = (feed.unadapted or feed.cur).plan.feet_before(phase.step_index)
     return real, before[j]
 
