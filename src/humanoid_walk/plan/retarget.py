@@ -96,8 +96,8 @@ class RetargetedSwing:
         object.__setattr__(self, "_coef", tuple(coef))
         object.__setattr__(self, "_tilt_from", self.base.pose(t))
         same_landing = abs(self.t_end_s - self.base.t_end_s) < 1e-9
-        object.__setattr__(self, "_keeps_height", same_landing
-                           and self.base.pose(self.base.t_end_s).z_m == self.target.z_m)
+        same_height = abs(self.base.pose(self.base.t_end_s).z_m - self.target.z_m) < 1e-9
+        object.__setattr__(self, "_keeps_height", same_landing and same_height)
 
     @property
     def keeps_height(self) -> bool:
