@@ -45,7 +45,8 @@ def test_steps_are_named_by_side_and_rank_and_the_moved_ones_found():
     steps = fabricated_log(small_model(), n=5).footsteps
     assert step_names(steps) == ["L0", "R0", "L1"]
     assert adapted_indices(steps, []) == []  # no adaptation
-    moved = [*steps[:2], dataclasses.replace(steps[2], y_m=steps[2].y_m + 1e-3)]
+    shifted = dataclasses.replace(steps[2].pose, y_m=steps[2].pose.y_m + 1e-3)
+    moved = [*steps[:2], dataclasses.replace(steps[2], pose=shifted)]
     assert adapted_indices(moved, steps) == [2]
     assert adapted_indices(steps, steps[:2]) == [2]  # a step the plan did not have before
     assert adapted_indices(steps, steps) == []

@@ -31,6 +31,6 @@ def test_plan_marks_are_the_sole_centres_with_their_landing_times():
     marks = plan_marks(state, SimpleNamespace(desc=SimpleNamespace(foot=FOOT)), frozenset({2}))
     assert [m.side for m in marks] == [s.side for s in state.plan.steps]
     assert [m.replanned for m in marks] == [i == 2 for i in range(len(marks))]
-    assert (marks[0].x_m, marks[0].y_m) == pytest.approx((0.2, WALK.foot_spacing_m / 2))
+    assert (marks[0].pose.x_m, marks[0].pose.y_m) == pytest.approx((0.2, WALK.foot_spacing_m / 2))
     assert [m.t_land_s for m in marks] == pytest.approx(list(state.timeline.single_end_s[:len(marks)]))
     assert all((m.length_m, m.width_m) == (FOOT.length_m, FOOT.width_m) for m in marks)

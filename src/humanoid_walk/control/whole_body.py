@@ -24,7 +24,7 @@ from humanoid_walk.control.reference_stream import ReferenceSample
 from humanoid_walk.control.references import com_targets, feet_targets
 from humanoid_walk.control.stabilizer import Stabilizer, StabilizerOutput
 from humanoid_walk.control.whole_body_ik import BodyTargets, WholeBodyIK
-from humanoid_walk.geometry import mean_angle, pose_matrix
+from humanoid_walk.frames import ContactPose, mean_angle
 from humanoid_walk.plan.plan_state import PlanState
 from humanoid_walk.robot.joint_map import QMap
 
@@ -41,8 +41,8 @@ class WholeBodyCommand:
     """Joint position targets, rad, MuJoCo's joint order."""
     tau_ctrl: np.ndarray
     """Joint torque feedforward, N m, MuJoCo's joint order."""
-    planned_poses: list[tuple[float, float, float, float]]
-    """Planned (x, y, z, yaw) of [left, right] at the solve's tick (before the anchor)."""
+    planned_poses: list[ContactPose]
+    """Planned poses of [left, right] at the solve's tick (before the anchor)."""
     stabilizer: StabilizerOutput
     """What the stabilizer commanded for this solve."""
 
@@ -72,8 +72,9 @@ class WholeBodyStage:
         out = self.stabilizer.update(measured, feedback)
         clock.lap("stabilizer")
         com_cmd = com_targets(target.com_m[:2] + out.com_offset_m, t_s, self.com0_m, self.com_height_m)
-        q = self.ik.solve(BodyTargets(com_m=com_cmd, left_foot=pose_matrix(*left), right_foot=pose_matrix(*right),
-                                      trunk_yaw_rad=mean_angle(left[3], right[3]), support=support, time_s=t_s),
+        q = self.ik.solve(BodyTargets(com_m=com_cmd, left_foot=left.transform(), right_foot=right.transform(),
+                                      trunk_yaw_rad=mean_angle(left.yaw_rad, right.yaw_rad), support=support,
+                                      time_s=t_s),
                           predict=True)
         q_ctrl = self.qmap.placo_to_ctrl(q)
         clock.lap("ik")

@@ -8,7 +8,7 @@ from collections.abc import Sequence
 
 import numpy as np
 
-from humanoid_walk.geometry import placed_rectangle_xy
+from humanoid_walk.geometry import placed_rectangle_xy, rectangle_corners
 from humanoid_walk.output.capture_marks import has_capture_checks
 from humanoid_walk.output.ground_marks import Z_M
 from humanoid_walk.output.lazy_modules import rr
@@ -20,9 +20,14 @@ _SIDE_COLOR_REPLANNED = {"left": (86, 180, 233), "right": (220, 150, 240)}
 
 
 def _rectangle(step: FootstepMark, z_m: float) -> np.ndarray:
-    """The step's sole outline, closed, at the height `z_m`: (5, 3) float32, m."""
-    corners = placed_rectangle_xy(step.x_m, step.y_m, step.yaw_rad, step.length_m, step.width_m)
-    return with_z(closed(np.asarray(corners, dtype=float).reshape(-1, 2)), z_m).astype(np.float32)
+    """The step's sole outline, closed, `z_m` above its sole plane: (5, 3) float32, m."""
+    p = step.pose
+    if p.is_level:
+        corners = placed_rectangle_xy(p.x_m, p.y_m, p.yaw_rad, step.length_m, step.width_m)
+        return with_z(closed(np.asarray(corners, dtype=float).reshape(-1, 2)), p.z_m + z_m).astype(np.float32)
+    corners = rectangle_corners(step.length_m, step.width_m) @ p.rotation().T + (p.x_m, p.y_m, p.z_m)
+    corners += z_m * p.rotation()[:, 2]
+    return np.vstack([corners, corners[:1]]).astype(np.float32)
 
 
 def step_names(steps: Sequence[FootstepMark]) -> list[str]:
@@ -36,8 +41,7 @@ def step_names(steps: Sequence[FootstepMark]) -> list[str]:
 
 
 def _same_place(a: FootstepMark, b: FootstepMark) -> bool:
-    return a.side == b.side and abs(a.x_m - b.x_m) < 1e-6 and abs(a.y_m - b.y_m) < 1e-6 \
-        and abs(a.yaw_rad - b.yaw_rad) < 1e-6
+    return a.side == b.side and all(abs(u - v) < 1e-6 for u, v in zip(a.pose.as_tuple(), b.pose.as_tuple()))
 
 
 def adapted_indices(steps: Sequence[FootstepMark], original: Sequence[FootstepMark]) -> list[int]:

@@ -48,7 +48,7 @@ _FILL_COLOR = (120, 200, 160, 110)
 def log_ground(rec: rr.RecordingStream, base_xy: np.ndarray, steps: Sequence[FootstepMark]) -> None:
     """A grey floor quad 1 m beyond the base track `base_xy` (T, 2), m, and the footsteps."""
     pts = np.vstack([np.asarray(base_xy, dtype=float).reshape(-1, 2), np.zeros((1, 2))]
-                    + [[[f.x_m, f.y_m]] for f in steps])
+                    + [[[f.pose.x_m, f.pose.y_m]] for f in steps])
     pts = pts[np.isfinite(pts).all(axis=1)]
     (x0, y0), (x1, y1) = pts.min(axis=0) - 1.0, pts.max(axis=0) + 1.0
     quad = np.array([[x0, y0, 0], [x1, y0, 0], [x1, y1, 0], [x0, y1, 0]], dtype=np.float32)

@@ -10,7 +10,7 @@ from pathlib import Path
 
 import numpy as np
 
-from humanoid_walk.geometry import wrap_angle
+from humanoid_walk.frames import wrap_angle
 from humanoid_walk.robot import urdf_inertia
 from humanoid_walk.robot.draft_feet import Feet
 from humanoid_walk.robot.draft_foot_rectangle import FootRectangle

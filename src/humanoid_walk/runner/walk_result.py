@@ -72,8 +72,8 @@ def walking_columns(w: WalkRecord, z: ZmpSeries) -> dict:
         cols[f"{name}_x"][:], cols[f"{name}_y"][:] = xy.T
     for kc, poses in w.solves.planned_poses.items():
         for side, p in zip(("left", "right"), poses):
-            (cols[f"{side}_sole_planned_x"][kc], cols[f"{side}_sole_planned_y"][kc],
-             cols[f"{side}_sole_planned_z"][kc], cols[f"{side}_sole_planned_yaw"][kc]) = p
+            for a, v in (("x", p.x_m), ("y", p.y_m), ("z", p.z_m), ("yaw", p.yaw_rad)):
+                cols[f"{side}_sole_planned_{a}"][kc] = v
     ts = trace_columns(w.trace, z)
     ts.update({k: v[:n] for k, v in cols.items()})
     fill_commands(ts, cols, w.solves.offsets_xy_m[:n], planned.com_correction_xy_m[:n], w.com0_m, w.com_height_m,
@@ -129,7 +129,7 @@ def footstep_marks(w: WalkRecord, robot: Robot) -> list[FootstepMark]:
 def plan_marks(state: PlanState, robot: Robot, replanned: frozenset[int]) -> list[FootstepMark]:
     """A plan's footsteps as the recording draws them: sole centres, sizes, landing times."""
     foot = robot.desc.foot
-    return [FootstepMark(side=s.side, x_m=cx, y_m=cy, yaw_rad=s.pose.yaw_rad, length_m=foot.length_m,
+    return [FootstepMark(side=s.side, pose=s.pose.offset(foot.offset_x_m, foot.offset_y_m), length_m=foot.length_m,
                          width_m=foot.width_m, t_land_s=float(state.timeline.single_end_s[i]),
                          replanned=i in replanned)
-            for i, s in enumerate(state.plan.steps) for cx, cy in [s.pose.sole_centre(foot)]]
+            for i, s in enumerate(state.plan.steps)]
