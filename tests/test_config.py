@@ -35,9 +35,9 @@ def test_config_with_validates_through_from_dict():
     cfg = config_with({"pattern.method": "preview", "sim.settle_s": 0.5}, base=base)
     assert (cfg.robot, cfg.pattern.method, cfg.sim.settle_s, cfg.pattern.n_order) == ("g1", "preview", 0.5, 320)
     assert base.pattern.method == "pzcsa"  # the base is not changed
-    with pytest.raises(UserError, match=r"^case 3: pattern: n_order must be an integer, got 'x'$"):
+    with pytest.raises(UserError, match=r"^case 3: pattern.n_order must be an integer, got 'x'$"):
         config_with({"pattern.n_order": "x"}, where="case 3")
-    with pytest.raises(UserError, match=r"^case 3: pole 1.5 is not strictly inside the unit circle$"):
+    with pytest.raises(UserError, match=r"^case 3: pattern.poles\[1\] must be > -1 and < 1, got 1.5$"):
         config_with({"pattern.poles": [0.9, 1.5]}, where="case 3")
 
 
@@ -63,7 +63,7 @@ def test_the_push_event_text_names_the_direction_or_the_angle():
 @pytest.mark.parametrize("push, message", [
     ({"direction_deg": math.nan}, r"^push.direction_deg must be finite, got nan$"),
     ({"direction_deg": math.inf}, r"^push.direction_deg must be finite, got inf$"),
-    ({"direction": "up"}, r"^push.direction 'up' is not forward, backward, left or right$"),
+    ({"direction": "up"}, r"^push.direction must be one of forward, backward, left, right, got 'up'$"),
     ({"time_s": -1.0}, r"^push.time_s must be >= 0, got -1.0$"),
 ])
 def test_a_bad_config_push_is_one_user_error(push, message):
@@ -81,10 +81,10 @@ def test_a_config_file_push_takes_an_angle_and_saves_it_only_when_given(tmp_path
     assert "direction_deg = 135.0" in cfg.to_toml()
     assert "direction_deg" not in RunConfig().to_toml()  # today's config.toml files are unchanged
     path.write_text('[push]\ndirection_deg = "north"\n')
-    with pytest.raises(UserError, match=r"config.toml: push: direction_deg must be a number, got 'north'$"):
+    with pytest.raises(UserError, match=r"config.toml: push.direction_deg must be a number, got 'north'$"):
         RunConfig.from_toml(path)
     path.write_text('[push]\ndirection_deg = nan\n')
-    with pytest.raises(UserError, match=r"config.toml: push: direction_deg must be finite, got nan$"):
+    with pytest.raises(UserError, match=r"config.toml: push.direction_deg must be finite, got nan$"):
         RunConfig.from_toml(path)
     path.write_text('[push]\nheading = 10\n')
     with pytest.raises(UserError, match=r"config.toml: push: unknown key 'heading'"):

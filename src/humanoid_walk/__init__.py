@@ -14,8 +14,8 @@ The Python API, `import humanoid_walk as hw`: `hw.run(robot="talos", scenario="f
 `hw.load_run(dir)`, `hw.RunConfig`, `hw.UserError`; imported on first use, so that
 `import humanoid_walk` stays light.
 
-Shared modules, which import no subpackage: errors, config, geometry, paths, toml_tables,
-stage_clock.
+Shared modules, which import no subpackage: errors, validators, config, geometry, paths,
+toml_tables, stage_clock.
 """
 
 __version__ = "0.1.0"

@@ -17,23 +17,42 @@ from pathlib import Path
 from typing import Any
 
 from humanoid_walk.errors import UserError
+from humanoid_walk.validators import (
+    boolean,
+    check_fields,
+    check_keys,
+    checked,
+    in_range,
+    integer,
+    merge_tables,
+    non_negative,
+    number,
+    one_of,
+    positive,
+    require,
+    string,
+)
 
-METHODS = ("pzcsa", "pzcsa-basic", "preview", "zpetc", "placo")
+LIPM_METHODS = ("pzcsa", "pzcsa-basic", "preview", "zpetc")
+"""The pattern generators designed on the paper's discrete LIPM (`pattern.design`)."""
+METHODS = (*LIPM_METHODS, "placo")
+"""Every pattern generator a run may use: the LIPM designs and PlaCo's own walk pattern."""
 
 
 @dataclass
 class PatternConfig:
     """Pattern generator (the paper, Sec. III)."""
 
-    method: str = "pzcsa"
+    method: str = checked("pzcsa", one_of, choices=METHODS)
     """pzcsa (advanced PZCSA, eq. 13), pzcsa-basic (eq. 9-10), preview (Kajita 2003), zpetc, placo."""
-    n_order: int = 320
+    n_order: int = checked(320, integer, minimum=1)
     """Forthcoming samples N_order (also the preview length of preview control)."""
-    poles: tuple[float, float] = (0.9, 0.9)
-    """The two free closed-loop poles (the third cancels the stable zero)."""
-    preview_qe: float = 1.0
-    preview_r: float = 1e-6
-    com_height_m: float | None = None
+    poles: tuple[float, float] = checked((0.9, 0.9), in_range, low=-1.0, high=1.0)
+    """The two free closed-loop poles (the third cancels the stable zero), strictly inside the
+    unit circle."""
+    preview_qe: float = checked(1.0, positive)
+    preview_r: float = checked(1e-6, positive)
+    com_height_m: float | None = checked(None, positive)
     """CoM height of the LIPM; None takes the robot description's walking CoM height."""
 
 
@@ -42,66 +61,75 @@ class StabilizerConfig:
     """Closing the loop on the measured ZMP (see `stabilizer` and `dynamics_filter`)."""
 
     enabled: bool = True
-    zmp_gain: float = 0.6
+    zmp_gain: float = checked(0.6, non_negative)
     """k_z: share of the estimated ZMP disturbance (measured minus commanded) cancelled."""
-    dcm_gain: float = 1.5
+    dcm_gain: float = checked(1.5, non_negative)
     """k_xi: gain on the DCM of the CoM offset itself (> 1 keeps the offset bounded)."""
-    filter_s: float = 0.04
+    filter_s: float = checked(0.04, positive)
     """Time constant of the low-pass ZMP-disturbance estimate, seconds."""
-    max_offset_m: float = 0.03
+    max_offset_m: float = checked(0.03, non_negative)
     """Largest CoM-reference offset of the feedback, metres."""
-    feedforward_gain_x: float = 0.8
+    feedforward_gain_x: float = checked(0.8, non_negative)
     """Share of the multibody ZMP excess removed by the dynamics filter, sagittal."""
-    feedforward_gain_y: float = 0.5
+    feedforward_gain_y: float = checked(0.5, non_negative)
     """Same, lateral."""
-    prepass_dt_s: float = 0.04
+    prepass_dt_s: float = checked(0.04, positive)
     """Period of the dynamics filter's kinematic pre-pass (IK solves over the plan), a whole
     multiple of sim.control_dt_s; its ZMP excess is interpolated onto the ticks (see
     results/bench.md for what the period costs and changes)."""
-    foot_anchor_s: float = 0.2
+    foot_anchor_s: float = checked(0.2, non_negative)
     """Low-pass time constant of the measured support-foot pose error fed to the IK (0: off)."""
-    velocity_ff_scale: float = 0.85
+    velocity_ff_scale: float = checked(0.85, non_negative)
     """Scale of the joint-velocity feedforward sent to the servos (empirical, measured best)."""
 
 
 @dataclass
 class SimConfig:
-    timestep_s: float = 0.0025
+    timestep_s: float = checked(0.0025, positive)
     """Physics step; 2 steps per 5 ms control tick (see mjmodel.MjOptions)."""
-    control_dt_s: float = 0.005
-    """Tick of the pattern generator (the LIPM's T), of the servo targets and of the measurement."""
-    whole_body_dt_s: float = 0.02
+    control_dt_s: float = checked(0.005, positive)
+    """Tick of the pattern generator (the LIPM's T), of the servo targets and of the measurement;
+    a whole multiple of timestep_s."""
+    whole_body_dt_s: float = checked(0.02, positive)
     """Period of the whole-body stage (IK, torque feedforward, stabilizer, foot anchor), a whole
     multiple of control_dt_s: it solves for the targets of its last tick, one period ahead, and
     the servo targets ramp linearly to them tick by tick (see `walk`)."""
-    duration_s: float | None = None
+    duration_s: float | None = checked(None, positive)
     """None: the plan's duration plus `settle_s`."""
-    settle_s: float = 1.0
+    settle_s: float = checked(1.0, non_negative)
 
 
 @dataclass
 class ModelErrorConfig:
     """Deliberate model error for robustness studies (1.0 = exact)."""
 
-    com_height_scale: float = 1.0
-    mass_scale: float = 1.0
+    com_height_scale: float = checked(1.0, positive)
+    mass_scale: float = checked(1.0, positive)
 
 
 PUSH_DIRECTIONS: dict[str, tuple[float, float]] = {
     "forward": (1.0, 0.0), "backward": (-1.0, 0.0), "left": (0.0, 1.0), "right": (0.0, -1.0)}
 """Unit vectors (x, y) in the world frame of the named push directions (the robot starts facing +x)."""
 
+_EVENT_KEYS = ("force_n", "duration_s", "time_s")
+
 
 @dataclass
 class PushConfig:
-    """A horizontal force on the trunk for a while (the `push` scenario; a scenario's pushes)."""
+    """A horizontal force on the trunk for a while (the `push` scenario; a scenario's pushes).
 
-    force_n: float = 0.0
-    duration_s: float = 0.1
-    time_s: float = 0.0
-    direction: str = "forward"
+    Two rules, one parser (`from_dict`). A run configuration's `[push]`, and a grid spec's push
+    laid on top of one, may leave any key at its default: force_n = 0 (the default) means no
+    push, so force_n, duration_s and time_s need only be >= 0. A scenario's push (`event=True`)
+    is an event that happens: force_n, duration_s and time_s are required, force_n and
+    duration_s must be > 0, and exactly one of direction / direction_deg is given."""
+
+    force_n: float = checked(0.0, non_negative)
+    duration_s: float = checked(0.1, non_negative)
+    time_s: float = checked(0.0, non_negative)
+    direction: str = checked("forward", one_of, choices=PUSH_DIRECTIONS)
     """One of PUSH_DIRECTIONS (world frame); ignored when direction_deg is given."""
-    direction_deg: float | None = None
+    direction_deg: float | None = checked(None, number)
     """World-frame heading of the force, degrees (0 = +x, 90 = +y); wins over `direction`."""
 
     def unit_xy(self) -> tuple[float, float]:
@@ -117,22 +145,26 @@ class PushConfig:
         return f"{self.force_n:g} N {heading} for {self.duration_s:g} s"
 
     @classmethod
-    def from_dict(cls, data: Mapping[str, Any], where: str = "push") -> PushConfig:
-        """A validated PushConfig from a table of its keys (UserError naming a bad key or value)."""
-        push = _build(cls, dict(data), where)
+    def from_dict(cls, data: Mapping[str, Any], where: str = "push", event: bool = False) -> PushConfig:
+        """A validated PushConfig from a table of its keys (UserError naming a bad key or value,
+        as `where`.key); `event` applies a scenario's rule (see the class docstring)."""
+        data = dict(check_keys(data, [f.name for f in dataclasses.fields(cls)], where))
+        if event:
+            require(data, _EVENT_KEYS, where)
+            if "direction" in data and "direction_deg" in data:
+                raise UserError(f"{where}: give 'direction' or 'direction_deg', not both")
+            if "direction" not in data and "direction_deg" not in data:
+                raise UserError(f"{where}: missing key 'direction' (or 'direction_deg')")
+        push = _build(cls, data, where)
         push.validate(where)
+        if event:
+            for name in ("force_n", "duration_s"):
+                positive(data[name], f"{where}.{name}")
         return push
 
     def validate(self, where: str = "push") -> None:
         """Raise UserError naming the first impossible value (`where`.key in the message)."""
-        if self.direction not in PUSH_DIRECTIONS:
-            raise UserError(f"{where}.direction {self.direction!r} is not forward, backward, left or right")
-        if self.direction_deg is not None and not math.isfinite(self.direction_deg):
-            raise UserError(f"{where}.direction_deg must be finite, got {self.direction_deg}")
-        for name in ("force_n", "duration_s", "time_s"):
-            v = getattr(self, name)
-            if not math.isfinite(v) or v < 0:
-                raise UserError(f"{where}.{name} must be >= 0, got {v}")
+        check_fields(self, where)
 
 
 @dataclass
@@ -145,16 +177,16 @@ class SteppingConfig:
     (results/push_map.md); turn it on with `--stepping on` or `[stepping] enabled = true`."""
 
     enabled: bool = False
-    trigger_margin_m: float = 0.0
+    trigger_margin_m: float = checked(0.0, number)
     """Adapt when the capture-point margin (the measured DCM's offset from the commanded one, put
     on the support sole's centre, against that sole's rectangle) falls below this, metres."""
-    min_time_to_land_s: float = 0.1
+    min_time_to_land_s: float = checked(0.1, positive)
     """A swing foot closer than this to its touch-down is not re-aimed (the next step is)."""
-    swing_speed_max_mps: float = 1.5
+    swing_speed_max_mps: float = checked(1.5, positive)
     """Peak horizontal speed the re-aimed part of a swing may add, m/s."""
-    retarget_tolerance_m: float = 0.02
+    retarget_tolerance_m: float = checked(0.02, positive)
     """An adapted step is moved again only when its wanted displacement grew by more, metres."""
-    offset_filter_s: float = 0.03
+    offset_filter_s: float = checked(0.03, positive)
     """Time constant of the first-order low-pass on the DCM offset (a touch-down's impact jolts
     the measured CoM velocity for a few ticks), seconds."""
 
@@ -178,66 +210,14 @@ class RunConfig:
     output: OutputConfig = field(default_factory=OutputConfig)
 
     def validate(self) -> None:
-        """Raise UserError naming the first impossible value."""
-        p = self.pattern
-        if p.method not in METHODS:
-            raise UserError(f"unknown method {p.method!r} (choose from {', '.join(METHODS)})")
-        if p.n_order < 1:
-            raise UserError(f"n_order must be >= 1, got {p.n_order}")
-        for pole in p.poles:
-            if not math.isfinite(pole) or abs(pole) >= 1.0:
-                raise UserError(f"pole {pole} is not strictly inside the unit circle")
-        if p.com_height_m is not None and not (p.com_height_m > 0 and math.isfinite(p.com_height_m)):
-            raise UserError(f"com_height_m must be > 0, got {p.com_height_m}")
-        for name in ("preview_qe", "preview_r"):
-            v = getattr(p, name)
-            if not (v > 0 and math.isfinite(v)):
-                raise UserError(f"{name} must be > 0, got {v}")
+        """Raise UserError naming the first impossible value: each field's declared rule
+        (`checked`), then the periods that must be whole multiples of others."""
+        check_fields(self)
         s = self.sim
-        for name in ("timestep_s", "control_dt_s"):
-            v = getattr(s, name)
-            if not (v > 0 and math.isfinite(v)):
-                raise UserError(f"sim.{name} must be > 0, got {v}")
-        ratio = s.control_dt_s / s.timestep_s
-        if abs(ratio - round(ratio)) > 1e-9 or round(ratio) < 1:
-            raise UserError(
-                f"sim.control_dt_s {s.control_dt_s} must be a whole multiple of sim.timestep_s {s.timestep_s}"
-            )
-        wb = s.whole_body_dt_s / s.control_dt_s
-        if not (math.isfinite(s.whole_body_dt_s) and s.whole_body_dt_s > 0) \
-                or abs(wb - round(wb)) > 1e-9 or round(wb) < 1:
-            raise UserError(
-                f"sim.whole_body_dt_s {s.whole_body_dt_s} must be a whole multiple of sim.control_dt_s {s.control_dt_s}"
-            )
-        pp = self.stabilizer.prepass_dt_s / s.control_dt_s
-        if not (math.isfinite(self.stabilizer.prepass_dt_s) and self.stabilizer.prepass_dt_s > 0) \
-                or abs(pp - round(pp)) > 1e-9 or round(pp) < 1:
-            raise UserError(f"stabilizer.prepass_dt_s {self.stabilizer.prepass_dt_s} must be a whole multiple of "
-                            f"sim.control_dt_s {s.control_dt_s}")
-        if s.duration_s is not None and not (s.duration_s > 0 and math.isfinite(s.duration_s)):
-            raise UserError(f"duration must be > 0, got {s.duration_s}")
-        if not (s.settle_s >= 0 and math.isfinite(s.settle_s)):
-            raise UserError(f"sim.settle_s must be >= 0, got {s.settle_s}")
-        st = self.stabilizer
-        for name in ("dcm_gain", "zmp_gain", "max_offset_m", "feedforward_gain_x", "feedforward_gain_y",
-                     "foot_anchor_s", "velocity_ff_scale"):
-            v = getattr(st, name)
-            if not (v >= 0 and math.isfinite(v)):
-                raise UserError(f"stabilizer.{name} must be >= 0, got {v}")
-        if not (st.filter_s > 0 and math.isfinite(st.filter_s)):
-            raise UserError(f"stabilizer.filter_s must be > 0, got {st.filter_s}")
-        for name in ("com_height_scale", "mass_scale"):
-            v = getattr(self.model_error, name)
-            if not (v > 0 and math.isfinite(v)):
-                raise UserError(f"model_error.{name} must be > 0, got {v}")
-        sp = self.stepping
-        for name in ("min_time_to_land_s", "swing_speed_max_mps", "retarget_tolerance_m", "offset_filter_s"):
-            v = getattr(sp, name)
-            if not (v > 0 and math.isfinite(v)):
-                raise UserError(f"stepping.{name} must be > 0, got {v}")
-        if not math.isfinite(sp.trigger_margin_m):
-            raise UserError(f"stepping.trigger_margin_m must be finite, got {sp.trigger_margin_m}")
-        self.push.validate()
+        _whole_multiple("sim.control_dt_s", s.control_dt_s, "sim.timestep_s", s.timestep_s)
+        _whole_multiple("sim.whole_body_dt_s", s.whole_body_dt_s, "sim.control_dt_s", s.control_dt_s)
+        _whole_multiple("stabilizer.prepass_dt_s", self.stabilizer.prepass_dt_s, "sim.control_dt_s",
+                        s.control_dt_s)
 
     # ---- TOML ---------------------------------------------------------------------------------
     def to_dict(self) -> dict[str, Any]:
@@ -258,7 +238,8 @@ class RunConfig:
 
     @classmethod
     def from_dict(cls, data: dict[str, Any], where: str = "config") -> RunConfig:
-        return _build(cls, data, where)
+        """A RunConfig from its tables (keys and types checked; `validate` checks the values)."""
+        return _build(cls, data, where, top=True)
 
     @classmethod
     def from_toml(cls, path: Path | str) -> RunConfig:
@@ -291,17 +272,6 @@ def nest_dotted(options: Mapping[str, Any]) -> dict[str, Any]:
     return out
 
 
-def merge_tables(base: Mapping[str, Any], over: Mapping[str, Any]) -> dict[str, Any]:
-    """`base` with `over` on top, table by table (values of `over` win)."""
-    out = dict(base)
-    for key, value in over.items():
-        if isinstance(value, Mapping) and isinstance(out.get(key), Mapping):
-            out[key] = merge_tables(out[key], value)
-        else:
-            out[key] = value
-    return out
-
-
 def config_with(options: Mapping[str, Any], base: RunConfig | None = None, where: str = "options") -> RunConfig:
     """A validated RunConfig: `base` (default: the defaults) with `options` (dotted or nested keys,
     as in config.toml) on top, through `RunConfig.from_dict`; a bad key or value is a UserError
@@ -315,18 +285,19 @@ def config_with(options: Mapping[str, Any], base: RunConfig | None = None, where
     return cfg
 
 
-def _build(cls: type, data: Any, where: str) -> Any:
-    if not isinstance(data, dict):
-        raise UserError(f"{where}: expected a table, got {data!r}")
+def _whole_multiple(name: str, value: float, of_name: str, of: float) -> None:
+    ratio = value / of
+    if abs(ratio - round(ratio)) > 1e-9 or round(ratio) < 1:
+        raise UserError(f"{name} {value} must be a whole multiple of {of_name} {of}")
+
+
+def _build(cls: type, data: Any, where: str, top: bool = False) -> Any:
+    """`cls` from the table `data`, each value of its field's type. `where` names the table;
+    its keys are named `where`.key, or `where`: key at a file's top level (`top`)."""
     hints = typing.get_type_hints(cls)
-    names = {f.name for f in dataclasses.fields(cls)}
-    unknown = sorted(set(data) - names)
-    if unknown:
-        raise UserError(f"{where}: unknown key {unknown[0]!r} (known: {', '.join(sorted(names))})")
-    kwargs = {}
-    for key, value in data.items():
-        kwargs[key] = _coerce(hints[key], value, f"{where}: {key}")
-    return cls(**kwargs)
+    check_keys(data, [f.name for f in dataclasses.fields(cls)], where)
+    return cls(**{key: _coerce(hints[key], value, f"{where}: {key}" if top else f"{where}.{key}")
+                  for key, value in data.items()})
 
 
 def _coerce(tp: Any, value: Any, where: str) -> Any:
@@ -340,23 +311,8 @@ def _coerce(tp: Any, value: Any, where: str) -> Any:
         args = typing.get_args(tp)
         if not isinstance(value, (list, tuple)) or len(value) != len(args):
             raise UserError(f"{where} must be a list of {len(args)} numbers, got {value!r}")
-        return tuple(_coerce(a, v, where) for a, v in zip(args, value))
-    if tp is bool:
-        if not isinstance(value, bool):
-            raise UserError(f"{where} must be true or false, got {value!r}")
-        return value
-    if tp is int:
-        if isinstance(value, bool) or not isinstance(value, int):
-            raise UserError(f"{where} must be an integer, got {value!r}")
-        return value
-    if tp is float:
-        if isinstance(value, bool) or not isinstance(value, (int, float)):
-            raise UserError(f"{where} must be a number, got {value!r}")
-        if not math.isfinite(value):
-            raise UserError(f"{where} must be finite, got {value!r}")
-        return float(value)
-    if tp is str:
-        if not isinstance(value, str):
-            raise UserError(f"{where} must be a string, got {value!r}")
-        return value
-    return value
+        return tuple(_coerce(a, v, f"{where}[{i}]") for i, (a, v) in enumerate(zip(args, value)))
+    return _TYPE_CHECKS.get(tp, lambda v, w: v)(value, where)
+
+
+_TYPE_CHECKS = {bool: boolean, int: integer, float: number, str: string}

@@ -108,7 +108,7 @@ BAD_PLANS = [
     ("[[steps]]\nside = 'left'\nx_m = 0.1\ny_m = 0.085\n[push]\nforce_n = 50\nduration_s = 0.1\ntime_s = 0.5\n"
      "direction = 'left'\ndirection_deg = 90\n", "push: give 'direction' or 'direction_deg', not both"),
     ("[[steps]]\nside = 'left'\nx_m = 0.1\ny_m = 0.085\n[[push]]\nforce_n = 50\nduration_s = 0.1\ntime_s = 0.5\n"
-     "direction_deg = nan\n", "push[0].direction_deg must be a finite number, got nan"),
+     "direction_deg = nan\n", "push[0].direction_deg must be finite, got nan"),
 ]
 
 

@@ -31,7 +31,7 @@ def test_a_bad_case_exits_2_naming_it_and_writes_nothing(tmp_path, capsys):
     code = main(["sweep", str(path), "--out", str(tmp_path / "out")])
     err = capsys.readouterr().err
     assert code == 2 and len(err.strip().splitlines()) == 1
-    assert "case 3 (stabilizer.enabled=yes): stabilizer: enabled must be true or false, got 'yes'" in err
+    assert "case 3 (stabilizer.enabled=yes): stabilizer.enabled must be true or false, got 'yes'" in err
     assert not (tmp_path / "out").exists()
 
 

@@ -64,11 +64,11 @@ def test_spec_pushes_replace_the_scenario_s():
 
 @pytest.mark.parametrize("spec, message", [
     ({"push": {"force_n": 1.0}, "pushes": []}, r": give push or pushes, not both$"),
-    ({"push": {"direction_deg": float("nan")}}, r": push: direction_deg must be finite, got nan$"),
+    ({"push": {"direction_deg": float("nan")}}, r": push.direction_deg must be finite, got nan$"),
     ({"push": {"force_n": -1.0}}, r": push.force_n must be >= 0, got -1.0$"),
     ({"push": {"heading": 3}}, r": push: unknown key 'heading'"),
-    ({"pushes": [{"force_n": 1.0}, {"direction": "up"}]}, r": pushes\[1\].direction 'up' is not forward"),
-    ({"pushes": [{"direction_deg": "north"}]}, r": pushes\[0\]: direction_deg must be a number, got 'north'$"),
+    ({"pushes": [{"force_n": 1.0}, {"direction": "up"}]}, r": pushes\[1\].direction must be one of .*, got 'up'$"),
+    ({"pushes": [{"direction_deg": "north"}]}, r": pushes\[0\].direction_deg must be a number, got 'north'$"),
     ({"pushes": {"force_n": 1.0}}, r": pushes must be a list of tables"),
     ({"pushes": [3]}, r": pushes\[0\] must be a table, got 3$"),
 ])

@@ -58,7 +58,7 @@ def test_a_run_config_with_options_on_top(api_run):
 
 @pytest.mark.parametrize("options, message", [
     ({"pattern.methd": "preview"}, "unknown key 'methd'"),
-    ({"pattern.method": "fast"}, "unknown method 'fast'"),
+    ({"pattern.method": "fast"}, "pattern.method must be one of pzcsa, pzcsa-basic, preview, zpetc, placo, got 'fast'"),
     ({"stabilizer.enabled": "no"}, "enabled must be true or false, got 'no'"),
     ({"push.force_n": -5.0}, "push.force_n must be >= 0, got -5.0"),
     ({"robot": "asimo"}, "asimo"),

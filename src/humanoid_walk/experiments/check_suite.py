@@ -18,7 +18,8 @@ from typing import Any
 
 from humanoid_walk.errors import UserError
 from humanoid_walk.experiments.sweep_file import Case, Sweep, expand
-from humanoid_walk.toml_tables import check_keys, read_toml
+from humanoid_walk.toml_tables import read_toml
+from humanoid_walk.validators import check_keys
 
 WALKING_METRICS = (
     "robot", "scenario", "method", "stabilizer", "fell", "fall_time_s", "fall_reason", "failed", "failure",

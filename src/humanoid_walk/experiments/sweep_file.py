@@ -18,7 +18,8 @@ from typing import Any
 
 from humanoid_walk.config import RunConfig, config_with
 from humanoid_walk.errors import UserError
-from humanoid_walk.toml_tables import check_keys, read_toml
+from humanoid_walk.toml_tables import read_toml
+from humanoid_walk.validators import check_keys
 
 SWEEP_TABLES = ("base", "grid", "cases")
 

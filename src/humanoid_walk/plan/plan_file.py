@@ -14,7 +14,8 @@ from humanoid_walk.plan.footsteps import DEFAULT_END_HOLD_S, DEFAULT_START_HOLD_
 from humanoid_walk.plan.generators import GENERATORS, _stance
 from humanoid_walk.plan.limits import check_plan
 from humanoid_walk.robot.description import FootGeometry, WalkParams
-from humanoid_walk.toml_tables import check_keys, read_toml
+from humanoid_walk.toml_tables import read_toml
+from humanoid_walk.validators import check_keys
 
 # ---- TOML -------------------------------------------------------------------------------------
 

@@ -26,7 +26,7 @@ from dataclasses import dataclass
 from pathlib import Path
 from typing import Any
 
-from humanoid_walk.config import PUSH_DIRECTIONS, PushConfig
+from humanoid_walk.config import PushConfig
 from humanoid_walk.errors import UserError
 from humanoid_walk.paths import models_dir
 from humanoid_walk.plan.footsteps import Footstep, FootstepPlan
@@ -36,7 +36,8 @@ from humanoid_walk.plan.replan import replace_steps_after
 from humanoid_walk.plan.scenario_scaling import Scaling, has_lengths, scale_scenario
 from humanoid_walk.robot.body_size import REFERENCE_ROBOT, size_ratio
 from humanoid_walk.robot.description import RobotDescription, robot_names
-from humanoid_walk.toml_tables import check_keys, read_toml
+from humanoid_walk.toml_tables import read_toml
+from humanoid_walk.validators import check_keys, merge_tables, non_negative, positive, require
 
 _SCENARIO_KEYS = ("name", "description", "replan", "push", "robot")
 
@@ -75,13 +76,6 @@ def list_scenarios() -> list[tuple[str, str]]:
     return out
 
 
-def _merge(base: dict, over: dict) -> dict:
-    out = dict(base)
-    for k, v in over.items():
-        out[k] = _merge(out[k], v) if isinstance(v, dict) and isinstance(out.get(k), dict) else v
-    return out
-
-
 def _resolve(name_or_path: str | Path) -> Path:
     p = Path(name_or_path)
     if p.suffix == ".toml":
@@ -93,44 +87,6 @@ def _resolve(name_or_path: str | Path) -> Path:
         raise UserError(f"unknown scenario {str(name_or_path)!r} "
                         f"(choose from {', '.join(scenario_names())}, or give a PATH.toml)")
     return p
-
-
-_PUSH_KEYS = ("force_n", "duration_s", "time_s", "direction", "direction_deg")
-
-
-def _push(table: Any, where: str) -> PushConfig:
-    """One push table: its three numbers and exactly one of direction / direction_deg."""
-    check_keys(table, _PUSH_KEYS, where)
-    for k in ("force_n", "duration_s", "time_s"):
-        if k not in table:
-            raise UserError(f"{where}: missing key {k!r}")
-    vals = {k: _push_number(table[k], f"{where}.{k}") for k in ("force_n", "duration_s", "time_s")}
-    for k in ("force_n", "duration_s"):
-        if vals[k] <= 0:
-            raise UserError(f"{where}.{k} must be > 0, got {table[k]!r}")
-    if vals["time_s"] < 0:
-        raise UserError(f"{where}.time_s must be >= 0, got {table['time_s']!r}")
-    return PushConfig(**vals, **_push_heading(table, where))
-
-
-def _push_heading(table: dict, where: str) -> dict[str, Any]:
-    """{"direction": name} or {"direction_deg": angle}: exactly one of the two keys is given."""
-    if "direction" in table and "direction_deg" in table:
-        raise UserError(f"{where}: give 'direction' or 'direction_deg', not both")
-    if "direction_deg" in table:
-        return {"direction_deg": _push_number(table["direction_deg"], f"{where}.direction_deg")}
-    if "direction" not in table:
-        raise UserError(f"{where}: missing key 'direction' (or 'direction_deg')")
-    if table["direction"] not in PUSH_DIRECTIONS:
-        raise UserError(f"{where}.direction must be one of {', '.join(PUSH_DIRECTIONS)}, "
-                        f"got {table['direction']!r}")
-    return {"direction": table["direction"]}
-
-
-def _push_number(v: Any, where: str) -> float:
-    if isinstance(v, bool) or not isinstance(v, (int, float)) or not math.isfinite(v):
-        raise UserError(f"{where} must be a finite number, got {v!r}")
-    return float(v)
 
 
 def _pushes(tables: Any, plan_duration_s: float, where: str) -> tuple[PushConfig, ...]:
@@ -147,7 +103,7 @@ def _pushes(tables: Any, plan_duration_s: float, where: str) -> tuple[PushConfig
                         f"got {tables!r}")
     pushes = []
     for w, tab in named:
-        push = _push(tab, w)
+        push = PushConfig.from_dict(tab, w, event=True)
         if push.time_s + push.duration_s > plan_duration_s:
             raise UserError(f"{w} at {push.time_s} s for {push.duration_s} s ends after "
                             f"the plan ({plan_duration_s:g} s)")
@@ -176,7 +132,7 @@ def load_scenario(name_or_path: str | Path, robot_desc: RobotDescription, dt_s: 
     if robot_desc.name in overrides:
         if not isinstance(overrides[robot_desc.name], dict):
             raise UserError(f"{where}: robot.{robot_desc.name} must be a table")
-        data = _merge(data, overrides[robot_desc.name])
+        data = merge_tables(data, overrides[robot_desc.name])
     elif path.parent == scenario_dir() and robot_desc.name != REFERENCE_ROBOT and has_lengths(data):
         data = scale_scenario(data, Scaling(size_ratio(robot_desc), robot_desc.walk))
     walk, foot = robot_desc.walk, robot_desc.foot
@@ -196,28 +152,21 @@ def load_scenario(name_or_path: str | Path, robot_desc: RobotDescription, dt_s: 
     for j, tab in enumerate(replan_tables):
         w = f"{where}: replan[{j}]"
         check_keys(tab, ("t_s", "steps", "single_support_s", "double_support_s"), w)
-        for k in ("t_s", "steps"):
-            if k not in tab:
-                raise UserError(f"{w}: missing key {k!r}")
-        t = tab["t_s"]
-        if isinstance(t, bool) or not isinstance(t, (int, float)) or not math.isfinite(t) or t < 0:
-            raise UserError(f"{w}.t_s must be a finite number >= 0, got {t!r}")
+        require(tab, ("t_s", "steps"), w)
+        t = non_negative(tab["t_s"], f"{w}.t_s")
         if t <= last_t:
-            raise UserError(f"{w}.t_s {t} must be later than the previous replan ({last_t})")
-        last_t = float(t)
-        ss = tab.get("single_support_s", walk.single_support_s)
-        ds = tab.get("double_support_s", walk.double_support_s)
-        for k, v in (("single_support_s", ss), ("double_support_s", ds)):
-            if isinstance(v, bool) or not isinstance(v, (int, float)) or not (v > 0 and math.isfinite(v)):
-                raise UserError(f"{w}.{k} must be > 0, got {v!r}")
-        steps = steps_from_toml(tab["steps"], f"{w}.steps", float(ss), float(ds))
-        current = replace_steps_after(current, float(t), steps, dt_s)
+            raise UserError(f"{w}.t_s {tab['t_s']} must be later than the previous replan ({last_t})")
+        last_t = t
+        ss = positive(tab.get("single_support_s", walk.single_support_s), f"{w}.single_support_s")
+        ds = positive(tab.get("double_support_s", walk.double_support_s), f"{w}.double_support_s")
+        steps = steps_from_toml(tab["steps"], f"{w}.steps", ss, ds)
+        current = replace_steps_after(current, t, steps, dt_s)
         try:
             check_plan(current, walk, foot)
         except UserError as exc:
-            raise UserError(f"{w} (t_s {t}): {exc}") from None
+            raise UserError(f"{w} (t_s {tab['t_s']}): {exc}") from None
         # Keep the steps as replace_steps_after adjusted them (double support in progress).
-        replans.append((float(t), tuple(current.steps[len(current.steps) - len(steps):])))
+        replans.append((t, tuple(current.steps[len(current.steps) - len(steps):])))
 
     pushes = _pushes(push_tables, current.duration_s, where)
     return Scenario(name=name, description=description, plan=plan, replans=tuple(replans),
