@@ -47,7 +47,7 @@ def test_toml_defaults_and_generator(tmp_path):
      r"step 0\).single_support_s must be > 0, got 0"),
     ('[[steps]]\nside = "left"\nx_m = 0.1\ny_m = 0.085\ndouble_support_s = -0.1\n',
      r"step 0\).double_support_s must be > 0"),
-    ('[[steps]]\nside = "up"\nx_m = 0.1\ny_m = 0.085\n', r"step 0\).side must be 'left' or 'right'"),
+    ('[[steps]]\nside = "up"\nx_m = 0.1\ny_m = 0.085\n', r"step 0\).side must be one of left, right, got 'up'$"),
     ('end_hold_s = -1\n[[steps]]\nside = "left"\nx_m = 0.1\ny_m = 0.085\n', r"end_hold_s must be >= 0"),
     ('speed = 1\n[[steps]]\nside = "left"\nx_m = 0.1\ny_m = 0.085\n', r"unknown key 'speed'"),
     ('start_hold_s = 1.0\n', r"missing \[\[steps\]\]"),

@@ -20,6 +20,7 @@ from humanoid_walk.plan.footsteps import (
     other_side,
 )
 from humanoid_walk.robot.description import WalkParams
+from humanoid_walk.validators import one_of
 
 # ---- generators -------------------------------------------------------------------------------
 
@@ -38,9 +39,7 @@ def _stance(start: Pose2D, spacing_m: float) -> tuple[Pose2D, Pose2D]:
 
 
 def _check_side(side: str) -> str:
-    if side not in SIDES:
-        raise UserError(f"first_side {side!r} is not 'left' or 'right'")
-    return side
+    return one_of(side, "first_side", SIDES)
 
 
 def _make_plan(left: Pose2D, right: Pose2D, sides: Sequence[str], poses: Sequence[Pose2D], walk: WalkParams,

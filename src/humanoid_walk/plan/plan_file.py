@@ -9,13 +9,14 @@ import math
 from pathlib import Path
 from typing import Any
 
+from humanoid_walk import validators
 from humanoid_walk.errors import UserError
 from humanoid_walk.plan.footsteps import DEFAULT_END_HOLD_S, DEFAULT_START_HOLD_S, SIDES, Footstep, FootstepPlan, Pose2D
 from humanoid_walk.plan.generators import GENERATORS, _stance
 from humanoid_walk.plan.limits import check_plan
 from humanoid_walk.robot.description import FootGeometry, WalkParams
 from humanoid_walk.toml_tables import read_toml
-from humanoid_walk.validators import check_keys
+from humanoid_walk.validators import boolean, check_keys, integer, non_negative, number, one_of, positive, require
 
 # ---- TOML -------------------------------------------------------------------------------------
 
@@ -26,30 +27,11 @@ _PLAN_KEYS = ("left_start", "right_start", "start_hold_s", "end_double_support_s
               "single_support_s", "double_support_s", "steps", "generator")
 
 
-def _number(v: Any, where: str) -> float:
-    if isinstance(v, bool) or not isinstance(v, (int, float)):
-        raise UserError(f"{where} must be a number, got {v!r}")
-    if not math.isfinite(v):
-        raise UserError(f"{where} must be finite, got {v!r}")
-    return float(v)
-
-
-def _positive(v: Any, where: str, allow_zero: bool = False) -> float:
-    x = _number(v, where)
-    if x < 0 or (x == 0 and not allow_zero):
-        raise UserError(f"{where} must be {'>= 0' if allow_zero else '> 0'}, got {v!r}")
-    return x
-
-
 def _pose(table: Any, where: str) -> Pose2D:
-    if not isinstance(table, dict):
-        raise UserError(f"{where} must be a table with x_m, y_m, yaw_rad, got {table!r}")
     check_keys(table, ("x_m", "y_m", "yaw_rad"), where)
-    for key in ("x_m", "y_m"):
-        if key not in table:
-            raise UserError(f"{where}: missing key {key!r}")
-    return Pose2D(_number(table["x_m"], f"{where}.x_m"), _number(table["y_m"], f"{where}.y_m"),
-                  _number(table.get("yaw_rad", 0.0), f"{where}.yaw_rad"))
+    require(table, ("x_m", "y_m"), where)
+    return Pose2D(number(table["x_m"], f"{where}.x_m"), number(table["y_m"], f"{where}.y_m"),
+                  number(table.get("yaw_rad", 0.0), f"{where}.yaw_rad"))
 
 
 def steps_from_toml(items: Any, where: str, single_support_s: float,
@@ -60,29 +42,20 @@ def steps_from_toml(items: Any, where: str, single_support_s: float,
     steps = []
     for i, item in enumerate(items):
         w = f"{where}[{i}] (step {i})"
-        if not isinstance(item, dict):
-            raise UserError(f"{w} must be a table, got {item!r}")
         check_keys(item, _STEP_KEYS, w)
-        for key in ("side", "x_m", "y_m"):
-            if key not in item:
-                raise UserError(f"{w}: missing key {key!r}")
-        if item["side"] not in SIDES:
-            raise UserError(f"{w}.side must be 'left' or 'right', got {item['side']!r}")
-        pose = Pose2D(_number(item["x_m"], f"{w}.x_m"), _number(item["y_m"], f"{w}.y_m"),
-                      _number(item.get("yaw_rad", 0.0), f"{w}.yaw_rad"))
-        ss = _positive(item.get("single_support_s", single_support_s), f"{w}.single_support_s")
-        ds = _positive(item.get("double_support_s", double_support_s), f"{w}.double_support_s")
+        require(item, ("side", "x_m", "y_m"), w)
+        one_of(item["side"], f"{w}.side", SIDES)
+        pose = Pose2D(number(item["x_m"], f"{w}.x_m"), number(item["y_m"], f"{w}.y_m"),
+                      number(item.get("yaw_rad", 0.0), f"{w}.yaw_rad"))
+        ss = positive(item.get("single_support_s", single_support_s), f"{w}.single_support_s")
+        ds = positive(item.get("double_support_s", double_support_s), f"{w}.double_support_s")
         steps.append(Footstep(item["side"], pose, ss, ds))
     return steps
 
 
 def _generator_from_toml(table: Any, walk: WalkParams, where: str) -> FootstepPlan:
-    if not isinstance(table, dict):
-        raise UserError(f"{where} must be a table, got {table!r}")
-    table = dict(table)
-    kind = table.pop("kind", None)
-    if kind not in GENERATORS:
-        raise UserError(f"{where}.kind must be one of {', '.join(GENERATORS)}, got {kind!r}")
+    table = dict(validators.table(table, where))
+    kind = one_of(table.pop("kind", None), f"{where}.kind", GENERATORS)
     fn = GENERATORS[kind]
     params = inspect.signature(fn).parameters
     known = [p for p in params if p not in ("walk", "start")]
@@ -92,38 +65,40 @@ def _generator_from_toml(table: Any, walk: WalkParams, where: str) -> FootstepPl
     if "total_yaw_deg" in table:
         if "total_yaw_rad" in table:
             raise UserError(f"{where}: give total_yaw_rad or total_yaw_deg, not both")
-        table["total_yaw_rad"] = math.radians(_number(table.pop("total_yaw_deg"), f"{where}.total_yaw_deg"))
+        table["total_yaw_rad"] = math.radians(number(table.pop("total_yaw_deg"), f"{where}.total_yaw_deg"))
     check_keys(table, known, f"{where} (kind {kind!r})")
     kwargs: dict[str, Any] = {}
     start = [table.pop(k, 0.0) for k in ("start_x_m", "start_y_m", "start_yaw_rad")]
-    kwargs["start"] = Pose2D(*(_number(v, f"{where}.start") for v in start))
+    kwargs["start"] = Pose2D(*(number(v, f"{where}.start") for v in start))
     for key, value in table.items():
-        w = f"{where}.{key}"
-        if key in ("first_side",):
-            if value not in SIDES:
-                raise UserError(f"{w} must be 'left' or 'right', got {value!r}")
-        elif key == "close":
-            if not isinstance(value, bool):
-                raise UserError(f"{w} must be true or false, got {value!r}")
-        elif key == "n_steps":
-            if isinstance(value, bool) or not isinstance(value, int) or value < 1:
-                raise UserError(f"{w} must be an integer >= 1, got {value!r}")
-        elif isinstance(value, list):
-            value = [_number(v, f"{w}[{j}]") for j, v in enumerate(value)]
-            if key.endswith("_s"):
-                for j, v in enumerate(value):
-                    _positive(v, f"{w}[{j}] (step {j})")
-        else:
-            value = _number(value, w)
-            if key.endswith("_s"):
-                _positive(value, w, allow_zero=key in ("start_hold_s", "end_hold_s"))
-        kwargs[key] = value
+        kwargs[key] = _generator_value(key, value, f"{where}.{key}")
     required = [p.name for p in params.values()
                 if p.default is inspect.Parameter.empty and p.name != "walk"]
     for name in required:
         if name not in kwargs:
             raise UserError(f"{where} (kind {kind!r}): missing key {name!r}")
     return fn(walk=walk, **kwargs)
+
+
+def _generator_value(key: str, value: Any, where: str) -> Any:
+    """One generator argument, checked by its name: a side, a flag, a step count, or numbers
+    (a list: one per step), durations (`*_s`) > 0 but the holds >= 0."""
+    if key == "first_side":
+        return one_of(value, where, SIDES)
+    if key == "close":
+        return boolean(value, where)
+    if key == "n_steps":
+        return integer(value, where, minimum=1)
+    if isinstance(value, list):
+        value = [number(v, f"{where}[{j}]") for j, v in enumerate(value)]
+        if key.endswith("_s"):
+            for j, v in enumerate(value):
+                positive(v, f"{where}[{j}] (step {j})")
+        return value
+    value = number(value, where)
+    if key.endswith("_s"):
+        (non_negative if key in ("start_hold_s", "end_hold_s") else positive)(value, where)
+    return value
 
 
 def plan_from_dict(data: dict, walk: WalkParams, foot: FootGeometry, where: str = "plan",
@@ -146,17 +121,16 @@ def plan_from_dict(data: dict, walk: WalkParams, foot: FootGeometry, where: str 
         if "steps" not in data:
             raise UserError(f"{where}: missing [[steps]] (or a [generator] table)")
         w = f"{where}:"
-        ss = _positive(data.get("single_support_s", walk.single_support_s), f"{w} single_support_s")
-        ds = _positive(data.get("double_support_s", walk.double_support_s), f"{w} double_support_s")
+        ss = positive(data.get("single_support_s", walk.single_support_s), f"{w} single_support_s")
+        ds = positive(data.get("double_support_s", walk.double_support_s), f"{w} double_support_s")
         left0, right0 = _stance(Pose2D(0.0, 0.0, 0.0), walk.foot_spacing_m)
         left = _pose(data["left_start"], f"{w} left_start") if "left_start" in data else left0
         right = _pose(data["right_start"], f"{w} right_start") if "right_start" in data else right0
         plan = FootstepPlan(
             left, right, steps_from_toml(data["steps"], f"{w} steps", ss, ds),
-            _positive(data.get("start_hold_s", DEFAULT_START_HOLD_S), f"{w} start_hold_s", True),
-            _positive(data.get("end_double_support_s", walk.double_support_s),
-                      f"{w} end_double_support_s"),
-            _positive(data.get("end_hold_s", DEFAULT_END_HOLD_S), f"{w} end_hold_s", True),
+            non_negative(data.get("start_hold_s", DEFAULT_START_HOLD_S), f"{w} start_hold_s"),
+            positive(data.get("end_double_support_s", walk.double_support_s), f"{w} end_double_support_s"),
+            non_negative(data.get("end_hold_s", DEFAULT_END_HOLD_S), f"{w} end_hold_s"),
         )
     if check:
         try:
