@@ -92,6 +92,21 @@ def string(value: Any, where: str) -> str:
     return value
 
 
+def numbers(value: Any, where: str, count: int | None = None) -> tuple[float, ...]:
+    """A list of finite numbers (exactly `count` of them when given), as a tuple of floats."""
+    if not isinstance(value, (list, tuple)) or (count is not None and len(value) != count):
+        size = "" if count is None else f"{count} "
+        raise UserError(f"{where} must be a list of {size}numbers, got {value!r}")
+    return tuple(number(v, f"{where}[{i}]") for i, v in enumerate(value))
+
+
+def strings(value: Any, where: str) -> tuple[str, ...]:
+    """A list of strings (names, patterns), as a tuple."""
+    if not isinstance(value, (list, tuple)) or not all(isinstance(v, str) for v in value):
+        raise UserError(f"{where} must be a list of strings, got {value!r}")
+    return tuple(value)
+
+
 def table(value: Any, where: str) -> dict:
     """A TOML table (a dict)."""
     if not isinstance(value, dict):

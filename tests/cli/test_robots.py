@@ -29,6 +29,19 @@ def test_init_writes_a_draft_and_says_what_it_derived(tmp_path, capsys):
     assert "exists: give another --out" in capsys.readouterr().err
 
 
+def test_a_misspelt_robot_table_exits_2_naming_it(tmp_path, capsys):
+    from humanoid_walk.paths import models_dir
+
+    bad = tmp_path / "talos.toml"
+    bad.write_text((models_dir() / "robots" / "talos.toml").read_text().replace("[walk]", "[walkk]"))
+    out = tmp_path / "run"
+    assert main(["run", "--robot", str(bad), "--scenario", "stand", "--out", str(out), "--quiet"]) == 2
+    err = capsys.readouterr().err
+    assert err.startswith("humanoid-walk: error: robot description ") and len(err.strip().splitlines()) == 1
+    assert "unknown key 'walkk' (known: name, description, urdf, root_link," in err
+    assert not out.exists()
+
+
 def test_init_needs_a_urdf(capsys):
     assert main(["robots", "init"]) == 2
     assert "robots init needs a URDF path" in capsys.readouterr().err

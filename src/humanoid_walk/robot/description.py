@@ -15,16 +15,30 @@ URDF's folder.
 from __future__ import annotations
 
 import dataclasses
-import math
 import re
+from collections.abc import Sequence
 from dataclasses import dataclass, field
 from pathlib import Path
+from typing import Any
 
 from humanoid_walk.errors import UserError
 from humanoid_walk.paths import models_dir
 from humanoid_walk.robot import robot_data_files as erd
 from humanoid_walk.robot import urdf_inertia
 from humanoid_walk.toml_tables import read_toml
+from humanoid_walk.validators import (
+    boolean,
+    check_keys,
+    non_negative,
+    number,
+    numbers,
+    one_of,
+    positive,
+    require,
+    string,
+    strings,
+    table,
+)
 
 
 @dataclass(frozen=True)
@@ -147,8 +161,6 @@ class RobotDescription:
     fall: FallBounds
     leg_joints: tuple[str, ...]
     """Joint names of the legs (6 per leg at least)."""
-    extra: dict = field(default_factory=dict)
-    """Any other table of the file (robot-specific settings read by later stages)."""
     frames: tuple[AddedFrame, ...] = ()
     """Frames added to the URDF in memory (both MuJoCo and PlaCo see them)."""
     contact: ContactParams = field(default_factory=ContactParams)
@@ -251,108 +263,99 @@ def load_robot(name_or_path: str) -> RobotDescription:
             raise UserError(f"unknown robot {name_or_path!r} (choose from {', '.join(robot_names())})")
     elif not path.is_file():
         raise UserError(f"robot description not found: {str(path)!r}")
-    data = read_toml(path, "robot description")
-    try:
-        return _parse(data, source=str(path))
-    except (KeyError, TypeError, ValueError) as exc:
-        raise UserError(f"robot description {str(path)!r}: bad or missing field {exc}") from None
+    return _parse(read_toml(path, "robot description"), source=str(path))
 
 
-def _positive(v: float, name: str) -> float:
-    v = float(v)
-    if not (v > 0 and math.isfinite(v)):
-        raise ValueError(f"{name}={v} (must be > 0)")
-    return v
+_FILE_KEYS = ("name", "description", "urdf", "root_link", "left_sole", "right_sole", "trunk_link",
+              "leg_joints", "foot", "walk", "fall", "posture", "servo", "frames", "contact", "mujoco",
+              "root_yaw_rad")
+"""Every key a robot description file may have at its top level (a misspelt one is an error)."""
+_SERVO_KEYS = ("joints", "kp", "kv", "armature", "effort_scale")
+_FRAME_KEYS = ("parent", "xyz", "rpy")
+_CONDIM = (1, 3, 4, 6)
+_NON_NEGATIVE_WALK = ("step_width_min_m",)
+"""WalkParams fields that need only be finite numbers; every other one must be > 0."""
 
 
 def _parse(d: dict, source: str = "") -> RobotDescription:
-    d = dict(d)
-    foot = FootGeometry(**d.pop("foot"))
-    walk = WalkParams(**d.pop("walk"))
-    for name in ("com_height_m", "foot_spacing_m", "step_height_m", "single_support_s",
-                 "double_support_s", "step_length_max_m", "step_width_max_m", "step_yaw_max_rad"):
-        _positive(getattr(walk, name), f"walk.{name}")
-    servo = tuple(
-        ServoGroup(name=k, patterns=tuple(v["joints"]), kp=float(v["kp"]), kv=float(v["kv"]),
-                   armature=float(v.get("armature", 0.0)),
-                   effort_scale=_positive(v.get("effort_scale", 1.0), f"servo.{k}.effort_scale"))
-        for k, v in d.pop("servo").items()
+    """The description of a parsed TOML file: every table and key checked (UserError naming the
+    file, the key and the value)."""
+    where = f"robot description {source!r}"
+    check_keys(d, _FILE_KEYS, where)
+    require(d, ("name", "urdf", "root_link", "left_sole", "right_sole", "trunk_link", "leg_joints",
+                "foot", "walk", "fall", "posture", "servo"), where)
+    text = {k: string(d[k], f"{where}: {k}") for k in ("name", "urdf", "root_link", "left_sole", "right_sole",
+                                                       "trunk_link")}
+    leg_joints = strings(d["leg_joints"], f"{where}: leg_joints")
+    if len(leg_joints) < 12:
+        raise UserError(f"{where}: leg_joints has {len(leg_joints)} names (need 6 per leg at least)")
+    posture = {str(k): number(v, f"{where}: posture.{k}") for k, v in table(d["posture"], f"{where}: posture").items()}
+    return RobotDescription(
+        **text, description=string(d.get("description", ""), f"{where}: description"), leg_joints=leg_joints,
+        foot=_numbers_table(FootGeometry, d["foot"], f"{where}: foot", ("length_m", "width_m")),
+        walk=_numbers_table(WalkParams, d["walk"], f"{where}: walk",
+                            [f.name for f in dataclasses.fields(WalkParams) if f.name not in _NON_NEGATIVE_WALK]),
+        fall=_numbers_table(FallBounds, d["fall"], f"{where}: fall", ("base_height_min_m", "trunk_tilt_max_rad")),
+        posture=posture, servo=_servo_groups(d["servo"], f"{where}: servo"),
+        frames=_frames(d.get("frames", {}), f"{where}: frames"), contact=_contact(d.get("contact", {}), where),
+        mujoco=_mujoco_params(d.get("mujoco", {}), f"{where}: mujoco"),
+        root_yaw_rad=number(d.get("root_yaw_rad", 0.0), f"{where}: root_yaw_rad"), source=source)
+
+
+def _numbers_table(cls: type, data: object, where: str, positive_keys: Sequence[str]) -> Any:
+    """`cls` (fields all numbers) from its table: the fields without a default required, those in
+    `positive_keys` > 0, the others finite."""
+    names = [f.name for f in dataclasses.fields(cls)]
+    check_keys(data, names, where)
+    require(data, [f.name for f in dataclasses.fields(cls) if f.default is dataclasses.MISSING], where)
+    return cls(**{k: (positive if k in positive_keys else number)(v, f"{where}.{k}") for k, v in data.items()})
+
+
+def _servo_groups(data: object, where: str) -> tuple[ServoGroup, ...]:
+    groups = []
+    for name, v in table(data, where).items():
+        w = f"{where}.{name}"
+        check_keys(v, _SERVO_KEYS, w)
+        require(v, ("joints", "kp", "kv"), w)
+        patterns = strings(v["joints"], f"{w}.joints")
+        if not patterns:
+            raise UserError(f"{w}.joints is empty")
+        groups.append(ServoGroup(name=name, patterns=patterns, kp=positive(v["kp"], f"{w}.kp"),
+                                 kv=non_negative(v["kv"], f"{w}.kv"),
+                                 armature=non_negative(v.get("armature", 0.0), f"{w}.armature"),
+                                 effort_scale=positive(v.get("effort_scale", 1.0), f"{w}.effort_scale")))
+    return tuple(groups)
+
+
+def _frames(data: object, where: str) -> tuple[AddedFrame, ...]:
+    frames = []
+    for name, v in table(data, where).items():
+        w = f"{where}.{name}"
+        check_keys(v, _FRAME_KEYS, w)
+        require(v, ("parent",), w)
+        frames.append(AddedFrame(name=name, parent=string(v["parent"], f"{w}.parent"),
+                                 xyz=numbers(v.get("xyz", (0, 0, 0)), f"{w}.xyz", 3),
+                                 rpy=numbers(v.get("rpy", (0, 0, 0)), f"{w}.rpy", 3)))
+    return tuple(frames)
+
+
+def _contact(c: object, where: str) -> ContactParams:
+    w = f"{where}: contact"
+    check_keys(c, [f.name for f in dataclasses.fields(ContactParams)], w)
+    return ContactParams(
+        friction=numbers(c.get("friction", ContactParams.friction), f"{w}.friction", 3),
+        condim=int(one_of(c.get("condim", ContactParams.condim), f"{w}.condim", _CONDIM)),
+        box_thickness_m=positive(c.get("box_thickness_m", ContactParams.box_thickness_m), f"{w}.box_thickness_m"),
     )
-    fall = FallBounds(**d.pop("fall"))
-    _positive(fall.base_height_min_m, "fall.base_height_min_m")
-    _positive(fall.trunk_tilt_max_rad, "fall.trunk_tilt_max_rad")
-    _positive(foot.length_m, "foot.length_m")
-    _positive(foot.width_m, "foot.width_m")
-    for g in servo:
-        _positive(g.kp, f"servo.{g.name}.kp")
-        if g.kv < 0 or g.armature < 0:
-            raise ValueError(f"servo.{g.name}: kv and armature must be >= 0")
-        if not g.patterns:
-            raise ValueError(f"servo.{g.name}.joints is empty")
-    frames = tuple(
-        AddedFrame(name=k, parent=str(v["parent"]), xyz=_vec3(v.get("xyz", (0, 0, 0)), f"frames.{k}.xyz"),
-                   rpy=_vec3(v.get("rpy", (0, 0, 0)), f"frames.{k}.rpy"))
-        for k, v in d.pop("frames", {}).items()
+
+
+def _mujoco_params(m: object, where: str) -> MujocoParams:
+    check_keys(m, [f.name for f in dataclasses.fields(MujocoParams)], where)
+    return MujocoParams(
+        balanceinertia=boolean(m.get("balanceinertia", False), f"{where}.balanceinertia"),
+        boundmass=non_negative(m.get("boundmass", 0.0), f"{where}.boundmass"),
+        boundinertia=non_negative(m.get("boundinertia", 0.0), f"{where}.boundinertia"),
+        inertiafromgeom=one_of(m.get("inertiafromgeom", "false"), f"{where}.inertiafromgeom", _INERTIA_FROM_GEOM),
+        lock_massless_joints=boolean(m.get("lock_massless_joints", True), f"{where}.lock_massless_joints"),
+        lock_joints=strings(m.get("lock_joints", []), f"{where}.lock_joints"),
     )
-    c = d.pop("contact", {})
-    contact = ContactParams(
-        friction=_vec3(c.get("friction", ContactParams.friction), "contact.friction"),
-        condim=int(c.get("condim", ContactParams.condim)),
-        box_thickness_m=_positive(c.get("box_thickness_m", ContactParams.box_thickness_m),
-                                  "contact.box_thickness_m"),
-    )
-    if contact.condim not in (1, 3, 4, 6):
-        raise ValueError(f"contact.condim={contact.condim} (must be 1, 3, 4 or 6)")
-    unknown_c = sorted(set(c) - {"friction", "condim", "box_thickness_m"})
-    if unknown_c:
-        raise ValueError(f"contact.{unknown_c[0]} (unknown key)")
-    mujoco = _mujoco_params(d.pop("mujoco", {}))
-    root_yaw = float(d.pop("root_yaw_rad", 0.0))
-    if not math.isfinite(root_yaw):
-        raise ValueError(f"root_yaw_rad={root_yaw} (must be finite)")
-    posture = {str(k): float(v) for k, v in d.pop("posture").items()}
-    known = dict(
-        name=d.pop("name"), description=d.pop("description", ""), urdf=d.pop("urdf"),
-        root_link=d.pop("root_link"), left_sole=d.pop("left_sole"), right_sole=d.pop("right_sole"),
-        trunk_link=d.pop("trunk_link"), leg_joints=tuple(d.pop("leg_joints")),
-    )
-    if len(known["leg_joints"]) < 12:
-        raise ValueError(f"leg_joints has {len(known['leg_joints'])} names (need 6 per leg at least)")
-    return RobotDescription(foot=foot, walk=walk, servo=servo, fall=fall, posture=posture,
-                            extra=d, frames=frames, contact=contact, mujoco=mujoco, root_yaw_rad=root_yaw,
-                            source=source, **known)
-
-
-def _mujoco_params(m: dict) -> MujocoParams:
-    unknown = sorted(set(m) - {f.name for f in dataclasses.fields(MujocoParams)})
-    if unknown:
-        raise ValueError(f"mujoco.{unknown[0]} (unknown key)")
-    p = MujocoParams(
-        balanceinertia=_boolean(m.get("balanceinertia", False), "mujoco.balanceinertia"),
-        boundmass=float(m.get("boundmass", 0.0)), boundinertia=float(m.get("boundinertia", 0.0)),
-        inertiafromgeom=str(m.get("inertiafromgeom", "false")),
-        lock_massless_joints=_boolean(m.get("lock_massless_joints", True), "mujoco.lock_massless_joints"),
-        lock_joints=tuple(str(j) for j in m.get("lock_joints", ())),
-    )
-    for name in ("boundmass", "boundinertia"):
-        v = getattr(p, name)
-        if not (v >= 0 and math.isfinite(v)):
-            raise ValueError(f"mujoco.{name}={v} (must be >= 0)")
-    if p.inertiafromgeom not in _INERTIA_FROM_GEOM:
-        raise ValueError(f"mujoco.inertiafromgeom={p.inertiafromgeom!r} (choose from {', '.join(_INERTIA_FROM_GEOM)})")
-    return p
-
-
-def _boolean(v: object, name: str) -> bool:
-    if not isinstance(v, bool):
-        raise ValueError(f"{name}={v!r} (must be true or false)")
-    return v
-
-
-def _vec3(v: object, name: str) -> tuple[float, float, float]:
-    if not isinstance(v, (list, tuple)) or len(v) != 3:
-        raise ValueError(f"{name}={v!r} (must be 3 numbers)")
-    out = tuple(float(x) for x in v)
-    if not all(math.isfinite(x) for x in out):
-        raise ValueError(f"{name}={v!r} (must be finite)")
-    return out
