@@ -12,10 +12,11 @@ from humanoid_walk.robot.description import WalkParams, load_robot
 SMALL = WalkParams(com_height_m=0.45, foot_spacing_m=0.136, step_height_m=0.03, single_support_s=0.7,
                    double_support_s=0.1, step_length_max_m=0.12, step_width_min_m=0.09,
                    step_width_max_m=0.22, step_yaw_max_rad=0.3)
+TALOS = load_robot("talos").walk
 
 
 def test_generator_lengths_scale_and_clip():
-    half = Scaling(0.5, SMALL)
+    half = Scaling(0.5, SMALL, TALOS)
     gen = scale_scenario({"generator": {"kind": "straight", "step_length_m": [0.2, 0.3, -0.1],
                                         "foot_spacing_m": [0.17, 0.25, 0.6]}}, half)["generator"]
     assert gen["step_length_m"] == pytest.approx([0.1, 0.12, -0.05])  # 0.15 clipped to 0.12
@@ -25,7 +26,7 @@ def test_generator_lengths_scale_and_clip():
 
 
 def test_explicit_steps_scale_about_the_robots_foot_line_and_phases_become_the_robots():
-    slow = Scaling(0.5, WalkParams(**{**SMALL.__dict__, "single_support_s": 0.9, "double_support_s": 0.1}))
+    slow = Scaling(0.5, WalkParams(**{**SMALL.__dict__, "single_support_s": 0.9, "double_support_s": 0.1}), TALOS)
     data = {"single_support_s": 0.7, "double_support_s": 0.1, "start_hold_s": 1.0,
             "left_start": {"x_m": 0.0, "y_m": 0.085},
             "steps": [{"side": "left", "x_m": 0.2, "y_m": 0.085}, {"side": "right", "x_m": 0.4, "y_m": 0.155}],
@@ -41,8 +42,15 @@ def test_explicit_steps_scale_about_the_robots_foot_line_and_phases_become_the_r
 
 def test_per_step_phase_times_are_kept():
     gen = scale_scenario({"generator": {"kind": "straight", "single_support_s": [0.9, 1.8]}},
-                         Scaling(0.5, SMALL))["generator"]
+                         Scaling(0.5, SMALL, TALOS))["generator"]
     assert gen["single_support_s"] == [0.9, 1.8]
+
+
+def test_the_reference_numbers_are_talos_s_description_file():
+    scaling = Scaling.for_robot(load_robot("g1"))
+    assert scaling.reference == TALOS and scaling.walk == load_robot("g1").walk
+    assert (scaling.reference.foot_spacing_m, scaling.reference_step_s()) == (0.17, 0.7 + 0.1)
+    assert scaling.ratio == size_ratio(load_robot("g1"))
 
 
 def test_a_turn_or_a_stand_has_nothing_to_scale():

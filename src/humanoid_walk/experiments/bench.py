@@ -269,13 +269,13 @@ def long_scenario(out_dir: Path, name: str = "forward", factor: int = 4,
 
     from humanoid_walk.paths import models_dir
     from humanoid_walk.plan.scenario_scaling import Scaling, has_lengths, scale_scenario
-    from humanoid_walk.robot.body_size import REFERENCE_ROBOT, size_ratio
+    from humanoid_walk.robot.body_size import REFERENCE_ROBOT
     from humanoid_walk.toml_tables import read_toml
 
     data = read_toml(models_dir() / "scenarios" / f"{name}.toml", "scenario file")
     if robot is not None and robot.name != REFERENCE_ROBOT and robot.name not in data.get("robot", {}) \
             and has_lengths(data):
-        data = scale_scenario(data, Scaling(size_ratio(robot), robot.walk))
+        data = scale_scenario(data, Scaling.for_robot(robot))
     data["generator"]["n_steps"] = int(data["generator"]["n_steps"]) * factor
     data["description"] = f"{name} with {factor}x the steps (benchmark)"
     path = out_dir / f"{name}-x{factor}.toml"

@@ -1,7 +1,8 @@
 """Built-in scenarios scaled to a robot they do not name.
 
-A built-in scenario's top level carries the reference robot's numbers (Talos); a robot with its
-own `[robot.NAME]` table uses that. Any other robot gets the top level scaled by its size ratio
+A built-in scenario's top level carries the reference robot's numbers (Talos's: its walking
+parameters are read from its description file); a robot with its own `[robot.NAME]` table uses
+that. Any other robot gets the top level scaled by its size ratio
 (leg length over Talos's, `body_size.size_ratio`): step lengths, side steps and curve radii times
 the ratio; lateral positions of explicit steps measured from Talos's nominal foot
 line, scaled, and put back about the robot's own; foot spacings likewise. Step lengths are then
@@ -17,30 +18,41 @@ from dataclasses import dataclass
 from typing import Any
 
 from humanoid_walk.plan.footsteps import DEFAULT_START_HOLD_S
-from humanoid_walk.robot.description import WalkParams
-
-TALOS_FOOT_SPACING_M = 0.17
-"""The reference robot's nominal foot spacing, about which the files' lateral positions lie."""
-TALOS_STEP_S = 0.7 + 0.1
-"""The reference robot's single + double support time, the period of the files' replan times."""
+from humanoid_walk.robot.body_size import REFERENCE_ROBOT, size_ratio
+from humanoid_walk.robot.description import RobotDescription, WalkParams, load_robot
 
 
 @dataclass(frozen=True)
 class Scaling:
+    """How a built-in scenario's numbers, written for `reference` (the reference robot's walking
+    parameters, from its description file), become a robot's (`walk`, `ratio` its size ratio)."""
+
     ratio: float
     walk: WalkParams
+    reference: WalkParams
+    """The reference robot's walking parameters: its nominal foot spacing, about which the files'
+    lateral positions lie, and its step period, the period of the files' replan times."""
+
+    @classmethod
+    def for_robot(cls, desc: RobotDescription) -> Scaling:
+        """The scaling of the built-in scenarios to `desc`, from its size and the reference robot's file."""
+        return cls(size_ratio(desc), desc.walk, load_robot(REFERENCE_ROBOT).walk)
 
     def length(self, v: float) -> float:
         limit = self.walk.step_length_max_m
         return max(-limit, min(limit, v * self.ratio))
 
     def spacing(self, v: float) -> float:
-        w = self.walk.foot_spacing_m + (v - TALOS_FOOT_SPACING_M) * self.ratio
+        w = self.walk.foot_spacing_m + (v - self.reference.foot_spacing_m) * self.ratio
         return max(self.walk.step_width_min_m, min(self.walk.step_width_max_m, w))
 
     def lateral(self, y: float, side: str) -> float:
         sign = 1.0 if side == "left" else -1.0
-        return (y - sign * TALOS_FOOT_SPACING_M / 2) * self.ratio + sign * self.walk.foot_spacing_m / 2
+        return (y - sign * self.reference.foot_spacing_m / 2) * self.ratio + sign * self.walk.foot_spacing_m / 2
+
+    def reference_step_s(self) -> float:
+        """The reference robot's single + double support time (the period of the replan times)."""
+        return self.reference.single_support_s + self.reference.double_support_s
 
 
 def _each(v: Any, f) -> Any:
@@ -98,7 +110,7 @@ def _scaled_replan(replan: dict, data: dict, scaling: Scaling) -> dict:
     t = replan.get("t_s")
     if isinstance(t, (int, float)) and not isinstance(t, bool) and isinstance(hold, (int, float)):
         period = scaling.walk.single_support_s + scaling.walk.double_support_s
-        out["t_s"] = hold + (t - hold) * period / TALOS_STEP_S
+        out["t_s"] = hold + (t - hold) * period / scaling.reference_step_s()
     return out
 
 

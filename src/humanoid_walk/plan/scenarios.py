@@ -34,7 +34,7 @@ from humanoid_walk.plan.limits import check_plan
 from humanoid_walk.plan.plan_file import plan_from_dict, steps_from_toml
 from humanoid_walk.plan.replan import replace_steps_after
 from humanoid_walk.plan.scenario_scaling import Scaling, has_lengths, scale_scenario
-from humanoid_walk.robot.body_size import REFERENCE_ROBOT, size_ratio
+from humanoid_walk.robot.body_size import REFERENCE_ROBOT
 from humanoid_walk.robot.description import RobotDescription, robot_names
 from humanoid_walk.toml_tables import read_toml
 from humanoid_walk.validators import check_keys, merge_tables, non_negative, positive, require
@@ -134,7 +134,7 @@ def load_scenario(name_or_path: str | Path, robot_desc: RobotDescription, dt_s: 
             raise UserError(f"{where}: robot.{robot_desc.name} must be a table")
         data = merge_tables(data, overrides[robot_desc.name])
     elif path.parent == scenario_dir() and robot_desc.name != REFERENCE_ROBOT and has_lengths(data):
-        data = scale_scenario(data, Scaling(size_ratio(robot_desc), robot_desc.walk))
+        data = scale_scenario(data, Scaling.for_robot(robot_desc))
     walk, foot = robot_desc.walk, robot_desc.foot
     name = data.pop("name", path.stem)
     description = data.pop("description", "")
