@@ -111,7 +111,8 @@ def _bad_csvs(tmp_path):
     cases["com height"] = (dict(t=t, zmp=zmp), ["--com-height", "-0.8"], "com height")
     cases["pole"] = (dict(t=t, zmp=zmp), ["--poles", "0.9,1.0"], "pole 1.0")
     cases["pole text"] = (dict(t=t, zmp=zmp), ["--poles", "0.9"], "--poles '0.9'")
-    cases["method"] = (dict(t=t, zmp=zmp), ["--method", "mpc"], "unknown method 'mpc'")
+    cases["method"] = (dict(t=t, zmp=zmp), ["--method", "mpc"],
+                       "--method must be one of pzcsa, pzcsa-basic, preview, zpetc, got 'mpc'")
     return cases
 
 

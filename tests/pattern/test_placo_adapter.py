@@ -6,7 +6,8 @@ import numpy as np
 import pytest
 
 from humanoid_walk.errors import UserError
-from humanoid_walk.pattern.placo_adapter import G_MPS2, G_PLACO_MPS2, PlacoPattern, placo_support_durations_s
+from humanoid_walk.geometry import GRAVITY_MPS2
+from humanoid_walk.pattern.placo_adapter import G_PLACO_MPS2, PlacoPattern, placo_support_durations_s
 from humanoid_walk.plan.desired_zmp import plan_to_zmp
 from humanoid_walk.plan.footsteps import Footstep, FootstepPlan, Pose2D
 from humanoid_walk.plan.replan import replace_steps_after
@@ -113,7 +114,7 @@ def test_lipm_relation_of_the_returned_samples(forward):
     plan, tl, pat, out = forward
     c, a, p = out["c"], out["a"], out["p"]
     z_c = pat.com_height_m
-    w2 = G_MPS2 / z_c
+    w2 = GRAVITY_MPS2 / z_c
     np.testing.assert_allclose(p, c - a / w2, atol=1e-12)
     a_fd = (c[2:] - 2 * c[1:-1] + c[:-2]) / DT**2
     err = np.abs(a_fd - a[1:-1])

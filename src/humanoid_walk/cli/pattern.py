@@ -14,12 +14,14 @@ from pathlib import Path
 
 import numpy as np
 
+from humanoid_walk.config import LIPM_METHODS, PatternConfig
 from humanoid_walk.errors import UserError
 from humanoid_walk.geometry import GRAVITY_MPS2
 from humanoid_walk.output.files import atomic_dir, write_json
-from humanoid_walk.pattern.design import METHODS, check_poles, design
+from humanoid_walk.pattern.design import check_poles, design
 from humanoid_walk.pattern.lipm import LipmParams
 from humanoid_walk.pattern.offline import PatternResult, run_offline
+from humanoid_walk.validators import one_of
 
 COLUMNS = ("t", "zmp_desired_x", "zmp_desired_y", "zmp_x", "zmp_y", "com_x", "com_y",
            "com_vx", "com_vy", "com_ax", "com_ay")
@@ -31,17 +33,17 @@ def add_arguments(parser: argparse.ArgumentParser) -> None:
                      help="desired ZMP: header with t,zmp_x,zmp_y (s, m), optional single_support (0/1)")
     src.add_argument("--scenario", metavar="NAME", help="paper-fig8, paper-fig9 or paper-fig10")
     parser.add_argument("--out", metavar="DIR", required=True, help="output folder (replaced whole)")
-    parser.add_argument("--method", default="pzcsa",
-                        help="pzcsa (advanced PZCSA, default), pzcsa-basic, preview, zpetc")
+    parser.add_argument("--method", default=PatternConfig.method,
+                        help=f"{', '.join(LIPM_METHODS)} (default: %(default)s)")
     parser.add_argument("--com-height", type=float, default=0.814, metavar="M", help="z_c, metres")
     parser.add_argument("--dt", type=float, default=0.005, metavar="S", help="sampling time, seconds")
-    parser.add_argument("--n-order", type=int, default=320, metavar="N",
-                        help="forthcoming samples N_order (preview length for preview control)")
-    parser.add_argument("--poles", default="0.9,0.9", metavar="P2,P3",
-                        help="the two free closed-loop poles (the third cancels the stable zero)")
+    parser.add_argument("--n-order", type=int, default=PatternConfig.n_order, metavar="N",
+                        help="forthcoming samples N_order (preview length for preview control; default: %(default)s)")
+    parser.add_argument("--poles", default=",".join(f"{p:g}" for p in PatternConfig.poles), metavar="P2,P3",
+                        help="the two free closed-loop poles (the third cancels the stable zero; default: %(default)s)")
     parser.add_argument("--gravity", type=float, default=GRAVITY_MPS2, metavar="G", help="m/s^2")
-    parser.add_argument("--preview-qe", type=float, default=1.0, help="preview control: weight Qe")
-    parser.add_argument("--preview-r", type=float, default=1e-6, help="preview control: weight R")
+    parser.add_argument("--preview-qe", type=float, default=PatternConfig.preview_qe, help="preview control: weight Qe")
+    parser.add_argument("--preview-r", type=float, default=PatternConfig.preview_r, help="preview control: weight R")
 
 
 def parse_poles(text: str) -> tuple[float, float]:
@@ -159,8 +161,7 @@ def write_pattern_csv(path: Path, t: np.ndarray, r: PatternResult) -> None:
 def main(args: argparse.Namespace) -> int:
     from humanoid_walk.experiments import paper
 
-    if args.method not in METHODS:
-        raise UserError(f"unknown method {args.method!r} (choose from {', '.join(METHODS)})")
+    one_of(args.method, "--method", LIPM_METHODS)
     params = LipmParams(com_height_m=args.com_height, dt_s=args.dt, gravity_mps2=args.gravity)
     poles = parse_poles(args.poles)
     d = design(args.method, params, args.n_order, poles, args.preview_qe, args.preview_r)

@@ -15,26 +15,31 @@ import sys
 import time
 from pathlib import Path
 
-from humanoid_walk.config import METHODS, RunConfig
+from humanoid_walk.config import METHODS, PatternConfig, RunConfig, StabilizerConfig, SteppingConfig
 from humanoid_walk.errors import UserError
+from humanoid_walk.robot.description import robot_names
 from humanoid_walk.runner.run_folder import execute
 
 
 def add_arguments(parser: argparse.ArgumentParser) -> None:
-    parser.add_argument("--robot", help="robot name (talos, g1) or description TOML (default: talos)")
+    parser.add_argument("--robot", help=f"robot name ({', '.join(robot_names())}) or description TOML "
+                        f"(default: {RunConfig.robot})")
     parser.add_argument("--scenario", metavar="NAME|PATH.toml",
-                        help="built-in scenario (see `humanoid-walk scenarios`) or a plan file (default: forward)")
-    parser.add_argument("--method", help=f"pattern generator: {', '.join(METHODS)} (default: pzcsa)")
+                        help="built-in scenario (see `humanoid-walk scenarios`) or a plan file "
+                        f"(default: {RunConfig.scenario})")
+    parser.add_argument("--method", help=f"pattern generator: {', '.join(METHODS)} (default: {PatternConfig.method})")
     parser.add_argument("--stabilizer", choices=("on", "off"),
                         help="dynamics-filter feedforward and measured-ZMP feedback; off runs the pattern "
-                        "open loop (default: on)")
+                        f"open loop (default: {_on_off(StabilizerConfig.enabled)})")
     parser.add_argument("--stepping", choices=("on", "off"),
                         help="footstep adaptation from the measured capture point, with the stabilizer "
-                        "(default: off)")
+                        f"(default: {_on_off(SteppingConfig.enabled)})")
     parser.add_argument("--duration", type=float, metavar="S",
                         help="simulated seconds (default: the plan's length + 1 s; stand: the scenario's duration_s)")
-    parser.add_argument("--n-order", type=int, metavar="N", help="forthcoming samples N_order (default: 320)")
-    parser.add_argument("--poles", metavar="P2,P3", help="the two free closed-loop poles (default: 0.9,0.9)")
+    parser.add_argument("--n-order", type=int, metavar="N",
+                        help=f"forthcoming samples N_order (default: {PatternConfig.n_order})")
+    parser.add_argument("--poles", metavar="P2,P3", help="the two free closed-loop poles (default: "
+                        f"{','.join(f'{p:g}' for p in PatternConfig.poles)})")
     parser.add_argument("--com-height", type=float, metavar="M", help="LIPM CoM height (default: the robot's)")
     parser.add_argument("--out", metavar="DIR", help="output folder (default: a new folder under runs/)")
     parser.add_argument("--config", metavar="FILE.toml", help="run configuration; flags override it")
@@ -45,6 +50,10 @@ def add_arguments(parser: argparse.ArgumentParser) -> None:
                         help="stream to a running Rerun viewer (default 127.0.0.1:9876) as well")
     parser.add_argument("--quiet", action="store_true", help="no progress bar and no summary")
     parser.add_argument("--json", action="store_true", help="print metrics.json on stdout (implies --quiet)")
+
+
+def _on_off(enabled: bool) -> str:
+    return "on" if enabled else "off"
 
 
 def _poles(text: str) -> tuple[float, float]:

@@ -38,7 +38,7 @@ from pathlib import Path
 
 import numpy as np
 
-from humanoid_walk.config import RunConfig
+from humanoid_walk.config import LIPM_METHODS, RunConfig
 from humanoid_walk.robot.description import RobotDescription
 from humanoid_walk.stage_clock import StageClock
 
@@ -78,7 +78,7 @@ TARGET_PZCSA_US = 10.0
 TARGET_OFFLINE_SPS = 1e6
 """Advanced PZCSA offline: at least this many samples per second."""
 
-STREAMING_METHODS = ("pzcsa", "pzcsa-basic", "preview", "zpetc")
+STREAMING_METHODS = LIPM_METHODS
 
 PAPER_OFFLINE_SAMPLES = 1_000_000
 PAPER_STREAMING_TICKS = 20_000

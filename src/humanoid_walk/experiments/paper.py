@@ -15,6 +15,7 @@ from typing import TYPE_CHECKING
 
 import numpy as np
 
+from humanoid_walk.config import PatternConfig
 from humanoid_walk.errors import UserError
 from humanoid_walk.pattern.design import DEFAULT_POLES, METHODS, series_response
 from humanoid_walk.pattern.lipm import LipmParams
@@ -34,6 +35,7 @@ DT_S = 0.005
 
 
 N_ORDER = 320
+"""The paper's N_order (its Fig. 6, 8-10; also the run configuration's default, PatternConfig.n_order)."""
 
 
 SCENARIOS = ("paper-fig8", "paper-fig9", "paper-fig10")
@@ -167,7 +169,8 @@ def scenario(name: str, dt_s: float = DT_S) -> Scenario:
 
 
 def simulate(sc: Scenario, method: str, params: LipmParams, n_order: int = N_ORDER,
-             poles: Sequence[float] = DEFAULT_POLES, preview_qe: float = 1.0, preview_r: float = 1e-6) -> PatternResult:
+             poles: Sequence[float] = DEFAULT_POLES, preview_qe: float = PatternConfig.preview_qe,
+             preview_r: float = PatternConfig.preview_r) -> PatternResult:
     """Run one method on a scenario: offline for a fixed plan, streaming when the plan changes."""
     if abs(params.dt_s - sc.dt_s) > 1e-12:
         raise UserError(f"scenario {sc.name} is sampled at {sc.dt_s} s, not {params.dt_s} s")
@@ -379,7 +382,7 @@ def reproduce(out_dir: Path | str, n_order: int = N_ORDER, poles: Sequence[float
     rep, results = run_all(params, n_order, poles)
     with atomic_dir(out_dir) as tmp:
         plot_bode(tmp / FIGURE_FILES["fig5"], params, 160, 5)
-        plot_bode(tmp / FIGURE_FILES["fig6"], params, 320, 6)
+        plot_bode(tmp / FIGURE_FILES["fig6"], params, N_ORDER, 6)
         for name, fig_no in (("paper-fig8", 8), ("paper-fig9", 9), ("paper-fig10", 10)):
             plot_scenario(tmp / FIGURE_FILES[name], rep.scenarios[name], results[name], fig_no)
         (tmp / "tracking.md").write_text(tracking_markdown(rep))

@@ -48,13 +48,14 @@ from typing import TYPE_CHECKING
 
 import numpy as np
 
+from humanoid_walk.config import LIPM_METHODS as METHODS
+from humanoid_walk.config import PatternConfig
 from humanoid_walk.errors import UserError
 from humanoid_walk.pattern.lipm import LipmParams, matrices, numerator_gain, stable_zero, unstable_zero
 
 if TYPE_CHECKING:
     from types import ModuleType
 
-METHODS = ("pzcsa", "pzcsa-basic", "preview", "zpetc")
 
 
 def _signal() -> ModuleType:
@@ -73,9 +74,10 @@ def _linalg() -> ModuleType:
     return scipy.linalg
 
 
-DEFAULT_POLES = (0.9, 0.9)
-"""Free closed-loop poles: a double pole at 0.9 (time constant -T/ln 0.9 = 47 ms at T = 5 ms,
-2 % settling of the double pole about 0.3 s), fast against a 1 s step yet smooth; see
+DEFAULT_POLES = PatternConfig.poles
+"""Free closed-loop poles, the run configuration's default: a double pole at 0.9 (time constant
+-T/ln 0.9 = 47 ms at T = 5 ms, 2 % settling of the double pole about 0.3 s), fast against a 1 s
+step yet smooth; see
 results/paper/tracking.md for the effect on the sudden-change scenario."""
 
 
@@ -131,7 +133,8 @@ class PreviewGains:
     """(N_L,) preview gains G_p(1) .. G_p(N_L)."""
 
 
-def preview_gains(params: LipmParams, n_preview: int, qe: float = 1.0, r: float = 1e-6) -> PreviewGains:
+def preview_gains(params: LipmParams, n_preview: int, qe: float = PatternConfig.preview_qe,
+                  r: float = PatternConfig.preview_r) -> PreviewGains:
     """Kajita's preview gains from Katayama's augmented system (incremental state, error integral).
 
     A~ = [[1, CA], [0, A]], B~ = [CB; B], Q~ = diag(Qe, 0, 0, 0), P from the DARE;
@@ -200,8 +203,9 @@ class PatternDesign:
         return np.outer(unit, np.asarray(y0, dtype=float))
 
 
-def design(method: str, params: LipmParams, n_order: int = 320, poles: Sequence[float] = DEFAULT_POLES,
-           preview_qe: float = 1.0, preview_r: float = 1e-6) -> PatternDesign:
+def design(method: str, params: LipmParams, n_order: int = PatternConfig.n_order,
+           poles: Sequence[float] = DEFAULT_POLES, preview_qe: float = PatternConfig.preview_qe,
+           preview_r: float = PatternConfig.preview_r) -> PatternDesign:
     """Build the linear system of one method (validates every argument, UserError)."""
     if method not in METHODS:
         raise UserError(f"unknown method {method!r} (choose from {', '.join(METHODS)})")

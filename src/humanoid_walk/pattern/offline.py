@@ -9,6 +9,7 @@ from typing import TYPE_CHECKING
 
 import numpy as np
 
+from humanoid_walk.config import PatternConfig
 from humanoid_walk.errors import UserError
 from humanoid_walk.pattern.design import DEFAULT_POLES, PatternDesign, _linalg, _signal, design
 from humanoid_walk.pattern.lipm import LipmParams, output_matrix
@@ -81,8 +82,9 @@ def run_offline(d: PatternDesign, zmp_desired_xy_m: npt.ArrayLike) -> PatternRes
                          zmp_desired_m=yd.copy(), method=d.method, dt_s=d.params.dt_s)
 
 
-def generate(method: str, zmp_desired_xy_m: npt.ArrayLike, params: LipmParams, n_order: int = 320,
-             poles: Sequence[float] = DEFAULT_POLES, preview_qe: float = 1.0, preview_r: float = 1e-6) -> PatternResult:
+def generate(method: str, zmp_desired_xy_m: npt.ArrayLike, params: LipmParams,
+             n_order: int = PatternConfig.n_order, poles: Sequence[float] = DEFAULT_POLES,
+             preview_qe: float = PatternConfig.preview_qe, preview_r: float = PatternConfig.preview_r) -> PatternResult:
     """Offline pattern for a whole (N, 2) desired ZMP sampled at params.dt_s (vectorised)."""
     d = design(method, params, n_order, poles, preview_qe, preview_r)
     return run_offline(d, zmp_desired_xy_m)

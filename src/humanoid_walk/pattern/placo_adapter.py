@@ -18,7 +18,8 @@ QP step is at most `lipm_dt_s`. Footstep frames are put at the sole *centres* (o
 description's foot offset, with yaw), so PlaCo's support rectangles are our feet.
 
 The samples are PlaCo's trajectory at t = k dt (k counts `step` calls), clamped to its end (at
-rest). The reference ZMP returned is c - c''/omega^2 with the project's omega^2 = 9.81 / z_c;
+rest). The reference ZMP returned is c - c''/omega^2 with the project's omega^2 = GRAVITY_MPS2 / z_c
+(9.81);
 PlaCo's own model uses g = 9.80665 (`LIPM::compute_omega`; its CoM height is kept at z_c), a
 difference of c'' z_c (1/9.80665 - 1/9.81), at most 34 um on Talos `forward`.
 
@@ -43,14 +44,11 @@ import time
 import numpy as np
 
 from humanoid_walk.errors import UserError
+from humanoid_walk.geometry import GRAVITY_MPS2
 from humanoid_walk.pattern.streaming import PatternSample
 from humanoid_walk.plan.footsteps import FootstepPlan, Pose2D
 from humanoid_walk.plan.timeline import PlanTimeline
 from humanoid_walk.robot.description import FootGeometry
-
-G_MPS2 = 9.81
-"""The project's gravity (lipm.py, walk.py)."""
-
 
 G_PLACO_MPS2 = 9.80665
 """PlaCo's gravity (`LIPM::compute_omega`)."""
@@ -141,7 +139,7 @@ class PlacoPattern:
         self.dt_s = float(dt_s)
         self.lipm_dt_s = float(lipm_dt_s)
         self.zmp_margin_m = float(zmp_margin_m)
-        self.omega = math.sqrt(G_MPS2 / self.com_height_m)
+        self.omega = math.sqrt(GRAVITY_MPS2 / self.com_height_m)
         self.k = 0
         self.plan_cost_s = 0.0
         self.replan_costs_s: list[float] = []

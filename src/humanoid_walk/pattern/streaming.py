@@ -11,6 +11,7 @@ from typing import TYPE_CHECKING
 
 import numpy as np
 
+from humanoid_walk.config import PatternConfig
 from humanoid_walk.errors import UserError
 from humanoid_walk.pattern.design import DEFAULT_POLES, PatternDesign, design
 from humanoid_walk.pattern.lipm import LipmParams, output_matrix
@@ -189,8 +190,9 @@ class StreamingPattern:
         self.k = int(k)
 
 
-def make_streaming(method: str, params: LipmParams, n_order: int = 320, poles: Sequence[float] = DEFAULT_POLES,
-                   preview_qe: float = 1.0, preview_r: float = 1e-6) -> StreamingPattern:
+def make_streaming(method: str, params: LipmParams, n_order: int = PatternConfig.n_order,
+                   poles: Sequence[float] = DEFAULT_POLES, preview_qe: float = PatternConfig.preview_qe,
+                   preview_r: float = PatternConfig.preview_r) -> StreamingPattern:
     """A streaming generator; window_length is N_order + 2 (PZCSA), N_order + 1 (preview), 3 (ZPETC)."""
     return StreamingPattern(design(method, params, n_order, poles, preview_qe, preview_r))
 
