@@ -47,6 +47,7 @@ def add_arguments(parser: argparse.ArgumentParser) -> None:
 
 
 def parse_poles(text: str) -> tuple[float, float]:
+    """The --poles text "P2,P3" of `run` and `pattern`: two poles strictly inside the unit circle."""
     parts = [p.strip() for p in str(text).split(",")]
     try:
         values = [float(p) for p in parts]

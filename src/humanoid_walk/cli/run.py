@@ -15,8 +15,8 @@ import sys
 import time
 from pathlib import Path
 
+from humanoid_walk.cli.pattern import parse_poles
 from humanoid_walk.config import METHODS, PatternConfig, RunConfig, StabilizerConfig, SteppingConfig
-from humanoid_walk.errors import UserError
 from humanoid_walk.robot.description import robot_names
 from humanoid_walk.runner.run_folder import execute
 
@@ -56,16 +56,6 @@ def _on_off(enabled: bool) -> str:
     return "on" if enabled else "off"
 
 
-def _poles(text: str) -> tuple[float, float]:
-    try:
-        values = tuple(float(v) for v in text.split(","))
-    except ValueError:
-        raise UserError(f"--poles must be two numbers like 0.9,0.9, got {text!r}") from None
-    if len(values) != 2:
-        raise UserError(f"--poles must be two numbers like 0.9,0.9, got {text!r}")
-    return values  # type: ignore[return-value]
-
-
 def effective_config(args: argparse.Namespace) -> RunConfig:
     """The configuration file (if any), then the flags on top; validated."""
     cfg = RunConfig.from_toml(args.config) if getattr(args, "config", None) else RunConfig()
@@ -85,7 +75,7 @@ def effective_config(args: argparse.Namespace) -> RunConfig:
     if a.get("n_order") is not None:
         cfg.pattern.n_order = args.n_order
     if a.get("poles"):
-        cfg.pattern.poles = _poles(args.poles)
+        cfg.pattern.poles = parse_poles(args.poles)
     if a.get("com_height") is not None:
         cfg.pattern.com_height_m = args.com_height
     if a.get("no_rrd"):

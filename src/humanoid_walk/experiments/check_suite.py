@@ -19,7 +19,7 @@ from typing import Any
 from humanoid_walk.errors import UserError
 from humanoid_walk.experiments.sweep_file import Case, Sweep, expand
 from humanoid_walk.toml_tables import read_toml
-from humanoid_walk.validators import check_keys
+from humanoid_walk.validators import check_keys, table
 
 WALKING_METRICS = (
     "robot", "scenario", "method", "stabilizer", "fell", "fall_time_s", "fall_reason", "failed", "failure",
@@ -101,18 +101,18 @@ def read_suite(path: Path | str) -> list[Check]:
     """The checks of a suite file, every case validated (UserError naming the check and the key)."""
     data = read_toml(path, "suite file")
     check_keys(data, ("base", "check"), str(path))
-    base = data.get("base", {})
+    base = table(data.get("base", {}), f"{path}: base")
     checks = data.get("check")
     if not isinstance(checks, list) or not checks or not all(isinstance(c, dict) for c in checks):
         raise UserError(f"{path}: no checks (give one or more [[check]] tables)")
     out = []
-    for i, table in enumerate(checks, 1):
-        name = table.get("name", f"check {i}")
+    for i, check_table in enumerate(checks, 1):
+        name = check_table.get("name", f"check {i}")
         where = f"{path}: check {name!r}"
-        expect = table.get("expect")
+        expect = check_table.get("expect")
         if not isinstance(expect, dict) or not expect:
             raise UserError(f"{where}: no expect table")
-        grid = {k: v for k, v in table.items() if k not in ("name", "expect")}
+        grid = {k: v for k, v in check_table.items() if k not in ("name", "expect")}
         cases = expand(base, grid, [], where).cases if grid else expand(base, {}, [{}], where).cases
         out.append(Check(str(name), cases, [parse_expectation(k, v, where) for k, v in expect.items()]))
     return out

@@ -19,6 +19,7 @@ from typing import Any
 from humanoid_walk.config import PushConfig, RunConfig, config_with
 from humanoid_walk.errors import RunFailed, UserError
 from humanoid_walk.experiments.case_run import CaseOutcome, CaseTask
+from humanoid_walk.validators import table
 
 
 def spec_config(spec: dict[str, Any]) -> RunConfig:
@@ -47,8 +48,7 @@ def spec_pushes(spec: dict[str, Any], own: tuple[PushConfig, ...], cfg_push: Pus
 
 def _spec_push(keys: Any, base: PushConfig, where: str) -> PushConfig:
     """`base` with the spec's `keys` on top, validated."""
-    if not isinstance(keys, dict):
-        raise UserError(f"{where} must be a table, got {keys!r}")
+    table(keys, where)
     data = {k: v for k, v in dataclasses.asdict(base).items() if v is not None}
     if "direction" in keys and "direction_deg" not in keys:
         data.pop("direction_deg", None)

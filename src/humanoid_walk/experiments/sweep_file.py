@@ -19,7 +19,7 @@ from typing import Any
 from humanoid_walk.config import RunConfig, config_with
 from humanoid_walk.errors import UserError
 from humanoid_walk.toml_tables import read_toml
-from humanoid_walk.validators import check_keys
+from humanoid_walk.validators import check_keys, table
 
 SWEEP_TABLES = ("base", "grid", "cases")
 
@@ -52,13 +52,9 @@ def read_sweep(path: Path | str) -> Sweep:
     """Read and validate a sweep file (UserError naming the case and the key)."""
     data = read_toml(path, "sweep file")
     check_keys(data, SWEEP_TABLES, str(path))
-    base = data.get("base", {})
-    if not isinstance(base, dict):
-        raise UserError(f"{path}: [base] must be a table of options")
-    grid = data.get("grid", {})
+    base = table(data.get("base", {}), f"{path}: base")
+    grid = table(data.get("grid", {}), f"{path}: grid")
     explicit = data.get("cases", [])
-    if not isinstance(grid, dict):
-        raise UserError(f"{path}: [grid] must be a table of lists")
     if not isinstance(explicit, list) or not all(isinstance(c, dict) for c in explicit):
         raise UserError(f"{path}: cases must be an array of tables ([[cases]])")
     if not grid and not explicit:
