@@ -14,16 +14,18 @@ import sys
 from pathlib import Path
 
 from humanoid_walk.errors import UserError
+from humanoid_walk.experiments.bench import PARTS
+from humanoid_walk.robot.description import robot_names
 
 DEFAULT_OUT = "results/bench.md"
 
 
 def add_arguments(parser: argparse.ArgumentParser) -> None:
-    parser.add_argument("--part", default="all", choices=("all", "loop", "sim", "pattern", "placo"),
+    parser.add_argument("--part", default="all", choices=("all", *PARTS),
                         help="what to measure: all (default), loop (stages per tick, real-time factor, physics "
                              "floor, the whole command), sim (standing vs raw mj_step, per-call costs), pattern "
                              "(generators streaming and offline), placo (PlaCo's plan, replan, per-tick costs)")
-    parser.add_argument("--robot", default="all", help="talos, g1 or all (default: all)")
+    parser.add_argument("--robot", default="all", help=f"{', '.join(robot_names())} or all (default: all)")
     parser.add_argument("--out", metavar="FILE.md",
                         help=f"markdown report (default: {DEFAULT_OUT} for --part all, none for a single part); "
                              "'-' prints only")
@@ -34,8 +36,7 @@ def add_arguments(parser: argparse.ArgumentParser) -> None:
 
 
 def main(args: argparse.Namespace) -> int:
-    from humanoid_walk.experiments.bench import PARTS, run_bench
-    from humanoid_walk.robot.description import robot_names
+    from humanoid_walk.experiments.bench import run_bench
 
     known = robot_names()
     names = sorted(known, key=lambda n: (n != "talos", n)) if args.robot == "all" else [args.robot]

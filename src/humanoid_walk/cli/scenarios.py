@@ -8,10 +8,12 @@ from __future__ import annotations
 
 import argparse
 
+from humanoid_walk.config import RunConfig
+
 
 def add_arguments(parser: argparse.ArgumentParser) -> None:
-    parser.add_argument("--robot", default="talos",
-                        help="robot the plans are scaled to and checked against (default: talos)")
+    parser.add_argument("--robot", default=RunConfig.robot,
+                        help="robot the plans are scaled to and checked against (default: %(default)s)")
 
 
 def main(args: argparse.Namespace) -> int:
