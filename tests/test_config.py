@@ -91,6 +91,31 @@ def test_a_config_file_push_takes_an_angle_and_saves_it_only_when_given(tmp_path
         RunConfig.from_toml(path)
 
 
+def test_allowed_values_and_defaults_are_declared_on_the_fields():
+    from humanoid_walk.config import LIPM_METHODS, METHODS, PUSH_DIRECTIONS, PatternConfig
+    from humanoid_walk.validators import allowed_values
+
+    assert allowed_values(PatternConfig, "method") == METHODS == (*LIPM_METHODS, "placo")
+    assert allowed_values(PushConfig, "direction") == tuple(PUSH_DIRECTIONS)
+    assert (PatternConfig.n_order, PatternConfig.poles) == (320, (0.9, 0.9)) == \
+        (PatternConfig().n_order, PatternConfig().poles)
+    cfg = RunConfig()
+    cfg.stabilizer.filter_s = 0.0
+    with pytest.raises(UserError, match=r"^stabilizer.filter_s must be > 0, got 0.0$"):
+        cfg.validate()
+
+
+def test_a_scenario_push_is_an_event_a_config_push_may_be_none():
+    assert PushConfig.from_dict({}) == PushConfig()  # force 0: no push
+    assert PushConfig.from_dict({"force_n": 0.0, "duration_s": 0.0}).force_n == 0.0
+    event = {"force_n": 80, "duration_s": 0.1, "time_s": 2, "direction": "left"}
+    assert PushConfig.from_dict(event, event=True) == PushConfig(80.0, 0.1, 2.0, "left")
+    with pytest.raises(UserError, match=r"^s: push.force_n must be > 0, got 0$"):
+        PushConfig.from_dict({**event, "force_n": 0}, "s: push", event=True)
+    with pytest.raises(UserError, match=r"^s: push: missing key 'time_s'$"):
+        PushConfig.from_dict({"force_n": 1, "duration_s": 0.1, "direction": "left"}, "s: push", event=True)
+
+
 def test_push_from_dict_builds_and_validates():
     assert PushConfig.from_dict({"force_n": 10, "direction_deg": 30}) == PushConfig(10.0, direction_deg=30.0)
     with pytest.raises(UserError, match=r"^spec: push.force_n must be >= 0, got -1.0$"):

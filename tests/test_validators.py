@@ -7,45 +7,29 @@ from dataclasses import dataclass
 
 import pytest
 
+from humanoid_walk import validators as v
 from humanoid_walk.errors import UserError
-from humanoid_walk.validators import (
-    allowed_values,
-    boolean,
-    check_fields,
-    check_keys,
-    checked,
-    in_range,
-    integer,
-    merge_tables,
-    non_negative,
-    number,
-    one_of,
-    positive,
-    require,
-    string,
-    table,
-)
 
 
 def test_numbers_are_finite_floats():
-    assert number(3, "x") == 3.0 and isinstance(number(3, "x"), float)
-    assert number(-0.25, "x") == -0.25
-    assert positive(0.005, "x") == 0.005
-    assert non_negative(0, "x") == 0.0
-    assert in_range(0.9, "p", -1.0, 1.0) == 0.9
+    assert v.number(3, "x") == 3.0 and isinstance(v.number(3, "x"), float)
+    assert v.number(-0.25, "x") == -0.25
+    assert v.positive(0.005, "x") == 0.005
+    assert v.non_negative(0, "x") == 0.0
+    assert v.in_range(0.9, "p", -1.0, 1.0) == 0.9
 
 
 @pytest.mark.parametrize("check, value, message", [
-    (number, "1", r"^a.b must be a number, got '1'$"),
-    (number, True, r"^a.b must be a number, got True$"),
-    (number, math.nan, r"^a.b must be finite, got nan$"),
-    (number, -math.inf, r"^a.b must be finite, got -inf$"),
-    (positive, 0, r"^a.b must be > 0, got 0$"),
-    (positive, -0.1, r"^a.b must be > 0, got -0.1$"),
-    (non_negative, -1e-9, r"^a.b must be >= 0, got -1e-09$"),
-    (boolean, 1, r"^a.b must be true or false, got 1$"),
-    (string, 3, r"^a.b must be a string, got 3$"),
-    (table, [1], r"^a.b must be a table, got \[1\]$"),
+    (v.number, "1", r"^a.b must be a number, got '1'$"),
+    (v.number, True, r"^a.b must be a number, got True$"),
+    (v.number, math.nan, r"^a.b must be finite, got nan$"),
+    (v.number, -math.inf, r"^a.b must be finite, got -inf$"),
+    (v.positive, 0, r"^a.b must be > 0, got 0$"),
+    (v.positive, -0.1, r"^a.b must be > 0, got -0.1$"),
+    (v.non_negative, -1e-9, r"^a.b must be >= 0, got -1e-09$"),
+    (v.boolean, 1, r"^a.b must be true or false, got 1$"),
+    (v.string, 3, r"^a.b must be a string, got 3$"),
+    (v.table, [1], r"^a.b must be a table, got \[1\]$"),
 ])
 def test_a_bad_value_is_one_line_naming_where_and_the_value(check, value, message):
     with pytest.raises(UserError, match=message):
@@ -55,44 +39,56 @@ def test_a_bad_value_is_one_line_naming_where_and_the_value(check, value, messag
 def test_a_range_is_open_at_both_ends():
     for bad in (1.0, -1.0, 1.5):
         with pytest.raises(UserError, match=rf"^pole must be > -1 and < 1, got {bad}$"):
-            in_range(bad, "pole", -1.0, 1.0)
+            v.in_range(bad, "pole", -1.0, 1.0)
 
 
 def test_integers_are_ints_not_bools_or_floats():
-    assert integer(320, "n") == 320
-    assert integer(1, "n", minimum=1) == 1
+    assert v.integer(320, "n") == 320
+    assert v.integer(1, "n", minimum=1) == 1
     for bad in (3.0, True, "3"):
         with pytest.raises(UserError, match=r"^n must be an integer, got "):
-            integer(bad, "n")
+            v.integer(bad, "n")
     with pytest.raises(UserError, match=r"^n must be an integer >= 1, got 0$"):
-        integer(0, "n", minimum=1)
+        v.integer(0, "n", minimum=1)
+
+
+def test_lists_of_numbers_and_of_names():
+    assert v.numbers([1, 0.5, -2], "xyz", 3) == (1.0, 0.5, -2.0)
+    assert v.numbers([], "any") == ()
+    with pytest.raises(UserError, match=r"^xyz must be a list of 3 numbers, got \[1, 2\]$"):
+        v.numbers([1, 2], "xyz", 3)
+    with pytest.raises(UserError, match=r"^xyz\[1\] must be finite, got nan$"):
+        v.numbers([1, math.nan, 2], "xyz", 3)
+    assert v.strings(["leg_*", "arm_*"], "joints") == ("leg_*", "arm_*")
+    with pytest.raises(UserError, match=r"^joints must be a list of strings, got 'leg_\*'$"):
+        v.strings("leg_*", "joints")
 
 
 def test_one_of_takes_a_tuple_or_a_registry_s_keys():
-    assert one_of("left", "side", ("left", "right")) == "left"
-    assert one_of("b", "kind", {"a": 1, "b": 2}) == "b"
+    assert v.one_of("left", "side", ("left", "right")) == "left"
+    assert v.one_of("b", "kind", {"a": 1, "b": 2}) == "b"
     with pytest.raises(UserError, match=r"^side must be one of left, right, got 'up'$"):
-        one_of("up", "side", ("left", "right"))
+        v.one_of("up", "side", ("left", "right"))
     with pytest.raises(UserError, match=r"^condim must be one of 1, 3, 4, 6, got True$"):
-        one_of(True, "condim", (1, 3, 4, 6))  # True == 1, but a bool is not a number here
+        v.one_of(True, "condim", (1, 3, 4, 6))  # True == 1, but a bool is not a number here
 
 
 def test_the_unknown_key_check_names_the_first_bad_key_and_the_known_ones():
-    assert check_keys({"a": 1}, ("a", "b"), "f.toml: t") == {"a": 1}
+    assert v.check_keys({"a": 1}, ("a", "b"), "f.toml: t") == {"a": 1}
     with pytest.raises(UserError, match=r"^f.toml: t: unknown key 'ab' \(known: b, a\)$"):
-        check_keys({"zz": 1, "ab": 2}, ("b", "a"), "f.toml: t")
+        v.check_keys({"zz": 1, "ab": 2}, ("b", "a"), "f.toml: t")
     with pytest.raises(UserError, match=r"^f.toml: t must be a table, got 3$"):
-        check_keys(3, ("a",), "f.toml: t")
+        v.check_keys(3, ("a",), "f.toml: t")
     with pytest.raises(UserError, match=r"^t: missing key 'b'$"):
-        require({"a": 1}, ("a", "b"), "t")
+        v.require({"a": 1}, ("a", "b"), "t")
 
 
 def test_tables_merge_key_by_key_and_arrays_replace():
     base = {"a": {"x": 1, "y": 2}, "l": [1, 2], "v": 1}
-    assert merge_tables(base, {"a": {"y": 3}, "l": [9], "n": {"z": 0}}) == \
+    assert v.merge_tables(base, {"a": {"y": 3}, "l": [9], "n": {"z": 0}}) == \
         {"a": {"x": 1, "y": 3}, "l": [9], "v": 1, "n": {"z": 0}}
     assert base == {"a": {"x": 1, "y": 2}, "l": [1, 2], "v": 1}  # not changed
-    assert merge_tables({"a": 1}, {"a": {"b": 2}}) == {"a": {"b": 2}}
+    assert v.merge_tables({"a": 1}, {"a": {"b": 2}}) == {"a": {"b": 2}}
 
 
 MODES = ("slow", "fast")
@@ -100,29 +96,29 @@ MODES = ("slow", "fast")
 
 @dataclass
 class _Inner:
-    gain: float = checked(0.5, non_negative)
+    gain: float = v.checked(0.5, v.non_negative)
 
 
 @dataclass
 class _Outer:
-    mode: str = checked("slow", one_of, choices=MODES)
-    poles: tuple[float, float] = checked((0.9, 0.9), in_range, low=-1.0, high=1.0)
-    height_m: float | None = checked(None, positive)
+    mode: str = v.checked("slow", v.one_of, choices=MODES)
+    poles: tuple[float, float] = v.checked((0.9, 0.9), v.in_range, low=-1.0, high=1.0)
+    height_m: float | None = v.checked(None, v.positive)
     inner: _Inner = None  # type: ignore[assignment]
     free: int = 3
 
 
 def test_declared_rules_are_checked_field_by_field_with_dotted_names():
     assert _Outer.mode == "slow" and _Outer.poles == (0.9, 0.9)  # the defaults stay class attributes
-    assert allowed_values(_Outer, "mode") == MODES
-    check_fields(_Outer(inner=_Inner()))  # None (left out) passes
+    assert v.allowed_values(_Outer, "mode") == MODES
+    v.check_fields(_Outer(inner=_Inner()))  # None (left out) passes
     with pytest.raises(UserError, match=r"^cfg.mode must be one of slow, fast, got 'medium'$"):
-        check_fields(_Outer(mode="medium", inner=_Inner()), "cfg")
+        v.check_fields(_Outer(mode="medium", inner=_Inner()), "cfg")
     with pytest.raises(UserError, match=r"^poles\[1\] must be > -1 and < 1, got 1.5$"):
-        check_fields(_Outer(poles=(0.9, 1.5), inner=_Inner()))
+        v.check_fields(_Outer(poles=(0.9, 1.5), inner=_Inner()))
     with pytest.raises(UserError, match=r"^inner.gain must be >= 0, got -1$"):
-        check_fields(_Outer(inner=_Inner(gain=-1)))
+        v.check_fields(_Outer(inner=_Inner(gain=-1)))
     with pytest.raises(UserError, match=r"^height_m must be > 0, got 0.0$"):
-        check_fields(_Outer(height_m=0.0, inner=_Inner()))
+        v.check_fields(_Outer(height_m=0.0, inner=_Inner()))
     with pytest.raises(ValueError, match="not declared with one_of"):
-        allowed_values(_Outer, "height_m")
+        v.allowed_values(_Outer, "height_m")
