@@ -89,7 +89,7 @@ def test_default_out_dir_is_new_under_runs(tmp_path, capsys, monkeypatch):
     (["--scenario", "moonwalk"], "unknown scenario 'moonwalk'"),
     (["--duration", "0"], "sim.duration_s must be > 0"),
     (["--duration", "-1"], "sim.duration_s must be > 0"),
-    (["--duration", "nan"], "sim.duration_s must be > 0"),
+    (["--duration", "nan"], "sim.duration_s must be finite, got nan"),
     (["--config", "/nonexistent.toml"], "config file not found"),
 ])
 def test_bad_input_is_one_line_exit_2_no_folder(tmp_path, capsys, argv, message):

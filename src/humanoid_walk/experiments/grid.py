@@ -6,6 +6,8 @@ A spec is {robot, scenario, method, stabilizer (bool), overrides {section: {key:
 top of the scenario's first push, or of the configuration's) replaces all of the scenario's pushes
 with one, and `pushes` (each on top of the configuration's push) with any number, which a
 configuration key cannot do; a `direction` given without `direction_deg` drops the base's angle.
+A spec's push is read by `PushConfig.from_dict` with the run configuration's rule (force_n >= 0;
+0 is no push), since it lies on top of one.
 A row is the run's metrics without the parameter block, plus the spec; a fall, a failure or an
 error is a row too, never an exception.
 """

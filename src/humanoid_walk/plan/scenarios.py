@@ -11,7 +11,8 @@ A scenario file is a plan file (a `[generator]` table or explicit `[[steps]]`, s
   add up): `force_n` (N, > 0), `duration_s` (> 0), `time_s` (>= 0) and exactly one of `direction`
   (forward|backward|left|right) or `direction_deg` (the force's world-frame heading in degrees,
   0 = +x, 90 = +y, any finite angle), applied to the trunk by the walking loop; each push must end
-  before the plan does;
+  before the plan does (`PushConfig.from_dict` with `event=True`: a scenario's push happens, where
+  a run configuration's `[push]` may have force 0, no push);
 - `[robot.NAME]`: values for robot NAME, merged over the file (tables merge key by key, arrays and
   values replace). Lengths are absolute metres: the file's top level carries the Talos numbers
   (the paper's), and other robots get their own table where Talos's would not fit. A robot with no

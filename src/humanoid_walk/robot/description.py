@@ -4,7 +4,8 @@ A description names a URDF and gives what the pipeline needs to know that the UR
 sole frames and foot rectangle, the nominal standing posture, walking parameters and limits, servo
 gains per joint group, fall bounds, and how to load a URDF as shipped (`[mujoco]`: inertia fixes,
 locked joints; `root_yaw_rad`: which way the robot faces). Adding a humanoid means writing one such
-file.
+file. Every table and key is checked (`validators`): a misspelt one is an error naming it and the
+known ones, never ignored.
 
 The `urdf` path: an absolute path is used as is; a relative one is looked up beside the TOML file
 first, then in example-robot-data's `robots/` folder. Mesh file names inside the URDF may be
