@@ -146,7 +146,8 @@ def merge_tables(base: Mapping[str, Any], over: Mapping[str, Any]) -> dict[str, 
 
 def checked(default: Any, rule: Callable[..., Any], **options: Any) -> Any:
     """A dataclass field with `default` whose value `check_fields` checks with `rule(value, where,
-    **options)` (None passes: an optional value left out; a tuple is checked element by element)."""
+    **options)` (None passes: an optional value left out; a tuple or list is checked element by
+    element)."""
     return dataclasses.field(default=default, metadata={"rule": functools.partial(rule, **options)})
 
 
@@ -175,7 +176,7 @@ def check_fields(obj: Any, where: str = "") -> None:
         rule = f.metadata.get("rule")
         if rule is None or value is None:
             continue
-        if isinstance(value, tuple):
+        if isinstance(value, (tuple, list)):
             for i, v in enumerate(value):
                 rule(v, f"{name}[{i}]")
         else:
