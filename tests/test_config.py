@@ -35,9 +35,9 @@ def test_config_with_validates_through_from_dict():
     cfg = config_with({"pattern.method": "preview", "sim.settle_s": 0.5}, base=base)
     assert (cfg.robot, cfg.pattern.method, cfg.sim.settle_s, cfg.pattern.n_order) == ("g1", "preview", 0.5, 320)
     assert base.pattern.method == "pzcsa"  # the base is not changed
-    with pytest.raises(UserError, match=r"^case 3: pattern: n_order must be an integer, got 'x'$"):
+    with pytest.raises(UserError, match=r"^case 3: pattern.n_order must be an integer, got 'x'$"):
         config_with({"pattern.n_order": "x"}, where="case 3")
-    with pytest.raises(UserError, match=r"^case 3: pole 1.5 is not strictly inside the unit circle$"):
+    with pytest.raises(UserError, match=r"^case 3: pattern.poles\[1\] must be > -1 and < 1, got 1.5$"):
         config_with({"pattern.poles": [0.9, 1.5]}, where="case 3")
 
 
@@ -63,7 +63,7 @@ def test_the_push_event_text_names_the_direction_or_the_angle():
 @pytest.mark.parametrize("push, message", [
     ({"direction_deg": math.nan}, r"^push.direction_deg must be finite, got nan$"),
     ({"direction_deg": math.inf}, r"^push.direction_deg must be finite, got inf$"),
-    ({"direction": "up"}, r"^push.direction 'up' is not forward, backward, left or right$"),
+    ({"direction": "up"}, r"^push.direction must be one of forward, backward, left, right, got 'up'$"),
     ({"time_s": -1.0}, r"^push.time_s must be >= 0, got -1.0$"),
 ])
 def test_a_bad_config_push_is_one_user_error(push, message):
@@ -81,14 +81,39 @@ def test_a_config_file_push_takes_an_angle_and_saves_it_only_when_given(tmp_path
     assert "direction_deg = 135.0" in cfg.to_toml()
     assert "direction_deg" not in RunConfig().to_toml()  # today's config.toml files are unchanged
     path.write_text('[push]\ndirection_deg = "north"\n')
-    with pytest.raises(UserError, match=r"config.toml: push: direction_deg must be a number, got 'north'$"):
+    with pytest.raises(UserError, match=r"config.toml: push.direction_deg must be a number, got 'north'$"):
         RunConfig.from_toml(path)
     path.write_text('[push]\ndirection_deg = nan\n')
-    with pytest.raises(UserError, match=r"config.toml: push: direction_deg must be finite, got nan$"):
+    with pytest.raises(UserError, match=r"config.toml: push.direction_deg must be finite, got nan$"):
         RunConfig.from_toml(path)
     path.write_text('[push]\nheading = 10\n')
     with pytest.raises(UserError, match=r"config.toml: push: unknown key 'heading'"):
         RunConfig.from_toml(path)
+
+
+def test_allowed_values_and_defaults_are_declared_on_the_fields():
+    from humanoid_walk.config import LIPM_METHODS, METHODS, PUSH_DIRECTIONS, PatternConfig
+    from humanoid_walk.validators import allowed_values
+
+    assert allowed_values(PatternConfig, "method") == METHODS == (*LIPM_METHODS, "placo")
+    assert allowed_values(PushConfig, "direction") == tuple(PUSH_DIRECTIONS)
+    assert (PatternConfig.n_order, PatternConfig.poles) == (320, (0.9, 0.9)) == \
+        (PatternConfig().n_order, PatternConfig().poles)
+    cfg = RunConfig()
+    cfg.stabilizer.filter_s = 0.0
+    with pytest.raises(UserError, match=r"^stabilizer.filter_s must be > 0, got 0.0$"):
+        cfg.validate()
+
+
+def test_a_scenario_push_is_an_event_a_config_push_may_be_none():
+    assert PushConfig.from_dict({}) == PushConfig()  # force 0: no push
+    assert PushConfig.from_dict({"force_n": 0.0, "duration_s": 0.0}).force_n == 0.0
+    event = {"force_n": 80, "duration_s": 0.1, "time_s": 2, "direction": "left"}
+    assert PushConfig.from_dict(event, event=True) == PushConfig(80.0, 0.1, 2.0, "left")
+    with pytest.raises(UserError, match=r"^s: push.force_n must be > 0, got 0$"):
+        PushConfig.from_dict({**event, "force_n": 0}, "s: push", event=True)
+    with pytest.raises(UserError, match=r"^s: push: missing key 'time_s'$"):
+        PushConfig.from_dict({"force_n": 1, "duration_s": 0.1, "direction": "left"}, "s: push", event=True)
 
 
 def test_push_from_dict_builds_and_validates():

@@ -10,9 +10,9 @@ import time
 
 import numpy as np
 
-from humanoid_walk.config import RunConfig
+from humanoid_walk.config import LIPM_METHODS, RunConfig
 
-STREAMING_METHODS = ("pzcsa", "pzcsa-basic", "preview", "zpetc")
+STREAMING_METHODS = LIPM_METHODS
 """The generators costed on the robots' footsteps, in the report's order."""
 
 PAPER_OFFLINE_SAMPLES = 1_000_000

@@ -6,6 +6,8 @@ A spec is {robot, scenario, method, stabilizer (bool), overrides {section: {key:
 top of the scenario's first push, or of the configuration's) replaces all of the scenario's pushes
 with one, and `pushes` (each on top of the configuration's push) with any number, which a
 configuration key cannot do; a `direction` given without `direction_deg` drops the base's angle.
+A spec's push is read by `PushConfig.from_dict` with the run configuration's rule (force_n >= 0;
+0 is no push), since it lies on top of one.
 A row is the run's metrics without the parameter block, plus the spec; a fall, a failure or an
 error is a row too, never an exception.
 """
@@ -19,6 +21,7 @@ from typing import Any
 from humanoid_walk.config import PushConfig, RunConfig, config_with
 from humanoid_walk.errors import RunFailed, UserError
 from humanoid_walk.experiments.case_run import CaseOutcome, CaseTask
+from humanoid_walk.validators import table
 
 
 def spec_config(spec: dict[str, Any]) -> RunConfig:
@@ -47,8 +50,7 @@ def spec_pushes(spec: dict[str, Any], own: tuple[PushConfig, ...], cfg_push: Pus
 
 def _spec_push(keys: Any, base: PushConfig, where: str) -> PushConfig:
     """`base` with the spec's `keys` on top, validated."""
-    if not isinstance(keys, dict):
-        raise UserError(f"{where} must be a table, got {keys!r}")
+    table(keys, where)
     data = {k: v for k, v in dataclasses.asdict(base).items() if v is not None}
     if "direction" in keys and "direction_deg" not in keys:
         data.pop("direction_deg", None)

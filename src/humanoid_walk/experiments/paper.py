@@ -58,7 +58,7 @@ def reproduce(out_dir: Path | str, n_order: int = N_ORDER, poles: Sequence[float
     rep, results = run_all(params, n_order, poles)
     with atomic_dir(out_dir) as tmp:
         plot_bode(tmp / FIGURE_FILES["fig5"], params, 160, 5)
-        plot_bode(tmp / FIGURE_FILES["fig6"], params, 320, 6)
+        plot_bode(tmp / FIGURE_FILES["fig6"], params, N_ORDER, 6)
         for name, fig_no in (("paper-fig8", 8), ("paper-fig9", 9), ("paper-fig10", 10)):
             plot_case(tmp / FIGURE_FILES[name], rep.cases[name], results[name], fig_no)
         (tmp / "tracking.md").write_text(tracking_markdown(rep))

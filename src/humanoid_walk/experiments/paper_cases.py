@@ -32,6 +32,7 @@ DT_S = 0.005
 """The paper's sampling period T."""
 
 N_ORDER = 320
+"""The paper's N_order (its Fig. 6, 8-10; also the run configuration's default, PatternConfig.n_order)."""
 """The paper's N_order: forthcoming desired-ZMP samples the generators see."""
 
 CASES = ("paper-fig8", "paper-fig9", "paper-fig10")

@@ -14,6 +14,7 @@ from collections.abc import Sequence
 
 import numpy as np
 
+from humanoid_walk.config import PatternConfig
 from humanoid_walk.errors import UserError
 from humanoid_walk.experiments.paper_cases import N_ORDER, PaperCase
 from humanoid_walk.pattern.design import DEFAULT_POLES
@@ -41,8 +42,8 @@ def _stream_through_plans(case: PaperCase, stream: StreamingPattern, n: int) -> 
 
 
 def simulate_case(case: PaperCase, method: str, params: LipmParams, n_order: int = N_ORDER,
-                  poles: Sequence[float] = DEFAULT_POLES, preview_qe: float = 1.0,
-                  preview_r: float = 1e-6) -> PatternResult:
+                  poles: Sequence[float] = DEFAULT_POLES, preview_qe: float = PatternConfig.preview_qe,
+                  preview_r: float = PatternConfig.preview_r) -> PatternResult:
     """Run one method on a case: offline for a fixed plan, streaming when the plan changes."""
     if abs(params.dt_s - case.dt_s) > 1e-12:
         raise UserError(f"scenario {case.name} is sampled at {case.dt_s} s, not {params.dt_s} s")

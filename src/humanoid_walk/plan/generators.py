@@ -21,6 +21,7 @@ from humanoid_walk.plan.footsteps import (
     other_side,
 )
 from humanoid_walk.robot.description import WalkParams
+from humanoid_walk.validators import one_of
 
 # ---- generators -------------------------------------------------------------------------------
 
@@ -39,9 +40,7 @@ def _stance(start: ContactPose, spacing_m: float) -> tuple[ContactPose, ContactP
 
 
 def _check_side(side: str) -> str:
-    if side not in SIDES:
-        raise UserError(f"first_side {side!r} is not 'left' or 'right'")
-    return side
+    return one_of(side, "first_side", SIDES)
 
 
 def _make_plan(left: ContactPose, right: ContactPose, sides: Sequence[str], poses: Sequence[ContactPose],
