@@ -33,6 +33,7 @@ from humanoid_walk.robot import (
     robot_spec,
     servos,
     urdf_inertia,
+    urdf_model,
 )
 from humanoid_walk.robot.description import RobotDescription
 from humanoid_walk.robot.mj_options import MjOptions, apply_options, check_options
@@ -80,7 +81,10 @@ CACHE_SCHEMA = 3
 part of the key as well, so an edit there without a bump still misses)."""
 
 
-_BUILDER_MODULES = (inertia_fixes, mj_meshes, mj_robot_model, mj_sensors, robot_spec, servos, urdf_inertia)
+_BUILDER_MODULES = (inertia_fixes, mj_meshes, mj_robot_model, mj_sensors, robot_spec, servos, urdf_inertia,
+                    urdf_model)
+"""The modules whose code the compiled model depends on (urdf_model: the URDF reader the inertia
+checks parse with)."""
 
 
 def cache_key(desc: RobotDescription, urdf_text: str) -> str:
