@@ -23,5 +23,6 @@ def test_call_costs(talos_forward):
     assert c.ncon >= 4  # standing on both feet
     assert list(c.costs_us)[:3] == ["mj_step (one physics step)", "mj_forward",
                                     "Simulation.advance (one control tick, the loop's path)"]
-    assert len(c.costs_us) == 9
+    assert len(c.costs_us) == 7  # the per-tick SimState readout and measure_zmp are gone with that path
+    assert "trace_tick_contacts (the loop's feedback: forces, CoPs, ZMP)" in c.costs_us
     assert all(v > 0 and math.isfinite(v) for v in c.costs_us.values())
