@@ -14,4 +14,4 @@ def test_sim_costs(talos_forward):
     assert s["seconds"] == 0.2 and s["substeps"] == 2 and s["dof"] == len(robot.mj.joint_names)
     assert s["raw_rtf"] > 0 and s["stand_rtf"] > 0 and s["placo_ms"] > 0
     assert s["timestep_s"] == robot.mj.model.opt.timestep and s["mass_kg"] == robot.mj.mass_kg
-    assert len(s["costs"]) == 9 and s["ncon"] >= 4
+    assert len(s["costs"]) == 7 and s["ncon"] >= 4  # the per-call table of `bench_micro.call_costs`

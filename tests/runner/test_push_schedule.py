@@ -86,7 +86,7 @@ def test_overlapping_pushes_add_up_on_the_trunk_and_each_ends_at_its_time():
                              PushConfig(force_n=10.0, duration_s=0.04, time_s=0.05, direction_deg=90.0),
                              PushConfig(force_n=5.0, duration_s=0.005, time_s=0.06, direction="backward")],
                             trunk.name, DT)
-    hold, events, applied = sim.data.ctrl.copy(), [], []
+    hold, events, applied = sim.data.ctrl.copy(), EventLog(), []
     for k in range(30):
         schedule.apply_due(k, sim, events)
         sim.advance(hold)
