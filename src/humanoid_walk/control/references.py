@@ -35,11 +35,15 @@ def feet_targets(cur: PlanState, ph: Phase, t_s: float) -> tuple[list[ContactPos
     return poses, "double", swing_u
 
 
-def standing_weight(t_s: float | np.ndarray) -> np.ndarray:
+def standing_weight(t_s: float | np.ndarray) -> float | np.ndarray:
     """Weight of the standing CoM in the CoM target at time t (s): 1 at t = 0, 0 from
     COM_FADE_S on, a smoothstep between (the target blends from the robot's standing CoM into
-    the pattern's)."""
-    fade = np.clip(1.0 - np.asarray(t_s, dtype=float) / COM_FADE_S, 0.0, None)
+    the pattern's). A float for one time (the loop's per-solve call stays cheap), an array for
+    an array of times."""
+    if np.ndim(t_s) == 0:
+        fade = max(0.0, 1.0 - float(t_s) / COM_FADE_S)
+    else:
+        fade = np.clip(1.0 - np.asarray(t_s, dtype=float) / COM_FADE_S, 0.0, None)
     return fade * fade * (3 - 2 * fade)
 
 
@@ -50,7 +54,7 @@ def com_targets(com_xy_m: np.ndarray, t_s: float | np.ndarray, com0_m: np.ndarra
     run's com_cmd columns all call it."""
     w = standing_weight(t_s)
     ref = np.asarray(com_xy_m, dtype=float)
-    com0 = np.asarray(com0_m, dtype=float)
-    xy = ref + w[..., None] * (com0[:2] - ref)
-    z = z_c_m + w * (com0[2] - z_c_m)
-    return np.concatenate([xy, z[..., None]], axis=-1)
+    out = np.empty(ref.shape[:-1] + (3,))
+    out[..., :2] = ref + (w if np.ndim(w) == 0 else w[..., None]) * (com0_m[:2] - ref)
+    out[..., 2] = z_c_m + w * (com0_m[2] - z_c_m)
+    return out
