@@ -76,6 +76,7 @@ class SwingTrajectory:
         object.__setattr__(self, "_a", 64.0 * (apex - 0.5 * (s0.z_m + s1.z_m)))
         object.__setattr__(self, "_b", -120.0 * (s1.z_m - s0.z_m))
         object.__setattr__(self, "_T", self.t_end_s - self.t_start_s)
+        object.__setattr__(self, "_level", s0.is_level and s1.is_level)
 
     @property
     def apex_z_m(self) -> float:
@@ -109,6 +110,8 @@ class SwingTrajectory:
         """The foot's pose at time t (clamped): `sample`'s position and yaw, roll and pitch moving
         from the start's to the end's with the same time scaling."""
         pos, _, yaw, _ = self.sample(t_s)
+        if self._level:  # between level soles the foot stays level: no tilt to blend
+            return ContactPose(pos[0], pos[1], yaw, z_m=pos[2])
         return in_flight_pose(pos, yaw, self.start, self.end, min_jerk((t_s - self.t_start_s) / self._T))
 
 
