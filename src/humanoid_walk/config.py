@@ -37,7 +37,7 @@ LIPM_METHODS = ("pzcsa", "pzcsa-basic", "preview", "zpetc")
 """The pattern generators designed on the paper's discrete LIPM (`pattern.design`)."""
 METHODS = (*LIPM_METHODS, "placo")
 """Every pattern generator a run may use: the LIPM designs and PlaCo's own walk pattern."""
-STABILIZER_KINDS = ("zmp-feedback",)
+STABILIZER_KINDS = ("zmp-feedback", "dcm-feedback")
 """The stabilizers `[stabilizer] kind` names (`control.stabilizer_selection` builds each)."""
 
 
@@ -70,6 +70,14 @@ class StabilizerParts:
     """The foot anchor's time constant, s (0: the IK's feet follow the plan as planned)."""
     velocity_ff_scale: float
     """The servos' joint-velocity feedforward scale (1: the IK's velocity as it is)."""
+    force_difference_gain: float
+    """Foot force difference control's gain, m / (N s) (0: off)."""
+    swing_height_s: float
+    """Swing-foot height compensation's time constant, s (0: off)."""
+    swing_tilt_s: float
+    """Swing-foot tilt compensation's time constant, s (0: off)."""
+    foot_damping_rate: float
+    """Foot damping's CoP loop rate, 1/s (0: off)."""
 
 
 @dataclass
@@ -87,6 +95,9 @@ class StabilizerConfig:
     feedforward: bool = True
     foot_anchor: bool = True
     velocity_ff: bool = True
+    force_difference: bool = True
+    swing_compensation: bool = True
+    foot_damping: bool = True
     zmp_gain: float = checked(0.6, non_negative)
     """k_z: share of the estimated ZMP disturbance (measured minus commanded) cancelled."""
     dcm_gain: float = checked(1.5, non_negative)
@@ -95,6 +106,15 @@ class StabilizerConfig:
     """Time constant of the low-pass ZMP-disturbance estimate, seconds."""
     max_offset_m: float = checked(0.03, non_negative)
     """Largest CoM-reference offset of the feedback, metres."""
+    dcm_p_gain: float = checked(0.6, non_negative)
+    """k_p of `dcm-feedback`: the commanded ZMP moves by k_p times the measured DCM error (on top
+    of `dcm_gain` times the offset's own DCM, which keeps the offset bounded)."""
+    dcm_i_gain: float = checked(0.0, non_negative)
+    """k_i of `dcm-feedback`, 1/s: on the integral of the DCM error (removes a steady error)."""
+    dcm_integral_max_m: float = checked(0.01, non_negative)
+    """Bound of each axis of k_i times the DCM error's integral (anti-windup), metres."""
+    max_zmp_offset_m: float = checked(0.05, non_negative)
+    """Largest offset of the ZMP `dcm-feedback` commands from the reference ZMP, metres."""
     feedforward_gain_x: float = checked(0.8, non_negative)
     """Share of the multibody ZMP excess removed by the dynamics filter, sagittal."""
     feedforward_gain_y: float = checked(0.5, non_negative)
@@ -107,6 +127,38 @@ class StabilizerConfig:
     """Low-pass time constant of the measured support-foot pose error fed to the IK (0: off)."""
     velocity_ff_scale: float = checked(0.85, non_negative)
     """Scale of the joint-velocity feedforward sent to the servos (empirical, measured best)."""
+    force_difference_gain: float = checked(0.0, non_negative)
+    """k_f of foot force difference control (`control.foot_force_difference`), m / (N s): in double
+    support the feet targets move apart in height to make the measured force split follow the
+    commanded one (0: off)."""
+    force_difference_leak_s: float = checked(0.1, positive)
+    """Time constant of the feet height difference's return to zero, seconds."""
+    force_difference_max_m: float = checked(0.01, non_negative)
+    """Largest feet height difference, metres."""
+    swing_height_s: float = checked(0.2, non_negative)
+    """Integral time constant of the swing foot's height compensation (`control.swing_compensation`),
+    seconds: the target rises by what the simulated foot runs below its plan (0: off)."""
+    swing_tilt_s: float = checked(0.0, non_negative)
+    """The same for the swing foot's roll and pitch, seconds (0: off; see results/tracking.md for
+    what it changes)."""
+    swing_fade_s: float = checked(0.1, positive)
+    """Time constant of the compensation's fade once the foot is down, seconds (about a double
+    support: the landed foot takes its share of the weight as it is pressed to its plan)."""
+    swing_height_max_m: float = checked(0.01, non_negative)
+    """Largest height compensation, metres."""
+    swing_tilt_max_rad: float = checked(0.05, non_negative)
+    """Largest roll or pitch compensation, radians."""
+    foot_damping_rate: float = checked(0.0, non_negative)
+    """Rate of foot damping's CoP loop (`control.foot_damping`), 1/s: each loaded foot's target
+    tilts so that its measured CoP tracks the CoP the commanded ZMP gives it (0: off)."""
+    foot_damping_leak_s: float = checked(1.0, positive)
+    """Time constant of a loaded foot's tilt's return to the plan, seconds."""
+    foot_damping_max_rad: float = checked(0.05, non_negative)
+    """Largest tilt of a foot's target, radians."""
+    foot_damping_filter_s: float = checked(0.04, non_negative)
+    """Time constant of the low-pass on each foot's CoP error, seconds (0: none): a tilt step
+    moves the servos' velocity targets too, whose damping makes the loop's gain at the solve
+    rate several times its gain at low frequency."""
 
     def parts(self) -> StabilizerParts:
         """What the run uses: each part on when the master switch and its own are."""
@@ -115,7 +167,11 @@ class StabilizerConfig:
             feedback=on and self.feedback,
             feedforward=on and self.feedforward and (self.feedforward_gain_x != 0 or self.feedforward_gain_y != 0),
             foot_anchor_s=self.foot_anchor_s if on and self.foot_anchor else 0.0,
-            velocity_ff_scale=self.velocity_ff_scale if on and self.velocity_ff else 1.0)
+            velocity_ff_scale=self.velocity_ff_scale if on and self.velocity_ff else 1.0,
+            force_difference_gain=self.force_difference_gain if on and self.force_difference else 0.0,
+            swing_height_s=self.swing_height_s if on and self.swing_compensation else 0.0,
+            swing_tilt_s=self.swing_tilt_s if on and self.swing_compensation else 0.0,
+            foot_damping_rate=self.foot_damping_rate if on and self.foot_damping else 0.0)
 
 
 @dataclass

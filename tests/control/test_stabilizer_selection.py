@@ -24,7 +24,7 @@ def test_the_registry_builds_exactly_the_kinds_the_configuration_accepts():
 def test_an_unknown_kind_is_refused_naming_it_and_the_known_ones():
     cfg = RunConfig()
     cfg.stabilizer.kind = "lqr"
-    with pytest.raises(UserError, match=r"stabilizer.kind must be one of zmp-feedback, got 'lqr'"):
+    with pytest.raises(UserError, match=r"stabilizer.kind must be one of zmp-feedback, dcm-feedback, got 'lqr'"):
         cfg.validate()
 
 

@@ -53,7 +53,7 @@ def test_case_id_is_a_hash_of_the_effective_config():
     a = RunConfig(robot="g1")
     b = RunConfig.from_dict({"robot": "g1", "pattern": {"method": "pzcsa"}, "output": {"rrd": False}})
     assert case_id(a) == case_id(b)  # the defaults spelt out, the outputs aside
-    assert case_id(a) == "e4c670eadb25"  # stable across processes and versions of this file
+    assert case_id(a) == "890f5b780e16"  # stable across processes and versions of this file
     b.pattern.n_order = 200
     assert case_id(a) != case_id(b)
 

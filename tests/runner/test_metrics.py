@@ -69,3 +69,19 @@ def test_jerk_of_a_cubic_is_its_third_derivative_at_the_solves():
     ts = {"com_cmd_x": 2.0 * t ** 3, "com_cmd_y": np.zeros(200)}
     assert jerk_rms(ts, DT, every=4) == pytest.approx(12.0, rel=1e-6)
     assert jerk_rms({"com_cmd_x": np.zeros(10), "com_cmd_y": np.zeros(10)}, DT, every=4) is None
+
+
+def test_the_commanded_zmp_and_dcm_errors_are_those_of_their_columns():
+    ts = _columns()
+    ts["zmp_cmd_x"], ts["zmp_cmd_y"] = ts["zmp_ref_x"] + 0.003, ts["zmp_ref_y"]  # 4 mm from the measured
+    ts["dcm_ref_x"], ts["dcm_ref_y"] = np.linspace(0, 0.3, N), np.zeros(N)
+    ts["dcm_measured_x"], ts["dcm_measured_y"] = ts["dcm_ref_x"] + 0.006, np.full(N, 0.008)  # 10 mm off
+    ts["dcm_measured_y"][7] = 0.02  # one tick 20.9 mm off
+    single = np.zeros(N, bool)
+    robot = SimpleNamespace(desc=SimpleNamespace(name="talos"))
+    m = walking_metrics(RunConfig(), SimpleNamespace(name="forward"), robot, ts, single, straight(4, 0.2, WALK), 3,
+                        [], None, None, N * DT, 0.5, None)
+    assert m["zmp_error_cmd_rms_m"] == pytest.approx(0.004, abs=1e-12)
+    assert m["zmp_error_cmd_max_m"] == pytest.approx(0.004, abs=1e-12)
+    assert m["dcm_error_max_m"] == pytest.approx(np.hypot(0.006, 0.02))
+    assert m["dcm_error_rms_m"] == pytest.approx(np.sqrt(((N - 1) * 0.01 ** 2 + 0.006 ** 2 + 0.02 ** 2) / N))

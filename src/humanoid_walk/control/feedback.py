@@ -10,7 +10,7 @@ import numpy as np
 @dataclass
 class Feedback:
     """The latest simulated tick as the whole-body stage and the stabilizer see it: the measured
-    ZMP (NaN without contact), each foot's ground force and CoP, and the sole poses."""
+    ZMP (NaN without contact), each foot's ground force and CoP, the sole poses and the CoM."""
 
     zmp_xy_m: np.ndarray
     """(2,) measured ZMP, world frame."""
@@ -22,3 +22,9 @@ class Feedback:
     """(2, 3) ground force on each foot [left, right], world frame."""
     cop_xy_m: np.ndarray = field(default_factory=lambda: np.full((2, 2), np.nan))
     """(2, 2) each foot's CoP on the ZMP plane, world frame (NaN for a foot not in contact)."""
+    sole_tilt_rad: np.ndarray = field(default_factory=lambda: np.zeros((2, 2)))
+    """(2, 2) sole (roll, pitch) [left, right], rad."""
+    com_m: np.ndarray = field(default_factory=lambda: np.full(3, np.nan))
+    """(3,) measured centre of mass, world frame (NaN before the first tick)."""
+    com_vel_mps: np.ndarray = field(default_factory=lambda: np.full(3, np.nan))
+    """(3,) its velocity, m/s."""

@@ -16,7 +16,7 @@ name of `config.STABILIZER_KINDS`.
 
 from __future__ import annotations
 
-from dataclasses import dataclass
+from dataclasses import dataclass, field
 from typing import TYPE_CHECKING, Protocol
 
 import numpy as np
@@ -38,6 +38,9 @@ class StabilizerOutput:
     """(2, 2) CoP target of [left, right], world frame, metres; None: not controlled."""
     left_share: float | None = None
     """Share of the vertical force on the left foot in [0, 1]; None: from the reference ZMP."""
+    zmp_offset_m: np.ndarray = field(default_factory=lambda: np.zeros(2))
+    """(2,) the ZMP the stabilizer commands minus the reference ZMP, metres (the ZMP of its CoM
+    offset as a LIPM): the measured ZMP's target is the reference plus it."""
 
 
 def zero_output() -> StabilizerOutput:

@@ -5,11 +5,13 @@ from __future__ import annotations
 from collections.abc import Callable
 
 from humanoid_walk.config import StabilizerConfig
+from humanoid_walk.control.dcm_feedback import DcmFeedbackStabilizer
 from humanoid_walk.control.stabilizer import NoStabilizer, Stabilizer
 from humanoid_walk.control.zmp_feedback import ZmpFeedbackStabilizer
 
 STABILIZERS: dict[str, Callable[[StabilizerConfig, float, float], Stabilizer]] = {
     "zmp-feedback": ZmpFeedbackStabilizer,
+    "dcm-feedback": DcmFeedbackStabilizer,
 }
 """kind -> constructor (cfg, omega rad/s, whole-body period s); the keys are STABILIZER_KINDS."""
 

@@ -63,7 +63,7 @@ class ZmpFeedbackStabilizer:
         return self.output()
 
     def output(self) -> StabilizerOutput:
-        return StabilizerOutput(com_offset_m=self.delta_m, com_offset_vel_mps=self.delta_vel)
+        return StabilizerOutput(com_offset_m=self.delta_m, com_offset_vel_mps=self.delta_vel, zmp_offset_m=self.p_off)
 
     def step(self, zmp_ref_m: np.ndarray, zmp_meas_m: np.ndarray) -> np.ndarray:
         """Advance one period; returns delta (2,) to add to the reference CoM.

@@ -72,6 +72,7 @@ TAB_PLOTS: tuple[Plot, ...] = (
     Plot("forces", "Vertical force (N)", include_zero=True),  # the step events are marked at zero
     Plot("cp_margin", "Capture-point margin to the support sole (mm)", zero_line=True, zero_name="edge"),
     Plot("com_error", "CoM − reference (mm)"),
+    Plot("dcm_error", "DCM − reference (mm)"),
     Plot("com_y", "CoM y (m)"),
     Plot("com_z", "CoM z (m)"),
     Plot("zmp_x", "ZMP x (m)", legend="LeftTop", headroom=False),
@@ -194,10 +195,11 @@ def plot_lines(series: Mapping[str, object], foot_offset_xy_m: Sequence[float] =
                 along = 1e3 * (np.cos(yaw) * (x - cx) + np.sin(yaw) * (y - cy))
                 add(f"zmp_x_foot/{group}", np.where(single, along, np.nan), kind, ZMP_COLORS[kind], width)
 
-    for kind, group, prefix, width in kinds:
-        add(f"zmp_y/{group}", col(f"{prefix}_y"), kind, ZMP_COLORS[kind], width)
-    for kind, group, prefix, width in kinds:
-        add(f"zmp_x/{group}", col(f"{prefix}_x"), kind, ZMP_COLORS[kind], width)
+    # the ZMP the stabilizer commands (reference plus its offset), under the others
+    for axis in ("y", "x"):
+        add(f"zmp_{axis}/plan/commanded", col(f"zmp_cmd_{axis}"), "commanded", GREY, PLANNED_WIDTH)
+        for kind, group, prefix, width in kinds:
+            add(f"zmp_{axis}/{group}", col(f"{prefix}_{axis}"), kind, ZMP_COLORS[kind], width)
 
     margin = col("zmp_margin_m")
     add("margin/sim/margin", None if margin is None else 1e3 * margin, "margin", GREEN)
@@ -216,6 +218,10 @@ def plot_lines(series: Mapping[str, object], foot_offset_xy_m: Sequence[float] =
             add(f"com_error/plan/commanded_{axis}", 1e3 * (cmd - ref), f"commanded {axis}", cmd_color, PLANNED_WIDTH)
         if ref is not None and sim is not None:
             add(f"com_error/sim/{axis}", 1e3 * (sim - ref), f"simulated {axis}", color)
+    for axis, color in (("x", VERMILLION), ("y", BLUE)):
+        sim, ref = col(f"dcm_measured_{axis}"), col(f"dcm_ref_{axis}")
+        if sim is not None and ref is not None:
+            add(f"dcm_error/sim/{axis}", 1e3 * (sim - ref), axis, color)
     for axis in ("y", "z"):
         add(f"com_{axis}/plan/reference", col(f"com_ref_{axis}"), "reference", ORANGE, REFERENCE_WIDTH)
         if axis == "y":
@@ -238,7 +244,8 @@ def plot_lines(series: Mapping[str, object], foot_offset_xy_m: Sequence[float] =
                 step=True)
 
     used = set(SHOWN_ELSEWHERE) | {"support", "support_planned"}
-    used |= {f"{p}_{a}" for p in ("zmp_desired", "zmp_ref", "zmp_measured") for a in "xy"}
+    used |= {f"{p}_{a}" for p in ("zmp_desired", "zmp_ref", "zmp_measured", "zmp_cmd", "dcm_measured", "dcm_ref")
+             for a in "xy"}
     used |= {"zmp_margin_m", "cp_margin_m", "fz_left", "fz_right", "com_ref_y", "com_ref_z", "com_y", "com_z",
              "trunk_tilt_rad", "left_sole_z", "right_sole_z", "left_sole_planned_z", "right_sole_planned_z"}
     for column in series:

@@ -32,12 +32,16 @@ EXTRA_COLUMNS = (
     "left_sole_planned_x", "left_sole_planned_y", "left_sole_planned_z", "left_sole_planned_yaw",
     "right_sole_planned_x", "right_sole_planned_y", "right_sole_planned_z", "right_sole_planned_yaw",
     "f_left_x", "f_left_y", "f_left_z", "f_right_x", "f_right_y", "f_right_z", "zmp_error_m",
-    "dcm_x", "dcm_y", "cp_check_x", "cp_check_y", "cp_margin_m")
+    "dcm_x", "dcm_y", "cp_check_x", "cp_check_y", "cp_margin_m",
+    "zmp_cmd_x", "zmp_cmd_y", "dcm_measured_x", "dcm_measured_y", "dcm_ref_x", "dcm_ref_y")
 """Float columns of timeseries.parquet that a walk adds after the common ones of `trace_columns`.
-dcm_*: the measured DCM c + c'/omega; cp_check_*: the footstep adaptation's checked point (the
-DCM offset put on the support sole's centre); cp_margin_m: its signed distance to that sole's
-boundary, > 0 inside (`control.step_adaptation`); each held from one whole-body check to the
-next, NaN outside the steps and when stepping is off."""
+zmp_cmd_*: the ZMP the stabilizer commands (the reference ZMP plus its offset, linear between
+its solves); dcm_measured_*: the measured DCM c + c'/omega every tick; dcm_ref_*: the
+reference's DCM (the pattern's CoM with the dynamics filter's correction, its velocity by
+backward difference); dcm_*: the measured DCM at footstep adaptation's checks; cp_check_*: the
+footstep adaptation's checked point (the DCM offset put on the support sole's centre);
+cp_margin_m: its signed distance to that sole's boundary, > 0 inside (`control.step_adaptation`);
+each held from one whole-body check to the next, NaN outside the steps and when stepping is off."""
 
 
 def trace_columns(trace: Trace, z: ZmpSeries) -> dict[str, np.ndarray | list[str]]:
@@ -79,12 +83,7 @@ def fill_commands(ts: dict[str, np.ndarray], cols: dict[str, np.ndarray], offset
     as the servo targets ramp), blended in from the standing CoM `com0` (`com_targets`);
     com_ref_z: the CoM height `z_c`; the planned sole poses: `cols`' values at the solves, linear
     in between (yaw unwrapped). `dt` is the control period, s."""
-    have = np.flatnonzero(np.isfinite(offset_xy[:, 0]))
-    off = np.zeros((n, 2))
-    if len(have):
-        t_all = np.arange(n, dtype=float)
-        for a in (0, 1):
-            off[:, a] = np.interp(t_all, have, offset_xy[have, a], left=0.0)
+    off = interpolate_solves(offset_xy)
     ref = np.c_[ts["com_ref_x"], ts["com_ref_y"]] + com_corr + off
     xy = com_targets(ref, np.arange(n) * dt, com0, z_c)[:, :2]
     ts["com_cmd_x"], ts["com_cmd_y"] = xy[:, 0].copy(), xy[:, 1].copy()
@@ -101,6 +100,30 @@ def fill_commands(ts: dict[str, np.ndarray], cols: dict[str, np.ndarray], offset
             known = np.unwrap(v[have]) if a == "yaw" else v[have]
             out = np.interp(np.arange(n, dtype=float), have, known)
             ts[name] = wrap_angle(out) if a == "yaw" else out
+
+
+def interpolate_solves(v: np.ndarray) -> np.ndarray:
+    """(n, 2) values given at the solve rows (NaN elsewhere), linear in between, zero before the
+    first (the servo targets' ramp between solves)."""
+    n = len(v)
+    have = np.flatnonzero(np.isfinite(v[:, 0]))
+    out = np.zeros((n, 2))
+    if len(have):
+        rows = np.arange(n, dtype=float)
+        for a in (0, 1):
+            out[:, a] = np.interp(rows, have, v[have, a], left=0.0)
+    return out
+
+
+def dcm_columns(ts: dict[str, np.ndarray], com_ref_xy: np.ndarray, omega_rad_s: float, dt_s: float) -> None:
+    """dcm_measured_* (from the CoM columns) and dcm_ref_* (from `com_ref_xy` (n, 2), the
+    reference CoM with the correction) into `ts`."""
+    vel = np.zeros_like(com_ref_xy)
+    vel[1:] = np.diff(com_ref_xy, axis=0) / dt_s
+    ref = com_ref_xy + vel / omega_rad_s
+    for i, a in enumerate("xy"):
+        ts[f"dcm_measured_{a}"] = ts[f"com_{a}"] + ts[f"com_v{a}"] / omega_rad_s
+        ts[f"dcm_ref_{a}"] = ref[:, i].copy()
 
 
 def hold_forward(v: np.ndarray, max_rows: int) -> np.ndarray:

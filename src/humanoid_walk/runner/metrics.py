@@ -39,6 +39,9 @@ def walking_metrics(cfg: RunConfig, scenario: Scenario, robot: Robot, ts: Mappin
     zx, zy = ts["zmp_measured_x"], ts["zmp_measured_y"]
     contact = np.isfinite(zx) & np.isfinite(zy)
     err = np.hypot(zx - ts["zmp_ref_x"], zy - ts["zmp_ref_y"])[contact]
+    err_cmd = np.hypot(zx - ts["zmp_cmd_x"], zy - ts["zmp_cmd_y"])[contact] if "zmp_cmd_x" in ts else err[:0]
+    dcm_err = (np.hypot(ts["dcm_measured_x"] - ts["dcm_ref_x"], ts["dcm_measured_y"] - ts["dcm_ref_y"])
+               if "dcm_ref_x" in ts else np.zeros(0))
     margin = ts["zmp_margin_m"]
     single_c = single & np.isfinite(margin)
     com_err = np.hypot(ts["com_x"] - ts["com_ref_x"], ts["com_y"] - ts["com_ref_y"])
@@ -69,6 +72,10 @@ def walking_metrics(cfg: RunConfig, scenario: Scenario, robot: Robot, ts: Mappin
         "foot_placement_error_max_m": max(placement_err) if placement_err else None,
         "zmp_error_rms_m": fin(np.sqrt(np.mean(err ** 2))) if err.size else None,
         "zmp_error_max_m": fin(err.max()) if err.size else None,
+        "zmp_error_cmd_rms_m": fin(np.sqrt(np.mean(err_cmd ** 2))) if err_cmd.size else None,
+        "zmp_error_cmd_max_m": fin(err_cmd.max()) if err_cmd.size else None,
+        "dcm_error_rms_m": fin(np.sqrt(np.mean(dcm_err ** 2))) if dcm_err.size else None,
+        "dcm_error_max_m": fin(dcm_err.max()) if dcm_err.size else None,
         "zmp_inside_fraction": fin(np.mean(margin[contact] > 0)) if contact.any() else None,
         "zmp_inside_fraction_single_support": fin(np.mean(margin[single_c] > 0)) if single_c.any() else None,
         "zmp_margin_min_single_support_m": fin(margin[single_c].min()) if single_c.any() else None,

@@ -30,12 +30,15 @@ from humanoid_walk.config import RunConfig
 from humanoid_walk.control.dynamics_filter import DynamicsFilter
 from humanoid_walk.control.feedback import Feedback
 from humanoid_walk.control.foot_anchor import FootAnchor
+from humanoid_walk.control.foot_damping import FootDamping, FootDampingGains
+from humanoid_walk.control.foot_force_difference import FootForceDifference, ForceDifferenceGains
 from humanoid_walk.control.reference_stream import ReferenceStream
 from humanoid_walk.control.references import feet_targets
 from humanoid_walk.control.servo_ramp import ServoRamp
 from humanoid_walk.control.stabilizer import StabilizerOutput, zero_output
 from humanoid_walk.control.stabilizer_selection import make_stabilizer
 from humanoid_walk.control.step_adaptation import StepAdapter
+from humanoid_walk.control.swing_compensation import SwingCompensationGains, SwingFootCompensation
 from humanoid_walk.control.whole_body import WholeBodyStage
 from humanoid_walk.control.whole_body_ik import BodyTargets, WholeBodyIK, make_whole_body_ik
 from humanoid_walk.errors import RunFailed
@@ -48,6 +51,7 @@ from humanoid_walk.pattern.streaming import StreamingPattern
 from humanoid_walk.plan.plan_state import PlanState
 from humanoid_walk.plan.scenarios import Scenario
 from humanoid_walk.robot.robot import Robot
+from humanoid_walk.robot.servos import servo_for
 from humanoid_walk.runner.footstep_adaptation import CaptureLog, check_and_adapt
 from humanoid_walk.runner.plan_feed import PlanFeed
 from humanoid_walk.runner.push_schedule import PushSchedule
@@ -150,7 +154,7 @@ def walk_periods(w: Walk, progress: Callable[[float], None] | None, clock: Clock
             ref = w.feed.reference
             cmd = w.whole_body.solve(w.feed.cur, w.feed.phase_at(kc), kc * w.dt_s, ref.sample(kc),
                                      ref.sample(max(k - 1, 0)), w.feedback, clock)
-            w.solves.book(kc, cmd.planned_poses, cmd.stabilizer.com_offset_m)
+            w.solves.book(kc, cmd.planned_poses, cmd.stabilizer.com_offset_m, cmd.stabilizer.zmp_offset_m)
             w.stabilizer = cmd.stabilizer
             ctrl = w.sim.servo_ctrl(*w.ramp.ramp(cmd.q_ctrl, cmd.tau_ctrl, kc - k + 1))
             clock.lap("servo ramp")
@@ -193,12 +197,13 @@ def simulate_period(w: Walk, k: int, ctrl: np.ndarray, clock: Clock) -> str | No
 
 
 def latest_feedback(trace: Trace) -> Feedback:
-    """The measured ZMP, the feet's forces and CoPs and the sole poses of the trace's last row."""
+    """The measured ZMP, the feet's forces and CoPs, the sole poses and the CoM of the trace's last row."""
     row = trace.n - 1
     sole_pos, sole_yaw = trace.sole_pose(row)
     c = trace_tick_contacts(trace, row)
     return Feedback(zmp_xy_m=c.zmp_xy_m, sole_pos_m=sole_pos, sole_yaw_rad=sole_yaw, foot_force_N=c.force_N,
-                    cop_xy_m=c.cop_xy_m)
+                    cop_xy_m=c.cop_xy_m, sole_tilt_rad=trace.sole_tilt(row), com_m=trace.com_m[row].copy(),
+                    com_vel_mps=trace.com_vel_m_s[row].copy())
 
 
 def set_up(cfg: RunConfig, scenario: Scenario, robot: Robot, clock: Clock = NO_CLOCK, *,
@@ -226,7 +231,9 @@ def set_up(cfg: RunConfig, scenario: Scenario, robot: Robot, clock: Clock = NO_C
     omega = LipmParams(com_height_m=z_c, dt_s=dt).omega  # the robot's own LIPM, without model error
     period = every * dt
     whole_body = WholeBodyStage(ik, make_stabilizer(cfg.stabilizer, omega, period),
-                                FootAnchor(parts.foot_anchor_s, period), robot.qmap, com0, z_c, period)
+                                FootAnchor(parts.foot_anchor_s, period), robot.qmap, com0, z_c, period, desc.foot,
+                                force_difference(cfg, period), swing_compensation(cfg, period),
+                                foot_damping(cfg, robot, period))
     clock.lap("set-up")
     dyn = _dynamics_filter(cfg, robot, pattern, lipm, cur, n_ticks, com0, z_c) if prepass else None
     clock.lap("prepass")
@@ -242,6 +249,30 @@ def set_up(cfg: RunConfig, scenario: Scenario, robot: Robot, clock: Clock = NO_C
         stabilizer=zero_output(),
         adapter=StepAdapter(cfg.stepping, desc.walk, desc.foot, omega, period) if cfg.stepping_active else None,
         capture=CaptureLog(n_ticks), solves=SolveLog(n_ticks), com0_m=com0, com_height_m=z_c)
+
+
+def force_difference(cfg: RunConfig, period_s: float) -> FootForceDifference:
+    """Foot force difference control of the run's `[stabilizer]` (inactive at zero gain)."""
+    s = cfg.stabilizer
+    gains = ForceDifferenceGains(s.parts().force_difference_gain, s.force_difference_leak_s, s.force_difference_max_m)
+    return FootForceDifference(gains, period_s)
+
+
+def swing_compensation(cfg: RunConfig, period_s: float) -> SwingFootCompensation:
+    """The swing-foot compensation of the run's `[stabilizer]` (inactive when off)."""
+    s, parts = cfg.stabilizer, cfg.stabilizer.parts()
+    gains = SwingCompensationGains(parts.swing_height_s, parts.swing_tilt_s, s.swing_fade_s, s.swing_height_max_m,
+                                   s.swing_tilt_max_rad)
+    return SwingFootCompensation(gains, period_s)
+
+
+def foot_damping(cfg: RunConfig, robot: Robot, period_s: float) -> FootDamping:
+    """Foot damping of the run's `[stabilizer]` (inactive when off), at the stiffness of the servo
+    of the robot's last left leg joint (the ankle's)."""
+    s, legs = cfg.stabilizer, robot.desc.leg_joints
+    gains = FootDampingGains(s.parts().foot_damping_rate, s.foot_damping_leak_s, 0.05, s.foot_damping_max_rad,
+                             servo_for(robot.desc, legs[len(legs) // 2 - 1]).kp, s.foot_damping_filter_s)
+    return FootDamping(gains, period_s)
 
 
 def _push_schedule(cfg: RunConfig, scenario: Scenario, robot: Robot, dt_s: float) -> PushSchedule:

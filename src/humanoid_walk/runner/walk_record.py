@@ -35,13 +35,17 @@ class SolveLog:
     """Solve tick -> planned [left, right] (x, y, z, yaw)."""
     offsets_xy_m: np.ndarray = field(init=False)
     """(n, 2) the stabilizer's CoM offset at the solve ticks, metres."""
+    zmp_offsets_xy_m: np.ndarray = field(init=False)
+    """(n, 2) the stabilizer's commanded ZMP offset at the solve ticks, metres."""
 
     def __post_init__(self) -> None:
         self.offsets_xy_m = np.full((self.n_ticks, 2), np.nan)
+        self.zmp_offsets_xy_m = np.full((self.n_ticks, 2), np.nan)
 
-    def book(self, kc: int, planned_poses: list, offset_xy_m: np.ndarray) -> None:
+    def book(self, kc: int, planned_poses: list, offset_xy_m: np.ndarray, zmp_offset_xy_m: np.ndarray) -> None:
         self.planned_poses[kc] = planned_poses
         self.offsets_xy_m[kc] = offset_xy_m
+        self.zmp_offsets_xy_m[kc] = zmp_offset_xy_m
 
 
 @dataclass(frozen=True)

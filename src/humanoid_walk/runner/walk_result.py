@@ -13,10 +13,18 @@ from humanoid_walk.config import RunConfig
 from humanoid_walk.geometry import placed_rectangle_xy
 from humanoid_walk.measure.contact import ZmpSeries, measure_trace
 from humanoid_walk.output.run_log import FootstepMark, RunLog
+from humanoid_walk.pattern.lipm import LipmParams
 from humanoid_walk.plan.plan_state import PlanState
 from humanoid_walk.plan.scenarios import Scenario
 from humanoid_walk.robot.robot import Robot
-from humanoid_walk.runner.columns import EXTRA_COLUMNS, fill_commands, hold_forward, trace_columns
+from humanoid_walk.runner.columns import (
+    EXTRA_COLUMNS,
+    dcm_columns,
+    fill_commands,
+    hold_forward,
+    interpolate_solves,
+    trace_columns,
+)
 from humanoid_walk.runner.footstep_adaptation import CaptureLog
 from humanoid_walk.runner.metrics import walking_metrics
 from humanoid_walk.runner.result import RunResult
@@ -88,6 +96,10 @@ def walking_columns(w: WalkRecord, z: ZmpSeries) -> dict:
         held = hold_forward(v[:n], w.every)
         ts[f"{name}_x"], ts[f"{name}_y"] = held[:, 0].copy(), held[:, 1].copy()
     ts["cp_margin_m"] = hold_forward(c.margin_m[:n], w.every)
+    zmp_cmd = np.c_[ts["zmp_ref_x"], ts["zmp_ref_y"]] + interpolate_solves(w.solves.zmp_offsets_xy_m[:n])
+    ts["zmp_cmd_x"], ts["zmp_cmd_y"] = zmp_cmd[:, 0].copy(), zmp_cmd[:, 1].copy()
+    omega = LipmParams(com_height_m=w.com_height_m, dt_s=w.dt_s).omega
+    dcm_columns(ts, planned.com_ref_xy_m[:n] + planned.com_correction_xy_m[:n], omega, w.dt_s)
     ts["support_planned"] = planned.support_planned[:n].tolist()
     return ts
 

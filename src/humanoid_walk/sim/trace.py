@@ -92,6 +92,12 @@ class Trace:
         rot = self.site_xmat[k, self._sole]
         return self.site_xpos[k, self._sole], np.arctan2(rot[:, 3], rot[:, 0])
 
+    def sole_tilt(self, k: int) -> np.ndarray:
+        """Row k's sole (roll, pitch) (2, 2), rad, URDF convention (R = Rz Ry Rx)."""
+        rot = self.site_xmat[k, self._sole]  # (2, 9), row-major
+        pitch = np.arcsin(np.clip(-rot[:, 6], -1.0, 1.0))
+        return np.c_[np.arctan2(rot[:, 7], rot[:, 8]), pitch]
+
     def foot_force_N(self) -> np.ndarray:
         """(T, 2, 3) net ground force on each foot, world frame."""
         return self.wrench[:, :, 1:4]
