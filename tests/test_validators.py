@@ -75,8 +75,31 @@ def test_one_of_takes_a_tuple_or_a_registry_s_keys():
 
 def test_the_unknown_key_check_names_the_first_bad_key_and_the_known_ones():
     assert v.check_keys({"a": 1}, ("a", "b"), "f.toml: t") == {"a": 1}
-    with pytest.raises(UserError, match=r"^f.toml: t: unknown key 'ab' \(known: b, a\)$"):
+    with pytest.raises(UserError, match=r"^f.toml: t: unknown key 'ab' \(did you mean 'b'\?\) \(known: b, a\)$"):
         v.check_keys({"zz": 1, "ab": 2}, ("b", "a"), "f.toml: t")
+    with pytest.raises(UserError, match=r"^t: unknown key 'zzz' \(known: speed, height\)$"):  # nothing close
+        v.check_keys({"zzz": 1}, ("speed", "height"), "t")
+
+
+@pytest.mark.parametrize("key, section, expected", [
+    ("metod", "pattern", "pattern.method"),        # misspelt in its table: qualified
+    ("method", "", "pattern.method"),              # put at the top: the table that has it
+    ("zmp_gain", "pattern", "stabilizer.zmp_gain"),  # in the wrong table
+    ("Robot", "", "robot"),                        # case aside
+    ("duraton", "sim", "sim.duration_s"),
+    ("colour", "", None),                          # nothing close: no suggestion
+])
+def test_the_closest_key_is_section_qualified(key, section, expected):
+    known = {"": ("robot", "scenario", "pattern", "stabilizer", "sim"), "pattern": ("method", "n_order"),
+             "sim": ("duration_s", "settle_s")}[section]
+    elsewhere = ("robot", "pattern.method", "pattern.n_order", "stabilizer.zmp_gain", "sim.duration_s")
+    assert v.closest_key(key, known, section, elsewhere) == expected
+
+
+def test_a_bad_choice_names_the_closest_one():
+    with pytest.raises(UserError, match=r"^m must be one of pzcsa, preview, got 'prevew' \(did you mean 'preview'\?\)"):
+        v.one_of("prevew", "m", ("pzcsa", "preview"))
+    assert v.did_you_mean("xyz", ("pzcsa", "preview")) == ""
     with pytest.raises(UserError, match=r"^f.toml: t must be a table, got 3$"):
         v.check_keys(3, ("a",), "f.toml: t")
     with pytest.raises(UserError, match=r"^t: missing key 'b'$"):

@@ -183,7 +183,7 @@ class PushConfig:
     def from_dict(cls, data: Mapping[str, Any], where: str = "push", event: bool = False) -> PushConfig:
         """A validated PushConfig from a table of its keys (UserError naming a bad key or value,
         as `where`.key); `event` applies a scenario's rule (see the class docstring)."""
-        data = dict(check_keys(data, [f.name for f in dataclasses.fields(cls)], where))
+        data = dict(check_keys(data, [f.name for f in dataclasses.fields(cls)], where, "push"))
         if event:
             require(data, _EVENT_KEYS, where)
             if "direction" in data and "direction_deg" in data:
@@ -332,22 +332,38 @@ def _whole_multiple(name: str, value: float, of_name: str, of: float) -> None:
         raise UserError(f"{name} {value} must be a whole multiple of {of_name} {of}")
 
 
-def _build(cls: type, data: Any, where: str, top: bool = False) -> Any:
-    """`cls` from the table `data`, each value of its field's type. `where` names the table;
-    its keys are named `where`.key, or `where`: key at a file's top level (`top`)."""
+def dotted_keys(cls: type | None = None, prefix: str = "") -> tuple[str, ...]:
+    """Every key of a config.toml (of `cls`'s table, default RunConfig) as a dotted name
+    ("robot", "pattern.method", ...), in field order."""
+    cls = cls or RunConfig
+    out: list[str] = []
     hints = typing.get_type_hints(cls)
-    check_keys(data, [f.name for f in dataclasses.fields(cls)], where)
-    return cls(**{key: _coerce(hints[key], value, f"{where}: {key}" if top else f"{where}.{key}")
+    for f in dataclasses.fields(cls):
+        name = f"{prefix}{f.name}"
+        tp = hints[f.name]
+        out += dotted_keys(tp, f"{name}.") if dataclasses.is_dataclass(tp) else [name]
+    return tuple(out)
+
+
+def _build(cls: type, data: Any, where: str, top: bool = False, section: str = "") -> Any:
+    """`cls` from the table `data`, each value of its field's type. `where` names the table;
+    its keys are named `where`.key, or `where`: key at a file's top level (`top`); `section` is
+    the table's dotted path in config.toml (for the suggestion of an unknown key)."""
+    hints = typing.get_type_hints(cls)
+    elsewhere = dotted_keys() if cls is RunConfig or section else ()
+    check_keys(data, [f.name for f in dataclasses.fields(cls)], where, section, elsewhere)
+    return cls(**{key: _coerce(hints[key], value, f"{where}: {key}" if top else f"{where}.{key}",
+                               f"{section}.{key}" if section else key)
                   for key, value in data.items()})
 
 
-def _coerce(tp: Any, value: Any, where: str) -> Any:
+def _coerce(tp: Any, value: Any, where: str, section: str = "") -> Any:
     origin = typing.get_origin(tp)
     if dataclasses.is_dataclass(tp):
-        return _build(tp, value, where)
+        return _build(tp, value, where, section=section)
     if origin in (typing.Union, types.UnionType):
         args = [a for a in typing.get_args(tp) if a is not type(None)]
-        return _coerce(args[0], value, where)
+        return _coerce(args[0], value, where, section)
     if origin is tuple:
         args = typing.get_args(tp)
         if not isinstance(value, (list, tuple)) or len(value) != len(args):

@@ -4,7 +4,9 @@ sweeps and suites all go through these, so that the same mistake gives the same 
 Each validator takes the value and `where` (what names it in the message, e.g.
 "config.toml: pattern.n_order") and returns the value as the caller uses it (a number as a float)
 or raises UserError "WHERE must be ..., got VALUE". `check_keys` is the one unknown-key check
-("WHERE: unknown key 'K' (known: a, b, c)") and `merge_tables` the one merger of nested tables.
+("WHERE: unknown key 'K' (did you mean 'pattern.k'?) (known: a, b, c)"), `did_you_mean` the one
+suggestion of the closest known name (for keys, choices, robots, scenarios and metrics), and
+`merge_tables` the one merger of nested tables.
 
 A dataclass field declares its own rule beside its default with `checked(default, rule, ...)`;
 `check_fields` applies the rules of every field of an instance (nested dataclasses included),
@@ -14,6 +16,7 @@ so an allowed-values tuple or a range is written once, next to the field it cons
 from __future__ import annotations
 
 import dataclasses
+import difflib
 import functools
 import math
 from collections.abc import Callable, Iterable, Mapping
@@ -75,8 +78,45 @@ def one_of(value: Any, where: str, choices: Iterable[Any]) -> Any:
     """One of `choices` (a tuple of allowed values, or the keys of a registry)."""
     allowed = tuple(choices)
     if isinstance(value, bool) or value not in allowed:
-        raise UserError(f"{where} must be one of {', '.join(map(str, allowed))}, got {value!r}")
+        hint = did_you_mean(value, [str(c) for c in allowed]) if isinstance(value, str) else ""
+        raise UserError(f"{where} must be one of {', '.join(map(str, allowed))}, got {value!r}{hint}")
     return value
+
+
+def closest(name: str, known: Iterable[str]) -> str | None:
+    """The known name closest to `name` (difflib's ratio, case aside), None when none is close."""
+    by_lower: dict[str, str] = {}
+    for k in known:
+        by_lower.setdefault(str(k).lower(), str(k))
+    if name.lower() in by_lower:
+        return by_lower[name.lower()]
+    cutoff = 0.5 if len(name) <= 3 else 0.6  # "g2" is 0.5 from "g1"
+    match = difflib.get_close_matches(name.lower(), list(by_lower), n=1, cutoff=cutoff)
+    return by_lower[match[0]] if match else None
+
+
+def did_you_mean(name: str, known: Iterable[str]) -> str:
+    """" (did you mean 'X'?)" with the closest known name, or "" when none is close."""
+    match = closest(name, known)
+    return f" (did you mean {match!r}?)" if match is not None else ""
+
+
+def closest_key(key: str, known: Iterable[str], section: str = "", elsewhere: Iterable[str] = ()) -> str | None:
+    """The key a misspelt or misplaced `key` of the table `section` (a dotted path, "" at the
+    top) most likely means, section-qualified: a close known key of this table, else a dotted
+    name of `elsewhere` (the keys of other tables) whose last part is `key` or close to it
+    ("method" -> "pattern.method")."""
+    qualify = (lambda k: f"{section}.{k}") if section else (lambda k: k)
+    here = closest(key, known)
+    others = [e for e in elsewhere if e.rsplit(".", 1)[0] != section]
+    same_leaf = [e for e in others if e.rsplit(".", 1)[-1].lower() == key.lower()]
+    if same_leaf and (here is None or here.lower() != key.lower()):
+        return same_leaf[0]
+    if here is not None:
+        return qualify(here)
+    by_leaf = {e.rsplit(".", 1)[-1]: e for e in reversed(others)}
+    leaf = closest(key, by_leaf)
+    return by_leaf[leaf] if leaf is not None else closest(key, others)
 
 
 def boolean(value: Any, where: str) -> bool:
@@ -114,13 +154,17 @@ def table(value: Any, where: str) -> dict:
     return value
 
 
-def check_keys(data: Any, known: Iterable[str], where: str) -> dict:
+def check_keys(data: Any, known: Iterable[str], where: str, section: str = "",
+               elsewhere: Iterable[str] = ()) -> dict:
     """`data` if it is a table whose keys are all in `known` (UserError naming the first other
-    key, in sorted order, with the known ones in the order given)."""
+    key, in sorted order, the closest known key (`closest_key`: `section` is this table's dotted
+    path, `elsewhere` the dotted keys of other tables) and the known ones in the order given)."""
     known = tuple(known)
-    bad = sorted(set(table(data, where)) - set(known))
+    bad = sorted(set(table(data, where)) - set(known), key=str)
     if bad:
-        raise UserError(f"{where}: unknown key {bad[0]!r} (known: {', '.join(known)})")
+        match = closest_key(str(bad[0]), known, section, elsewhere)
+        hint = f" (did you mean {match!r}?)" if match is not None else ""
+        raise UserError(f"{where}: unknown key {bad[0]!r}{hint} (known: {', '.join(known)})")
     return data
 
 

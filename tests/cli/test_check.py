@@ -30,22 +30,33 @@ def test_a_failing_threshold_exits_1_and_is_named(tmp_path, capsys):
     junit = tmp_path / "report.xml"
     assert main(["check", str(suite), "--junit", str(junit), "--workers", "2"]) == 1
     out = capsys.readouterr().out
-    assert "| standing start | robot=talos | FAIL | zmp_error_rms_m = 0.0119851 (expected <= 0.01) |" in out
-    assert "| standing start | robot=g1 | pass |  |" in out and "1 of 2 cases pass, 1 fail" in out
+    # 1.5 s cuts the plan: the status says so, the thresholds judge what was measured
+    assert ("| standing start | robot=talos | incomplete | FAIL | zmp_error_rms_m = 0.0119851 (expected <= 0.01) |"
+            in out)
+    assert "| standing start | robot=g1 | incomplete | pass |  |" in out and "1 of 2 cases pass, 1 fail" in out
     suite_el = ET.parse(junit).getroot().find("testsuite")
     assert (suite_el.get("tests"), suite_el.get("failures"), suite_el.get("errors")) == ("2", "1", "0")
     talos, g1 = suite_el.findall("testcase")
     assert talos.find("failure").get("message") == "zmp_error_rms_m = 0.0119851 (expected <= 0.01)"
     assert g1.find("failure") is None and g1.get("name") == "robot=g1"
+    assert set(g1.attrib) == {"classname", "name", "time"}  # the standard attributes only
+    props = {p.get("name"): p.get("value") for p in g1.find("properties")}
+    assert props["status"] == "incomplete" and props["ticks"] == "300" and props["fell"] == "False"
+    assert props["zmp_error_rms_m.expected"] == "<= 0.01" and float(props["zmp_error_rms_m"]) < 0.01
+    assert "zmp_error_rms_m = 0.00" in g1.find("system-out").text and ": pass" in g1.find("system-out").text
 
 
-def test_a_bad_suite_exits_2_and_writes_nothing(tmp_path, capsys):
+def test_a_bad_suite_exits_2_before_running_and_its_report_names_the_problem(tmp_path, capsys):
     suite = tmp_path / "suite.toml"
-    suite.write_text('[[check]]\nname = "x"\nexpect = { zmp_error_rms_m = "=> 0.02" }\n')
-    assert main(["check", str(suite), "--junit", str(tmp_path / "r.xml")]) == 2
+    suite.write_text('[[check]]\nname = "x"\nexpect = { zmp_error_rms_m = "~ 0.01" }\n')
+    assert main(["check", str(suite), "--junit", str(tmp_path / "r.xml"), "--out", str(tmp_path / "out")]) == 2
     err = capsys.readouterr().err
-    assert err.startswith("humanoid-walk: error: ") and "'=> 0.02' is not \"OP NUMBER\"" in err
-    assert not (tmp_path / "r.xml").exists()
+    assert err.startswith("humanoid-walk: error: ") and "'~ 0.01' is not \"OP NUMBER\"" in err
+    assert len(err.strip().splitlines()) == 1 and not (tmp_path / "out").exists()  # nothing ran
+    suite_el = ET.parse(tmp_path / "r.xml").getroot().find("testsuite")
+    assert (suite_el.get("tests"), suite_el.get("failures"), suite_el.get("errors")) == ("1", "0", "1")
+    (case,) = suite_el.findall("testcase")
+    assert "'~ 0.01' is not \"OP NUMBER\"" in case.find("error").get("message")
 
 
 def test_the_default_suite_covers_every_built_in_scenario_on_both_robots():

@@ -38,7 +38,7 @@ def test_a_misspelt_robot_table_exits_2_naming_it(tmp_path, capsys):
     assert main(["run", "--robot", str(bad), "--scenario", "stand", "--out", str(out), "--quiet"]) == 2
     err = capsys.readouterr().err
     assert err.startswith("humanoid-walk: error: robot description ") and len(err.strip().splitlines()) == 1
-    assert "unknown key 'walkk' (known: name, description, urdf, root_link," in err
+    assert "unknown key 'walkk' (did you mean 'walk'?) (known: name, description, urdf, root_link," in err
     assert not out.exists()
 
 

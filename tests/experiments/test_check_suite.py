@@ -11,18 +11,33 @@ from humanoid_walk.experiments.check_suite import KNOWN, judge, parse_expectatio
 
 @pytest.mark.parametrize("value, measured, holds", [
     (">= 0.01", 0.01, True), (">= 0.01", 0.0099, False), ("<= 0.02", 0.021, False), ("< 1e-3", 0.0009, True),
-    ("> -0.001", -0.0002, True), ("== 16", 16, True), (16, 16, True), (16, 15, False), (False, False, True),
-    (False, 0, False), ("<= 0.02", None, False), (">= 0", True, False), ("ok", "ok", True),
+    ("> -0.001", -0.0002, True), ("== 16", 16, True), (16, 16, True), (16, 15, False), ("<= 0.02", None, False),
+    (">= 0", True, False),
 ])
 def test_thresholds(value, measured, holds):
     assert parse_expectation("zmp_error_rms_m", value, "s").holds(measured) is holds
+
+
+@pytest.mark.parametrize("metric, value, measured, holds", [
+    ("fell", False, False, True), ("fell", False, 0, False), ("status", "ok", "ok", True),
+    ("status", "ok", "zmp_outside", False), ("robot", "g1", "g1", True),
+])
+def test_literals_of_flags_and_texts(metric, value, measured, holds):
+    assert parse_expectation(metric, value, "s").holds(measured) is holds
 
 
 @pytest.mark.parametrize("metric, value, message", [
     ("zmp_rms", "<= 0.02", r"s: expect: unknown metric 'zmp_rms'"),
     ("zmp_error_rms_m", "=< 0.02", r"s: expect: zmp_error_rms_m = '=< 0.02' is not \"OP NUMBER\""),
     ("zmp_error_rms_m", ">= small", r"'>= small' is not \"OP NUMBER\" with OP one of >=, <=, >, <, =="),
-    ("fell", [False], r"fell must be a literal or \"OP NUMBER\", got \[False\]"),
+    ("fell", [False], r"fell must be true or false, got \[False\]"),
+    ("zmp_error_rms_m", "~ 0.01", r"s: expect: zmp_error_rms_m = '~ 0.01' is not \"OP NUMBER\""),
+    ("zmp_error_rms_m", "0.01", r"zmp_error_rms_m = '0.01' is not \"OP NUMBER\""),  # a number as text
+    ("zmp_error_rms_m", True, r"zmp_error_rms_m must be a number or \"OP NUMBER\", got True"),
+    ("fell", "false", r"fell must be true or false, got 'false'"),
+    ("status", "okay", r"status must be one of ok, zmp_outside, .*, got 'okay' \(did you mean 'ok'\?\)"),
+    ("robot", 1, r"robot must be a string, got 1"),
+    ("zmp_eror_rms_m", "<= 0.02", r"unknown metric 'zmp_eror_rms_m' \(did you mean 'zmp_error_rms_m'\?\)"),
 ])
 def test_bad_thresholds(metric, value, message):
     with pytest.raises(UserError, match=message):

@@ -39,3 +39,8 @@ def test_status_of_a_finished_run():
     failed = outcome("x", {"fell": False, "failed": True, "failure": "whole-body IK failed"})
     assert (failed.status, failed.error) == ("failed", "whole-body IK failed")
 
+    cut = outcome("x", {"fell": False, "steps_planned": 16, "steps_completed": 1, "sim_time_s": 2.0})
+    assert (cut.status, cut.error) == ("incomplete", "the duration (2.00 s simulated) ended the run before the "
+                                                     "plan: steps 1/16 completed")
+    stamped = outcome("x", {"fell": False, "status": "zmp_outside", "zmp_margin_min_single_support_m": -0.002})
+    assert stamped.status == "zmp_outside" and "by 2.0 mm" in stamped.error  # the metrics' own status

@@ -5,11 +5,11 @@ from __future__ import annotations
 from humanoid_walk.experiments.sweep import Progress
 
 
-def test_progress_counts_failures(tmp_path):
+def test_progress_counts_the_runs_not_ok(tmp_path):
     with open(tmp_path / "bar.txt", "w") as f:
-        bar = Progress(3, show=True, file=f)
-        for status in ("ok", "fell", "error"):
+        bar = Progress(4, show=True, file=f)
+        for status in ("ok", "fell", "zmp_outside", "error"):
             bar.update(status)
         bar.close()
     text = (tmp_path / "bar.txt").read_text()
-    assert text.rstrip().endswith("3/3 runs, 2 failures [00:00<00:00 left]")
+    assert text.rstrip().endswith("4/4 runs, 3 not ok [00:00<00:00 left]")

@@ -101,18 +101,25 @@ def test_bad_description_is_one_clear_error(tmp_path, edit, message):
 
 @pytest.mark.parametrize("edit, message", [
     (lambda t: t.replace("[walk]", "[walkk]"),
-     r"talos.toml': unknown key 'walkk' \(known: name, description, urdf, .*walk, .*root_yaw_rad\)$"),
+     r"talos.toml': unknown key 'walkk' \(did you mean 'walk'\?\) \(known: name, description, urdf, .*walk, "
+     r".*root_yaw_rad\)$"),
     (lambda t: t + "\n[stabilizer]\nzmp_gain = 0.5\n", r"talos.toml': unknown key 'stabilizer' \(known: "),
-    (lambda t: t.replace("root_link =", "root_lnk ="), r"talos.toml': unknown key 'root_lnk' \(known: "),
+    (lambda t: t.replace("root_link =", "root_lnk ="),
+     r"talos.toml': unknown key 'root_lnk' \(did you mean 'root_link'\?\) \(known: "),
     (lambda t: t.replace("step_height_m =", "step_heigth_m ="),
-     r"talos.toml': walk: unknown key 'step_heigth_m' \(known: com_height_m, foot_spacing_m, step_height_m, "),
-    (lambda t: t.replace("offset_x_m =", "ofset_x_m ="), r"talos.toml': foot: unknown key 'ofset_x_m' \(known: "),
+     r"talos.toml': walk: unknown key 'step_heigth_m' \(did you mean 'walk.step_height_m'\?\) "
+     r"\(known: com_height_m, foot_spacing_m, step_height_m, "),
+    (lambda t: t.replace("offset_x_m =", "ofset_x_m ="),
+     r"talos.toml': foot: unknown key 'ofset_x_m' \(did you mean 'foot.offset_x_m'\?\) \(known: "),
     (lambda t: t.replace("trunk_tilt_max_rad =", "trunk_tilt_max ="), r"': fall: unknown key 'trunk_tilt_max' "),
     (lambda t: t.replace("kv = 500.0", "kd = 500.0", 1),
-     r"talos.toml': servo.legs: unknown key 'kd' \(known: joints, kp, kv, armature, effort_scale\)$"),
-    (lambda t: t.replace("condim = 3", "con_dim = 3"), r"talos.toml': contact: unknown key 'con_dim' \(known: "),
+     r"talos.toml': servo.legs: unknown key 'kd' \(did you mean 'servo.legs.kv'\?\) "
+     r"\(known: joints, kp, kv, armature, effort_scale\)$"),
+    (lambda t: t.replace("condim = 3", "con_dim = 3"),
+     r"talos.toml': contact: unknown key 'con_dim' \(did you mean 'contact.condim'\?\) \(known: "),
     (lambda t: t + "\n[frames.extra]\nparent = 'base_link'\nxyzz = [0, 0, 0]\n",
-     r"talos.toml': frames.extra: unknown key 'xyzz' \(known: parent, xyz, rpy\)$"),
+     r"talos.toml': frames.extra: unknown key 'xyzz' \(did you mean 'frames.extra.xyz'\?\) "
+     r"\(known: parent, xyz, rpy\)$"),
     (lambda t: t.replace("[walk]", "[walk]\nspeed = 1.0"), r"talos.toml': walk: unknown key 'speed'"),
     (lambda t: t.replace("step_height_m = 0.05", ""), r"talos.toml': walk: missing key 'step_height_m'$"),
     (lambda t: t.replace("arm_left_1_joint = 0.25847", "arm_left_1_joint = '0.25847'"),
@@ -172,7 +179,8 @@ def test_relative_mesh_names_are_relative_to_the_urdf(tmp_path):
     ("[mujoco]\nbalanceinertia = 1", "mujoco.balanceinertia must be true or false, got 1"),
     ("[mujoco]\nboundinertia = -1.0", "mujoco.boundinertia must be >= 0, got -1.0"),
     ("[mujoco]\ninertiafromgeom = 'maybe'", "mujoco.inertiafromgeom must be one of false, auto, true, got 'maybe'"),
-    ("[mujoco]\nbalance = true", "mujoco: unknown key 'balance' (known: balanceinertia, boundmass"),
+    ("[mujoco]\nbalance = true",
+     "mujoco: unknown key 'balance' (did you mean 'mujoco.balanceinertia'?) (known: balanceinertia, boundmass"),
 ])
 def test_bad_mujoco_table_is_one_clear_error(tmp_path, extra, message):
     from tests.robot import synthetic

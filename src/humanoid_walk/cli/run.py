@@ -3,8 +3,9 @@
 DIR/timeseries.parquet (one row per control tick), DIR/metrics.json, DIR/config.toml (the
 effective configuration: `--config DIR/config.toml` repeats the run), DIR/recording.rrd (Rerun,
 unless --no-rrd) and DIR/video.mp4 (with --video). The folder appears whole or not at all.
-Exit code 0 on success, 3 when the robot fell or the run failed (files still written), 2 for bad
-input (nothing written).
+The summary's first line is the run's status (`runner.status`) in words. Exit code 0 for the
+statuses ok, zmp_outside and incomplete (the run went as configured; the status says how well),
+3 for fell and failed (files still written), 2 for bad input (nothing written).
 """
 
 from __future__ import annotations
@@ -19,6 +20,7 @@ from humanoid_walk.cli.pattern import parse_poles
 from humanoid_walk.config import METHODS, PatternConfig, RunConfig, StabilizerConfig, SteppingConfig
 from humanoid_walk.robot.description import robot_names
 from humanoid_walk.runner.run_folder import execute
+from humanoid_walk.runner.status import status_line
 
 
 def add_arguments(parser: argparse.ArgumentParser) -> None:
@@ -100,7 +102,7 @@ def summary(metrics: dict, out: Path, rrd: bool) -> str:
     m = metrics
     lines = [f"{m['robot']} {m['scenario']}"
              + (f" ({m['method']}, stabilizer {m['stabilizer']})" if "method" in m else "")
-             + (f": FELL at {m['fall_time_s']:.2f} s" if m.get("fell") else ": no fall")]
+             + f": {status_line(m)}"]
     if m.get("steps_planned") is not None:
         lines.append(f"  steps {m['steps_completed']}/{m['steps_planned']}, distance {m['distance_m']:.2f} m")
     if m.get("zmp_error_rms_m") is not None:

@@ -2,13 +2,15 @@
 
 DIR/results.parquet (one row per case), DIR/sweep.toml, DIR/runs/<case_id>/ (what --save keeps).
 Every case is validated first: a bad key or value anywhere exits 2 naming the case and the key,
-with nothing written. Exit 0 once every case has a row (fell, failed and error are rows too).
+with nothing written. Every case is a row, whatever its status (`runner.status`); exit 0 when no
+case raised, 1 when any is `error` (the summary gives their count and the first one's error).
 """
 
 from __future__ import annotations
 
 import argparse
 import json
+import sys
 from pathlib import Path
 
 from humanoid_walk.experiments.case_run import SAVE_CHOICES
@@ -42,9 +44,9 @@ LISTED = 40
 
 def summary(report, keys: list[str], out: Path) -> str:
     """Counts by status, then a table of the cases (or of the failures of a large sweep)."""
-    c = report.counts
+    counts = ", ".join(f"{n} {s}" for s, n in report.counts.items() if n or s in ("ok", "error"))
     lines = [f"{len(report.rows)} cases ({report.ran} run now, {report.skipped} already done) in "
-             f"{report.wall_s:.0f} s: {c['ok']} ok, {c['fell']} fell, {c['failed']} failed, {c['error']} error"]
+             f"{report.wall_s:.0f} s: {counts}"]
     rows = report.rows if len(report.rows) <= LISTED else [r for r in report.rows if r["status"] != "ok"][:LISTED]
     if rows:
         head = ["case_id", *keys, "status", *(h for h, _, _ in SUMMARY_COLUMNS), "error"]
@@ -54,7 +56,18 @@ def summary(report, keys: list[str], out: Path) -> str:
                      *(_cell(r.get(m), scale) for _, m, scale in SUMMARY_COLUMNS), (r.get("error") or "")[:80]]
             lines.append("| " + " | ".join(cells) + " |")
     lines.append(f"-> {out / 'results.parquet'}")
+    first = report.first_error
+    if first is not None:
+        lines.append(error_line(report))
     return "\n".join(lines)
+
+
+def error_line(report) -> str:
+    """The count of `error` cases and the first one's error, one line."""
+    first = report.first_error
+    n = report.counts["error"]
+    return (f"{n} case{'s' if n != 1 else ''} raised (status error); the first, {first['case_id']}: "
+            f"{first.get('error')}")
 
 
 def _cell(value, scale) -> str:
@@ -79,4 +92,7 @@ def main(args: argparse.Namespace) -> int:
                           "counts": report.counts, "rows": report.rows}, indent=2))
     elif not args.quiet:
         print(summary(report, sweep.swept_keys, out))
+    if report.first_error is not None:
+        print(f"humanoid-walk: sweep: {error_line(report)}", file=sys.stderr)
+        return 1
     return 0

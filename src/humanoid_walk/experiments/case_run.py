@@ -15,11 +15,14 @@ from dataclasses import dataclass, field
 from pathlib import Path
 from typing import Any
 
+from humanoid_walk.runner.status import STATUSES, run_status, status_reason
+
+__all__ = ["STATUSES", "CaseOutcome", "CaseTask", "outcome", "run_case"]
+
 SAVE_CHOICES = ("metrics", "timeseries", "all")
 """What each run keeps in DIR/runs/<case_id>/: metrics.json and config.toml; and
 timeseries.parquet; or the whole run folder with its recording."""
 
-STATUSES = ("ok", "fell", "failed", "error")
 
 THREAD_VARIABLES = ("OMP_NUM_THREADS", "OPENBLAS_NUM_THREADS", "MKL_NUM_THREADS", "BLIS_NUM_THREADS",
                     "NUMEXPR_NUM_THREADS", "VECLIB_MAXIMUM_THREADS")
@@ -39,8 +42,8 @@ class CaseTask:
 class CaseOutcome:
     case_id: str
     status: str
-    """ok, fell, failed (stopped without a fall, e.g. an infeasible IK) or error (raised, or its
-    worker died)."""
+    """One of STATUSES (`runner.status`): ok, zmp_outside, incomplete, fell, failed, or error
+    (raised, or its worker died)."""
     error: str | None = None
     metrics: dict[str, Any] = field(default_factory=dict)
 
@@ -103,12 +106,14 @@ def _run(task: CaseTask, robots: Any) -> CaseOutcome:
 
 
 def outcome(case_id: str, metrics: dict[str, Any]) -> CaseOutcome:
-    """The status of a finished run from its metrics."""
-    if metrics.get("failed") or metrics.get("failure"):
-        return CaseOutcome(case_id, "failed", str(metrics.get("failure")), metrics)
-    if metrics.get("fell"):
-        return CaseOutcome(case_id, "fell", str(metrics.get("fall_reason")), metrics)
-    return CaseOutcome(case_id, "ok", None, metrics)
+    """The outcome of a finished run: its metrics' status (`runner.status.run_status`, the one
+    that metrics.json carries) and, when not ok, why."""
+    status = metrics.get("status") or run_status(metrics)
+    if status == "failed":
+        return CaseOutcome(case_id, status, str(metrics.get("failure")), metrics)
+    if status == "fell":
+        return CaseOutcome(case_id, status, str(metrics.get("fall_reason")), metrics)
+    return CaseOutcome(case_id, status, None if status == "ok" else status_reason(metrics), metrics)
 
 
 def _keep(folder: Path, cfg: Any, metrics: dict, columns: dict | None) -> None:

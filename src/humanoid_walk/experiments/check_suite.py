@@ -1,9 +1,11 @@
 """Stability suites for CI: `[[check]]` tables, each a grid of cases (the keys of a sweep; lists
 expand) and an `expect` table of thresholds on the metrics, judged on a sweep's rows.
 
-An `expect` value is a literal (equality: `fell = false`) or "OP NUMBER" with OP one of >=, <=,
->, <, == (`zmp_error_rms_m = "<= 0.02"`). A case whose run raised (status `error`) fails every
-check it belongs to, with the reason.
+An `expect` value is a literal (equality: `fell = false`, `status = "ok"`) or "OP NUMBER" with OP
+one of >=, <=, >, <, == (`zmp_error_rms_m = "<= 0.02"`), of the metric's kind: a string for the
+text metrics, true or false for the flags, a number or "OP NUMBER" for the rest. The whole suite
+(keys, robots, scenarios, plans, metrics, operators and numbers) is checked before any case runs.
+A case whose run raised (status `error`) fails every check it belongs to, with the reason.
 """
 
 from __future__ import annotations
@@ -18,8 +20,9 @@ from typing import Any
 
 from humanoid_walk.errors import UserError
 from humanoid_walk.experiments.sweep_file import Case, Sweep, expand
+from humanoid_walk.runner.status import STATUSES
 from humanoid_walk.toml_tables import read_toml
-from humanoid_walk.validators import check_keys, table
+from humanoid_walk.validators import check_keys, did_you_mean, one_of, table
 
 WALKING_METRICS = (
     "robot", "scenario", "method", "stabilizer", "fell", "fall_time_s", "fall_reason", "failed", "failure",
@@ -35,6 +38,11 @@ STANDING_METRICS = (
 OUTPUT_METRICS = ("execute_wall_time_s", "record_wall_time_s", "record_overhead_fraction", "video_wall_time_s")
 KNOWN = frozenset((*WALKING_METRICS, *STANDING_METRICS, *OUTPUT_METRICS, "status", "error"))
 """What `expect` may name: the scalar fields of metrics.json (walking and standing) and a row's status."""
+TEXT_METRICS = frozenset(("robot", "scenario", "method", "stabilizer", "fall_reason", "failure",
+                          "torque_saturation_worst_joint", "version", "status", "error"))
+"""The metrics whose values are text (an `expect` literal of them is a string)."""
+FLAG_METRICS = frozenset(("fell", "failed"))
+"""The metrics whose values are true or false."""
 
 OPERATORS: dict[str, Callable[[Any, Any], bool]] = {
     ">=": operator.ge, "<=": operator.le, ">": operator.gt, "<": operator.lt, "==": operator.eq}
@@ -75,6 +83,8 @@ class Verdict:
     violations: list[tuple[Expectation, Any]]
     status: str
     error: str | None
+    measured: tuple[tuple[Expectation, Any], ...] = ()
+    """Every expectation of the check with the value measured (those held too)."""
 
     @property
     def passed(self) -> bool:
@@ -82,25 +92,37 @@ class Verdict:
 
 
 def parse_expectation(metric: str, value: Any, where: str) -> Expectation:
+    """One threshold, checked whole: a known metric, and a value of its kind (text metrics a
+    string, `status` one of STATUSES; flags true or false; numbers a number or "OP NUMBER")."""
     if metric not in KNOWN:
-        raise UserError(f"{where}: expect: unknown metric {metric!r} (the metrics.json fields, e.g. "
-                        "fell, zmp_error_rms_m, zmp_margin_min_single_support_m)")
-    if isinstance(value, str) and value.lstrip()[:1] in ("<", ">", "=", "!"):
+        raise UserError(f"{where}: expect: unknown metric {metric!r}{did_you_mean(metric, sorted(KNOWN))} "
+                        "(the metrics.json fields, e.g. fell, zmp_error_rms_m, zmp_margin_min_single_support_m)")
+    w = f"{where}: expect: {metric}"
+    if metric in TEXT_METRICS:
+        if not isinstance(value, str):
+            raise UserError(f"{w} must be a string, got {value!r}")
+        return Expectation(metric, "==", one_of(value, w, STATUSES) if metric == "status" else value)
+    if metric in FLAG_METRICS:
+        if not isinstance(value, bool):
+            raise UserError(f"{w} must be true or false, got {value!r}")
+        return Expectation(metric, "==", value)
+    if isinstance(value, str):
         m = _THRESHOLD.match(value)
         if m is None:
-            raise UserError(f"{where}: expect: {metric} = {value!r} is not \"OP NUMBER\" with OP one of "
-                            f"{', '.join(OPERATORS)}")
+            raise UserError(f"{w} = {value!r} is not \"OP NUMBER\" with OP one of {', '.join(OPERATORS)} "
+                            f"(e.g. \"<= 0.02\")")
         return Expectation(metric, m.group(1), float(m.group(2)))
-    if not isinstance(value, (bool, int, float, str)):
-        raise UserError(f"{where}: expect: {metric} must be a literal or \"OP NUMBER\", got {value!r}")
-    return Expectation(metric, "==", float(value) if isinstance(value, int) and not isinstance(value, bool)
-                       else value)
+    if isinstance(value, bool) or not isinstance(value, (int, float)) or not math.isfinite(value):
+        raise UserError(f"{w} must be a number or \"OP NUMBER\", got {value!r}")
+    return Expectation(metric, "==", float(value))
 
 
 def read_suite(path: Path | str) -> list[Check]:
     """The checks of a suite file, every case validated (UserError naming the check and the key)."""
     data = read_toml(path, "suite file")
     check_keys(data, ("base", "check"), str(path))
+    if not isinstance(data.get("base", {}), dict):
+        raise UserError(f"{path}: base must be a table ([base]), got {data['base']!r}")
     base = table(data.get("base", {}), f"{path}: base")
     checks = data.get("check")
     if not isinstance(checks, list) or not checks or not all(isinstance(c, dict) for c in checks):
@@ -131,6 +153,7 @@ def judge(checks: list[Check], rows: Mapping[str, Mapping[str, Any]]) -> list[Ve
     for check in checks:
         for case in check.cases:
             row = rows.get(case.case_id, {"status": "error", "error": "no result"})
-            bad = [(e, row.get(e.metric)) for e in check.expect if not e.holds(row.get(e.metric))]
-            verdicts.append(Verdict(check.name, case, bad, row["status"], row.get("error")))
+            measured = tuple((e, row.get(e.metric)) for e in check.expect)
+            bad = [(e, m) for e, m in measured if not e.holds(m)]
+            verdicts.append(Verdict(check.name, case, bad, row["status"], row.get("error"), measured))
     return verdicts

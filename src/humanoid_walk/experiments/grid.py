@@ -61,6 +61,7 @@ def run_one(spec: dict[str, Any], robots: Any = None) -> dict[str, Any]:
     """Run one spec (in this process; `robots` a `runner.one_run.Robots` kept between calls)."""
     from humanoid_walk.plan.scenarios import load_scenario
     from humanoid_walk.runner.one_run import Robots
+    from humanoid_walk.runner.status import run_status
     from humanoid_walk.runner.walk import run_walk
 
     cfg = None
@@ -70,6 +71,7 @@ def run_one(spec: dict[str, Any], robots: Any = None) -> dict[str, Any]:
         sc = load_scenario(cfg.scenario, robot.desc, cfg.sim.control_dt_s)
         sc = dataclasses.replace(sc, pushes=spec_pushes(spec, sc.pushes, cfg.push))
         m = run_walk(cfg, sc, robot).metrics
+        m["status"] = run_status(m)
     except (UserError, RunFailed) as exc:
         m = {"robot": spec["robot"], "scenario": spec["scenario"], "method": spec.get("method", "pzcsa"),
              "stabilizer": "on" if spec.get("stabilizer", True) else "off", "error": str(exc)}

@@ -17,7 +17,7 @@ from pathlib import Path
 from typing import Any, Protocol
 
 from humanoid_walk.errors import UserError
-from humanoid_walk.experiments.case_run import CaseOutcome, CaseTask
+from humanoid_walk.experiments.case_run import STATUSES, CaseOutcome, CaseTask
 from humanoid_walk.experiments.results_table import RESULTS, ResultsTable
 from humanoid_walk.experiments.sweep_file import Sweep
 
@@ -49,6 +49,12 @@ class SweepReport:
     skipped: int
     wall_s: float
     counts: dict[str, int] = field(default_factory=dict)
+    """Rows by status, every one of STATUSES."""
+
+    @property
+    def first_error(self) -> dict[str, Any] | None:
+        """The first row (file order) whose case raised, None when none did."""
+        return next((r for r in self.rows if r["status"] == "error"), None)
 
 
 def prepare(sweep: Sweep, options: SweepOptions) -> ResultsTable:
@@ -88,14 +94,14 @@ def run_sweep(sweep: Sweep, engine: Engine, options: SweepOptions) -> SweepRepor
         bar.close()
         table.write()
     rows = [table.rows[c.case_id] for c in sweep.cases if c.case_id in table.rows]
-    counts = {s: sum(r["status"] == s for r in rows) for s in ("ok", "fell", "failed", "error")}
+    counts = {s: sum(r["status"] == s for r in rows) for s in STATUSES}
     return SweepReport(rows=rows, ran=len(todo), skipped=len(sweep.cases) - len(todo),
                        wall_s=time.monotonic() - t0, counts=counts)
 
 
 class Progress:
-    """A bar on stderr when it is a terminal (or on `file`): runs done out of the total, the
-    failures so far, the time left."""
+    """A bar on stderr when it is a terminal (or on `file`): runs done out of the total, the runs
+    not `ok` so far, the time left."""
 
     def __init__(self, total: int, show: bool, file: Any = None) -> None:
         self.failures = 0
@@ -105,12 +111,12 @@ class Progress:
 
             self.bar = tqdm(total=total, unit="run", file=file or sys.stderr, desc="sweep",
                             bar_format="{desc} {bar} {n}/{total} runs{postfix} [{elapsed}<{remaining} left]")
-            self.bar.set_postfix_str("0 failures")
+            self.bar.set_postfix_str("0 not ok")
 
     def update(self, status: str) -> None:
         self.failures += status != "ok"
         if self.bar is not None:
-            self.bar.set_postfix_str(f"{self.failures} failure{'s' if self.failures != 1 else ''}", refresh=False)
+            self.bar.set_postfix_str(f"{self.failures} not ok", refresh=False)
             self.bar.update()
 
     def close(self) -> None:

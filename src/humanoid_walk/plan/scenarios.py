@@ -38,7 +38,7 @@ from humanoid_walk.plan.scenario_scaling import Scaling, has_lengths, scale_scen
 from humanoid_walk.robot.body_size import REFERENCE_ROBOT
 from humanoid_walk.robot.description import RobotDescription, robot_names
 from humanoid_walk.toml_tables import read_toml
-from humanoid_walk.validators import check_keys, merge_tables, non_negative, positive, require
+from humanoid_walk.validators import check_keys, did_you_mean, merge_tables, non_negative, positive, require
 
 _SCENARIO_KEYS = ("name", "description", "replan", "push", "robot")
 
@@ -85,8 +85,9 @@ def _resolve(name_or_path: str | Path) -> Path:
         return p
     p = scenario_dir() / f"{name_or_path}.toml"
     if not p.is_file():
-        raise UserError(f"unknown scenario {str(name_or_path)!r} "
-                        f"(choose from {', '.join(scenario_names())}, or give a PATH.toml)")
+        names = scenario_names()
+        raise UserError(f"unknown scenario {str(name_or_path)!r}{did_you_mean(str(name_or_path), names)} "
+                        f"(choose from {', '.join(names)}, or give a PATH.toml)")
     return p
 
 
@@ -128,7 +129,7 @@ def load_scenario(name_or_path: str | Path, robot_desc: RobotDescription, dt_s: 
     known_robots = set(robot_names()) | {robot_desc.name}
     for other in overrides:
         if other not in known_robots:
-            raise UserError(f"{where}: [robot.{other}]: unknown robot (known: "
+            raise UserError(f"{where}: [robot.{other}]: unknown robot{did_you_mean(other, known_robots)} (known: "
                             f"{', '.join(sorted(known_robots))})")
     if robot_desc.name in overrides:
         if not isinstance(overrides[robot_desc.name], dict):

@@ -30,6 +30,7 @@ from humanoid_walk.toml_tables import read_toml
 from humanoid_walk.validators import (
     boolean,
     check_keys,
+    did_you_mean,
     non_negative,
     number,
     numbers,
@@ -255,13 +256,23 @@ def robot_names() -> list[str]:
     return sorted(p.stem for p in (models_dir() / "robots").glob("*.toml"))
 
 
+def robot_name(name: str) -> str:
+    """The shipped robot `name` means, its case aside (`G1` -> `g1`); UserError naming the
+    closest one when none matches."""
+    names = robot_names()
+    by_lower = {n.lower(): n for n in names}
+    if name.lower() not in by_lower:
+        raise UserError(f"unknown robot {name!r}{did_you_mean(name, names)} (choose from {', '.join(names)}, "
+                        "or give a description FILE.toml)")
+    return by_lower[name.lower()]
+
+
 def load_robot(name_or_path: str) -> RobotDescription:
-    """Load a description by name (`talos`, `g1`) or from a TOML path. UserError when unknown."""
+    """Load a description by name (`talos`, `g1`, case aside) or from a TOML path. UserError
+    when unknown."""
     path = Path(name_or_path)
     if path.suffix != ".toml":
-        path = models_dir() / "robots" / f"{name_or_path}.toml"
-        if not path.is_file():
-            raise UserError(f"unknown robot {name_or_path!r} (choose from {', '.join(robot_names())})")
+        path = models_dir() / "robots" / f"{robot_name(name_or_path)}.toml"
     elif not path.is_file():
         raise UserError(f"robot description not found: {str(path)!r}")
     return _parse(read_toml(path, "robot description"), source=str(path))
@@ -282,7 +293,7 @@ def _parse(d: dict, source: str = "") -> RobotDescription:
     """The description of a parsed TOML file: every table and key checked (UserError naming the
     file, the key and the value)."""
     where = f"robot description {source!r}"
-    check_keys(d, _FILE_KEYS, where)
+    check_keys(d, _FILE_KEYS, where, elsewhere=_table_keys())
     require(d, ("name", "urdf", "root_link", "left_sole", "right_sole", "trunk_link", "leg_joints",
                 "foot", "walk", "fall", "posture", "servo"), where)
     text = {k: string(d[k], f"{where}: {k}") for k in ("name", "urdf", "root_link", "left_sole", "right_sole",
@@ -303,11 +314,22 @@ def _parse(d: dict, source: str = "") -> RobotDescription:
         root_yaw_rad=number(d.get("root_yaw_rad", 0.0), f"{where}: root_yaw_rad"), source=source)
 
 
+_TABLES = {"foot": FootGeometry, "walk": WalkParams, "fall": FallBounds, "contact": ContactParams,
+           "mujoco": MujocoParams}
+"""The tables of a robot file whose keys are a dataclass's fields."""
+
+
+def _table_keys() -> tuple[str, ...]:
+    """The dotted keys of a robot file's tables ("walk.step_height_m", ...), for suggestions."""
+    return tuple(f"{name}.{f.name}" for name, cls in _TABLES.items() for f in dataclasses.fields(cls))
+
+
 def _numbers_table(cls: type, data: object, where: str, positive_keys: Sequence[str]) -> Any:
     """`cls` (fields all numbers) from its table: the fields without a default required, those in
     `positive_keys` > 0, the others finite."""
     names = [f.name for f in dataclasses.fields(cls)]
-    check_keys(data, names, where)
+    section = next(name for name, table_cls in _TABLES.items() if table_cls is cls)
+    check_keys(data, names, where, section, _table_keys())
     require(data, [f.name for f in dataclasses.fields(cls) if f.default is dataclasses.MISSING], where)
     return cls(**{k: (positive if k in positive_keys else number)(v, f"{where}.{k}") for k, v in data.items()})
 
@@ -316,7 +338,7 @@ def _servo_groups(data: object, where: str) -> tuple[ServoGroup, ...]:
     groups = []
     for name, v in table(data, where).items():
         w = f"{where}.{name}"
-        check_keys(v, _SERVO_KEYS, w)
+        check_keys(v, _SERVO_KEYS, w, f"servo.{name}")
         require(v, ("joints", "kp", "kv"), w)
         patterns = strings(v["joints"], f"{w}.joints")
         if not patterns:
@@ -332,7 +354,7 @@ def _frames(data: object, where: str) -> tuple[AddedFrame, ...]:
     frames = []
     for name, v in table(data, where).items():
         w = f"{where}.{name}"
-        check_keys(v, _FRAME_KEYS, w)
+        check_keys(v, _FRAME_KEYS, w, f"frames.{name}")
         require(v, ("parent",), w)
         frames.append(AddedFrame(name=name, parent=string(v["parent"], f"{w}.parent"),
                                  xyz=numbers(v.get("xyz", (0, 0, 0)), f"{w}.xyz", 3),
@@ -342,7 +364,7 @@ def _frames(data: object, where: str) -> tuple[AddedFrame, ...]:
 
 def _contact(c: object, where: str) -> ContactParams:
     w = f"{where}: contact"
-    check_keys(c, [f.name for f in dataclasses.fields(ContactParams)], w)
+    check_keys(c, [f.name for f in dataclasses.fields(ContactParams)], w, "contact", _table_keys())
     return ContactParams(
         friction=numbers(c.get("friction", ContactParams.friction), f"{w}.friction", 3),
         condim=int(one_of(c.get("condim", ContactParams.condim), f"{w}.condim", _CONDIM)),
@@ -351,7 +373,7 @@ def _contact(c: object, where: str) -> ContactParams:
 
 
 def _mujoco_params(m: object, where: str) -> MujocoParams:
-    check_keys(m, [f.name for f in dataclasses.fields(MujocoParams)], where)
+    check_keys(m, [f.name for f in dataclasses.fields(MujocoParams)], where, "mujoco", _table_keys())
     return MujocoParams(
         balanceinertia=boolean(m.get("balanceinertia", False), f"{where}.balanceinertia"),
         boundmass=non_negative(m.get("boundmass", 0.0), f"{where}.boundmass"),

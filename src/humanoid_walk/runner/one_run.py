@@ -72,12 +72,15 @@ def simulated_duration_s(cfg: RunConfig, scenario: Scenario) -> float:
 def run_scenario(robot: Robot, cfg: RunConfig, scenario: Scenario,
                  progress: Callable[[float], None] | None = None) -> RunResult:
     """The run of `scenario` on `robot`: standing for a scenario with its own runner, else the
-    walking loop."""
+    walking loop; its metrics carry the run's `status` (`runner.status`)."""
+    from humanoid_walk.runner.status import run_status
+
     if is_own_runner(scenario):
-        return SCENARIOS[scenario.name](robot, cfg, scenario, progress)
-    return _run_walk(robot, cfg, scenario, progress)
-
-
+        result = SCENARIOS[scenario.name](robot, cfg, scenario, progress)
+    else:
+        result = _run_walk(robot, cfg, scenario, progress)
+    result.metrics["status"] = run_status(result.metrics)
+    return result
 
 
 def simulate(cfg: RunConfig, robots: Robots | None = None) -> RunResult:
