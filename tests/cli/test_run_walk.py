@@ -102,7 +102,7 @@ def test_config_toml_repeats_the_run_exactly(first_run, tmp_path, capsys):
 BAD_PLANS = [
     ("[[steps]]\nside = 'left'\nx_m = 0.1\n", "y_m"),                                   # missing field
     ("[[steps]]\nside = 'left'\nx_m = nan\ny_m = 0.085\n", "nan"),                       # NaN
-    ("[[steps]]\nside = 'left'\nx_m = 0.9\ny_m = 0.085\n", "step 0"),                    # unreachable
+    ("[[steps]]\nside = 'left'\nx_m = 0.9\ny_m = 0.085\n", "step 1 (left foot)"),                    # unreachable
     ("[[steps]]\nside = 'left'\nx_m = 0.1\ny_m = 0.085\nsingle_support_s = -1\n", "single_support_s"),
     ("[[steps]]\nside = 'left'\nx_m = 0.1\ny_m = 0.085\ncolour = 'red'\n", "colour"),    # unknown key
     ("[[steps]]\nside = 'left'\nx_m = 0.1\ny_m = 0.085\n[push]\nforce_n = 50\nduration_s = 0.1\ntime_s = 0.5\n"

@@ -31,7 +31,7 @@ def test_every_scenario_is_listed_with_why_it_does_not_fit(tmp_path, capsys):
     rows = {line.split()[0]: line for line in out[1:]}
     assert set(rows) == {name for name, _ in list_scenarios()}
     assert rows["lateral"].split()[1] == "no"  # 0.192 m + 0.1 m x 0.835 apart
-    assert "does not fit: scenario 'lateral': step 0 (left foot): lateral distance 0.275" in rows["lateral"]
+    assert "does not fit: scenario 'lateral': step 1 (left foot): lateral distance 0.275" in rows["lateral"]
     assert rows["forward"].split()[1:4] == ["yes", "16", "20.5"]  # 1 + 16 * 1.15 + 0.15 + 1 (Romeo's phases)
 
 

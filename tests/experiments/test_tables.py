@@ -14,6 +14,9 @@ def test_outcome_and_reason_by_status():
     assert [reason(r) for r in (ok, fell, failed, error)] == ["", "", "whole-body IK failed",
                                                                "the worker process died"]
     assert [stopped(r) for r in (ok, fell, failed, error)] == [False, True, True, True]
+    outside = {**ok, "status": "zmp_outside"}  # walked the whole plan, the ZMP left the foot
+    cut = {**ok, "status": "incomplete"}  # the duration cut the plan
+    assert [stopped(outside), stopped(cut)] == [False, True]
 
 
 def test_markdown_table():

@@ -204,7 +204,7 @@ def test_replan_after_the_end_and_bad_plans_are_refused(talos, forward):
         pat.replan(plan, tl, plan.duration_s + 0.5)
     steps = list(plan.steps[:2]) + [Footstep("right", ContactPose(0.45, -0.085), 0.7, 0.1)]
     bad = FootstepPlan(plan.left_start, plan.right_start, steps)
-    with pytest.raises(UserError, match="alternate feet: step 2 moves the right foot again"):
+    with pytest.raises(UserError, match="alternate feet: step 3 moves the right foot again"):
         PlacoPattern(talos, bad, PlanTimeline(bad, DT), 0.85, DT)
     with pytest.raises(UserError, match="com_height_m"):
         PlacoPattern(talos, plan, tl, 0.0, DT)

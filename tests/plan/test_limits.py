@@ -29,13 +29,13 @@ def _plan_with(pose: ContactPose, side="left", index=2, **durations) -> Footstep
 
 
 @pytest.mark.parametrize("pose, message", [
-    (ContactPose(0.75, 0.085), r"step 2 \(left foot\): step length 0.35 m .* step_length_max_m 0.3"),
-    (ContactPose(0.45, -0.185), r"step 2 \(left foot\): feet cross"),
-    (ContactPose(0.6, 0.0), r"step 2 \(left foot\): lateral distance 0.085 m is under step_width_min_m 0.12"),
-    (ContactPose(0.6, 0.4), r"step 2 \(left foot\): lateral distance 0.485 m is over step_width_max_m 0.4"),
-    (ContactPose(0.6, 0.085, 0.6), r"step 2 \(left foot\): yaw change 0.6 rad .* step_yaw_max_rad 0.5"),
-    (ContactPose(0.6, 0.085, -0.6), r"step 2 \(left foot\): yaw change -0.6 rad"),
-    (ContactPose(math.nan, 0.085), r"step 2 \(left foot\): pose .* not finite"),
+    (ContactPose(0.75, 0.085), r"step 3 \(left foot\): step length 0.35 m .* step_length_max_m 0.3"),
+    (ContactPose(0.45, -0.185), r"step 3 \(left foot\): feet cross"),
+    (ContactPose(0.6, 0.0), r"step 3 \(left foot\): lateral distance 0.085 m is under step_width_min_m 0.12"),
+    (ContactPose(0.6, 0.4), r"step 3 \(left foot\): lateral distance 0.485 m is over step_width_max_m 0.4"),
+    (ContactPose(0.6, 0.085, 0.6), r"step 3 \(left foot\): yaw change 0.6 rad .* step_yaw_max_rad 0.5"),
+    (ContactPose(0.6, 0.085, -0.6), r"step 3 \(left foot\): yaw change -0.6 rad"),
+    (ContactPose(math.nan, 0.085), r"step 3 \(left foot\): pose .* not finite"),
 ])
 def test_check_plan_rejects_bad_steps(pose, message):
     plan = _plan_with(pose)
@@ -47,14 +47,14 @@ def test_check_plan_rejects_overlap_durations_and_start():
     loose = replace(WALK, step_width_min_m=0.05)
     # 0.13 m apart sideways but turned 0.45 rad in: the toe corner reaches into the other foot
     plan = _plan_with(ContactPose(0.4, 0.045, -0.45), index=2)
-    with pytest.raises(UserError, match=r"step 2 \(left foot\): the foot rectangles overlap"):
+    with pytest.raises(UserError, match=r"step 3 \(left foot\): the foot rectangles overlap"):
         check_plan(plan, loose, FOOT)
     check_plan(_plan_with(ContactPose(0.4, 0.045, 0.0)), loose, FOOT)  # same place, parallel: fine
-    with pytest.raises(UserError, match=r"step 1 \(right foot\): single_support_s must be > 0, got 0"):
+    with pytest.raises(UserError, match=r"step 2 \(right foot\): single_support_s must be > 0, got 0"):
         check_plan(_plan_with(ContactPose(0.4, -0.085), side="right", index=1, ss=0.0), WALK, FOOT)
-    with pytest.raises(UserError, match=r"step 3 \(right foot\): double_support_s must be > 0, got nan"):
+    with pytest.raises(UserError, match=r"step 4 \(right foot\): double_support_s must be > 0, got nan"):
         check_plan(_plan_with(ContactPose(0.6, -0.085), side="right", index=3, ds=math.nan), WALK, FOOT)
-    with pytest.raises(UserError, match=r"step 0 \(left foot\): single_support_s must be > 0, got -0.1"):
+    with pytest.raises(UserError, match=r"step 1 \(left foot\): single_support_s must be > 0, got -0.1"):
         check_plan(_plan_with(ContactPose(0.2, 0.085), index=0, ss=-0.1), WALK, FOOT)
     base = straight(4, 0.2, WALK)
     with pytest.raises(UserError, match="end_double_support_s must be > 0"):
@@ -66,7 +66,7 @@ def test_check_plan_rejects_overlap_durations_and_start():
     with pytest.raises(UserError, match="side 'middle'"):
         Footstep("middle", ContactPose(0, 0), 0.7, 0.1)
     # a plan too long for the robot: every generator output is checked the same way
-    with pytest.raises(UserError, match=r"step 0 \(left foot\): step length 0.35"):
+    with pytest.raises(UserError, match=r"step 1 \(left foot\): step length 0.35"):
         check_plan(straight(4, 0.35, WALK), WALK, FOOT)
 
 

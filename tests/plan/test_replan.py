@@ -73,7 +73,7 @@ def test_replan_during_double_support():
     a, b = plan_to_zmp(plan, FOOT, DT), plan_to_zmp(re, FOOT, DT)
     np.testing.assert_array_equal(a.zmp_xy_m[:k + 1], b.zmp_xy_m[:k + 1])
     wrong = [Footstep("left", ContactPose(0.75, 0.085), 0.7, 0.1)]
-    with pytest.raises(UserError, match="step 3 is in its double support .* must swing the right foot"):
+    with pytest.raises(UserError, match="step 4 is in its double support .* must swing the right foot"):
         replace_steps_after(plan, t, wrong, DT)
     with pytest.raises(UserError, match="too late"):
         replace_steps_after(plan, plan.duration_s - 0.5, new, DT)
@@ -130,12 +130,12 @@ def test_replace_steps_from_keeps_the_earlier_steps_and_the_double_support():
 def test_replace_steps_from_rejects_another_foot_and_bad_indices():
     plan = straight(8, 0.2, WALK)
     other = [Footstep("right", ContactPose(0.7, -0.085), 0.7, 0.1)]
-    with pytest.raises(UserError, match="step 2 swings the left foot: the first new step must swing it too"):
+    with pytest.raises(UserError, match="step 3 swings the left foot: the first new step must swing it too"):
         replace_steps_from(plan, 2, other)
-    with pytest.raises(UserError, match="step 2 swings the left foot"):
+    with pytest.raises(UserError, match="step 3 swings the left foot"):
         replace_steps_from(plan, 2, [])
     for i in (-1, 8, 12):
-        with pytest.raises(UserError, match=rf"step {i} out of range \(plan has 8 steps\)"):
+        with pytest.raises(UserError, match=rf"step {i + 1} out of range \(plan has 8 steps\)"):  # from 1
             replace_steps_from(plan, i, _moved(plan, 0, 0.0))
     # the last step may be replaced too
     last = replace_steps_from(plan, 7, _moved(plan, 7, 0.05))

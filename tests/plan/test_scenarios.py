@@ -116,11 +116,11 @@ def test_unknown_and_user_scenarios(tmp_path):
     assert load_scenario(p, TALOS).plan.steps[0].pose.x_m == pytest.approx(0.25)
     assert load_scenario(p, G1).plan.steps[0].pose.x_m == pytest.approx(0.1)
     p.write_text('[generator]\nkind = "straight"\nn_steps = 4\nstep_length_m = 0.25\n')
-    with pytest.raises(UserError, match=r"mine.toml: step 0 \(left foot\): step length 0.25 m .* 0.2"):
+    with pytest.raises(UserError, match=r"mine.toml: step 1 \(left foot\): step length 0.25 m .* 0.2"):
         load_scenario(p, G1)  # Talos numbers out of G1's reach: rejected before anything runs
     p.write_text('[generator]\nkind = "straight"\nn_steps = 8\nstep_length_m = 0.2\n'
                  '[[replan]]\nt_s = 3.4\nsteps = [{ side = "right", x_m = 1.2, y_m = -0.085 }]\n')
-    with pytest.raises(UserError, match=r"replan\[0\] \(t_s 3.4\): step 3 \(right foot\): step length 0.6"):
+    with pytest.raises(UserError, match=r"replan\[0\] \(t_s 3.4\): step 4 \(right foot\): step length 0.6"):
         load_scenario(p, TALOS)
     p.write_text('[generator]\nkind = "straight"\nn_steps = 8\nstep_length_m = 0.2\n'
                  '[push]\nforce_n = 50\nduration_s = 0.1\ntime_s = 2\ndirection = "up"\n')

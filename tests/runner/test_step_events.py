@@ -45,8 +45,8 @@ def test_lift_offs_and_touch_downs_at_the_planned_times():
     steps = _book(_feed(), every=4)
     want = []
     for i in range(4):
-        want.append((pytest.approx(LIFT_OFF[i]), "liftoff", f"step {i}: {SIDES[i]} foot lifts off"))
-        want.append((pytest.approx(TOUCH_DOWN[i]), "touchdown", f"step {i}: {SIDES[i]} foot touches down"))
+        want.append((pytest.approx(LIFT_OFF[i]), "liftoff", f"step {i + 1}: {SIDES[i]} foot lifts off"))
+        want.append((pytest.approx(TOUCH_DOWN[i]), "touchdown", f"step {i + 1}: {SIDES[i]} foot touches down"))
     assert steps.events.as_list() == want
     assert steps.steps_completed == 4
 

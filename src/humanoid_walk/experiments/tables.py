@@ -5,6 +5,8 @@ from __future__ import annotations
 from collections.abc import Callable, Mapping
 from typing import Any
 
+from humanoid_walk.runner.status import WALKED
+
 Row = Mapping[str, Any]
 
 
@@ -27,8 +29,9 @@ def markdown_table(rows: list[Row], columns: list[tuple[str, str, Callable[[Any]
 
 
 def stopped(row: Row) -> bool:
-    """The run did not walk to its end: it fell, it failed (infeasible IK) or it raised."""
-    return row.get("status", "ok") != "ok" or bool(row.get("fell") or row.get("failed"))
+    """The run did not walk to its end: it fell, it failed (infeasible IK), it raised, or its
+    duration cut the plan (a `zmp_outside` run walked its plan: it did not stop)."""
+    return row.get("status", "ok") not in WALKED or bool(row.get("fell") or row.get("failed"))
 
 
 def outcome(row: Row) -> str:

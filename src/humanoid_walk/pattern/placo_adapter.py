@@ -97,8 +97,8 @@ def check_alternating(plan: FootstepPlan) -> None:
     """PlaCo's footstep list alternates feet; a plan that moves one foot twice is refused."""
     for i in range(1, len(plan.steps)):
         if plan.steps[i].side == plan.steps[i - 1].side:
-            raise UserError(f"method placo needs steps that alternate feet: step {i} moves the "
-                            f"{plan.steps[i].side} foot again (after step {i - 1})")
+            raise UserError(f"method placo needs steps that alternate feet: step {i + 1} moves the "
+                            f"{plan.steps[i].side} foot again (after step {i})")
 
 
 def _frame(pose: ContactPose, foot: FootGeometry) -> np.ndarray:

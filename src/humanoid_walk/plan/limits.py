@@ -90,7 +90,7 @@ def check_plan(plan: FootstepPlan, walk: WalkParams, foot: FootGeometry) -> None
     _check_pair("start stance", "left", plan.left_start, plan.right_start, walk, foot,
                 check_length=True)
     for i, st in enumerate(plan.steps):
-        what = f"step {i} ({st.side} foot)"
+        what = f"step {i + 1} ({st.side} foot)"  # counted from 1
         if not st.pose.is_finite():
             raise UserError(f"{what}: pose {st.pose.as_tuple()} is not finite")
         _duration(what, "single_support_s", st.single_support_s, False)

@@ -1,5 +1,6 @@
 """Footstep plans as TOML: explicit `[[steps]]` or a `[generator]` table, read with errors naming
-the bad key, and written back (`plan_to_toml`).
+the bad key (steps counted from 1: "plan.toml: steps: step 2: x_m must be finite"), and written
+back (`plan_to_toml`).
 """
 
 from __future__ import annotations
@@ -42,14 +43,14 @@ def steps_from_toml(items: Any, where: str, single_support_s: float,
         raise UserError(f"{where} must be an array of tables ([[steps]]), got {items!r}")
     steps = []
     for i, item in enumerate(items):
-        w = f"{where}[{i}] (step {i})"
+        w = f"{where}: step {i + 1}"  # steps count from 1, in every message
         check_keys(item, _STEP_KEYS, w)
         require(item, ("side", "x_m", "y_m"), w)
-        one_of(item["side"], f"{w}.side", SIDES)
-        pose = ContactPose(number(item["x_m"], f"{w}.x_m"), number(item["y_m"], f"{w}.y_m"),
-                      number(item.get("yaw_rad", 0.0), f"{w}.yaw_rad"))
-        ss = positive(item.get("single_support_s", single_support_s), f"{w}.single_support_s")
-        ds = positive(item.get("double_support_s", double_support_s), f"{w}.double_support_s")
+        one_of(item["side"], f"{w}: side", SIDES)
+        pose = ContactPose(number(item["x_m"], f"{w}: x_m"), number(item["y_m"], f"{w}: y_m"),
+                      number(item.get("yaw_rad", 0.0), f"{w}: yaw_rad"))
+        ss = positive(item.get("single_support_s", single_support_s), f"{w}: single_support_s")
+        ds = positive(item.get("double_support_s", double_support_s), f"{w}: double_support_s")
         steps.append(Footstep(item["side"], pose, ss, ds))
     return steps
 
@@ -94,7 +95,7 @@ def _generator_value(key: str, value: Any, where: str) -> Any:
         value = [number(v, f"{where}[{j}]") for j, v in enumerate(value)]
         if key.endswith("_s"):
             for j, v in enumerate(value):
-                positive(v, f"{where}[{j}] (step {j})")
+                positive(v, f"{where}: step {j + 1}")
         return value
     value = number(value, where)
     if key.endswith("_s"):

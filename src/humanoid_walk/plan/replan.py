@@ -46,7 +46,7 @@ def replace_steps_after(plan: FootstepPlan, t_s: float, new_steps: Sequence[Foot
         if not new_steps or new_steps[0].side != old.side:
             got = new_steps[0].side if new_steps else "no step"
             raise UserError(
-                f"replan at t={t_s:g} s: step {keep} is in its double support "
+                f"replan at t={t_s:g} s: step {keep + 1} is in its double support "
                 f"({edges[2 * keep + 1]:g}-{edges[2 * keep + 2]:g} s) shifting onto the "
                 f"{other_side(old.side)} foot; the first new step must swing the {old.side} foot, "
                 f"got {got}")
@@ -62,11 +62,11 @@ def replace_steps_from(plan: FootstepPlan, i: int, new_steps: Sequence[Footstep]
     desired ZMP up to step i's touch-down is unchanged; its single support may end at another
     time (the caller keeps it after the present)."""
     if not 0 <= i < len(plan.steps):
-        raise UserError(f"step {i} out of range (plan has {len(plan.steps)} steps)")
+        raise UserError(f"step {i + 1} out of range (plan has {len(plan.steps)} steps)")
     new_steps = list(new_steps)
     old = plan.steps[i]
     if not new_steps or new_steps[0].side != old.side:
-        raise UserError(f"step {i} swings the {old.side} foot: the first new step must swing it too")
+        raise UserError(f"step {i + 1} swings the {old.side} foot: the first new step must swing it too")
     first = new_steps[0]
     new_steps[0] = Footstep(first.side, first.pose, first.single_support_s, old.double_support_s)
     return FootstepPlan(plan.left_start, plan.right_start, list(plan.steps[:i]) + new_steps,

@@ -90,9 +90,9 @@ def check_and_adapt(adapter: StepAdapter, feed: PlanFeed, trace: Trace, stabiliz
     d = a.displacement_m
     try:
         feed.adapt(plan, swings, a.step_index,
-                   f"step {a.step_index} moved ({d[0] * 1e3:.0f}, {d[1] * 1e3:.0f}) mm: {a.reason}")
+                   f"step {a.step_index + 1} moved ({d[0] * 1e3:.0f}, {d[1] * 1e3:.0f}) mm: {a.reason}")
     except UserError as exc:  # the generator cannot replan here (PlaCo in a double support)
         adapter.moved = moved
-        feed.events.add(k_next * feed.dt_s, "adapt", f"step {a.step_index} not moved: {exc}")
+        feed.events.add(k_next * feed.dt_s, "adapt", f"step {a.step_index + 1} not moved: {exc}")
         return
     log.adaptations.append(a)

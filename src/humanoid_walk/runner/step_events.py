@@ -51,11 +51,11 @@ class StepEvents:
         t = k * self.dt_s
         steps = tl.plan.steps
         if ph.kind == "single" and ph.swing_side is not None:
-            self.events.add(t, "liftoff", f"step {ph.step_index}: {ph.swing_side} foot lifts off")
+            self.events.add(t, "liftoff", f"step {ph.step_index + 1}: {ph.swing_side} foot lifts off")
         last = self._last_phase
         if last is not None and last[1] == "single" and 0 <= last[0] < len(steps):
             st = steps[last[0]]
-            self.events.add(t, "touchdown", f"step {last[0]}: {st.side} foot touches down")
+            self.events.add(t, "touchdown", f"step {last[0] + 1}: {st.side} foot touches down")
             self.steps_completed += 1
             self.landed[last[0]] = (st.side, np.array([st.pose.x_m, st.pose.y_m]))
         self._last_phase = key
