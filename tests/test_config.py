@@ -145,3 +145,41 @@ def test_stepping_runs_only_with_the_stabilizer_on():
     on = RunConfig.from_dict({"stepping": {"enabled": True}})
     off = RunConfig.from_dict({"stepping": {"enabled": True}, "stabilizer": {"enabled": False}})
     assert on.stepping_active and not off.stepping_active and not RunConfig().stepping_active
+
+
+def test_stepping_without_the_stabilizer_is_a_warning_naming_both_settings():
+    import warnings
+
+    from humanoid_walk.config import config_with
+    from humanoid_walk.errors import IgnoredSetting
+
+    with pytest.warns(IgnoredSetting, match=r"^stepping.enabled = true \(--stepping on\) has no effect with "
+                                            r"stabilizer.enabled = false \(--stabilizer off\)"):
+        config_with({"stepping.enabled": True, "stabilizer.enabled": False})
+    with warnings.catch_warnings():
+        warnings.simplefilter("error")  # with the stabilizer on, or stepping off: nothing to say
+        config_with({"stepping.enabled": True})
+        config_with({"stabilizer.enabled": False})
+
+
+@pytest.mark.parametrize("options, message", [
+    ({"method": "preview"}, r"^options: unknown key 'method' \(did you mean 'pattern.method'\?\)"),
+    ({"pattern.metod": "preview"}, r"^options: pattern: unknown key 'metod' \(did you mean 'pattern.method'\?\)"),
+    ({"pattern.zmp_gain": 1.0}, r"unknown key 'zmp_gain' \(did you mean 'stabilizer.zmp_gain'\?\)"),
+    ({"push.force": 50.0}, r"unknown key 'force' \(did you mean 'push.force_n'\?\)"),
+    ({"pattern.method": "prevew"}, r"got 'prevew' \(did you mean 'preview'\?\)$"),
+])
+def test_an_unknown_key_or_choice_names_the_closest_known_one(options, message):
+    from humanoid_walk.config import config_with
+
+    with pytest.raises(UserError, match=message):
+        config_with(options)
+
+
+def test_every_config_key_has_a_dotted_name():
+    from humanoid_walk.config import dotted_keys
+
+    keys = dotted_keys()
+    assert keys[:3] == ("robot", "scenario", "pattern.method")
+    assert {"stabilizer.zmp_gain", "sim.duration_s", "push.direction_deg", "stepping.enabled",
+            "output.rrd"} <= set(keys)

@@ -9,11 +9,11 @@ from humanoid_walk.events import EVENT_KINDS, Event, EventLog
 
 def test_events_keep_their_order_and_read_as_tuples():
     log = EventLog()
-    log.add(1.1, "liftoff", "step 0: left foot lifts off")
+    log.add(1.1, "liftoff", "step 1: left foot lifts off")
     log.add(0.5, "push", "80 N left for 0.1 s")  # added later, kept later: the log does not sort
     assert len(log) == 2
     (t, kind, text), second = log.as_list()
-    assert (t, kind, text) == (1.1, "liftoff", "step 0: left foot lifts off")
+    assert (t, kind, text) == (1.1, "liftoff", "step 1: left foot lifts off")
     assert second == Event(0.5, "push", "80 N left for 0.1 s") and second.kind == "push"
     assert log.of_kind("push") == [second]
     assert [e.t_s for e in log] == [1.1, 0.5]

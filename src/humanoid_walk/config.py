@@ -11,12 +11,13 @@ import dataclasses
 import math
 import types
 import typing
+import warnings
 from collections.abc import Mapping
 from dataclasses import dataclass, field
 from pathlib import Path
 from typing import Any
 
-from humanoid_walk.errors import UserError
+from humanoid_walk.errors import IgnoredSetting, UserError
 from humanoid_walk.validators import (
     boolean,
     check_fields,
@@ -250,9 +251,20 @@ class RunConfig:
         robot against the stabilized command)."""
         return self.stepping.enabled and self.stabilizer.enabled
 
+    def ignored_settings(self) -> list[str]:
+        """The settings given that have no effect in this configuration, each as one sentence."""
+        out = []
+        if self.stepping.enabled and not self.stabilizer.enabled:
+            out.append("stepping.enabled = true (--stepping on) has no effect with stabilizer.enabled = false "
+                       "(--stabilizer off): footstep adaptation acts only with the stabilizer on")
+        return out
+
     def validate(self) -> None:
         """Raise UserError naming the first impossible value: each field's declared rule
-        (`checked`), then the periods that must be whole multiples of others."""
+        (`checked`), then the periods that must be whole multiples of others. A setting that has
+        no effect here (`ignored_settings`) is an `IgnoredSetting` warning (shown once)."""
+        for text in self.ignored_settings():
+            warnings.warn(text, IgnoredSetting, stacklevel=2)
         check_fields(self)
         s = self.sim
         _whole_multiple("sim.control_dt_s", s.control_dt_s, "sim.timestep_s", s.timestep_s)

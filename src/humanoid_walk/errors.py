@@ -18,6 +18,10 @@ class LoadWarning(UserWarning):
     """Something a robot's files needed fixing or skipping on load (the CLI prints one line)."""
 
 
+class IgnoredSetting(UserWarning):
+    """A setting that has no effect in the configuration given (the CLI prints one line)."""
+
+
 def run_script(main: Callable[[], int], prog: str) -> int:
     """`main()` of a study script, with a UserError turned into one line on stderr and exit 2 (as
     the CLI does), instead of a traceback."""

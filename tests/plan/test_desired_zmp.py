@@ -121,3 +121,19 @@ def test_zmp_uses_sole_centre_offset_rotated_by_yaw():
     np.testing.assert_allclose(zmp_at(dz, 0.5), [0.0, 0.02], atol=1e-12)
     np.testing.assert_allclose(zmp_at(dz, 1.4), [0.1, 0.02], atol=1e-12)  # right sole centre
     np.testing.assert_allclose(dz.zmp_xy_m[-1], [0.0, 0.12], atol=1e-12)
+
+
+def test_the_desired_zmp_holds_on_each_sole_centre_with_the_offset_mirrored():
+    """offset_y_m = 0.01 is the left foot's: the left sole's centre 1 cm to its left, the right
+    sole's 1 cm to its right; the start and end middles are unchanged by the mirror."""
+    from humanoid_walk.plan.desired_zmp import zmp_support_points
+    from humanoid_walk.robot.description import WalkParams
+
+    walk = WalkParams(com_height_m=0.87, foot_spacing_m=0.17, step_height_m=0.05, single_support_s=0.7,
+                      double_support_s=0.1, step_length_max_m=0.3, step_width_min_m=0.12, step_width_max_m=0.4,
+                      step_yaw_max_rad=0.5)
+    foot = FootGeometry(0.2, 0.1, 0.0, 0.01)
+    assert foot.on("left") is foot and foot.on("right") == FootGeometry(0.2, 0.1, 0.0, -0.01)
+    pts = zmp_support_points(straight(2, 0.2, walk), foot)  # step 1 left (right supports), step 2 right
+    np.testing.assert_allclose(pts, [[0.0, 0.0], [0.0, -0.085 - 0.01], [0.2, 0.085 + 0.01], [0.2, 0.0]],
+                               atol=1e-12)

@@ -113,7 +113,8 @@ def test_nearest_feasible_pose_passes_check_plan(foot):
                     continue
                 check_plan(_one_step(side, support, pose), WALK, foot)
                 # within the limits box around the support sole centre
-                sc, pc = np.array(pose.sole_centre(foot)), np.array(support.sole_centre(foot))
+                other = "right" if side == "left" else "left"  # the right sole's offset mirrors the left's
+                sc, pc = np.array(pose.sole_centre(foot.on(side))), np.array(support.sole_centre(foot.on(other)))
                 d = ContactPose(*sc, pose.yaw_rad).relative_to(ContactPose(*pc, support.yaw_rad))
                 assert abs(d.x_m) <= WALK.step_length_max_m + 1e-12
                 assert WALK.step_width_min_m - 1e-12 <= abs(d.y_m) <= WALK.step_width_max_m + 1e-12

@@ -270,3 +270,29 @@ def test_the_loader_rules_are_part_of_the_cache_key():
     key = mjmodel.cache_key(desc, text)
     assert mjmodel.CACHE_SCHEMA == 3
     assert key != mjmodel.cache_key(desc, text.replace("</robot>", "<!-- -->\n</robot>"))
+
+
+def test_the_right_sole_box_mirrors_the_left_foot_offset(tmp_path):
+    """[foot] offset_y_m is the left foot's: each box sits that far outward in its sole frame,
+    and the measured support polygon's rectangles are the boxes' bottom faces."""
+    from humanoid_walk.measure.support_polygon import sole_corners_world
+    from tests.robot import synthetic
+
+    toml = synthetic.write(tmp_path, synthetic.urdf())
+    toml.write_text(toml.read_text().replace("width_m = 0.1\n", "width_m = 0.1\noffset_x_m = 0.02\n"
+                                                                "offset_y_m = 0.01\n"))
+    robot = build_mj_model(robots.load_robot(str(toml)), cache=False)
+    m, d = robot.model, mujoco.MjData(robot.model)
+    mujoco.mj_kinematics(m, d)
+    poses = []
+    for side, geom in zip(("left", "right"), robot.foot_geoms):
+        site = m.site(f"{side}_sole").id
+        rot = d.site_xmat[site].reshape(3, 3)
+        centre = rot.T @ (d.geom_xpos[geom] - d.site_xpos[site])  # the box centre in the sole frame
+        assert centre[:2] == pytest.approx([0.02, 0.01 if side == "left" else -0.01], abs=1e-9)
+        poses.append((d.site_xpos[site].copy(), rot.copy()))
+    corners = sole_corners_world(np.array([p for p, _ in poses]), np.array([r for _, r in poses]), robot.desc.foot)
+    for j, (pos, rot) in enumerate(poses):
+        local = rot.T @ (corners[j] - pos[:, None])  # (3, 4) corners back in the sole frame
+        assert local[1].mean() == pytest.approx(0.01 if j == 0 else -0.01, abs=1e-9)
+        assert np.ptp(local[1]) == pytest.approx(0.1, abs=1e-9)

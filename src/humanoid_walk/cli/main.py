@@ -12,7 +12,7 @@ import sys
 import warnings
 
 from humanoid_walk import __version__
-from humanoid_walk.errors import LoadWarning, RunFailed, UserError
+from humanoid_walk.errors import IgnoredSetting, LoadWarning, RunFailed, UserError
 
 COMMANDS = {
     "run": "simulate a humanoid (default: Talos walking forward) and record it",
@@ -56,11 +56,12 @@ def _module(name: str):
 
 
 def _one_line_load_warnings() -> None:
-    """Load warnings (meshes skipped, inertias fixed, joints locked) as one line each on stderr."""
+    """Load warnings (meshes skipped, inertias fixed, joints locked) and settings without effect
+    as one line each on stderr."""
     shown = warnings.showwarning
 
     def show(message, category, filename, lineno, file=None, line=None):
-        if issubclass(category, LoadWarning):
+        if issubclass(category, (LoadWarning, IgnoredSetting)):
             print(f"humanoid-walk: warning: {message}", file=sys.stderr)
         else:
             shown(message, category, filename, lineno, file, line)

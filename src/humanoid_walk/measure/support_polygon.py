@@ -21,14 +21,16 @@ if TYPE_CHECKING:
 
 @functools.lru_cache(maxsize=32)
 def local_corners(foot: FootGeometry) -> np.ndarray:
-    """(4, 3) corners of the foot rectangle in the sole frame (cached per foot)."""
-    return rectangle_corners(foot.length_m, foot.width_m, foot.offset_x_m, foot.offset_y_m)
+    """(2, 3, 4) corners (columns) of the left and the right foot's rectangle in their sole frames
+    (the right one mirrored: `FootGeometry.on`), cached per foot."""
+    return np.stack([rectangle_corners(f.length_m, f.width_m, f.offset_x_m, f.offset_y_m).T
+                     for f in (foot.on("left"), foot.on("right"))])
 
 
 def sole_corners_world(sole_pos_m: np.ndarray, sole_rot: np.ndarray, foot: FootGeometry) -> np.ndarray:
-    """(..., 3, 4) world coordinates (rows x, y, z) of each sole's four corners, from its pose
-    ((..., 3) origin, (..., 3, 3) rotation): R @ corners + p."""
-    return sole_rot @ local_corners(foot).T + sole_pos_m[..., :, None]
+    """(..., 2, 3, 4) world coordinates (rows x, y, z) of both soles' four corners, from their
+    poses ((..., 2, 3) origins, (..., 2, 3, 3) rotations; left then right): R @ corners + p."""
+    return sole_rot @ local_corners(foot) + sole_pos_m[..., :, None]
 
 
 def convex_hull(points: npt.ArrayLike) -> np.ndarray:

@@ -143,7 +143,8 @@ def support_centre(series: Mapping[str, object], foot_offset_xy_m: Sequence[floa
             return None
         yaw = _col(series, f"{side}_sole_yaw")
         yaw = np.zeros_like(x) if yaw is None else yaw
-        ox, oy = float(foot_offset_xy_m[0]), float(foot_offset_xy_m[1])
+        ox = float(foot_offset_xy_m[0])
+        oy = float(foot_offset_xy_m[1]) * (1.0 if side == "left" else -1.0)  # the left foot's, mirrored
         c, s = np.cos(yaw), np.sin(yaw)
         sole[side] = (x + c * ox - s * oy, y + s * ox + c * oy, yaw)
     phase = _phase(series)

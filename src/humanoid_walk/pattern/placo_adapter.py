@@ -102,7 +102,7 @@ def check_alternating(plan: FootstepPlan) -> None:
 
 
 def _frame(pose: ContactPose, foot: FootGeometry) -> np.ndarray:
-    """4x4 world frame at the sole centre of `pose`, with its orientation."""
+    """4x4 world frame at the sole centre of `pose`, with its orientation (`foot` that side's)."""
     return pose.offset(foot.offset_x_m, foot.offset_y_m).transform()
 
 
@@ -208,7 +208,7 @@ class PlacoPattern:
         placo = self._placo
         f = placo.Footstep(self.foot.width_m, self.foot.length_m)
         f.side = placo.HumanoidRobot_Side.left if side == "left" else placo.HumanoidRobot_Side.right
-        f.frame = _frame(pose, self.foot)
+        f.frame = _frame(pose, self.foot.on(side))
         return f
 
     def _supports(self, plan: FootstepPlan):

@@ -11,7 +11,7 @@ import numpy as np
 
 from humanoid_walk.errors import UserError
 from humanoid_walk.frames import ContactPose
-from humanoid_walk.plan.footsteps import FootstepPlan
+from humanoid_walk.plan.footsteps import FootstepPlan, other_side
 from humanoid_walk.robot.description import FootGeometry
 
 if TYPE_CHECKING:
@@ -20,15 +20,15 @@ if TYPE_CHECKING:
 # ---- desired ZMP and timeline -----------------------------------------------------------------
 
 
-def _mid(a: ContactPose, b: ContactPose, foot: FootGeometry) -> tuple[float, float]:
-    (ax, ay), (bx, by) = a.sole_centre(foot), b.sole_centre(foot)
+def _mid(left: ContactPose, right: ContactPose, foot: FootGeometry) -> tuple[float, float]:
+    (ax, ay), (bx, by) = left.sole_centre(foot.on("left")), right.sole_centre(foot.on("right"))
     return (ax + bx) / 2.0, (ay + by) / 2.0
 
 
 def zmp_support_points(plan: FootstepPlan, foot: FootGeometry) -> np.ndarray:
     """(n+2, 2) ZMP hold points: start middle, each step's support sole centre, final middle."""
     pts = [_mid(*plan.feet_before(0), foot)]
-    pts += [plan.support_pose(i).sole_centre(foot) for i in range(len(plan.steps))]
+    pts += [plan.support_pose(i).sole_centre(foot.on(other_side(st.side))) for i, st in enumerate(plan.steps)]
     pts.append(_mid(*plan.final_feet, foot))
     return np.asarray(pts, dtype=float)
 

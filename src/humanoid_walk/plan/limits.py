@@ -19,7 +19,7 @@ from humanoid_walk.robot.description import FootGeometry, WalkParams
 
 
 def _rect(pose: ContactPose, foot: FootGeometry) -> np.ndarray:
-    """(4, 2) world corners of the sole rectangle at `pose`."""
+    """(4, 2) world corners of the sole rectangle at `pose` (`foot` that side's: `FootGeometry.on`)."""
     cx, cy = pose.sole_centre(foot)
     return placed_rectangle_xy(cx, cy, pose.yaw_rad, foot.length_m, foot.width_m)
 
@@ -37,13 +37,14 @@ def rectangles_overlap(a: np.ndarray, b: np.ndarray) -> bool:
 
 
 def _centre(pose: ContactPose, foot: FootGeometry) -> ContactPose:
-    """The pose of the sole rectangle's centre."""
+    """The pose of the sole rectangle's centre (`foot` that side's: `FootGeometry.on`)."""
     return pose.offset(foot.offset_x_m, foot.offset_y_m)
 
 
 def _check_pair(what: str, swing_side: str, swing: ContactPose, support: ContactPose, walk: WalkParams,
                 foot: FootGeometry, check_length: bool = True) -> None:
-    rel = _centre(swing, foot).relative_to(_centre(support, foot))
+    swing_foot, support_foot = foot.on(swing_side), foot.on(other_side(swing_side))
+    rel = _centre(swing, swing_foot).relative_to(_centre(support, support_foot))
     dx, dy, dyaw = rel.x_m, rel.y_m, rel.yaw_rad
     lat = dy if swing_side == "left" else -dy
     tol = 1e-9
@@ -62,7 +63,7 @@ def _check_pair(what: str, swing_side: str, swing: ContactPose, support: Contact
     if abs(dyaw) > walk.step_yaw_max_rad + tol:
         raise UserError(f"{what}: yaw change {dyaw:.4g} rad between the feet exceeds "
                         f"step_yaw_max_rad {walk.step_yaw_max_rad:g}")
-    if rectangles_overlap(_rect(swing, foot), _rect(support, foot)):
+    if rectangles_overlap(_rect(swing, swing_foot), _rect(support, support_foot)):
         raise UserError(f"{what}: the foot rectangles overlap (lateral distance {lat:.4g} m, "
                         f"yaw {dyaw:.4g} rad)")
 
@@ -106,15 +107,16 @@ def nearest_feasible_pose(target: ContactPose, side: str, support: ContactPose, 
     own side, yaw to +-step_yaw_max_rad. None when the clipped pose still overlaps the support
     foot (a turn at the width limit). The clipping moves the step in the support's sole plane;
     the pose keeps the target's height and tilt."""
-    support_centre = _centre(support, foot)
-    rel = _centre(target, foot).relative_to(support_centre)
+    swing_foot, support_foot = foot.on(side), foot.on(other_side(side))
+    support_centre = _centre(support, support_foot)
+    rel = _centre(target, swing_foot).relative_to(support_centre)
     sign = 1.0 if side == "left" else -1.0
     dx = min(max(rel.x_m, -walk.step_length_max_m), walk.step_length_max_m)
     lat = min(max(sign * rel.y_m, walk.step_width_min_m), walk.step_width_max_m)
     dyaw = min(max(rel.yaw_rad, -walk.step_yaw_max_rad), walk.step_yaw_max_rad)
     centre = support_centre.offset(dx, sign * lat, dyaw)
-    pose = replace(centre.with_point_at_origin(foot.offset_x_m, foot.offset_y_m), z_m=target.z_m,
+    pose = replace(centre.with_point_at_origin(swing_foot.offset_x_m, swing_foot.offset_y_m), z_m=target.z_m,
                    roll_rad=target.roll_rad, pitch_rad=target.pitch_rad)
-    if rectangles_overlap(_rect(pose, foot), _rect(support, foot)):
+    if rectangles_overlap(_rect(pose, swing_foot), _rect(support, support_foot)):
         return None
     return pose

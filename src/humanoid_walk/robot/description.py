@@ -45,13 +45,24 @@ from humanoid_walk.validators import (
 
 @dataclass(frozen=True)
 class FootGeometry:
-    """The sole rectangle, in the sole frame (x forward, y left, z up), metres."""
+    """The sole rectangle, in the sole frame (x forward, y left, z up), metres. A description
+    gives the left foot's; the right foot's is its mirror image (`on`)."""
 
     length_m: float
     width_m: float
     offset_x_m: float = 0.0
     """Rectangle centre relative to the sole frame origin, along the sole x axis."""
     offset_y_m: float = 0.0
+    """Rectangle centre along the left sole's y axis (towards the robot's left); the right foot's
+    rectangle sits at -offset_y_m in its sole frame (mirrored), so that a positive value moves both
+    rectangles outward."""
+
+    def on(self, side: str) -> FootGeometry:
+        """The rectangle of the `side` foot: the left one as given, the right one mirrored
+        (offset_y_m negated)."""
+        if side == "left" or self.offset_y_m == 0.0:
+            return self
+        return dataclasses.replace(self, offset_y_m=-self.offset_y_m)
 
 
 @dataclass(frozen=True)

@@ -55,9 +55,9 @@ def _body(spec: mujoco.MjSpec, desc: RobotDescription, name: str, what: str) -> 
 
 def _add_feet(spec: mujoco.MjSpec, desc: RobotDescription) -> None:
     """A site at each sole frame and the foot's contact box, its bottom face the sole rectangle."""
-    f = desc.foot
     c = desc.contact
     for side, sole, geom in (("left", desc.left_sole, FOOT_GEOMS[0]), ("right", desc.right_sole, FOOT_GEOMS[1])):
+        f = desc.foot.on(side)  # the right sole's rectangle mirrors the left's
         b = _body(spec, desc, sole, f"{side}_sole")
         b.add_site(name=f"{side}_sole", size=[0.01, 0.01, 0.01], group=4)
         b.add_geom(

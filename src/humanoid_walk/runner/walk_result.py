@@ -129,7 +129,8 @@ def footstep_marks(w: WalkRecord, robot: Robot) -> list[FootstepMark]:
 def plan_marks(state: PlanState, robot: Robot, replanned: frozenset[int]) -> list[FootstepMark]:
     """A plan's footsteps as the recording draws them: sole centres, sizes, landing times."""
     foot = robot.desc.foot
-    return [FootstepMark(side=s.side, pose=s.pose.offset(foot.offset_x_m, foot.offset_y_m), length_m=foot.length_m,
+    return [FootstepMark(side=s.side, pose=s.pose.offset(foot.on(s.side).offset_x_m, foot.on(s.side).offset_y_m),
+                         length_m=foot.length_m,
                          width_m=foot.width_m, t_land_s=float(state.timeline.single_end_s[i]),
                          replanned=i in replanned)
             for i, s in enumerate(state.plan.steps)]
