@@ -65,3 +65,10 @@ def local_rows(short_sweep, tmp_path_factory):
     out = tmp_path_factory.mktemp("sweep-local-1")
     report = run_sweep(short_sweep, LocalEngine(1), SweepOptions(out=out, progress=False))
     return report.rows
+
+
+def pytest_report_header(config):
+    """The versions of the bounded dependencies this run tests (CI logs say which ones ran)."""
+    from tests.dependencies import header_line
+
+    return header_line()
