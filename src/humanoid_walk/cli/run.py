@@ -18,7 +18,8 @@ from pathlib import Path
 
 from humanoid_walk.cli.pattern import parse_poles
 from humanoid_walk.config import METHODS, PatternConfig, RunConfig, StabilizerConfig, SteppingConfig
-from humanoid_walk.robot.description import robot_names
+from humanoid_walk.plan.scenarios import scenario_names
+from humanoid_walk.robot.description import robot_name, robot_names
 from humanoid_walk.runner.run_folder import execute
 from humanoid_walk.runner.status import status_line
 
@@ -27,8 +28,8 @@ def add_arguments(parser: argparse.ArgumentParser) -> None:
     parser.add_argument("--robot", help=f"robot name ({', '.join(robot_names())}) or description TOML "
                         f"(default: {RunConfig.robot})")
     parser.add_argument("--scenario", metavar="NAME|PATH.toml",
-                        help="built-in scenario (see `humanoid-walk scenarios`) or a plan file "
-                        f"(default: {RunConfig.scenario})")
+                        help=f"built-in scenario ({', '.join(scenario_names())}; `humanoid-walk scenarios` "
+                        f"says which fit a robot) or a plan file (default: {RunConfig.scenario})")
     parser.add_argument("--method", help=f"pattern generator: {', '.join(METHODS)} (default: {PatternConfig.method})")
     parser.add_argument("--stabilizer", choices=("on", "off"),
                         help="dynamics-filter feedforward and measured-ZMP feedback; off runs the pattern "
@@ -63,7 +64,7 @@ def effective_config(args: argparse.Namespace) -> RunConfig:
     cfg = RunConfig.from_toml(args.config) if getattr(args, "config", None) else RunConfig()
     a = vars(args)
     if a.get("robot"):
-        cfg.robot = args.robot
+        cfg.robot = args.robot if Path(args.robot).suffix == ".toml" else robot_name(args.robot)  # G1 -> g1
     if a.get("scenario"):
         cfg.scenario = args.scenario
     if a.get("method"):

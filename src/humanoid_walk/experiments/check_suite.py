@@ -109,12 +109,25 @@ def parse_expectation(metric: str, value: Any, where: str) -> Expectation:
     if isinstance(value, str):
         m = _THRESHOLD.match(value)
         if m is None:
-            raise UserError(f"{w} = {value!r} is not \"OP NUMBER\" with OP one of {', '.join(OPERATORS)} "
-                            f"(e.g. \"<= 0.02\")")
+            raise UserError(f"{w} = {value!r} is not \"OP NUMBER\" with OP one of {', '.join(OPERATORS)}"
+                            f"{_closest_threshold(value)}")
         return Expectation(metric, m.group(1), float(m.group(2)))
     if isinstance(value, bool) or not isinstance(value, (int, float)) or not math.isfinite(value):
         raise UserError(f"{w} must be a number or \"OP NUMBER\", got {value!r}")
     return Expectation(metric, "==", float(value))
+
+
+_REVERSED = {"=>": ">=", "=<": "<=", "=": "==", "!=": "==", "≤": "<=", "≥": ">="}
+"""Operators as people mistype them, and the one they mean; anything else: an upper bound."""
+
+
+def _closest_threshold(value: str) -> str:
+    """' (did you mean "<= 0.01"?)' for a threshold with a number in it, else an example."""
+    m = re.match(r"^\s*([^\d\s.+-]*)\s*([-+]?(?:\d+\.?\d*|\.\d+)(?:[eE][-+]?\d+)?)\s*$", value)
+    if m is None:
+        return ' (e.g. "<= 0.02")'
+    op = _REVERSED.get(m.group(1), "<=")
+    return f' (did you mean "{op} {m.group(2)}"?)'
 
 
 def read_suite(path: Path | str) -> list[Check]:
