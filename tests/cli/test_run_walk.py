@@ -56,6 +56,7 @@ def test_a_plan_file_walks_and_writes_the_folder(first_run, plan_file):
     m = json.loads((out / "metrics.json").read_text())
     assert m["scenario"] == plan_file.stem and m["method"] == "pzcsa" and m["stabilizer"] == "on"
     assert m["steps_planned"] == 2 and m["steps_completed"] == 2 and not m["fell"]
+    assert m["status"] == "ok" and m["zmp_margin_min_single_support_m"] > 0
     ts = read_parquet(out / "timeseries.parquet")
     n = len(ts["t"])
     assert n == m["ticks"]
@@ -140,6 +141,17 @@ def test_bad_flags_are_one_line_exit_2(tmp_path, capsys, argv, word):
     assert not out.exists()
 
 
+def test_a_duration_that_cuts_the_plan_is_said_in_words_and_in_metrics_json(tmp_path, capsys):
+    out = tmp_path / "short"
+    code, stdout, err = _run(["run", "--robot", "g1", "--duration", "2", "--no-rrd", "--out", str(out)], capsys)
+    assert code == 0 and err == ""  # the run did what it was asked; its status says how far it got
+    first = stdout.splitlines()[0]
+    assert first == ("g1 forward (pzcsa, stabilizer on): status incomplete: the duration (2.00 s simulated) "
+                     "ended the run before the plan: steps 1/16 completed")
+    m = json.loads((out / "metrics.json").read_text())
+    assert (m["status"], m["steps_completed"], m["steps_planned"], m["fell"]) == ("incomplete", 1, 16, False)
+
+
 def test_an_ik_failure_ends_the_run_with_exit_3_and_the_reason(plan_file, tmp_path, capsys, monkeypatch):
     """An infeasible whole-body IK (placo raises) ends the run: the reason in metrics.json, exit 3."""
     from humanoid_walk.control import whole_body_ik as kinematics
@@ -161,4 +173,5 @@ def test_an_ik_failure_ends_the_run_with_exit_3_and_the_reason(plan_file, tmp_pa
     assert "Infeasible QP" in err and "Traceback" not in err and len(err.strip().splitlines()) == 1
     m = json.loads((out / "metrics.json").read_text())
     assert m["failure"] == "whole-body IK failed: Infeasible QP" and m["sim_time_s"] < 2.0
+    assert m["status"] == "failed"
     assert (out / "timeseries.parquet").is_file()

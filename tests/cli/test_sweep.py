@@ -44,6 +44,36 @@ def test_bad_options_exit_2(sweep_file, tmp_path, capsys):
     assert not (tmp_path / "o").exists()
 
 
+class _Engine:
+    """Outcomes without runs: the first case raised, the others walked (or fell)."""
+
+    name = "fake"
+
+    def run(self, tasks):
+        from humanoid_walk.experiments.case_run import CaseOutcome, outcome
+
+        for i, task in enumerate(tasks):
+            if i == 0:
+                yield CaseOutcome(task.case_id, "error", "RuntimeError: boom at walk.py:12")
+            else:
+                yield outcome(task.case_id, {"fell": i == 2, "fall_reason": "trunk tilt", "steps_planned": 16,
+                                             "steps_completed": 16, "zmp_margin_min_single_support_m": 0.02})
+
+
+def test_a_sweep_with_an_error_case_exits_1_with_the_count_and_the_first_error(sweep_file, tmp_path, capsys,
+                                                                               monkeypatch):
+    from humanoid_walk.experiments import engines
+
+    monkeypatch.setattr(engines, "make_engine", lambda *a: _Engine())
+    assert main(["sweep", str(sweep_file), "--out", str(tmp_path / "out")]) == 1
+    out, err = capsys.readouterr()
+    assert ": 2 ok, 1 fell, 1 error" in out.splitlines()[0]
+    first = _rows(tmp_path / "out")[0]["case_id"]
+    line = f"1 case raised (status error); the first, {first}: RuntimeError: boom at walk.py:12"
+    assert out.rstrip().endswith(line) and err == f"humanoid-walk: sweep: {line}\n"
+    assert [r["status"] for r in _rows(tmp_path / "out")] == ["error", "ok", "fell", "ok"]
+
+
 def _rows(out) -> list[dict]:
     return pq.read_table(out / "results.parquet").to_pylist()
 
@@ -60,12 +90,12 @@ def test_a_killed_sweep_resumes_without_duplicates(sweep_file, tmp_path, capsys,
         os.killpg(proc.pid, signal.SIGKILL)  # the sweep and its worker, mid-run
         proc.wait()
     done = _rows(out)  # a whole file of the cases finished before the kill
-    assert 1 <= len(done) < 4 and {r["status"] for r in done} == {"ok"}
+    assert 1 <= len(done) < 4 and {r["status"] for r in done} == {"incomplete"}  # 1.5 s of 16 steps
     assert main(["sweep", str(sweep_file), "--out", str(out), "--workers", "1"]) == 2
     assert "pass --resume" in capsys.readouterr().err
     assert main(["sweep", str(sweep_file), "--out", str(out), "--workers", "2", "--resume", "--json"]) == 0
     report = json.loads(capsys.readouterr().out)
-    assert (report["ran"], report["skipped"], report["counts"]["ok"]) == (4 - len(done), len(done), 4)
+    assert (report["ran"], report["skipped"], report["counts"]["incomplete"]) == (4 - len(done), len(done), 4)
     rows = _rows(out)
     assert [r["case_id"] for r in rows] == [r["case_id"] for r in local_rows]  # no duplicates, file order
     assert without_timing(rows) == without_timing(local_rows)
@@ -91,7 +121,7 @@ def test_save_timeseries_keeps_run_folders(tmp_path, capsys):
     path.write_text('[[cases]]\nrobot = "g1"\n"sim.duration_s" = 0.5\n')
     assert main(["sweep", str(path), "--out", str(tmp_path / "out"), "--save", "timeseries", "--workers", "1"]) == 0
     text = capsys.readouterr().out
-    assert "1 cases (1 run now, 0 already done)" in text and "1 ok, 0 fell, 0 failed, 0 error" in text
+    assert "1 cases (1 run now, 0 already done)" in text and ": 0 ok, 1 incomplete, 0 error" in text
     (row,) = _rows(tmp_path / "out")
     run = hw.load_run(tmp_path / "out" / "runs" / row["case_id"])
     assert run.timeseries.num_rows == row["ticks"] == 100

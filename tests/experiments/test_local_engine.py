@@ -18,13 +18,13 @@ def test_a_dead_worker_is_recorded_and_the_others_go_on(short_sweep, local_rows,
     engine = LocalEngine(2, runner=crashing_runner)
     report = run_sweep(short_sweep, engine, SweepOptions(out=tmp_path, progress=False))
     status = {(r["robot"], r["pattern.method"]): r["status"] for r in report.rows}
-    assert status == {("talos", "pzcsa"): "ok", ("talos", "preview"): "ok", ("g1", "pzcsa"): "ok",
-                      ("g1", "preview"): "error"}
+    assert status == {("talos", "pzcsa"): "incomplete", ("talos", "preview"): "incomplete",
+                      ("g1", "pzcsa"): "incomplete", ("g1", "preview"): "error"}
     dead = next(r for r in report.rows if r["status"] == "error")
     assert dead["error"] == "the worker process died running this case (exit code 7)"
-    assert report.counts == {"ok": 3, "fell": 0, "failed": 0, "error": 1}
+    assert report.counts == {"ok": 0, "zmp_outside": 0, "incomplete": 3, "fell": 0, "failed": 0, "error": 1}
     # the cases that ran, on two workers (one of them fresh), give the rows of one worker
-    ok = [r for r in report.rows if r["status"] == "ok"]
+    ok = [r for r in report.rows if r["status"] == "incomplete"]
     assert without_timing(ok) == without_timing([r for r in local_rows if r["case_id"] != dead["case_id"]])
 
 
@@ -36,10 +36,13 @@ def test_a_case_that_raises_is_an_error_row():
 
 
 def test_the_reference_rows(local_rows):
-    """The short sweep's four cases stand through their 1.5 s (no step yet): ok, 300 ticks."""
+    """The short sweep's four cases stand through their 1.5 s (no step yet): the duration cut the
+    plan (incomplete, steps 0/16), 300 ticks."""
     assert [(r["robot"], r["pattern.method"], r["status"], r["ticks"]) for r in local_rows] == [
-        ("talos", "pzcsa", "ok", 300), ("talos", "preview", "ok", 300), ("g1", "pzcsa", "ok", 300),
-        ("g1", "preview", "ok", 300)]
+        ("talos", "pzcsa", "incomplete", 300), ("talos", "preview", "incomplete", 300),
+        ("g1", "pzcsa", "incomplete", 300), ("g1", "preview", "incomplete", 300)]
+    assert local_rows[0]["error"] == ("the duration (1.50 s simulated) ended the run before the plan: "
+                                      "steps 0/16 completed")
     assert local_rows[0]["zmp_error_rms_m"] == pytest.approx(0.01199, abs=1e-5)
 
 

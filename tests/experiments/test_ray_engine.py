@@ -28,7 +28,7 @@ def test_the_rows_of_the_local_engine(ray_session, short_sweep, local_rows, tmp_
     from humanoid_walk.experiments.sweep import SweepOptions, run_sweep
 
     report = run_sweep(short_sweep, RayEngine(2), SweepOptions(out=tmp_path, progress=False))
-    assert report.counts["ok"] == 4
+    assert report.counts["incomplete"] == 4  # 1.5 s of a 16-step plan
     assert without_timing(report.rows) == without_timing(local_rows)
 
 
@@ -39,11 +39,11 @@ def test_a_dead_actor_is_recorded_and_replaced(ray_session, short_sweep, local_r
 
     engine = RayEngine(2, runner=crashing_runner)
     report = run_sweep(short_sweep, engine, SweepOptions(out=tmp_path, progress=False))
-    assert report.counts == {"ok": 3, "fell": 0, "failed": 0, "error": 1}
+    assert report.counts == {"ok": 0, "zmp_outside": 0, "incomplete": 3, "fell": 0, "failed": 0, "error": 1}
     dead = next(r for r in report.rows if r["status"] == "error")
     assert (dead["robot"], dead["pattern.method"]) == ("g1", "preview")
     assert dead["error"].startswith("the Ray worker died running this case")
-    ok = [r for r in report.rows if r["status"] == "ok"]
+    ok = [r for r in report.rows if r["status"] == "incomplete"]
     assert without_timing(ok) == without_timing([r for r in local_rows if r["case_id"] != dead["case_id"]])
 
 

@@ -60,10 +60,16 @@ def status_reason(metrics: Mapping[str, Any]) -> str | None:
         margin = m["zmp_margin_min_single_support_m"]
         inside = m.get("zmp_inside_fraction_single_support")
         share = f" (inside at {100 * inside:.1f} % of single-support ticks)" if inside is not None else ""
-        return f"the measured ZMP left the support polygon in single support by {-1000 * margin:.1f} mm{share}"
+        return f"the measured ZMP left the support polygon in single support by {_mm(-margin)}{share}"
     if status == "error":
         return f"the run raised: {m.get('error')}"
     return None
+
+
+def _mm(metres: float) -> str:
+    """Millimetres with one decimal, or three below 0.1 mm (an edge touched, not "0.0 mm")."""
+    mm = 1000 * metres
+    return f"{mm:.1f} mm" if mm >= 0.1 else f"{mm:.3f} mm"
 
 
 def status_line(metrics: Mapping[str, Any]) -> str:
