@@ -7,7 +7,8 @@
 
 A change that is not meant to change behaviour must leave every metric identical (timing fields
 aside): `--compare` lists each difference of the metrics both snapshots have and exits 1 if there
-is any; metrics only the new snapshot has are listed as additions. `--reference` rewrites
+is any; metrics only the new snapshot has are listed as additions, and every run whose status is
+not `ok` is listed with why. `--reference` rewrites
 the small committed subset that tests/runner/test_reference_metrics.py checks. `--stepping on` runs
 every spec with footstep adaptation on: the comparison then leaves out what that setting itself
 changes (the `spec` and the `parameters` metric) and says which runs moved a footstep.
@@ -87,6 +88,20 @@ def additions(old: list[dict], new: list[dict]) -> list[str]:
     return sorted({k for a, b in zip(old, new) for k in set(flat(b)) - set(flat(a))})
 
 
+def status_report(rows: list[dict]) -> str:
+    """The runs by status, then each run that is not `ok` with why (`runner.status`)."""
+    from humanoid_walk.runner.status import STATUSES, run_status, status_reason
+
+    status = [r.get("status") or ("error" if r.get("error") else run_status(r)) for r in rows]
+    counts = ", ".join(f"{status.count(s)} {s}" for s in STATUSES if status.count(s))
+    lines = [f"statuses: {counts}"]
+    for r, s in zip(rows, status):
+        if s != "ok":
+            why = r.get("error") if s == "error" else status_reason({**r, "status": s})
+            lines.append(f"  {r['robot']} {r['scenario']} {r['method']} stab. {r['stabilizer']}: {s}: {why}")
+    return "\n".join(lines)
+
+
 def main() -> int:
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     ap.add_argument("--out", type=Path, help="write the snapshot here (JSON)")
@@ -118,6 +133,7 @@ def main() -> int:
         added = additions(before, rows)
         if added:
             print(f"new metrics (additions, not compared): {', '.join(added)}")
+        print(status_report(rows))
         return 1 if diff else 0
     return 0
 

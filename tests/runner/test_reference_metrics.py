@@ -19,8 +19,12 @@ pytestmark = pytest.mark.sim
 REFERENCE = json.loads((Path(__file__).resolve().parents[1] / "data" / "reference_metrics.json").read_text())
 TIMING = {"wall_time_s", "real_time_factor", "wall_per_tick_us", "loop_wall_time_s"}
 ADDED = {"torque_saturation_fraction", "torque_saturation_worst_joint", "torque_saturation_worst_fraction",
-         "steps_adapted", "adaptations", "step_displacement_max_m", "cp_margin_min_m"}
+         "steps_adapted", "adaptations", "step_displacement_max_m", "cp_margin_min_m", "status"}
 """Metrics newer than the reference file (new figures, so nothing to compare them with)."""
+STATUS = {("talos", "forward"): "ok", ("g1", "push"): "zmp_outside", ("talos", "sudden-change"): "zmp_outside",
+          ("g1", "turn"): "ok"}
+"""The reference runs' statuses: with preview control G1's measured ZMP leaves the sole by 0.1 mm
+after the push, and open loop Talos's by 0.02 mm after the sudden change."""
 NEW_SECTIONS = {"stepping"}
 """Config sections newer than the reference (in the `parameters` metric)."""
 
@@ -53,6 +57,7 @@ def test_metrics_equal_the_reference(ref):
     got["spec"] = ref["spec"]  # the unpushed runs' specs turn stepping on (see _spec)
     assert got.keys() - ref.keys() == ADDED  # figures added after the reference: not compared
     assert got["steps_adapted"] == 0
+    assert got["status"] == STATUS[ref["spec"]["robot"], ref["spec"]["scenario"]]
     if "parameters" in got:
         got["parameters"] = {k: v for k, v in got["parameters"].items() if k not in NEW_SECTIONS}
     assert ref.keys() <= got.keys()
