@@ -34,6 +34,7 @@ def test_same_metrics_as_the_command_line(api_run, tmp_path, capsys):
         assert api_run.metrics[key] == cli[key], key
     assert api_run.metrics["ticks"] == 300 and api_run.metrics["method"] == "preview"
     assert api_run.timeseries.num_rows == 300 and not api_run.fell and not api_run.failed
+    assert api_run.status == cli["status"] == "incomplete"  # 1.5 s of a 16-step plan
 
 
 def test_save_and_load_run(api_run, tmp_path):

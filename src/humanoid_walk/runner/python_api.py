@@ -31,7 +31,14 @@ class Run:
     metrics: dict[str, Any]
     """The metrics.json fields (non-finite figures as None)."""
     timeseries: pa.Table
-    """One row per control tick, the columns of timeseries.parquet."""
+    """One row per control tick, the columns of timeseries.parquet (`runner.columns`): a
+    `pyarrow.Table` (`.column("zmp_measured_x").to_numpy()`; `.to_pandas()` with the `analysis`
+    extra, `polars.from_arrow(...)` with polars)."""
+
+    @property
+    def status(self) -> str:
+        """What happened, in one word (`runner.status`): ok, zmp_outside, incomplete, fell, failed."""
+        return str(self.metrics.get("status"))
 
     @property
     def fell(self) -> bool:
