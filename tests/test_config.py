@@ -156,6 +156,11 @@ def test_stepping_without_the_stabilizer_is_a_warning_naming_both_settings():
     with pytest.warns(IgnoredSetting, match=r"^stepping.enabled = true \(--stepping on\) has no effect with "
                                             r"stabilizer.enabled = false \(--stabilizer off\)"):
         config_with({"stepping.enabled": True, "stabilizer.enabled": False})
+    with warnings.catch_warnings(record=True) as shown:
+        warnings.simplefilter("default")  # as a command runs: validated twice, said once
+        cfg = config_with({"stepping.enabled": True, "stabilizer.enabled": False})
+        cfg.validate()
+    assert [w.category for w in shown] == [IgnoredSetting]
     with warnings.catch_warnings():
         warnings.simplefilter("error")  # with the stabilizer on, or stepping off: nothing to say
         config_with({"stepping.enabled": True})

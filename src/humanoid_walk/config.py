@@ -263,8 +263,8 @@ class RunConfig:
         """Raise UserError naming the first impossible value: each field's declared rule
         (`checked`), then the periods that must be whole multiples of others. A setting that has
         no effect here (`ignored_settings`) is an `IgnoredSetting` warning (shown once)."""
-        for text in self.ignored_settings():
-            warnings.warn(text, IgnoredSetting, stacklevel=2)
+        for text in self.ignored_settings():  # one place of warning: shown once however often validated
+            warnings.warn(text, IgnoredSetting, stacklevel=1)
         check_fields(self)
         s = self.sim
         _whole_multiple("sim.control_dt_s", s.control_dt_s, "sim.timestep_s", s.timestep_s)
