@@ -15,7 +15,7 @@ from pathlib import Path
 
 from humanoid_walk.errors import UserError
 from humanoid_walk.experiments.bench import PARTS
-from humanoid_walk.robot.description import robot_names
+from humanoid_walk.robot.description import robot_name, robot_names
 
 DEFAULT_OUT = "results/bench.md"
 
@@ -39,10 +39,8 @@ def main(args: argparse.Namespace) -> int:
     from humanoid_walk.experiments.bench import run_bench
 
     known = robot_names()
-    names = sorted(known, key=lambda n: (n != "talos", n)) if args.robot == "all" else [args.robot]
-    for n in names:
-        if n not in known:
-            raise UserError(f"unknown robot {n!r} (choose from {', '.join(known)} or all)")
+    names = sorted(known, key=lambda n: (n != "talos", n)) if args.robot.lower() == "all" else [args.robot]
+    names = [robot_name(n) for n in names]  # case aside; an unknown one names the closest
     if args.repeat < 1:
         raise UserError(f"--repeat must be >= 1, got {args.repeat}")
     if args.duration is not None and not args.duration > 0:

@@ -56,8 +56,8 @@ def junit_xml(suite: str, verdicts: list[Verdict], times: dict[str, float]) -> b
 def bad_suite_xml(suite: str, problem: str) -> bytes:
     """The report of a suite that could not run: one testcase with an error naming `problem`."""
     root, ts = _suites(suite, 1, 0, 1, 0.0)
-    tc = ET.SubElement(ts, "testcase", classname=suite, name="suite file", time="0.000")
-    ET.SubElement(tc, "error", message=problem, type="bad suite").text = problem
+    tc = ET.SubElement(ts, "testcase", classname=suite, name="suite and options", time="0.000")
+    ET.SubElement(tc, "error", message=problem, type="bad input").text = problem
     return _document(root)
 
 

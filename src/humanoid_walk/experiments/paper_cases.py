@@ -21,6 +21,7 @@ import numpy as np
 from humanoid_walk.errors import UserError
 from humanoid_walk.pattern.lipm import LipmParams
 from humanoid_walk.plan.desired_zmp import DesiredZmp, desired_zmp
+from humanoid_walk.validators import did_you_mean
 
 if TYPE_CHECKING:
     import numpy.typing as npt
@@ -167,5 +168,5 @@ def paper_case(name: str, dt_s: float = DT_S) -> PaperCase:
     """The case called `name` (one of CASES), sampled at `dt_s`."""
     builders = {"paper-fig8": case_fig8, "paper-fig9": case_fig9, "paper-fig10": case_fig10}
     if name not in builders:
-        raise UserError(f"unknown scenario {name!r} (choose from {', '.join(CASES)})")
+        raise UserError(f"unknown scenario {name!r}{did_you_mean(str(name), CASES)} (choose from {', '.join(CASES)})")
     return builders[name](dt_s)
