@@ -97,12 +97,12 @@ def check_alternating(plan: FootstepPlan) -> None:
     """PlaCo's footstep list alternates feet; a plan that moves one foot twice is refused."""
     for i in range(1, len(plan.steps)):
         if plan.steps[i].side == plan.steps[i - 1].side:
-            raise UserError(f"method placo needs steps that alternate feet: step {i} moves the "
-                            f"{plan.steps[i].side} foot again (after step {i - 1})")
+            raise UserError(f"method placo needs steps that alternate feet: step {i + 1} moves the "
+                            f"{plan.steps[i].side} foot again (after step {i})")
 
 
 def _frame(pose: ContactPose, foot: FootGeometry) -> np.ndarray:
-    """4x4 world frame at the sole centre of `pose`, with its orientation."""
+    """4x4 world frame at the sole centre of `pose`, with its orientation (`foot` that side's)."""
     return pose.offset(foot.offset_x_m, foot.offset_y_m).transform()
 
 
@@ -208,7 +208,7 @@ class PlacoPattern:
         placo = self._placo
         f = placo.Footstep(self.foot.width_m, self.foot.length_m)
         f.side = placo.HumanoidRobot_Side.left if side == "left" else placo.HumanoidRobot_Side.right
-        f.frame = _frame(pose, self.foot)
+        f.frame = _frame(pose, self.foot.on(side))
         return f
 
     def _supports(self, plan: FootstepPlan):
