@@ -37,7 +37,7 @@ import numpy as np
 
 from humanoid_walk.config import SteppingConfig
 from humanoid_walk.frames import ContactPose
-from humanoid_walk.plan.footsteps import Footstep
+from humanoid_walk.plan.footsteps import Footstep, other_side
 from humanoid_walk.plan.limits import nearest_feasible_pose
 from humanoid_walk.plan.plan_state import PlanState
 from humanoid_walk.plan.retarget import RetargetedSwing
@@ -161,8 +161,9 @@ class StepAdapter:
             return None
         support = support_m or planned
         nominal = nominal_support or planned
-        centre = np.array(support.sole_centre(self.foot))
-        shift = centre - nominal.sole_centre(self.foot)
+        foot = self.foot.on(other_side(cur.plan.steps[i].side))  # the support foot's rectangle
+        centre = np.array(support.sole_centre(foot))
+        shift = centre - nominal.sole_centre(foot)
         self.support_shift_m = shift
         offset = self._filter(np.asarray(dcm_m, dtype=float) - dcm_cmd_m - shift)
         point = centre + offset

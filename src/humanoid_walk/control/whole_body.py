@@ -27,8 +27,9 @@ from humanoid_walk.control.references import com_targets, feet_targets
 from humanoid_walk.control.stabilizer import Stabilizer, StabilizerOutput
 from humanoid_walk.control.swing_compensation import SwingFootCompensation
 from humanoid_walk.control.whole_body_ik import BodyTargets, WholeBodyIK
-from humanoid_walk.frames import ContactPose, SoleOffset, mean_angle
+from humanoid_walk.frames import ContactPose, mean_angle
 from humanoid_walk.plan.plan_state import PlanState
+from humanoid_walk.robot.description import FootGeometry
 from humanoid_walk.robot.joint_map import QMap
 
 if TYPE_CHECKING:
@@ -54,7 +55,7 @@ class WholeBodyStage:
     """Stabilizer + feet targets + IK + torque feedforward for one robot and one run."""
 
     def __init__(self, ik: WholeBodyIK, stabilizer: Stabilizer, anchor: FootAnchor, qmap: QMap,
-                 com0_m: np.ndarray, com_height_m: float, period_s: float, foot: SoleOffset,
+                 com0_m: np.ndarray, com_height_m: float, period_s: float, foot: FootGeometry,
                  force_difference: FootForceDifference, swing_compensation: SwingFootCompensation,
                  foot_damping: FootDamping) -> None:
         self.ik = ik
@@ -67,8 +68,8 @@ class WholeBodyStage:
         self.com0_m = com0_m
         self.com_height_m = float(com_height_m)
         self.period_s = float(period_s)
-        self.foot = foot
-        """Where the sole rectangle's centre is in each sole frame (the weight split's end points)."""
+        self.feet = (foot.on("left"), foot.on("right"))
+        """Each foot's rectangle in its sole frame [left, right] (its centre: the weight split's end points)."""
         self._qd_prev: np.ndarray | None = None  # the IK's joint velocity at the previous solve
 
     def solve(self, cur: PlanState, phase: Phase, t_s: float, target: ReferenceSample, measured: ReferenceSample,
@@ -87,7 +88,7 @@ class WholeBodyStage:
         clock.lap("feet")
         share = out.left_share
         if share is None:
-            share = left_share(support, left, right, target.zmp_xy_m, self.foot)
+            share = left_share(support, left, right, target.zmp_xy_m, self.feet)
         if self.force_difference.active:
             left, right = self._height_difference(left, right, support, measured, feedback)
         com_cmd = com_targets(target.com_m[:2] + out.com_offset_m, t_s, self.com0_m, self.com_height_m)
@@ -125,7 +126,8 @@ class WholeBodyStage:
         fz = feedback.foot_force_N[:, 2]
         yaw = feedback.sole_yaw_rad
         c, s = np.cos(yaw), np.sin(yaw)
-        ox, oy = self.foot.offset_x_m, self.foot.offset_y_m
+        ox = np.array([f.offset_x_m for f in self.feet])
+        oy = np.array([f.offset_y_m for f in self.feet])
         centres = feedback.sole_pos_m[:, :2] + np.c_[c * ox - s * oy, s * ox + c * oy]
         desired = desired_cops(zmp_cmd_xy, centres, self.foot_damping.loaded(fz))
         tilt = self.foot_damping.update(feedback.cop_xy_m, desired, fz, yaw)
@@ -136,7 +138,7 @@ class WholeBodyStage:
                            feedback: Feedback) -> tuple[ContactPose, ContactPose]:
         """The feet targets moved up and down by foot force difference control, on the split the
         reference ZMP of the measured tick asks for."""
-        share = left_share(support, left, right, measured.zmp_xy_m, self.foot)
+        share = left_share(support, left, right, measured.zmp_xy_m, self.feet)
         self.force_difference.update(support == "double", share, feedback.foot_force_N[:, 2])
         dl, dr = self.force_difference.offsets_m()
         return replace(left, z_m=left.z_m + dl), replace(right, z_m=right.z_m + dr)
