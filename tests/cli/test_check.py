@@ -82,5 +82,5 @@ def test_the_default_suite_passes(tmp_path, capsys):
 
     rows = pq.read_table(tmp_path / "out" / "results.parquet").to_pylist()
     not_ok = {(r["robot"], r["scenario"]): r["status"] for r in rows if r["status"] != "ok"}
-    assert len(rows) == 20 and not_ok == {("g1", "push"): "zmp_outside"}  # 0.2 mm outside after the push
+    assert len(rows) == 20 and not_ok == {}
     assert set().union(*rows) - {"case_id"} <= KNOWN  # standing's metrics too
