@@ -82,6 +82,45 @@ def comparison(runs: Path, key: str) -> str:
     return markdown_table(rows, [("robot, scenario", "case", str)] + [(n, n, str) for n in VARIANTS])
 
 
+def targets(runs: Path) -> list[str]:
+    """The tracking targets, judged on the default variant (figures in mm)."""
+    d, none = rows_of(runs, "default"), rows_of(runs, "none")
+
+    def mm(robot: str, sc: str, key: str) -> float:
+        v = d[(robot, sc)].get(key)
+        return float("nan") if v is None else 1000 * v
+
+    def met(ok: bool) -> str:
+        return "met" if ok else "**not met**"
+
+    talos, g1 = SCENARIOS["talos"], SCENARIOS["g1"]
+    worst_talos = max(talos, key=lambda sc: mm("talos", sc, "zmp_error_rms_m"))
+    worst_dcm = max(talos, key=lambda sc: mm("talos", sc, "dcm_error_rms_m"))
+    worst_margin = min(g1, key=lambda sc: mm("g1", sc, "zmp_margin_min_single_support_m"))
+    worse = [f"{r} {sc} ({1000 * none[(r, sc)]['zmp_error_rms_m']:.1f} -> {mm(r, sc, 'zmp_error_rms_m'):.1f})"
+             for r in ("romeo", "icub") for sc in SCENARIOS[r]
+             if mm(r, sc, "zmp_error_rms_m") > 1000 * none[(r, sc)]["zmp_error_rms_m"] + 0.05]
+    f_rms, f_max = mm("talos", "forward", "zmp_error_rms_m"), mm("talos", "forward", "zmp_error_max_m")
+    return [
+        "## The targets, on the default variant", "",
+        f"- Talos `forward` at most 6 mm rms and 25 mm at worst: {f_rms:.1f} / {f_max:.1f} mm, "
+        f"{met(f_rms <= 6 and f_max <= 25)}.",
+        f"- Every Talos scenario at most 8 mm rms: worst `{worst_talos}` "
+        f"{mm('talos', worst_talos, 'zmp_error_rms_m'):.1f} mm, "
+        f"{met(mm('talos', worst_talos, 'zmp_error_rms_m') <= 8)}.",
+        f"- Talos DCM error at most 5 mm rms: worst `{worst_dcm}` {mm('talos', worst_dcm, 'dcm_error_rms_m'):.1f} mm, "
+        f"`forward` {mm('talos', 'forward', 'dcm_error_rms_m'):.1f} mm, "
+        f"{met(mm('talos', worst_dcm, 'dcm_error_rms_m') <= 5)}.",
+        f"- G1 `forward` at most 6 mm rms: {mm('g1', 'forward', 'zmp_error_rms_m'):.1f} mm, "
+        f"{met(mm('g1', 'forward', 'zmp_error_rms_m') <= 6)}.",
+        f"- G1 at least 5 mm single-support margin in every scenario: worst `{worst_margin}` "
+        f"{mm('g1', worst_margin, 'zmp_margin_min_single_support_m'):.1f} mm, "
+        f"{met(mm('g1', worst_margin, 'zmp_margin_min_single_support_m') >= 5)}.",
+        "- Romeo and iCub no worse than with none of the new parts: "
+        + (f"**not met**, rms higher on {', '.join(worse)}." if worse else "met."),
+    ]
+
+
 def report(runs: Path, wall_s: float | None) -> str:
     took = f"{wall_s:.0f} s" if wall_s is not None else "time not measured"
     n = sum(len(v) for v in SCENARIOS.values()) * len(VARIANTS)
@@ -93,6 +132,7 @@ def report(runs: Path, wall_s: float | None) -> str:
            "stabilizer commands; margin = smallest single-support margin; DCM = measured against the "
            "reference's DCM).", "", "Variants:", ""]
     out += [f"- `{n}`: {what}" for n, (what, _) in VARIANTS.items()]
+    out += [""] + targets(runs)
     for title, key in FIGURES:
         out += ["", f"## {title} (mm)", "", comparison(runs, key)]
     return "\n".join(out) + "\n"
@@ -107,9 +147,11 @@ def main() -> int:
     ap.add_argument("--out", default="results/tracking.md")
     args = ap.parse_args()
     t0 = time.monotonic()
-    wall = None
+    wall_file = args.runs / "wall_s.txt"  # the sweeps' time, for a later --report-only
     if not args.report_only:
         wall = sum(run_variant(n, args.runs, args.resume, args.workers) for n in VARIANTS)
+        wall_file.write_text(f"{wall:.1f}\n")
+    wall = float(wall_file.read_text()) if wall_file.is_file() else None
     atomic_write_bytes(Path(args.out), report(args.runs, wall).encode())
     print(f"wrote {args.out} ({time.monotonic() - t0:.0f} s)", file=sys.stderr)
     return 0

@@ -51,24 +51,30 @@ class SwingFootCompensation:
         self.dt = float(dt_s)
         self.c = np.zeros((2, 3))
         """[[left dz, droll, dpitch], [right ...]]."""
-        self._planned = np.full((2, 3), np.nan)  # each foot's planned (z, roll, pitch) at the previous solve
+        self._planned: list[tuple[float, float, float] | None] = [None, None]  # each foot's plan at the previous solve
         g = gains
-        self._rate = np.array([0.0 if g.height_tau_s <= 0 else 1.0 / g.height_tau_s,
-                               *(2 * [0.0 if g.tilt_tau_s <= 0 else 1.0 / g.tilt_tau_s])])
-        self._bound = np.array([g.height_max_m, g.tilt_max_rad, g.tilt_max_rad])
+        h = 0.0 if g.height_tau_s <= 0 else 1.0 / g.height_tau_s
+        t = 0.0 if g.tilt_tau_s <= 0 else 1.0 / g.tilt_tau_s
+        self._rate = (h, t, t)
+        self._bound = (g.height_max_m, g.tilt_max_rad, g.tilt_max_rad)
+        self._fade = math.exp(-self.dt / g.fade_s)
 
     @property
     def active(self) -> bool:
-        return bool(self._rate.any())
+        return any(self._rate)
 
-    def update(self, j: int, swinging: bool, planned: np.ndarray, measured: np.ndarray) -> np.ndarray:
-        """Advance foot j (0 left, 1 right) one period; returns (3,) to add to its target's
+    def update(self, j: int, swinging: bool, planned: tuple[float, float, float],
+               measured: tuple[float, float, float]) -> tuple[float, float, float]:
+        """Advance foot j (0 left, 1 right) one period; returns what to add to its target's
         (z, roll, pitch). `measured` is the foot's simulated (z, roll, pitch) at the tick the
         previous solve targeted, compared with that solve's plan; `planned` is this solve's."""
-        if swinging and np.isfinite(self._planned[j, 0]):  # a previous plan to compare with
-            self.c[j] += self.dt * self._rate * (self._planned[j] - measured)
-        else:
-            self.c[j] *= math.exp(-self.dt / self.gains.fade_s)
-        self.c[j] = np.clip(self.c[j], -self._bound, self._bound)
-        self._planned[j] = planned
-        return self.c[j].copy()
+        c = self.c[j].tolist()
+        before = self._planned[j]
+        if swinging and before is not None:  # a previous plan to compare with
+            c = [ci + self.dt * r * (p - m) for ci, r, p, m in zip(c, self._rate, before, measured)]
+        elif not swinging:
+            c = [ci * self._fade for ci in c]
+        c = [min(b, max(-b, ci)) for ci, b in zip(c, self._bound)]
+        self.c[j] = c
+        self._planned[j] = (float(planned[0]), float(planned[1]), float(planned[2]))
+        return c[0], c[1], c[2]

@@ -109,14 +109,14 @@ class WholeBodyStage:
                             swing_u: list[float | None], feedback: Feedback) -> tuple[ContactPose, ContactPose]:
         """The feet targets raised and tilted by the swing-foot compensation."""
         out = []
+        tilt = feedback.sole_tilt_rad.tolist()
         for j, pose in enumerate((left, right)):
-            p = planned[j]
-            measured = np.array([feedback.sole_pos_m[j][2], *feedback.sole_tilt_rad[j]])
-            u = swing_u[j]
+            p, u = planned[j], swing_u[j]
             dz, droll, dpitch = self.swing_compensation.update(
-                j, u is not None and u < 1.0, np.array([p.z_m, p.roll_rad, p.pitch_rad]), measured)
-            out.append(replace(pose, z_m=pose.z_m + dz, roll_rad=pose.roll_rad + droll,
-                               pitch_rad=pose.pitch_rad + dpitch))
+                j, u is not None and u < 1.0, (p.z_m, p.roll_rad, p.pitch_rad),
+                (float(feedback.sole_pos_m[j][2]), tilt[j][0], tilt[j][1]))
+            out.append(ContactPose(pose.x_m, pose.y_m, pose.yaw_rad, z_m=pose.z_m + dz, roll_rad=pose.roll_rad + droll,
+                                   pitch_rad=pose.pitch_rad + dpitch))
         return out[0], out[1]
 
     def _foot_tilts(self, left: ContactPose, right: ContactPose, zmp_cmd_xy: np.ndarray,

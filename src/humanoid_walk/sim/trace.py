@@ -4,6 +4,8 @@ the measurement and the time-series columns are computed once, vectorised, after
 
 from __future__ import annotations
 
+import math
+
 import numpy as np
 
 from humanoid_walk.sim.simulation import Simulation
@@ -94,9 +96,10 @@ class Trace:
 
     def sole_tilt(self, k: int) -> np.ndarray:
         """Row k's sole (roll, pitch) (2, 2), rad, URDF convention (R = Rz Ry Rx)."""
-        rot = self.site_xmat[k, self._sole]  # (2, 9), row-major
-        pitch = np.arcsin(np.clip(-rot[:, 6], -1.0, 1.0))
-        return np.c_[np.arctan2(rot[:, 7], rot[:, 8]), pitch]
+        out = np.empty((2, 2))
+        for j, r in enumerate(self.site_xmat[k, self._sole].tolist()):  # (2, 9), row-major
+            out[j] = math.atan2(r[7], r[8]), math.asin(max(-1.0, min(1.0, -r[6])))
+        return out
 
     def foot_force_N(self) -> np.ndarray:
         """(T, 2, 3) net ground force on each foot, world frame."""
