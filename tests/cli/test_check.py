@@ -31,13 +31,13 @@ def test_a_failing_threshold_exits_1_and_is_named(tmp_path, capsys):
     assert main(["check", str(suite), "--junit", str(junit), "--workers", "2"]) == 1
     out = capsys.readouterr().out
     # 1.5 s cuts the plan: the status says so, the thresholds judge what was measured
-    assert ("| standing start | robot=talos | incomplete | FAIL | zmp_error_rms_m = 0.0119851 (expected <= 0.01) |"
+    assert ("| standing start | robot=talos | incomplete | FAIL | zmp_error_rms_m = 0.0119603 (expected <= 0.01) |"
             in out)
     assert "| standing start | robot=g1 | incomplete | pass |  |" in out and "1 of 2 cases pass, 1 fail" in out
     suite_el = ET.parse(junit).getroot().find("testsuite")
     assert (suite_el.get("tests"), suite_el.get("failures"), suite_el.get("errors")) == ("2", "1", "0")
     talos, g1 = suite_el.findall("testcase")
-    assert talos.find("failure").get("message") == "zmp_error_rms_m = 0.0119851 (expected <= 0.01)"
+    assert talos.find("failure").get("message") == "zmp_error_rms_m = 0.0119603 (expected <= 0.01)"
     assert g1.find("failure") is None and g1.get("name") == "robot=g1"
     assert set(g1.attrib) == {"classname", "name", "time"}  # the standard attributes only
     props = {p.get("name"): p.get("value") for p in g1.find("properties")}

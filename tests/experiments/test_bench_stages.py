@@ -14,7 +14,7 @@ from humanoid_walk.runner.walk import run_walk
 from humanoid_walk.stage_clock import StageClock
 
 PER_TICK = ("physics", "trace")
-PER_PERIOD = ("plan", "feet", "stabilizer", "ik", "feedforward", "servo ramp", "events", "feedback", "stepping")
+PER_PERIOD = ("plan", "stabilizer", "feet", "ik", "feedforward", "servo ramp", "events", "feedback", "stepping")
 
 
 def test_lap_names_are_the_loops_stages():

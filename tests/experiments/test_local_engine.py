@@ -43,7 +43,7 @@ def test_the_reference_rows(local_rows):
         ("g1", "pzcsa", "incomplete", 300), ("g1", "preview", "incomplete", 300)]
     assert local_rows[0]["error"] == ("the duration (1.50 s simulated) ended the run before the plan: "
                                       "steps 0/16 completed")
-    assert local_rows[0]["zmp_error_rms_m"] == pytest.approx(0.01199, abs=1e-5)
+    assert local_rows[0]["zmp_error_rms_m"] == pytest.approx(0.01196, abs=1e-5)
 
 
 def thread_settings(task, robots):

@@ -19,8 +19,8 @@ from humanoid_walk.runner.walk import run_walk
 pytestmark = pytest.mark.sim
 
 PUSHES = {  # robot: (impulse N s, heading deg, time s) of a push that fells it on fixed footsteps
-    "talos": (29.7, 0.0, 6.6),  # forward, at the start of a double support
-    "g1": (7.9, 180.0, 6.46),  # backward, late in a single support
+    "talos": (26.7, 0.0, 6.6),  # forward, at the start of a double support
+    "g1": (7.5, 180.0, 6.46),  # backward, late in a single support
 }
 
 

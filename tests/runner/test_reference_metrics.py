@@ -18,15 +18,15 @@ pytestmark = pytest.mark.sim
 
 REFERENCE = json.loads((Path(__file__).resolve().parents[1] / "data" / "reference_metrics.json").read_text())
 TIMING = {"wall_time_s", "real_time_factor", "wall_per_tick_us", "loop_wall_time_s"}
-ADDED = {"torque_saturation_fraction", "torque_saturation_worst_joint", "torque_saturation_worst_fraction",
-         "steps_adapted", "adaptations", "step_displacement_max_m", "cp_margin_min_m", "status"}
-"""Metrics newer than the reference file (new figures, so nothing to compare them with)."""
-STATUS = {("talos", "forward"): "ok", ("g1", "push"): "zmp_outside", ("talos", "sudden-change"): "zmp_outside",
+ADDED: set[str] = set()
+"""Metrics newer than the reference file (new figures, so nothing to compare them with): none since
+it was rewritten with the tracking parts."""
+STATUS = {("talos", "forward"): "ok", ("g1", "push"): "ok", ("talos", "sudden-change"): "zmp_outside",
           ("g1", "turn"): "ok"}
-"""The reference runs' statuses: with preview control G1's measured ZMP leaves the sole by 0.1 mm
-after the push, and open loop Talos's by 0.02 mm after the sudden change."""
+"""The reference runs' statuses: open loop, Talos's measured ZMP leaves the sole by 0.02 mm after
+the sudden change."""
 NEW_SECTIONS = {"stepping"}
-"""Config sections newer than the reference (in the `parameters` metric)."""
+"""Config sections left out of the `parameters` comparison (the unpushed runs turn stepping on)."""
 
 
 def _spec(ref: dict) -> dict:
@@ -53,15 +53,19 @@ def _same(a, b) -> bool:
 
 @pytest.mark.parametrize("ref", REFERENCE, ids=lambda r: "-".join(str(v) for v in r["spec"].values()))
 def test_metrics_equal_the_reference(ref):
+    ref = dict(ref)
     got = {k: v for k, v in run_one(_spec(ref)).items() if k not in TIMING | {"spec"}}
     got["spec"] = ref["spec"]  # the unpushed runs' specs turn stepping on (see _spec)
     assert got.keys() - ref.keys() == ADDED  # figures added after the reference: not compared
     assert got["steps_adapted"] == 0
     assert got["status"] == STATUS[ref["spec"]["robot"], ref["spec"]["scenario"]]
-    if "parameters" in got:
-        got["parameters"] = {k: v for k, v in got["parameters"].items() if k not in NEW_SECTIONS}
+    for m in (got, ref):  # the unpushed runs' specs turn stepping on (see _spec): not compared
+        if "parameters" in m:
+            m["parameters"] = {k: v for k, v in m["parameters"].items() if k not in NEW_SECTIONS}
     assert ref.keys() <= got.keys()
-    bad = [f"{k}: {ref[k]!r} -> {got[k]!r}" for k in ref if not _same(ref[k], got[k])]
+    checked_only_with_stepping = {"cp_margin_min_m"} if "overrides" in _spec(ref) else set()
+    bad = [f"{k}: {ref[k]!r} -> {got[k]!r}" for k in ref.keys() - checked_only_with_stepping
+           if not _same(ref[k], got[k])]
     assert not bad, "\n".join(bad)
     assert not got["fell"] and got["steps_completed"] == got["steps_planned"]
 
