@@ -48,6 +48,24 @@ def test_init_needs_a_urdf(capsys):
     assert main(["robots", "init", "nowhere.urdf"]) == 2
 
 
+def test_a_urdf_without_any_collision_geometry_gets_a_draft_listing_its_guesses(tmp_path, capsys):
+    out = tmp_path / "simple.toml"
+    assert main(["robots", "init", "simple_humanoid_description/urdf/simple_humanoid.urdf", "--out", str(out)]) == 0
+    printed = capsys.readouterr().out
+    guesses = [line for line in printed.splitlines() if line.strip().startswith("GUESS:")]
+    assert len(guesses) == 4 and "sole frame 'l_ankle_sole' put at its origin (the ankle)" in guesses[1]
+    assert 'left_sole = "l_ankle_sole"' in out.read_text() and "# GUESS: no geometry under 'l_ankle'" in out.read_text()
+
+
+def test_the_human_body_model_is_a_biped_the_project_cannot_walk_said_in_one_line(tmp_path, capsys):
+    out = tmp_path / "human.toml"
+    assert main(["robots", "init", "human_description/robots/human.urdf", "--out", str(out)]) == 2
+    err = capsys.readouterr().err
+    assert err.strip() == ("humanoid-walk: error: a biped (legs down to 'left_foot' and 'right_foot') whose legs hang "
+                           "along -y at zero angles, not -z: the project needs a z-up URDF (rotate its root link)")
+    assert not out.exists()
+
+
 @pytest.mark.sim
 @pytest.mark.slow
 @pytest.mark.parametrize("robot", sorted(SHIPPED))

@@ -24,13 +24,13 @@ def _inertial(mass: float, i: tuple[float, float, float] = (0.01, 0.01, 0.01)) -
 
 def urdf(*, mesh: str = "", zero_inertia: str = "", unbalanced: str = "", finger: bool = False,
          yaw: float = 0.0, trunk_rpy: str = "0 0 0", sole_rpy: str = "0 0 0", foot_box: bool = False,
-         soles: bool = True) -> str:
+         soles: bool = True, foot_visual: bool = False) -> str:
     """The URDF text. `mesh`: a visual mesh file of the pelvis; `zero_inertia` / `unbalanced`:
     a link name given zero or A + B < C inertia; `finger`: a massless link on a revolute joint;
     `yaw`: the legs and trunk turned about z under the root; `trunk_rpy`: the trunk frame's
     orientation; `sole_rpy`: both sole frames' orientation; `foot_box`: a 0.2 x 0.1 x 0.05 m
     collision box under each ankle, its bottom 0.05 m below the ankle and 4 cm ahead; `soles`: the
-    sole links (0.05 m below the ankles)."""
+    sole links (0.05 m below the ankles); `foot_visual`: the same box as visual geometry only."""
     def inertia(name: str, mass: float) -> str:
         if name == zero_inertia:
             return _inertial(mass, (0.0, 0.0, 0.0))
@@ -53,6 +53,9 @@ def urdf(*, mesh: str = "", zero_inertia: str = "", unbalanced: str = "", finger
             xyz = f"0 {y} 0" if k == 0 else f"0 0 {-_DROP[name]}"
             box = ('<collision><origin xyz="0.04 0 -0.025"/><geometry><box size="0.2 0.1 0.05"/></geometry>'
                    '</collision>' if foot_box and name == "ankle_roll" else "")
+            if foot_visual and name == "ankle_roll":
+                box += ('<visual><origin xyz="0.04 0 -0.025"/><geometry><box size="0.2 0.1 0.05"/></geometry>'
+                        '</visual>')
             parts.append(f'<link name="{link}">{inertia(link, 1.0)}{box}</link>'
                          f'<joint name="{side}_{name}" type="revolute"><parent link="{parent}"/>'
                          f'<child link="{link}"/><origin xyz="{xyz}"/><axis xyz="{_AXES[name]}"/>'

@@ -5,7 +5,7 @@ from __future__ import annotations
 import numpy as np
 import trimesh
 
-from humanoid_walk.robot.collision_points import rigid_collision_points, shape_points
+from humanoid_walk.robot.collision_points import foot_points, rigid_collision_points, shape_points
 from humanoid_walk.robot.urdf_model import Shape, parse_urdf
 from tests.robot import synthetic
 
@@ -41,3 +41,18 @@ def test_a_foot_gathers_the_shapes_of_its_rigid_links_in_its_frame(tmp_path):
     np.testing.assert_allclose(pts.min(axis=0), [-0.06, -0.05, -0.05], atol=1e-15)
     np.testing.assert_allclose(pts.max(axis=0), [0.14, 0.05, 0.0], atol=1e-15)
     assert rigid_collision_points(model, "left_knee_link", tmp_path) == []  # the box is below a rotating joint
+
+
+def test_a_foot_without_collision_geometry_gives_its_visual_mesh_through_its_package(tmp_path):
+    own = tmp_path / "bot_description"
+    (own / "urdf").mkdir(parents=True)
+    (own / "meshes").mkdir()
+    trimesh.creation.box(extents=(0.2, 0.1, 0.04)).export(own / "meshes" / "foot.stl")
+    mesh = '<visual><geometry><mesh filename="package:///bot_description/meshes/foot.stl"/></geometry></visual>'
+    text = synthetic.urdf()
+    end = text.index("</link>", text.index('<link name="left_ankle_roll_link">'))
+    model = parse_urdf(text[:end] + mesh + text[end:])
+    pts, which = foot_points(model, "left_ankle_roll_link", own / "urdf")
+    assert which == "visual" and len(pts) == 1
+    np.testing.assert_allclose(_extent(pts[0]), [0.2, 0.1, 0.04], atol=1e-7)
+    assert foot_points(model, "left_knee_link", own / "urdf") == ([], "")

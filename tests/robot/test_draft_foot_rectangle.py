@@ -5,7 +5,7 @@ from __future__ import annotations
 import pytest
 
 from humanoid_walk.robot.draft_feet import find_feet
-from humanoid_walk.robot.draft_foot_rectangle import GUESS, FootRectangle, foot_rectangle
+from humanoid_walk.robot.draft_foot_rectangle import FootRectangle, foot_rectangle
 from humanoid_walk.robot.urdf_kinematics import link_poses
 from humanoid_walk.robot.urdf_model import parse_urdf
 from tests.robot import synthetic
@@ -15,7 +15,7 @@ def _rectangle(text: str, tmp_path) -> tuple[FootRectangle, list[str]]:
     model, notes = parse_urdf(text), []
     poses0 = link_poses(model, {})
     feet = find_feet(model, tmp_path, poses0, notes)
-    return foot_rectangle(model, feet, tmp_path, poses0, notes), notes
+    return foot_rectangle(model, feet, tmp_path, poses0, notes, leg_length_m=0.6), notes
 
 
 def test_the_box_under_the_ankle_is_the_rectangle_ahead_of_the_sole_frame(tmp_path):
@@ -35,7 +35,15 @@ def test_only_geometry_near_the_bottom_counts(tmp_path):
     assert (rect.length_m, rect.offset_x_m) == pytest.approx((0.2, 0.04))
 
 
-def test_a_foot_without_collision_geometry_gets_a_guess_and_a_note(tmp_path):
+def test_a_foot_with_only_visual_geometry_gets_its_rectangle_flagged_as_a_guess(tmp_path):
+    rect, notes = _rectangle(synthetic.urdf(foot_visual=True), tmp_path)
+    assert (rect.length_m, rect.width_m, rect.offset_x_m) == pytest.approx((0.2, 0.1, 0.04))
+    assert notes[-1].startswith("GUESS: foot rectangle 0.200 x 0.100 m from the visual geometry of "
+                                "'left_ankle_roll_link'")
+
+
+def test_a_foot_without_geometry_gets_a_rectangle_scaled_from_the_leg_and_a_note(tmp_path):
     rect, notes = _rectangle(synthetic.urdf(), tmp_path)
-    assert rect == GUESS
-    assert notes == ["no collision geometry under 'left_ankle_roll_link': [foot] is a guess, measure it"]
+    assert rect == FootRectangle(0.15, 0.072, 0.0, 0.0)  # 0.25 and 0.12 of the 0.6 m leg
+    assert notes == ["GUESS: no geometry under 'left_ankle_roll_link': [foot] 0.150 x 0.072 m scaled from the leg "
+                     "length, centred on the sole frame: measure it"]

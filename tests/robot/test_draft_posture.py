@@ -67,3 +67,30 @@ def test_srdf_values_are_read_for_the_named_joints_only(tmp_path):
     urdf = _layout(tmp_path, synthetic.urdf(), {"a": "0.1", "b": "0.2 0.3", "c": "0.4"})
     assert srdf_half_sitting(urdf, {"a", "b"}) == {"a": 0.1}
     assert srdf_half_sitting(tmp_path / "a" / "b" / "r.urdf", {"a"}) == {}
+
+
+def _limited(text: str, joint: str, lower: float, upper: float) -> str:
+    """`text` with both legs' `joint` limited to [lower, upper]."""
+    for side in ("left", "right"):
+        head = f'<joint name="{side}_{joint}" type="revolute">'
+        i = text.index(head)
+        j = text.index("<limit", i)
+        k = text.index("/>", j)
+        text = text[:j] + f'<limit lower="{lower}" upper="{upper}" effort="100" velocity="10"' + text[k:]
+    return text
+
+
+def test_an_srdf_half_sitting_outside_the_limits_is_replaced_and_said(tmp_path):
+    text = _limited(synthetic.urdf(), "knee", 0.0, 0.3)
+    srdf = {"left_hip_pitch": "-0.2", "left_knee": "0.4", "left_ankle_pitch": "-0.2"}
+    posture, from_srdf, notes = _posture(_layout(tmp_path, text, srdf))
+    assert not from_srdf and notes[0] == ("the SRDF's half_sitting puts left_knee = 0.400 outside the URDF's limits: "
+                                          "its leg angles replaced by bent knees")
+    assert notes[1] == ("GUESS: bent knees put left_knee = 0.700, right_knee = 0.700 outside the URDF's limits: "
+                        "set [posture] by hand")
+
+
+def test_knees_that_only_bend_backwards_are_bent_backwards_with_a_note(tmp_path):
+    posture, _, notes = _posture(_layout(tmp_path, _limited(synthetic.urdf(), "knee", -1.5, 0.0), None))
+    assert (posture["left_hip_pitch"], posture["left_knee"], posture["left_ankle_pitch"]) == (0.35, -0.7, 0.35)
+    assert notes == ["GUESS: knees bent backwards: bending them forwards leaves the URDF's joint limits"]

@@ -1,4 +1,4 @@
-"""Points of a URDF link's collision geometry, for the extent of a foot: a box's eight corners, a
+"""Points of a URDF link's collision (or visual) geometry, for the extent of a foot: a box's eight corners, a
 sphere's six extreme points, two rings of 16 points for a cylinder, a mesh's vertices.
 
 A mesh file that cannot be read gives no points (it is then no foot geometry); Collada is read
@@ -20,15 +20,31 @@ from humanoid_walk.robot.urdf_model import Shape, UrdfModel, not_rotating
 def rigid_collision_points(model: UrdfModel, link: str, folder: Path) -> list[np.ndarray]:
     """Points (one N x 3 array per shape, in `link`'s frame) of the collision shapes of `link` and
     of every link hanging from it through joints that do not rotate (at zero angles). `folder`:
-    the URDF's folder, against which relative mesh file names are read."""
+    the URDF's folder, against which relative mesh file names and its own package are read."""
+    return rigid_shape_points(model, link, folder, "collision")
+
+
+def rigid_shape_points(model: UrdfModel, link: str, folder: Path, which: str) -> list[np.ndarray]:
+    """`rigid_collision_points` for the shapes `which` names: "collision" or "visual"."""
     out = []
     for name, t in model.rigid_subtree(link, not_rotating):
-        for shape in model.links[name].collisions:
+        lk = model.links[name]
+        for shape in lk.collisions if which == "collision" else lk.visuals:
             pts = shape_points(shape, folder)
             if pts is not None and len(pts):
                 o = t @ shape.origin
                 out.append(pts @ o[:3, :3].T + o[:3, 3])
     return out
+
+
+def foot_points(model: UrdfModel, link: str, folder: Path) -> tuple[list[np.ndarray], str]:
+    """The points of the foot rigid group under `link` and which geometry gave them: its
+    collision geometry, else its visual geometry (a mesh's vertices), else none ("")."""
+    for which in ("collision", "visual"):
+        pts = rigid_shape_points(model, link, folder, which)
+        if pts:
+            return pts, which
+    return [], ""
 
 
 def shape_points(shape: Shape, folder: Path) -> np.ndarray | None:
@@ -52,7 +68,7 @@ def shape_points(shape: Shape, folder: Path) -> np.ndarray | None:
 def mesh_vertices(shape: Shape, folder: Path) -> np.ndarray | None:
     """A mesh shape's vertices times its scale (None if the file cannot be read)."""
     name = shape.mesh_file
-    path = erd.resolve_package_uri(name) if name.startswith("package://") else Path(name)
+    path = erd.resolve_package_uri(name, folder) if name.startswith("package:") else Path(name)
     if not path.is_absolute():
         path = folder / path
     scale = np.array(shape.mesh_scale)

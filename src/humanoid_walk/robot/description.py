@@ -9,8 +9,8 @@ known ones, never ignored.
 
 The `urdf` path: an absolute path is used as is; a relative one is looked up beside the TOML file
 first, then in example-robot-data's `robots/` folder. Mesh file names inside the URDF may be
-`package://` URIs (resolved in example-robot-data's `share` folder), absolute, or relative to the
-URDF's folder.
+`package://` URIs with any number of slashes (resolved against the URDF's own package, then
+example-robot-data's `share` folder: `robot_data_files`), absolute, or relative to the URDF's folder.
 """
 
 from __future__ import annotations
@@ -223,7 +223,7 @@ def _absolute_mesh_paths(text: str, folder: Path) -> str:
 def shipped_urdf_text(desc: RobotDescription) -> str:
     """The URDF file's text with its mesh file names made absolute, nothing else changed."""
     path = desc.urdf_path()
-    return _absolute_mesh_paths(erd.resolve_package_uris(path.read_text()), path.parent)
+    return _absolute_mesh_paths(erd.resolve_package_uris(path.read_text(), path.parent), path.parent)
 
 
 def urdf_text(desc: RobotDescription, extra_frames: tuple[AddedFrame, ...] = ()) -> str:

@@ -44,7 +44,7 @@ def draft_description(urdf_path: Path, name: str) -> Draft:
     feet = find_feet(model, urdf_path.parent, poses0, notes)
     posture, from_srdf = draft_posture(model, urdf_path, feet, poses0, notes)
     body = body_measures(model, feet, posture, poses0)
-    foot = foot_rectangle(model, feet, urdf_path.parent, poses0, notes)
+    foot = foot_rectangle(model, feet, urdf_path.parent, poses0, notes, body.leg_length_m)
     values = draft_values(model, urdf_path, feet, posture, body, foot, notes)
     notes.insert(0, f"{len(feet.legs[0])} + {len(feet.legs[1])} leg joints, {body.mass_kg:.2f} kg, "
                     f"leg length {body.leg_length_m:.3f} m, CoM {body.com_height_m:.3f} m above the soles, "

@@ -1,10 +1,11 @@
 """The legs, feet and sole frames of a URDF, for `robots init`'s draft, at zero joint angles.
 
-A leg is a chain of 6 or more rotating joints from the root; the feet are the lowest links of the
-two lowest legs that share none of their first two joints. A foot's sole frame is a link named
-like a sole among the links rigidly fixed to the foot's moving link, else a frame the draft adds
-at the lowest point of that rigid group's collision geometry. The robot faces the yaw of the sum
-of the two sole frames' x axes; left is the foot at +y when facing that way.
+The legs come from the kinematic structure (`draft_legs`); the feet are their end links. A foot's
+sole frame is a link named like a sole among the links rigidly fixed to the foot's moving link,
+else a frame the draft adds at the lowest point of that rigid group's collision geometry, else of
+its visual geometry (mesh vertices), else at the foot link's origin (the ankle; a guess the notes
+flag). The robot faces the yaw of the sum of the two sole frames' x axes; left is the foot at +y
+when facing that way.
 """
 
 from __future__ import annotations
@@ -15,12 +16,9 @@ from pathlib import Path
 
 import numpy as np
 
-from humanoid_walk.errors import UserError
-from humanoid_walk.robot.collision_points import rigid_collision_points
-from humanoid_walk.robot.urdf_model import Joint, UrdfModel, not_rotating
-
-LEG_JOINTS_MIN = 6
-"""Fewer rotating joints from the root than this make no leg."""
+from humanoid_walk.robot.collision_points import foot_points
+from humanoid_walk.robot.draft_legs import find_legs
+from humanoid_walk.robot.urdf_model import UrdfModel, not_rotating
 
 
 @dataclass(frozen=True)
@@ -28,7 +26,7 @@ class Feet:
     """The two feet, left first."""
 
     links: tuple[str, str]
-    """The lowest link of each leg."""
+    """Each leg's foot: the moving link at its end."""
     soles: tuple[str, str]
     """The sole frames: URDF links, or frames of `frames`."""
     frames: dict[str, dict]
@@ -63,7 +61,8 @@ def facing_turn(heading_rad: float) -> np.ndarray:
 def find_feet(model: UrdfModel, folder: Path, poses0: dict[str, np.ndarray], notes: list[str]) -> Feet:
     """The feet of the module docstring (`poses0`: the links' world poses at zero angles; `folder`:
     the URDF's, for its meshes). Appends a note per sole frame added."""
-    found = _lowest_leg_links(model, poses0)
+    limbs = list(find_legs(model, poses0))
+    found = [lb.end for lb in limbs]
     soles, frames = [], {}
     for foot in found:
         sole, frame = _sole(model, foot, folder, notes)
@@ -74,28 +73,9 @@ def find_feet(model: UrdfModel, folder: Path, poses0: dict[str, np.ndarray], not
                          sum(sole_pose(poses0, s, frames)[0, 0] for s in soles))
     ys = [(facing_turn(heading) @ sole_pose(poses0, s, frames)[:2, 3])[1] for s in soles]
     if ys[0] < ys[1]:
-        found, soles = found[::-1], soles[::-1]
-    legs = tuple([j.name for j in _rotating_chain(model, f)] for f in found)
+        found, soles, limbs = found[::-1], soles[::-1], limbs[::-1]
+    legs = tuple([j.name for j in lb.joints] for lb in limbs)
     return Feet(tuple(found), tuple(soles), frames, legs, heading)
-
-
-def _rotating_chain(model: UrdfModel, link: str) -> list[Joint]:
-    return [j for j in model.chain(link) if j.rotates]
-
-
-def _lowest_leg_links(model: UrdfModel, poses0: dict[str, np.ndarray]) -> list[str]:
-    """The lowest link of each of the two lowest legs (lowest at zero angles)."""
-    feet: list[str] = []
-    for name in sorted(model.links, key=lambda n: poses0[n][2, 3]):
-        moving = _rotating_chain(model, name)
-        if len(moving) < LEG_JOINTS_MIN:
-            continue
-        branch = {j.name for j in moving[:2]}
-        if all(branch.isdisjoint({j.name for j in _rotating_chain(model, f)}) for f in feet):
-            feet.append(name)
-        if len(feet) == 2:
-            return feet
-    raise UserError(f"found no two legs of {LEG_JOINTS_MIN} or more moving joints each")
 
 
 def _sole(model: UrdfModel, foot: str, folder: Path, notes: list[str]) -> tuple[str, dict | None]:
@@ -104,10 +84,14 @@ def _sole(model: UrdfModel, foot: str, folder: Path, notes: list[str]) -> tuple[
     for name, _ in model.rigid_subtree(link, not_rotating):
         if "sole" in name.lower():
             return name, None
-    pts = rigid_collision_points(model, link, folder)
-    if not pts:
-        raise UserError(f"foot link {link!r} has no collision geometry to find its sole from: write [foot] by hand")
-    z = float(np.vstack(pts)[:, 2].min())
+    pts, which = foot_points(model, link, folder)
     name = f"{link}_sole"
-    notes.append(f"sole frame {name!r} added {-z:.4f} m below {link!r} (its lowest collision point)")
+    if not pts:
+        notes.append(f"GUESS: foot {link!r} has no collision or visual geometry: sole frame {name!r} put at its "
+                     f"origin (the ankle); set its height (xyz) under [frames.{name}]")
+        return name, {"parent": link, "xyz": [0.0, 0.0, 0.0]}
+    z = float(np.vstack(pts)[:, 2].min())
+    guess = "" if which == "collision" else "GUESS: "
+    notes.append(f"{guess}sole frame {name!r} added {-z:.4f} m below {link!r} (its lowest {which} point"
+                 f"{'' if which == 'collision' else ': no collision geometry, check it'})")
     return name, {"parent": link, "xyz": [0.0, 0.0, round(z, 5)]}

@@ -5,7 +5,9 @@ The SRDF is looked for in the `srdf/` folder beside the URDF's folder (example-r
 layout), the one named like the URDF (without `_reduced`) first. Knees bent: in each leg the first
 two pitch joints (hip, knee) and the last (ankle), a pitch joint being one whose axis lies within
 about 25 degrees of the lateral axis at zero angles, turned so that hip + knee + ankle = 0 about
-that axis, so the soles stay flat.
+that axis, so the soles stay flat; bent the other way (a knee that bends backwards) when only
+that keeps every joint within its URDF limits. A posture outside the limits is never kept
+silently: the SRDF's is replaced, and a bent posture outside them both ways is flagged.
 """
 
 from __future__ import annotations
@@ -36,18 +38,51 @@ def draft_posture(model: UrdfModel, urdf_path: Path, feet: Feet, poses0: dict[st
     srdf = srdf_half_sitting(urdf_path, {j.name for j in model.joints if j.rotates})
     if srdf:
         poses = link_poses(model, srdf)
-        if all(tilt_rad(feet.sole_pose(poses, s)) < FLAT_RAD for s in feet.soles):
+        outside = outside_limits(model, srdf)
+        if outside:
+            notes.append(f"the SRDF's half_sitting puts {', '.join(outside[:3])} outside the URDF's limits: "
+                         f"its leg angles replaced by bent knees")
+        elif all(tilt_rad(feet.sole_pose(poses, s)) < FLAT_RAD for s in feet.soles):
             return srdf, True
-        notes.append("the SRDF's half_sitting leaves the soles tilted: its leg angles replaced by bent knees")
-    posture = {k: v for k, v in (srdf or {}).items() if not any(k in leg for leg in feet.legs)}
+        else:
+            notes.append("the SRDF's half_sitting leaves the soles tilted: its leg angles replaced by bent knees")
+    rest = {k: v for k, v in (srdf or {}).items() if not any(k in leg for leg in feet.legs)}
+    forward = {**rest, **_bent_legs(model, feet, poses0, 1.0)}
+    if not outside_limits(model, forward):
+        return forward, False
+    backward = {**rest, **_bent_legs(model, feet, poses0, -1.0)}
+    if not outside_limits(model, backward):
+        notes.append("GUESS: knees bent backwards: bending them forwards leaves the URDF's joint limits")
+        return backward, False
+    notes.append(f"GUESS: bent knees put {', '.join(outside_limits(model, forward)[:3])} outside the URDF's "
+                 f"limits: set [posture] by hand")
+    return forward, False
+
+
+def outside_limits(model: UrdfModel, posture: dict[str, float]) -> list[str]:
+    """The joints of `posture` outside their URDF limits (joints without limits never are)."""
+    out = []
+    for name, q in posture.items():
+        lim = model.joint(name).limit
+        if lim is not None and model.joint(name).type == "revolute" and lim.lower < lim.upper \
+                and not lim.lower <= q <= lim.upper:
+            out.append(f"{name} = {q:.3f}")
+    return out
+
+
+def _bent_legs(model: UrdfModel, feet: Feet, poses0: dict[str, np.ndarray], sense: float) -> dict[str, float]:
+    """Each leg's hip, knee and ankle pitch bent as the module docstring says (`sense` -1: the
+    other way)."""
     y_axis = np.array([-math.sin(feet.heading_rad), math.cos(feet.heading_rad), 0.0])  # lateral when facing +x
+    posture = {}
     for leg in feet.legs:
         pitch = _pitch_joints(model, leg, poses0, y_axis)
         if len(pitch) < 3:
             raise UserError(f"leg {leg[0]}...: fewer than 3 pitch joints (hip, knee, ankle)")
         (hip, sh), (knee, sk), (ankle, sa) = pitch[0], pitch[1], pitch[-1]
-        posture[hip], posture[knee], posture[ankle] = -BEND_RAD * sh, 2 * BEND_RAD * sk, -BEND_RAD * sa
-    return posture, False
+        b = sense * BEND_RAD
+        posture[hip], posture[knee], posture[ankle] = -b * sh, 2 * b * sk, -b * sa
+    return posture
 
 
 def _pitch_joints(model: UrdfModel, leg: list[str], poses0: dict[str, np.ndarray],

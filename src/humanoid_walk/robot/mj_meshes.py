@@ -14,6 +14,9 @@ from humanoid_walk.errors import LoadWarning
 from humanoid_walk.robot import mesh_conversion
 from humanoid_walk.robot.description import RobotDescription
 
+SHOWN_MAX = 3
+"""Meshes named in the skipped-mesh warning; the rest are counted."""
+
 
 def keep_visual_meshes(spec: mujoco.MjSpec, desc: RobotDescription) -> None:
     """Delete every colliding geom of the URDF and the meshes left unused, then make the rest
@@ -45,5 +48,11 @@ def readable_meshes(spec: mujoco.MjSpec, desc: RobotDescription) -> None:
                 spec.delete(g)
             spec.delete(mesh)
     if dropped:
-        warnings.warn(f"{desc.name}: {len(dropped)} visual mesh(es) skipped: {'; '.join(dropped)}", LoadWarning,
+        warnings.warn(f"{desc.name}: {len(dropped)} visual mesh(es) skipped: {shown_list(dropped)}", LoadWarning,
                       stacklevel=2)
+
+
+def shown_list(items: list[str], shown: int = SHOWN_MAX) -> str:
+    """The first `shown` items joined, then how many more (one readable warning line)."""
+    more = f"; and {len(items) - shown} more" if len(items) > shown else ""
+    return "; ".join(items[:shown]) + more
