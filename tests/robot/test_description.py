@@ -101,7 +101,7 @@ def test_bad_description_is_one_clear_error(tmp_path, edit, message):
 
 @pytest.mark.parametrize("edit, message", [
     (lambda t: t.replace("[walk]", "[walkk]"),
-     r"talos.toml': unknown key 'walkk' \(known: name, description, urdf, .*walk, .*root_yaw_rad\)$"),
+     r"talos.toml': unknown key 'walkk' \(known: name, description, urdf, .*walk, .*root_yaw_rad, tune\)$"),
     (lambda t: t + "\n[stabilizer]\nzmp_gain = 0.5\n", r"talos.toml': unknown key 'stabilizer' \(known: "),
     (lambda t: t.replace("root_link =", "root_lnk ="), r"talos.toml': unknown key 'root_lnk' \(known: "),
     (lambda t: t.replace("step_height_m =", "step_heigth_m ="),
@@ -179,3 +179,14 @@ def test_bad_mujoco_table_is_one_clear_error(tmp_path, extra, message):
 
     with pytest.raises(UserError, match=re.escape(message)):
         load_robot(str(synthetic.write(tmp_path, synthetic.urdf(), extra)))
+
+
+def test_a_tune_table_is_accepted_and_must_be_a_table(tmp_path):
+    text = (models_dir() / "robots" / "talos.toml").read_text()
+    ok = tmp_path / "ok.toml"
+    ok.write_text(text + '\n[tune]\n"walk.single_support_s" = [0.7, 1.0]\n')
+    assert load_robot(str(ok)).name == "talos"
+    bad = tmp_path / "bad.toml"
+    bad.write_text('tune = 3\n' + text)
+    with pytest.raises(UserError, match="bad.toml': tune"):
+        load_robot(str(bad))

@@ -24,6 +24,7 @@ COMMANDS = {
     "bench": "measure the cost of each stage per control tick",
     "sweep": "run many configurations from a sweep file into one results table",
     "check": "run a stability suite (thresholds on metrics) for CI; exit 1 when a threshold fails",
+    "tune": "search a robot's walking timing, CoM height, servo and stabilizer gains for the smallest ZMP error",
 }
 
 

@@ -1,5 +1,6 @@
 """`humanoid-walk robots`: list the robot descriptions of models/robots/ (name, DOF, mass, URDF);
-`humanoid-walk robots init URDF [--out FILE.toml]`: draft a description from a URDF (`robot.draft`)."""
+`humanoid-walk robots init URDF [--out FILE.toml] [--tune ...]`: draft a description from a URDF
+(`robot.draft`), and with --tune tune the draft (`cli.tune`) into FILE.tuned.toml."""
 
 from __future__ import annotations
 
@@ -27,6 +28,11 @@ def add_arguments(parser: argparse.ArgumentParser) -> None:
     parser.add_argument("urdf", nargs="?", help="the URDF (absolute, relative, or inside example-robot-data)")
     parser.add_argument("--out", metavar="FILE.toml", help="where the draft goes (default: NAME.toml here)")
     parser.add_argument("--name", help="the robot's name (default: the URDF's file name)")
+    parser.add_argument("--tune", action="store_true",
+                        help="then tune the draft (humanoid-walk tune) into FILE.tuned.toml; the tune options apply")
+    from humanoid_walk.cli.tune import add_tune_arguments
+
+    add_tune_arguments(parser, prefix="init")
 
 
 def init(args: argparse.Namespace) -> int:
@@ -44,13 +50,20 @@ def init(args: argparse.Namespace) -> int:
     out = Path(args.out or f"{name}.toml")
     if out.exists():
         raise UserError(f"{str(out)!r} exists: give another --out")
+    tuned = out.with_name(f"{out.stem}.tuned.toml")
+    if args.tune and tuned.exists():
+        raise UserError(f"{str(tuned)!r} exists: give another --out")
     draft = draft_description(path, name)
     out.write_text(draft_toml(draft, str(path)))
     print(f"wrote {out}")
     for note in draft.notes:
         print(f"  {note}")
-    print(f"  check: humanoid-walk run --robot {out} --scenario stand, then --scenario forward")
-    return 0
+    if not args.tune:
+        print(f"  check: humanoid-walk run --robot {out} --scenario stand, then --scenario forward")
+        return 0
+    from humanoid_walk.cli.tune import tune
+
+    return tune(out, args, None)
 
 
 def main(args: argparse.Namespace) -> int:

@@ -99,7 +99,11 @@ def parse_expectation(metric: str, value: Any, where: str) -> Expectation:
 
 def read_suite(path: Path | str) -> list[Check]:
     """The checks of a suite file, every case validated (UserError naming the check and the key)."""
-    data = read_toml(path, "suite file")
+    return suite_checks(read_toml(path, "suite file"), str(path))
+
+
+def suite_checks(data: Mapping[str, Any], path: str) -> list[Check]:
+    """The checks of a parsed suite table (`path`: where it comes from, for errors)."""
     check_keys(data, ("base", "check"), str(path))
     base = table(data.get("base", {}), f"{path}: base")
     checks = data.get("check")

@@ -269,8 +269,9 @@ def load_robot(name_or_path: str) -> RobotDescription:
 
 _FILE_KEYS = ("name", "description", "urdf", "root_link", "left_sole", "right_sole", "trunk_link",
               "leg_joints", "foot", "walk", "fall", "posture", "servo", "frames", "contact", "mujoco",
-              "root_yaw_rad")
-"""Every key a robot description file may have at its top level (a misspelt one is an error)."""
+              "root_yaw_rad", "tune")
+"""Every key a robot description file may have at its top level (a misspelt one is an error);
+`tune` holds `humanoid-walk tune`'s search ranges, which the tuner checks (`experiments.tune_space`)."""
 _SERVO_KEYS = ("joints", "kp", "kv", "armature", "effort_scale")
 _FRAME_KEYS = ("parent", "xyz", "rpy")
 _CONDIM = (1, 3, 4, 6)
@@ -291,6 +292,7 @@ def _parse(d: dict, source: str = "") -> RobotDescription:
     if len(leg_joints) < 12:
         raise UserError(f"{where}: leg_joints has {len(leg_joints)} names (need 6 per leg at least)")
     posture = {str(k): number(v, f"{where}: posture.{k}") for k, v in table(d["posture"], f"{where}: posture").items()}
+    table(d.get("tune", {}), f"{where}: tune")
     return RobotDescription(
         **text, description=string(d.get("description", ""), f"{where}: description"), leg_joints=leg_joints,
         foot=_numbers_table(FootGeometry, d["foot"], f"{where}: foot", ("length_m", "width_m")),
