@@ -86,11 +86,27 @@ def test_an_srdf_half_sitting_outside_the_limits_is_replaced_and_said(tmp_path):
     posture, from_srdf, notes = _posture(_layout(tmp_path, text, srdf))
     assert not from_srdf and notes[0] == ("the SRDF's half_sitting puts left_knee = 0.400 outside the URDF's limits: "
                                           "its leg angles replaced by bent knees")
-    assert notes[1] == ("GUESS: bent knees put left_knee = 0.700, right_knee = 0.700 outside the URDF's limits: "
-                        "set [posture] by hand")
+    assert notes[1].startswith("GUESS: bending the knees either way leaves the URDF's joint limits")
+    assert 0.0 <= posture["left_knee"] <= 0.3
 
 
 def test_knees_that_only_bend_backwards_are_bent_backwards_with_a_note(tmp_path):
     posture, _, notes = _posture(_layout(tmp_path, _limited(synthetic.urdf(), "knee", -1.5, 0.0), None))
     assert (posture["left_hip_pitch"], posture["left_knee"], posture["left_ankle_pitch"]) == (0.35, -0.7, 0.35)
     assert notes == ["GUESS: knees bent backwards: bending them forwards leaves the URDF's joint limits"]
+
+
+def test_limits_that_fit_no_symmetric_bend_get_the_angles_farthest_from_them(tmp_path):
+    text = _limited(_limited(synthetic.urdf(), "knee", 0.0, 0.3), "ankle_pitch", 0.0, 2.0)
+    posture, _, notes = _posture(_layout(tmp_path, text, None))
+    hip, knee, ankle = (posture[f"left_{j}"] for j in ("hip_pitch", "knee", "ankle_pitch"))
+    assert knee == pytest.approx(0.15) and hip + knee + ankle == pytest.approx(0.0, abs=1e-9)  # flat sole
+    assert 0.0 < ankle <= 2.0 and -2.0 <= hip < 0.0
+    assert notes[-1].startswith("GUESS: bending the knees either way leaves the URDF's joint limits: the legs put "
+                                "where they are farthest from them (left_hip_pitch = ")
+
+
+def test_limits_that_fit_no_bent_knee_at_all_are_flagged_to_set_by_hand(tmp_path):
+    _, _, notes = _posture(_layout(tmp_path, _limited(synthetic.urdf(), "knee", -0.05, 0.05), None))
+    assert notes[-1] == ("GUESS: bent knees put left_knee = 0.700, right_knee = 0.700 outside the URDF's limits: "
+                         "set [posture] by hand")

@@ -6,8 +6,9 @@ layout), the one named like the URDF (without `_reduced`) first. Knees bent: in 
 two pitch joints (hip, knee) and the last (ankle), a pitch joint being one whose axis lies within
 about 25 degrees of the lateral axis at zero angles, turned so that hip + knee + ankle = 0 about
 that axis, so the soles stay flat; bent the other way (a knee that bends backwards) when only
-that keeps every joint within its URDF limits. A posture outside the limits is never kept
-silently: the SRDF's is replaced, and a bent posture outside them both ways is flagged.
+that keeps every joint within its URDF limits, else per leg the flat-soled hip, knee and ankle
+angles farthest from the limits. A posture outside the limits is never kept silently: the SRDF's
+is replaced, and one that fits nowhere is flagged.
 """
 
 from __future__ import annotations
@@ -27,6 +28,10 @@ BEND_RAD = 0.35
 """Hip pitch of the bent-knee posture (the knee bends twice as much, the ankle as much)."""
 FLAT_RAD = 0.01
 """A sole tilted less than this is flat."""
+FIT_STEP_RAD = 0.05
+"""The grid of the legs' angles searched when no symmetric knee bend fits the joint limits."""
+FIT_BEND_MIN_RAD = 0.1
+"""The smallest knee bend of that search (a straight knee cannot lower the CoM)."""
 PITCH_ALIGNMENT = 0.9
 """A joint whose world axis has a larger component along the lateral axis is a pitch joint."""
 
@@ -54,9 +59,46 @@ def draft_posture(model: UrdfModel, urdf_path: Path, feet: Feet, poses0: dict[st
     if not outside_limits(model, backward):
         notes.append("GUESS: knees bent backwards: bending them forwards leaves the URDF's joint limits")
         return backward, False
+    fitted = _legs_within_limits(model, feet, poses0)
+    if fitted is not None:
+        notes.append(f"GUESS: bending the knees either way leaves the URDF's joint limits: the legs put where they "
+                     f"are farthest from them ({', '.join(f'{k} = {v:+.2f}' for k, v in fitted.items())}); "
+                     f"check the URDF's limits")
+        return {**rest, **fitted}, False
     notes.append(f"GUESS: bent knees put {', '.join(outside_limits(model, forward)[:3])} outside the URDF's "
                  f"limits: set [posture] by hand")
     return forward, False
+
+
+def _legs_within_limits(model: UrdfModel, feet: Feet, poses0: dict[str, np.ndarray]) -> dict[str, float] | None:
+    """Per leg, the hip, knee and ankle pitch (their sum zero about the lateral axis: flat soles,
+    the knee bent at least `FIT_BEND_MIN_RAD` either way) farthest from the joints' limits, on a
+    `FIT_STEP_RAD` grid; None when a leg has no such angles within its limits."""
+    y_axis = np.array([-math.sin(feet.heading_rad), math.cos(feet.heading_rad), 0.0])
+    grid = np.arange(-0.8, 0.8 + 1e-9, FIT_STEP_RAD)
+    posture: dict[str, float] = {}
+    for leg in feet.legs:
+        pitch = _pitch_joints(model, leg, poses0, y_axis)  # three or more: `_bent_legs` checked it
+        (hip, sh), (knee, sk), (ankle, sa) = pitch[0], pitch[1], pitch[-1]
+        best, best_margin = None, 0.0
+        for k in grid[np.abs(grid) >= FIT_BEND_MIN_RAD]:
+            for h in grid:
+                q = {hip: h * sh, knee: k * sk, ankle: -(h + k) * sa}
+                margin = min(_limit_margin(model, n, v) for n, v in q.items())
+                if margin > best_margin + 1e-9:
+                    best, best_margin = q, margin
+        if best is None:
+            return None
+        posture.update({n: round(float(v), 4) for n, v in best.items()})
+    return posture
+
+
+def _limit_margin(model: UrdfModel, name: str, q: float) -> float:
+    """How far `q` is inside the joint's limits (negative: outside; a large number without limits)."""
+    lim = model.joint(name).limit
+    if lim is None or model.joint(name).type != "revolute" or lim.lower >= lim.upper:
+        return 10.0
+    return min(q - lim.lower, lim.upper - q)
 
 
 def outside_limits(model: UrdfModel, posture: dict[str, float]) -> list[str]:
