@@ -10,6 +10,9 @@ from humanoid_walk.cli.main import main
 
 SHIPPED = {"talos": "talos_data/robots/talos_reduced.urdf", "g1": "g1_description/urdf/g1_29dof_rev_1_0.urdf",
            "romeo": "romeo_description/urdf/romeo_small.urdf", "icub": "icub_description/robots/icub_reduced.urdf"}
+OTHERS = {"talos_full_v2": "talos_data/robots/talos_full_v2.urdf",
+          "g1_with_hand": "g1_description/urdf/g1_29dof_with_hand_rev_1_0.urdf"}
+"""Humanoid URDFs of example-robot-data that no shipped robot uses (package:/// paths, hands)."""
 
 
 def test_robots_lists_the_four_descriptions(capsys):
@@ -68,10 +71,11 @@ def test_the_human_body_model_is_a_biped_the_project_cannot_walk_said_in_one_lin
 
 @pytest.mark.sim
 @pytest.mark.slow
-@pytest.mark.parametrize("robot", sorted(SHIPPED))
+@pytest.mark.parametrize("robot", sorted(SHIPPED) + sorted(OTHERS))
 def test_an_unedited_draft_stands_and_walks_a_scaled_forward(tmp_path, robot, capsys):
     draft = tmp_path / f"{robot}-draft.toml"
-    assert main(["robots", "init", SHIPPED[robot], "--out", str(draft), "--name", f"{robot}-draft"]) == 0
+    urdf = {**SHIPPED, **OTHERS}[robot]
+    assert main(["robots", "init", urdf, "--out", str(draft), "--name", f"{robot}-draft"]) == 0
     for scenario in ("stand", "forward"):
         out = tmp_path / scenario
         argv = ["run", "--robot", str(draft), "--scenario", scenario, "--no-rrd", "--quiet", "--out", str(out)]

@@ -75,10 +75,13 @@ def tune(robot_path: Path, args: argparse.Namespace, out: Path | None) -> int:
                              batch=ts.batch_size(args.workers or 1, len(ts.suite_sweep(checks).cases)))
     study = ts.open_study(options, space)
     os.environ.setdefault("PYTHONWARNINGS", "ignore::humanoid_walk.errors.LoadWarning")  # workers: once per trial
-    engine = make_engine(args.engine, args.workers, args.address)
+    engine = make_engine(args.engine, args.workers, args.address, keep_open=True)
     trial_robot = {**robot, "urdf": str(desc.urdf_path())}  # trial files live in another folder
     start = time.monotonic()
-    report = _run_with_progress(study, space, trial_robot, checks, engine, options, getattr(args, "quiet", False))
+    try:
+        report = _run_with_progress(study, space, trial_robot, checks, engine, options, getattr(args, "quiet", False))
+    finally:
+        getattr(engine, "close", lambda: None)()
     return _finish(report, space, robot, robot_path, out, (time.monotonic() - start) / 60.0)
 
 

@@ -19,9 +19,11 @@ def default_workers() -> int:
         return os.cpu_count() or 1
 
 
-def make_engine(name: str, workers: int | None = None, address: str | None = None) -> Engine:
+def make_engine(name: str, workers: int | None = None, address: str | None = None,
+                keep_open: bool = False) -> Engine:
     """The engine `name` with `workers` workers (default: the cores); `address` is a Ray cluster's
-    (default: $RAY_ADDRESS, else a local Ray)."""
+    (default: $RAY_ADDRESS, else a local Ray); `keep_open`: a Ray engine keeps its Ray between
+    runs until its `close()` (a tuning study's trials)."""
     if workers is not None and workers < 1:
         raise UserError(f"--workers must be >= 1, got {workers}")
     if name == "local":
@@ -33,5 +35,6 @@ def make_engine(name: str, workers: int | None = None, address: str | None = Non
     if name == "ray":
         from humanoid_walk.experiments.ray_engine import RayEngine
 
-        return RayEngine(workers or default_workers(), address or os.environ.get("RAY_ADDRESS") or None)
+        return RayEngine(workers or default_workers(), address or os.environ.get("RAY_ADDRESS") or None,
+                         keep_open=keep_open)
     raise UserError(f"unknown engine {name!r} (choose from {', '.join(ENGINES)})")

@@ -54,10 +54,13 @@ class RayEngine:
 
     name = "ray"
 
-    def __init__(self, workers: int, address: str | None = None, runner: Any = run_case) -> None:
+    def __init__(self, workers: int, address: str | None = None, runner: Any = run_case,
+                 keep_open: bool = False) -> None:
         self.ray = import_ray()
         self.workers = max(1, workers)
         self.runner = runner
+        self.keep_open = keep_open
+        """Keep the Ray this engine started between `run` calls (a study's trials) until `close`."""
         self.owned = False
         if address:
             check_reachable(address)
@@ -106,9 +109,14 @@ class RayEngine:
         finally:
             for actor in idle + [a for a, _ in pending.values()]:
                 ray.kill(actor)
-            if self.owned:
-                ray.shutdown()
-                self.owned = False
+            if not self.keep_open:
+                self.close()
+
+    def close(self) -> None:
+        """Stop the Ray this engine started (a Ray it found running is left as it is)."""
+        if self.owned:
+            self.ray.shutdown()
+            self.owned = False
 
 
 def check_reachable(address: str) -> None:
