@@ -83,3 +83,18 @@ def test_an_unedited_draft_stands_and_walks_a_scaled_forward(tmp_path, robot, ca
         m = json.loads((out / "metrics.json").read_text())
         assert not m["fell"] and not m.get("failed")
     assert m["steps_completed"] == m["steps_planned"] == 16
+
+
+@pytest.mark.sim
+@pytest.mark.slow
+def test_init_with_tune_writes_the_draft_and_its_tuned_file(tmp_path, capsys):
+    suite = tmp_path / "short.toml"
+    suite.write_text('[base]\n"sim.duration_s" = 1.0\n[[check]]\nname = "s"\nscenario = "stand"\n'
+                     'expect = { fell = false }\n')
+    draft = tmp_path / "g1h.toml"
+    argv = ["robots", "init", OTHERS["g1_with_hand"], "--out", str(draft), "--tune", "--trials", "1",
+            "--suite", str(suite), "--workers", "1"]
+    assert main(argv) == 0
+    assert f"wrote {tmp_path / 'g1h.tuned.toml'}: trial 0 passes the suite" in capsys.readouterr().out
+    assert draft.is_file() and "1 trials (1 in the last session" in (tmp_path / "g1h.tuned.toml").read_text()
+    assert main(argv) == 2  # the draft exists: nothing overwritten
