@@ -10,6 +10,9 @@ from humanoid_walk.cli.main import main
 
 SHIPPED = {"talos": "talos_data/robots/talos_reduced.urdf", "g1": "g1_description/urdf/g1_29dof_rev_1_0.urdf",
            "romeo": "romeo_description/urdf/romeo_small.urdf", "icub": "icub_description/robots/icub_reduced.urdf"}
+OTHERS = {"talos_full_v2": "talos_data/robots/talos_full_v2.urdf",
+          "g1_with_hand": "g1_description/urdf/g1_29dof_with_hand_rev_1_0.urdf"}
+"""Humanoid URDFs of example-robot-data that no shipped robot uses (package:/// paths, hands)."""
 
 
 def test_robots_lists_the_four_descriptions(capsys):
@@ -48,12 +51,31 @@ def test_init_needs_a_urdf(capsys):
     assert main(["robots", "init", "nowhere.urdf"]) == 2
 
 
+def test_a_urdf_without_any_collision_geometry_gets_a_draft_listing_its_guesses(tmp_path, capsys):
+    out = tmp_path / "simple.toml"
+    assert main(["robots", "init", "simple_humanoid_description/urdf/simple_humanoid.urdf", "--out", str(out)]) == 0
+    printed = capsys.readouterr().out
+    guesses = [line for line in printed.splitlines() if line.strip().startswith("GUESS:")]
+    assert len(guesses) == 4 and "sole frame 'l_ankle_sole' put at its origin (the ankle)" in guesses[1]
+    assert 'left_sole = "l_ankle_sole"' in out.read_text() and "# GUESS: no geometry under 'l_ankle'" in out.read_text()
+
+
+def test_the_human_body_model_is_a_biped_the_project_cannot_walk_said_in_one_line(tmp_path, capsys):
+    out = tmp_path / "human.toml"
+    assert main(["robots", "init", "human_description/robots/human.urdf", "--out", str(out)]) == 2
+    err = capsys.readouterr().err
+    assert err.strip() == ("humanoid-walk: error: a biped (legs down to 'left_foot' and 'right_foot') whose legs hang "
+                           "along -y at zero angles, not -z: the project needs a z-up URDF (rotate its root link)")
+    assert not out.exists()
+
+
 @pytest.mark.sim
 @pytest.mark.slow
-@pytest.mark.parametrize("robot", sorted(SHIPPED))
+@pytest.mark.parametrize("robot", sorted(SHIPPED) + sorted(OTHERS))
 def test_an_unedited_draft_stands_and_walks_a_scaled_forward(tmp_path, robot, capsys):
     draft = tmp_path / f"{robot}-draft.toml"
-    assert main(["robots", "init", SHIPPED[robot], "--out", str(draft), "--name", f"{robot}-draft"]) == 0
+    urdf = {**SHIPPED, **OTHERS}[robot]
+    assert main(["robots", "init", urdf, "--out", str(draft), "--name", f"{robot}-draft"]) == 0
     for scenario in ("stand", "forward"):
         out = tmp_path / scenario
         argv = ["run", "--robot", str(draft), "--scenario", scenario, "--no-rrd", "--quiet", "--out", str(out)]
@@ -61,3 +83,18 @@ def test_an_unedited_draft_stands_and_walks_a_scaled_forward(tmp_path, robot, ca
         m = json.loads((out / "metrics.json").read_text())
         assert not m["fell"] and not m.get("failed")
     assert m["steps_completed"] == m["steps_planned"] == 16
+
+
+@pytest.mark.sim
+@pytest.mark.slow
+def test_init_with_tune_writes_the_draft_and_its_tuned_file(tmp_path, capsys):
+    suite = tmp_path / "short.toml"
+    suite.write_text('[base]\n"sim.duration_s" = 1.0\n[[check]]\nname = "s"\nscenario = "stand"\n'
+                     'expect = { fell = false }\n')
+    draft = tmp_path / "g1h.toml"
+    argv = ["robots", "init", OTHERS["g1_with_hand"], "--out", str(draft), "--tune", "--trials", "1",
+            "--suite", str(suite), "--workers", "1"]
+    assert main(argv) == 0
+    assert f"wrote {tmp_path / 'g1h.tuned.toml'}: trial 0 passes the suite" in capsys.readouterr().out
+    assert draft.is_file() and "1 trials (1 in the last session" in (tmp_path / "g1h.tuned.toml").read_text()
+    assert main(argv) == 2  # the draft exists: nothing overwritten

@@ -133,7 +133,11 @@ def _closest_threshold(value: str) -> str:
 
 def read_suite(path: Path | str) -> list[Check]:
     """The checks of a suite file, every case validated (UserError naming the check and the key)."""
-    data = read_toml(path, "suite file")
+    return suite_checks(read_toml(path, "suite file"), str(path))
+
+
+def suite_checks(data: Mapping[str, Any], path: str) -> list[Check]:
+    """The checks of a parsed suite table (`path`: where it comes from, for errors)."""
     check_keys(data, ("base", "check"), str(path))
     if not isinstance(data.get("base", {}), dict):
         raise UserError(f"{path}: base must be a table ([base]), got {data['base']!r}")

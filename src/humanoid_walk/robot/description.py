@@ -9,8 +9,8 @@ known ones, never ignored.
 
 The `urdf` path: an absolute path is used as is; a relative one is looked up beside the TOML file
 first, then in example-robot-data's `robots/` folder. Mesh file names inside the URDF may be
-`package://` URIs (resolved in example-robot-data's `share` folder), absolute, or relative to the
-URDF's folder.
+`package://` URIs with any number of slashes (resolved against the URDF's own package, then
+example-robot-data's `share` folder: `robot_data_files`), absolute, or relative to the URDF's folder.
 """
 
 from __future__ import annotations
@@ -235,7 +235,7 @@ def _absolute_mesh_paths(text: str, folder: Path) -> str:
 def shipped_urdf_text(desc: RobotDescription) -> str:
     """The URDF file's text with its mesh file names made absolute, nothing else changed."""
     path = desc.urdf_path()
-    return _absolute_mesh_paths(erd.resolve_package_uris(path.read_text()), path.parent)
+    return _absolute_mesh_paths(erd.resolve_package_uris(path.read_text(), path.parent), path.parent)
 
 
 def urdf_text(desc: RobotDescription, extra_frames: tuple[AddedFrame, ...] = ()) -> str:
@@ -291,8 +291,9 @@ def load_robot(name_or_path: str) -> RobotDescription:
 
 _FILE_KEYS = ("name", "description", "urdf", "root_link", "left_sole", "right_sole", "trunk_link",
               "leg_joints", "foot", "walk", "fall", "posture", "servo", "frames", "contact", "mujoco",
-              "root_yaw_rad")
-"""Every key a robot description file may have at its top level (a misspelt one is an error)."""
+              "root_yaw_rad", "tune")
+"""Every key a robot description file may have at its top level (a misspelt one is an error);
+`tune` holds `humanoid-walk tune`'s search ranges, which the tuner checks (`experiments.tune_space`)."""
 _SERVO_KEYS = ("joints", "kp", "kv", "armature", "effort_scale")
 _FRAME_KEYS = ("parent", "xyz", "rpy")
 _CONDIM = (1, 3, 4, 6)
@@ -313,6 +314,7 @@ def _parse(d: dict, source: str = "") -> RobotDescription:
     if len(leg_joints) < 12:
         raise UserError(f"{where}: leg_joints has {len(leg_joints)} names (need 6 per leg at least)")
     posture = {str(k): number(v, f"{where}: posture.{k}") for k, v in table(d["posture"], f"{where}: posture").items()}
+    table(d.get("tune", {}), f"{where}: tune")
     return RobotDescription(
         **text, description=string(d.get("description", ""), f"{where}: description"), leg_joints=leg_joints,
         foot=_numbers_table(FootGeometry, d["foot"], f"{where}: foot", ("length_m", "width_m")),
