@@ -54,7 +54,9 @@ class PatternConfig:
     """The two free closed-loop poles (the third cancels the stable zero), strictly inside the
     unit circle."""
     preview_qe: float = checked(1.0, positive)
+    """Preview control's weight Qe on the integrated ZMP tracking error (Kajita 2003), per m^2."""
     preview_r: float = checked(1e-6, positive)
+    """Preview control's weight R on the input u, the CoM jerk, per (m/s^3)^2."""
     com_height_m: float | None = checked(None, positive)
     """CoM height of the LIPM; None takes the robot description's walking CoM height."""
 
@@ -90,15 +92,23 @@ class StabilizerConfig:
     `parts()`, the one place that says what a run uses."""
 
     enabled: bool = True
+    """The master switch: false turns every part below off (the pattern open loop, `--stabilizer off`)."""
     kind: str = checked("zmp-feedback", one_of, choices=STABILIZER_KINDS)
     """The feedback stabilizer, one of STABILIZER_KINDS."""
     feedback: bool = True
+    """The stabilizer of `kind` on the measured state (off: a zero CoM offset)."""
     feedforward: bool = True
+    """The dynamics filter's feedforward of the multibody ZMP error (`control.dynamics_filter`)."""
     foot_anchor: bool = True
+    """The IK's feet anchored at the simulated soles (`control.foot_anchor`, `foot_anchor_s`)."""
     velocity_ff: bool = True
+    """The joint-velocity feedforward to the servos, scaled by `velocity_ff_scale` (off: scale 1)."""
     force_difference: bool = True
+    """Foot force difference control, when `force_difference_gain` is not 0."""
     swing_compensation: bool = True
+    """The swing foot's height and tilt compensation, when `swing_height_s` / `swing_tilt_s` are not 0."""
     foot_damping: bool = True
+    """Foot damping, when `foot_damping_rate` is not 0."""
     zmp_gain: float = checked(0.6, non_negative)
     """k_z: share of the estimated ZMP disturbance (measured minus commanded) cancelled."""
     dcm_gain: float = checked(1.5, non_negative)
@@ -177,6 +187,8 @@ class StabilizerConfig:
 
 @dataclass
 class SimConfig:
+    """Simulation rates and length (MuJoCo, the control tick, the whole-body stage)."""
+
     timestep_s: float = checked(0.0025, positive)
     """Physics step; 2 steps per 5 ms control tick (see mjmodel.MjOptions)."""
     control_dt_s: float = checked(0.005, positive)
@@ -189,6 +201,7 @@ class SimConfig:
     duration_s: float | None = checked(None, positive)
     """None: the plan's duration plus `settle_s`."""
     settle_s: float = checked(1.0, non_negative)
+    """Seconds simulated after the plan ends, standing (when `duration_s` is None)."""
 
 
 @dataclass
@@ -196,7 +209,9 @@ class ModelErrorConfig:
     """Deliberate model error for robustness studies (1.0 = exact)."""
 
     com_height_scale: float = checked(1.0, positive)
+    """Factor on the LIPM's CoM height z_c against the robot's (the generator's model error)."""
     mass_scale: float = checked(1.0, positive)
+    """Factor on every body mass of the simulated robot (the plant's error against the controller's model)."""
 
 
 PUSH_DIRECTIONS: dict[str, tuple[float, float]] = {
@@ -217,8 +232,11 @@ class PushConfig:
     duration_s must be > 0, and exactly one of direction / direction_deg is given."""
 
     force_n: float = checked(0.0, non_negative)
+    """Magnitude of the horizontal force on the trunk, newtons (0: no push)."""
     duration_s: float = checked(0.1, non_negative)
+    """How long the force acts, seconds."""
     time_s: float = checked(0.0, non_negative)
+    """Simulated time the force starts, seconds."""
     direction: str = checked("forward", one_of, choices=PUSH_DIRECTIONS)
     """One of PUSH_DIRECTIONS (world frame); ignored when direction_deg is given."""
     direction_deg: float | None = checked(None, number)
@@ -269,6 +287,7 @@ class SteppingConfig:
     (results/push_map.md); turn it on with `--stepping on` or `[stepping] enabled = true`."""
 
     enabled: bool = False
+    """Footstep adaptation on (`--stepping on`); it acts only with the stabilizer on."""
     trigger_margin_m: float = checked(0.0, number)
     """Adapt when the capture-point margin (the measured DCM's offset from the commanded one, put
     on the support sole's centre, against that sole's rectangle) falls below this, metres."""
@@ -285,14 +304,25 @@ class SteppingConfig:
 
 @dataclass
 class OutputConfig:
+    """What a run folder receives besides timeseries.parquet, metrics.json and config.toml."""
+
     rrd: bool = True
+    """recording.rrd, the Rerun recording (`--no-rrd`: none; the Python API never records)."""
     video: bool = False
+    """video.mp4, rendered offscreen (`--video`)."""
 
 
 @dataclass
 class RunConfig:
+    """Every parameter of one run: the top-level keys and one table per dataclass below.
+
+    `RunConfig.from_toml(path)` reads a config.toml, `to_toml()` writes one, and `validate()`
+    checks every value (`hw.run` and the command line do both)."""
+
     robot: str = "talos"
+    """A robot name (`humanoid-walk robots`) or the path of a robot description TOML."""
     scenario: str = "forward"
+    """A built-in scenario name (`humanoid-walk scenarios`) or the path of a plan or scenario TOML."""
     pattern: PatternConfig = field(default_factory=PatternConfig)
     stabilizer: StabilizerConfig = field(default_factory=StabilizerConfig)
     sim: SimConfig = field(default_factory=SimConfig)
@@ -330,6 +360,8 @@ class RunConfig:
 
     # ---- TOML ---------------------------------------------------------------------------------
     def to_dict(self) -> dict[str, Any]:
+        """The tables of config.toml as nested dicts (tuples as lists, None values left out)."""
+
         def clean(obj: Any) -> Any:
             if dataclasses.is_dataclass(obj):
                 return {f.name: clean(getattr(obj, f.name)) for f in dataclasses.fields(obj)
@@ -341,6 +373,7 @@ class RunConfig:
         return clean(self)
 
     def to_toml(self) -> str:
+        """config.toml's text: `from_toml` of it gives the same configuration."""
         import tomli_w
 
         return tomli_w.dumps(self.to_dict())
@@ -352,6 +385,8 @@ class RunConfig:
 
     @classmethod
     def from_toml(cls, path: Path | str) -> RunConfig:
+        """A RunConfig read from a config.toml (a robot file named relative to it is looked up beside
+        it, as in a run folder); call `validate` to check the values."""
         from humanoid_walk.toml_tables import read_toml
 
         cfg = cls.from_dict(read_toml(path, "config file"), where=str(path))

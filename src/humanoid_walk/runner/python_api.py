@@ -28,6 +28,7 @@ class Run:
     """A finished run: its configuration, metrics.json's fields and timeseries.parquet's table."""
 
     config: RunConfig
+    """The validated configuration the run used (config.toml's content)."""
     metrics: dict[str, Any]
     """The metrics.json fields (non-finite figures as None)."""
     timeseries: pa.Table
@@ -42,6 +43,7 @@ class Run:
 
     @property
     def fell(self) -> bool:
+        """The fall check stopped the run (`metrics["fall_time_s"]`, `metrics["fall_reason"]`)."""
         return bool(self.metrics.get("fell"))
 
     @property
