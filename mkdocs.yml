@@ -6,6 +6,12 @@ repo_name: humanoid-walk
 docs_dir: docs
 site_dir: site
 strict: true
+# With --strict these fail the build: a link to a missing page or anchor, a page left out of the nav.
+validation:
+  omitted_files: warn
+  absolute_links: warn
+  unrecognized_links: warn
+  anchors: warn
 
 theme:
   name: material
@@ -36,6 +42,7 @@ nav:
       - Python API: reference/api.md
       - Command line: reference/cli.md
       - Run configuration: reference/config.md
+      - Robot and plan files: reference/files.md
       - timeseries.parquet columns: reference/columns.md
       - metrics.json fields: reference/metrics.md
   - Results:

@@ -7,12 +7,16 @@ site cannot drift from the code:
 - `config_markdown`: every table and key of a run's config.toml with its type, default, rule
   and attribute docstring, from the dataclasses of `humanoid_walk.config` (docstrings read with
   `ast`, rules with `validators.field_rule`);
+- `files_markdown`: the tables and keys of robot description files (`robot.description`'s
+  dataclasses and key lists), plan files (`plan.plan_file`) and each `[generator]` kind's
+  parameters (the signatures of `plan.generators`);
 - `columns_markdown`: the columns of timeseries.parquet, named by `runner.columns`;
 - `metrics_markdown`: the fields of metrics.json, named by `experiments.check_suite` (what a
-  suite's `expect` may name).
+  suite's `expect` may name);
+- `results_markdown`: the README's table of results/ and their commands, and every figure.
 
-The columns and metrics have no per-name docstring in the code, so their descriptions are the
-tables below (taken from the README); `columns_markdown` and `metrics_markdown` raise when a name
+The columns, metrics and plan keys have no per-name docstring in the code, so their descriptions
+are the tables below (taken from the README); their pages raise when a name
 in the code has no description or a description names nothing in the code, which fails the
 site's strict build. `python scripts/docs_reference.py OUT_DIR` writes the pages without mkdocs.
 """
@@ -294,6 +298,87 @@ def metrics_markdown() -> str:
     return "\n".join(out) + "\n"
 
 
+# ---- robot and plan files ------------------------------------------------------------------------
+PLAN_KEYS = {
+    "description": "one line about the plan", "left_start": "start pose of the left sole: { x_m, y_m, yaw_rad }",
+    "right_start": "start pose of the right sole", "start_hold_s": "both feet down before step 1 (>= 0; default 1.0)",
+    "end_double_support_s": "the final transfer", "end_hold_s": "standing after the final transfer (>= 0)",
+    "single_support_s": "the swing time: at the top level every step's, in a step its own (> 0; default: the "
+                        "robot's [walk])",
+    "double_support_s": "the transfer before a step: every step's, or a step's own (> 0)",
+    "steps": "the `[[steps]]` tables, in order",
+    "generator": "a `[generator]` table instead of steps (below)",
+    "side": "the swinging foot: left or right (required)", "x_m": "sole frame origin, world x (required)",
+    "y_m": "sole frame origin, world y (required)", "yaw_rad": "heading about z (default 0)",
+}
+"""Meaning of each key of a plan file (its top level and its `[[steps]]`)."""
+
+
+def _class_doc(cls: type) -> str:
+    doc = inspect.getdoc(cls) or ""
+    return "" if doc.startswith(cls.__name__ + "(") else doc  # a dataclass's generated signature
+
+
+def _fields_table(cls: type, keys: list[str] | None = None, rename: dict[str, str] | None = None,
+                  optional: dict[str, str] | None = None) -> list[str]:
+    docs, rename, optional = attribute_docstrings(cls), rename or {}, optional or {}
+    out = ["| key | type | default | unit | what |", "|---|---|---|---|---|"]
+    for f in dataclasses.fields(cls):
+        key = rename.get(f.name, f.name)
+        if keys is None or key in keys:
+            default = optional.get(key) or _default_text(f)
+            out.append(f"| `{key}` | `{_type_text(typing.get_type_hints(cls)[f.name])}` | {default} | "
+                       f"{unit_of(f.name)} | {_cell(docs.get(f.name, ''))} |")
+    return [*out, ""]
+
+
+def _toml_text(value: object) -> str:
+    if value is inspect.Parameter.empty:
+        return "required"
+    if value is None:
+        return "none"
+    return f"`{str(value).lower()}`" if isinstance(value, bool) else f'`"{value}"`' if isinstance(value, str) \
+        else f"`{value}`"
+
+
+def _plan_rows(keys: tuple[str, ...]) -> list[str]:
+    return ["| key | unit | what |", "|---|---|---|", *(f"| `{k}` | {unit_of(k)} | {_cell(PLAN_KEYS[k])} |"
+                                                       for k in keys), ""]
+
+
+def files_markdown() -> str:
+    """The keys of robot description files, plan files and their generators (`[generator] kind`)."""
+    from humanoid_walk.plan import plan_file
+    from humanoid_walk.plan.generators import GENERATORS
+    from humanoid_walk.robot import description as rd
+
+    plan_keys = ("description", *plan_file._PLAN_KEYS)
+    _check_names("PLAN_KEYS", [*plan_keys, *plan_file._STEP_KEYS], PLAN_KEYS)
+    top = [k for k in rd._FILE_KEYS if k not in rd._TABLES and k not in ("servo", "frames")]
+    out = ["# Robot and plan files", "", "Generated at build time from `robot.description` (the robot file's "
+           "dataclasses and keys), `plan.plan_file` and `plan.generators`. Every table and key is checked on "
+           "load: a misspelt one is an error naming it (exit 2).", "",
+           "## Robot description (`models/robots/NAME.toml`, `--robot FILE.toml`)", "", "### top level", "",
+           *_fields_table(rd.RobotDescription, top, optional={"description": '`""`'})]  # read with a default
+    for name, cls in rd._TABLES.items():
+        out += [f"### `[{name}]`", "", _class_doc(cls), "", *_fields_table(cls)]
+    out += ["### `[servo.GROUP]`", "", _class_doc(rd.ServoGroup), "",
+            *_fields_table(rd.ServoGroup, list(rd._SERVO_KEYS), {"patterns": "joints"}),
+            "### `[frames.NAME]`", "", _class_doc(rd.AddedFrame), "",
+            *_fields_table(rd.AddedFrame, list(rd._FRAME_KEYS)),
+            "## Plan file (`--scenario PLAN.toml`)", "", *_plan_rows(plan_keys), "### `[[steps]]`", "",
+            *_plan_rows(plan_file._STEP_KEYS), "## `[generator]`", "",
+            "`kind` names one generator; its other keys are the generator's parameters (a list gives one value "
+            "per step), and every kind takes `start_x_m`, `start_y_m`, `start_yaw_rad` (default 0).", ""]
+    for kind, fn in GENERATORS.items():
+        params = [p for p in inspect.signature(fn).parameters.values() if p.name not in ("walk", "start")]
+        out += [f"### `kind = \"{kind}\"`", "", inspect.getdoc(fn).split("\n\n")[0], "",
+                "| key | default | unit |", "|---|---|---|"]
+        out += [f"| `{p.name}` | {_toml_text(p.default)} | {unit_of(p.name)} |" for p in params]
+        out.append("")
+    return "\n".join(out) + "\n"
+
+
 # ---- results -----------------------------------------------------------------------------------
 RESULTS_SECTION = "## Results and how to regenerate them"
 
@@ -319,7 +404,8 @@ def results_markdown() -> str:
 
 
 PAGES = {"reference/cli.md": cli_markdown, "reference/config.md": config_markdown,
-         "reference/columns.md": columns_markdown, "reference/metrics.md": metrics_markdown,
+         "reference/files.md": files_markdown, "reference/columns.md": columns_markdown,
+         "reference/metrics.md": metrics_markdown,
          "results.md": results_markdown}
 """The generated pages, by their path in the site."""
 

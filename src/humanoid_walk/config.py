@@ -54,9 +54,10 @@ class PatternConfig:
     """The two free closed-loop poles (the third cancels the stable zero), strictly inside the
     unit circle."""
     preview_qe: float = checked(1.0, positive)
-    """Preview control's weight Qe on the integrated ZMP tracking error (Kajita 2003), per m^2."""
+    """Preview control's weight Qe on the ZMP tracking error in its cost (Kajita 2003); the gains
+    depend only on the ratio Qe / R."""
     preview_r: float = checked(1e-6, positive)
-    """Preview control's weight R on the input u, the CoM jerk, per (m/s^3)^2."""
+    """Preview control's weight R on the input u (the CoM jerk) in its cost."""
     com_height_m: float | None = checked(None, positive)
     """CoM height of the LIPM; None takes the robot description's walking CoM height."""
 

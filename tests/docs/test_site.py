@@ -74,6 +74,22 @@ def test_columns_and_metrics_pages_name_what_the_code_defines():
     assert "| `com_jerk_rms_mps3` | m/s³ |" in metrics
 
 
+def test_files_page_has_every_robot_table_plan_key_and_generator():
+    from humanoid_walk.plan import plan_file
+    from humanoid_walk.plan.generators import GENERATORS
+    from humanoid_walk.robot import description
+
+    page = docs_reference.files_markdown()
+    for table in (*description._TABLES, "servo.GROUP", "frames.NAME"):
+        assert f"### `[{table}]`" in page
+    for key in (*plan_file._PLAN_KEYS, *plan_file._STEP_KEYS, *description._SERVO_KEYS):
+        assert f"| `{key}` |" in page, key
+    for kind in GENERATORS:
+        assert f'### `kind = "{kind}"`' in page
+    assert "| `step_length_m` | required | m |" in page
+    assert "| `offset_x_m` | `float` | `0.0` | m | Rectangle centre" in page
+
+
 def test_a_name_without_a_description_fails_the_page(monkeypatch):
     monkeypatch.delitem(docs_reference.COLUMNS, "zmp_ref_x")
     monkeypatch.setitem(docs_reference.METRICS, "no_such_metric", "gone")
