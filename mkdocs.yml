@@ -25,6 +25,13 @@ theme:
 # are added at build time from the code and the repository: nothing of them is copied into docs/.
 hooks:
   - scripts/mkdocs_hooks.py
+# `mkdocs serve` rebuilds when the code, the generators, the results or the README change too.
+watch:
+  - src
+  - scripts
+  - results
+  - examples
+  - README.md
 
 nav:
   - Home: index.md
