@@ -4,6 +4,7 @@ seconds are slow-marked; the pattern comparison and the first walk run in the de
 
 from __future__ import annotations
 
+import importlib.util
 import os
 import subprocess
 import sys
@@ -43,3 +44,23 @@ def test_example_runs(script, outputs, printed, tmp_path):
     assert printed in proc.stdout
     for name in outputs:
         assert (tmp_path / "runs" / "examples" / name).stat().st_size > 1000, name
+
+
+NOTEBOOK_TOOLS = ("jupytext", "nbclient", "ipykernel")
+
+
+@pytest.mark.sim
+@pytest.mark.skipif(any(importlib.util.find_spec(m) is None for m in NOTEBOOK_TOOLS),
+                    reason="the notebooks extra is not installed: pip install -e '.[notebooks]'")
+def test_an_example_runs_as_a_notebook(tmp_path, monkeypatch):
+    import jupytext
+    import nbclient
+
+    monkeypatch.setenv("PYTHONPATH", os.pathsep.join([str(ROOT / "src"), os.environ.get("PYTHONPATH", "")]))
+    nb = jupytext.read(EXAMPLES / "02_generators_compared.py")
+    nbclient.NotebookClient(nb, timeout=600, kernel_name="python3",
+                            resources={"metadata": {"path": str(tmp_path)}}).execute()
+    outputs = [o for c in nb.cells if c.cell_type == "code" for o in c.get("outputs", [])]
+    assert any(o.output_type == "display_data" for o in outputs)  # the figure, inline
+    assert "advanced PZCSA" in "".join(o.get("text", "") for o in outputs)
+    assert (tmp_path / "runs" / "examples" / "generators_compared.png").is_file()
