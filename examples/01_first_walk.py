@@ -42,7 +42,7 @@ ax.plot(t, ts.column("zmp_desired_y").to_numpy(), label="desired (footsteps)", l
 ax.plot(t, ts.column("zmp_ref_y").to_numpy(), label="reference (pattern generator)")
 ax.plot(t, ts.column("zmp_measured_y").to_numpy(), label="measured (contact forces)", lw=1)
 ax.set(xlabel="t (s)", ylabel="ZMP y (m)", title="Talos forward, lateral ZMP")
-ax.legend(loc="upper right")
+ax.legend(loc="upper left", bbox_to_anchor=(1.01, 1), fontsize=8)
 out = Path("runs/examples")
 out.mkdir(parents=True, exist_ok=True)
 fig.savefig(out / "first_walk_zmp.png", dpi=100, bbox_inches="tight")

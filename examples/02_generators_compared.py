@@ -46,13 +46,17 @@ for method in ("pzcsa", "pzcsa-basic", "preview", "zpetc"):
     results[method] = pattern
     print(f"{METHOD_LABELS[method]:>16}: largest single-support error {1000 * err.max():8.2f} mm")
 
+# %% [markdown]
+# On the scale of the steps (0.1 m) the references lie on the desired ZMP; their errors tell
+# them apart (ZPETC's, metres, is left out).
+
 # %%
 fig, ax = plt.subplots(figsize=(8, 3.5))
-ax.plot(desired.t_s, desired.zmp_xy_m[:, 1], color="grey", lw=1, label="desired")
 for method in ("pzcsa", "pzcsa-basic", "preview"):
-    ax.plot(desired.t_s, results[method].zmp_ref_m[:, 1], lw=1, label=METHOD_LABELS[method])
-ax.set(xlabel="t (s)", ylabel="reference ZMP y (m)", title=case.title)
-ax.legend(loc="upper right", fontsize=8)
+    error_mm = 1000 * (results[method].zmp_ref_m[:, 1] - desired.zmp_xy_m[:, 1])
+    ax.plot(desired.t_s, error_mm, lw=1, label=METHOD_LABELS[method])
+ax.set(xlabel="t (s)", ylabel="reference - desired ZMP y (mm)", title=case.title)
+ax.legend(loc="upper left", bbox_to_anchor=(1.01, 1), fontsize=8)
 out = Path("runs/examples")
 out.mkdir(parents=True, exist_ok=True)
 fig.savefig(out / "generators_compared.png", dpi=100, bbox_inches="tight")
