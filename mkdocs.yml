@@ -49,7 +49,7 @@ nav:
       - Python API: reference/api.md
       - Command line: reference/cli.md
       - Run configuration: reference/config.md
-      - Robot and plan files: reference/files.md
+      - Robot, plan and sweep files: reference/files.md
       - timeseries.parquet columns: reference/columns.md
       - metrics.json fields: reference/metrics.md
   - Results:

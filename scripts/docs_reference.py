@@ -9,7 +9,8 @@ site cannot drift from the code:
   `ast`, rules with `validators.field_rule`);
 - `files_markdown`: the tables and keys of robot description files (`robot.description`'s
   dataclasses and key lists), plan files (`plan.plan_file`) and each `[generator]` kind's
-  parameters (the signatures of `plan.generators`);
+  parameters (the signatures of `plan.generators`), and the tables of sweep files
+  (`experiments.sweep_file`);
 - `columns_markdown`: the columns of timeseries.parquet, named by `runner.columns`;
 - `metrics_markdown`: the fields of metrics.json, named by `experiments.check_suite` (what a
   suite's `expect` may name);
@@ -319,6 +320,14 @@ def _class_doc(cls: type) -> str:
     return "" if doc.startswith(cls.__name__ + "(") else doc  # a dataclass's generated signature
 
 
+SWEEP_TABLES = {
+    "base": "config keys (dotted or as tables) for every case",
+    "grid": "config keys, each with a list of values: the cartesian product of the lists",
+    "cases": "`[[cases]]`: explicit cases (config keys), added to the grid's",
+}
+"""Meaning of each table of a sweep file."""
+
+
 def _fields_table(cls: type, keys: list[str] | None = None, rename: dict[str, str] | None = None,
                   optional: dict[str, str] | None = None) -> list[str]:
     docs, rename, optional = attribute_docstrings(cls), rename or {}, optional or {}
@@ -346,6 +355,16 @@ def _plan_rows(keys: tuple[str, ...]) -> list[str]:
                                                        for k in keys), ""]
 
 
+def _sweep_rows() -> list[str]:
+    from humanoid_walk.experiments.sweep_file import SWEEP_TABLES as tables
+
+    _check_names("SWEEP_TABLES", list(tables), SWEEP_TABLES)
+    return ["## Sweep file (`humanoid-walk sweep SWEEP.toml`)", "", "| table | what |", "|---|---|",
+            *(f"| `[{t}]` | {SWEEP_TABLES[t]} |" for t in tables), "",
+            "A suite (`humanoid-walk check SUITE.toml`) has a `[base]` table of the same form and `[[check]]` "
+            "tables: `name`, `expect` (thresholds on [metrics](metrics.md)) and grid keys.", ""]
+
+
 def files_markdown() -> str:
     """The keys of robot description files, plan files and their generators (`[generator] kind`)."""
     from humanoid_walk.plan import plan_file
@@ -355,7 +374,7 @@ def files_markdown() -> str:
     plan_keys = ("description", *plan_file._PLAN_KEYS)
     _check_names("PLAN_KEYS", [*plan_keys, *plan_file._STEP_KEYS], PLAN_KEYS)
     top = [k for k in rd._FILE_KEYS if k not in rd._TABLES and k not in ("servo", "frames")]
-    out = ["# Robot and plan files", "", "Generated at build time from `robot.description` (the robot file's "
+    out = ["# Robot, plan and sweep files", "", "Generated at build time from `robot.description` (the robot file's "
            "dataclasses and keys), `plan.plan_file` and `plan.generators`. Every table and key is checked on "
            "load: a misspelt one is an error naming it (exit 2).", "",
            "## Robot description (`models/robots/NAME.toml`, `--robot FILE.toml`)", "", "### top level", "",
@@ -376,6 +395,7 @@ def files_markdown() -> str:
                 "| key | default | unit |", "|---|---|---|"]
         out += [f"| `{p.name}` | {_toml_text(p.default)} | {unit_of(p.name)} |" for p in params]
         out.append("")
+    out += _sweep_rows()
     return "\n".join(out) + "\n"
 
 
