@@ -57,6 +57,7 @@ nav:
       - The paper's tracking: results/paper/tracking.md
       - Walking: results/walking.md
       - New robots: results/walking_new_robots.md
+      - Tracking parts: results/tracking.md
       - Generators compared: results/comparison.md
       - Robustness: results/robustness.md
       - Push map: results/push_map.md
