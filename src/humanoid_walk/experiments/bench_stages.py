@@ -17,8 +17,9 @@ LAPS: tuple[tuple[str, str], ...] = (
     ("prepass", "dynamics filter's pre-pass (kinematic pass over the plan, batched pattern samples)"),
     ("plan", ("plan feed: pattern samples, replans, the loop's own lines (the first lap also builds the "
              "loop's buffers after the pre-pass)")),
-    ("feet", "feet targets anchored at the soles (`feet_targets`, `FootAnchor`)"),
     ("stabilizer", "stabilizer (`Stabilizer.update`)"),
+    ("feet", ("feet targets anchored at the soles, swing compensation, optional foot damping "
+              "(`feet_targets`, `FootAnchor`, `SwingFootCompensation`)")),
     ("ik", "CoM target and IK solve (`WholeBodyIK.solve`, `placo_to_ctrl`)"),
     ("feedforward", "torque feedforward (`feedforward_torques`, weight share)"),
     ("servo ramp", "servo ramp (`ServoRamp.ramp`, `Simulation.servo_ctrl`)"),
