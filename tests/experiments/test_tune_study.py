@@ -74,10 +74,11 @@ def test_an_existing_study_needs_resume_and_resume_needs_a_study(tmp_path):
         _setup(tmp_path / "empty", trials=1, resume=True)
 
 
-def test_trial_tasks_put_the_trials_robot_and_stabilizer_in_each_case():
+def test_trial_tasks_put_the_trials_robot_and_stabilizer_in_each_case(tmp_path):
     checks = tune_checks(default_suite("g1"), "g1", "suite")
-    tasks = trial_tasks(checks, "/tmp/trial.toml", {"zmp_gain": 0.9})
-    assert len(tasks) == 5 and {t.config["robot"] for t in tasks} == {"/tmp/trial.toml"}
+    trial = str(tmp_path / "trial.toml")
+    tasks = trial_tasks(checks, trial, {"zmp_gain": 0.9})
+    assert len(tasks) == 5 and {t.config["robot"] for t in tasks} == {trial}
     assert {t.config["stabilizer"]["zmp_gain"] for t in tasks} == {0.9}
     assert (batch_size(1, 5), batch_size(8, 5), batch_size(10, 5)) == (1, 2, 2)
 
