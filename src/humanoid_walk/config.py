@@ -89,8 +89,9 @@ class StabilizerConfig:
     """Closing the loop on the measured state (see `control.stabilizer` and `dynamics_filter`).
 
     `enabled = false` turns every part off at once (the pattern open loop); each part also has a
-    switch of its own (`feedback`, `feedforward`, `foot_anchor`, `velocity_ff`), read through
-    `parts()`, the one place that says what a run uses."""
+    switch of its own (`feedback`, `feedforward`, `foot_anchor`, `velocity_ff`, `force_difference`,
+    `swing_compensation`, `foot_damping`), read through `parts()`, the one place that says what a
+    run uses."""
 
     enabled: bool = True
     """The master switch: false turns every part below off (the pattern open loop, `--stabilizer off`)."""
