@@ -28,6 +28,7 @@ import numpy as np
 
 from humanoid_walk.config import StabilizerConfig
 from humanoid_walk.control.stabilizer import StabilizerOutput
+from humanoid_walk.control.step_adaptation import dcm
 
 if TYPE_CHECKING:
     from humanoid_walk.control.feedback import Feedback
@@ -35,8 +36,8 @@ if TYPE_CHECKING:
 
 
 def dcm_xy(com_m: np.ndarray, com_vel_mps: np.ndarray, omega_rad_s: float) -> np.ndarray:
-    """(2,) horizontal DCM c + c' / omega, metres."""
-    return np.asarray(com_m[:2], dtype=float) + np.asarray(com_vel_mps[:2], dtype=float) / omega_rad_s
+    """(2,) horizontal DCM c + c' / omega of a (3,) CoM and velocity, metres (`step_adaptation.dcm`)."""
+    return dcm(com_m[:2], com_vel_mps[:2], omega_rad_s)
 
 
 def clip_norm(v: np.ndarray, limit: float) -> np.ndarray:

@@ -125,10 +125,8 @@ class WholeBodyStage:
         tick gives the loaded feet."""
         fz = feedback.foot_force_N[:, 2]
         yaw = feedback.sole_yaw_rad
-        c, s = np.cos(yaw), np.sin(yaw)
-        ox = np.array([f.offset_x_m for f in self.feet])
-        oy = np.array([f.offset_y_m for f in self.feet])
-        centres = feedback.sole_pos_m[:, :2] + np.c_[c * ox - s * oy, s * ox + c * oy]
+        centres = np.array([ContactPose(float(feedback.sole_pos_m[j][0]), float(feedback.sole_pos_m[j][1]),
+                                        float(yaw[j])).sole_centre(self.feet[j]) for j in (0, 1)])
         desired = desired_cops(zmp_cmd_xy, centres, self.foot_damping.loaded(fz))
         tilt = self.foot_damping.update(feedback.cop_xy_m, desired, fz, yaw)
         return (replace(left, roll_rad=left.roll_rad + tilt[0, 0], pitch_rad=left.pitch_rad + tilt[0, 1]),
