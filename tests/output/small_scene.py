@@ -23,13 +23,28 @@ TORSO_FACES = np.array([[0, 2, 1], [0, 3, 2], [4, 5, 6], [4, 6, 7], [0, 1, 5], [
                         [2, 3, 7], [2, 7, 6], [3, 0, 4], [3, 4, 7]])
 
 
-def small_model(visual_feet: bool = False) -> mujoco.MjModel:
+TERRAIN_GEOMS = {  # name: (half sizes, centre, quaternion wxyz), m
+    "scene/terrain/stairs[0].tread[0]": ([0.15, 0.5, 0.075], [0.6, 0.0, 0.075], [1.0, 0.0, 0.0, 0.0]),
+    "scene/terrain/stairs[0].tread[1]": ([0.15, 0.5, 0.15], [0.9, 0.0, 0.15], [1.0, 0.0, 0.0, 0.0]),
+    "scene/terrain/slope[0]": ([0.4, 0.3, 0.02], [1.6, 0.4, 0.1], [0.9945, -0.0075, -0.0998, 0.0299]),
+}
+"""Terrain solids as the world builder names them: two steps (tops at 0.15 and 0.30 m) and a
+yawed and pitched slab (a slope rising along its length)."""
+
+
+def small_model(visual_feet: bool = False, terrain: bool = False) -> mujoco.MjModel:
     """Floating mesh torso, a capsule leg on a hinge, a foot (box + sphere) on a second hinge.
 
     With `visual_feet`, the foot also gets a visual-only cylinder (contype = conaffinity = 0).
+    With `terrain`, the world body also has the boxes of TERRAIN_GEOMS and a box that is not
+    terrain (`scene/crate`).
     """
     spec = mujoco.MjSpec()
     spec.worldbody.add_geom(type=mujoco.mjtGeom.mjGEOM_PLANE, size=[3, 3, 0.1])
+    if terrain:
+        for name, (half, pos, quat) in TERRAIN_GEOMS.items():
+            spec.worldbody.add_geom(name=name, type=mujoco.mjtGeom.mjGEOM_BOX, size=half, pos=pos, quat=quat)
+        spec.worldbody.add_geom(name="scene/crate", type=mujoco.mjtGeom.mjGEOM_BOX, size=[0.1] * 3, pos=[3, 3, 0.1])
     spec.add_mesh(name="torso_mesh", uservert=TORSO_VERTS.ravel().tolist(), userface=TORSO_FACES.ravel().tolist())
     base = spec.worldbody.add_body(name="base", pos=[0, 0, 0.6])
     base.add_freejoint()

@@ -96,6 +96,20 @@ def test_runs_with_and_without_footstep_adaptation_combine(tmp_path):
     assert "/plain/plots/margin/axis/zero" in ents and "/stepping/plots/margin/axis/zero" not in ents
 
 
+def test_a_terrain_run_and_a_flat_one_combine_each_with_its_own_top_view(tmp_path):
+    write_recording(tmp_path / "stairs.rrd", small_model(terrain=True), fabricated_log(small_model(terrain=True)))
+    write_recording(tmp_path / "flat.rrd", small_model(), fabricated_log(small_model()))
+    out = combined_recording([tmp_path / "flat.rrd", tmp_path / "stairs.rrd"], tmp_path / "both.rrd")
+    ents = read_entities(out)
+    assert "/stairs/world/terrain/solids" in ents and not [e for e in ents if e.startswith("/flat/world/terrain")]
+    v = views(read_blueprint(out))
+    (stairs_top,) = [x for name, x in v.items() if name.startswith("Feet from above") and name.endswith("(stairs)")]
+    (flat_name,) = [name for name in v if name.startswith("Feet from above") and name.endswith("(flat)")]
+    assert in_view("/stairs/world/terrain/map", stairs_top) and not in_view("/stairs/world/terrain/solids", stairs_top)
+    assert "treads" in next(name for name, x in v.items() if x is stairs_top) and "treads" not in flat_name
+    assert not [q for q in v[flat_name]["contents"] if "terrain" in q]
+
+
 def test_labels_come_from_run_folders_and_stay_distinct(tmp_path):
     paths = [tmp_path / "stab on" / "recording.rrd", tmp_path / "x" / "stab on" / "recording.rrd", tmp_path / "b.rrd"]
     assert run_labels(paths) == ["stab_on", "stab_on_2", "b"]

@@ -15,6 +15,10 @@ pytestmark = pytest.mark.sim
 
 def tiny_walker() -> mujoco.MjModel:
     """A floating box torso with a mesh head and a capsule leg above a floor, lit by a spot light."""
+    return tiny_walker_spec().compile()
+
+
+def tiny_walker_spec() -> mujoco.MjSpec:
     spec = mujoco.MjSpec()
     spec.worldbody.add_geom(type=mujoco.mjtGeom.mjGEOM_PLANE, size=[20, 20, 0.1], rgba=[0.6, 0.6, 0.6, 1])
     spec.worldbody.add_light(pos=[0, -1, 3], dir=[0, 0.3, -1], castshadow=False)
@@ -29,7 +33,7 @@ def tiny_walker() -> mujoco.MjModel:
     leg.add_joint(name="hip", type=mujoco.mjtJoint.mjJNT_HINGE, axis=[0, 1, 0])
     leg.add_geom(type=mujoco.mjtGeom.mjGEOM_CAPSULE, fromto=[0, 0, 0, 0, 0, -0.3], size=[0.03, 0, 0],
                  rgba=[0.3, 0.8, 0.3, 1])
-    return spec.compile()
+    return spec
 
 
 def walk(model: mujoco.MjModel, n: int, dt: float = 0.005) -> tuple[np.ndarray, np.ndarray]:
@@ -105,6 +109,25 @@ def test_collision_geoms_hidden_when_visual_ones_exist():
     blue = _red(image[..., ::-1])
     assert blue.sum() > 100 and red.sum() == 0
     assert model.geom_group[1] == 0  # the caller's model is untouched
+
+
+def test_terrain_boxes_of_the_world_are_drawn():
+    """The world's terrain solids are world geoms: drawn like the floor, beside the robot."""
+    spec = tiny_walker_spec()
+    model = spec.compile()
+    with OffscreenRenderer(model, 160, 128, CameraSpec(distance_m=2.0)) as r:
+        before = r.frame(model.qpos0)
+    spec.worldbody.add_geom(name="scene/terrain/stairs[0].tread[0]", type=mujoco.mjtGeom.mjGEOM_BOX,
+                            size=[0.3, 0.6, 0.1], pos=[0.5, -0.5, 0.1], rgba=[0.8, 0.1, 0.8, 1], group=0)
+    model = spec.compile()
+    with OffscreenRenderer(model, 160, 128, CameraSpec(distance_m=2.0)) as r:
+        after = r.frame(model.qpos0)
+    assert _magenta(after).sum() > 200 and _magenta(before).sum() == 0
+
+
+def _magenta(image: np.ndarray) -> np.ndarray:
+    r, g, b = (image[..., k].astype(int) for k in range(3))
+    return (r > 60) & (b > 60) & (r > 2 * g) & (b > 2 * g)
 
 
 def test_bad_video_size_is_refused(tmp_path):

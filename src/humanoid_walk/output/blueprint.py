@@ -30,6 +30,12 @@ TOP_CONTENTS = ("world/ground", "world/footsteps/**", "world/support_polygon/**"
 """What the top view shows: the ground markings only (the robot's feet would hide the ZMP). Its
 camera follows an entity only when the view contains it (query paths take no `*` in the middle)."""
 
+TOP_TERRAIN = "world/terrain/map/**"
+"""What the top view shows of a terrain, when there is one: its top faces shaded by height (the
+solids themselves would hide the markings)."""
+
+TOP_TERRAIN_LEGEND = "; treads shaded by height (darker: higher)"
+
 MAIN_SHARES = {"zmp_error": 1.5}
 """Heights of the main plots relative to the others: the tracking error gets more (its axis labels)."""
 
@@ -56,6 +62,8 @@ class RunViews:
     marks: frozenset[str] = frozenset()
     """The footstep adaptation's marks the run has: `capture` (the capture-point check), `adapted`
     (footsteps it moved); the 3D view's title says what they are (see `title_3d`)."""
+    terrain: bool = False
+    """Whether the run has terrain solids (the top view then shows their top faces)."""
 
 
 def title_3d(marks: frozenset[str]) -> str:
@@ -93,15 +101,20 @@ def _eye_top(framing: Framing, prefix: str) -> rrb.EyeControls3D:
                              tracking_entity=_under(prefix, GROUND_TRACKED))
 
 
+def top_contents(run: RunViews) -> list[str]:
+    """The top view's query expressions: TOP_CONTENTS, and TOP_TERRAIN when the run has terrain."""
+    paths = [*TOP_CONTENTS, *([TOP_TERRAIN] if run.terrain else [])]
+    return [f"+ {run.prefix}/{c}" if run.prefix else f"+ $origin/{c.removeprefix('world/')}" for c in paths]
+
+
 def spatial_views(run: RunViews, suffix: str = "") -> list[rrb.Spatial3DView]:
     """The 3D view following the robot and the top view of the feet of one run."""
     world = _under(run.prefix, "world")
+    legend = TOP_TERRAIN_LEGEND if run.terrain else ""
     return [
         rrb.Spatial3DView(name=f"{title_3d(run.marks)}{suffix}", origin=world,
                           eye_controls=_eye_3d(run.framing, run.prefix), line_grid=rrb.LineGrid3D(visible=False)),
-        rrb.Spatial3DView(name=f"{TOP_TITLE}{suffix}", origin=world,
-                          contents=[f"+ {run.prefix}/{c}" if run.prefix else f"+ $origin/{c.removeprefix('world/')}"
-                                    for c in TOP_CONTENTS],
+        rrb.Spatial3DView(name=f"{TOP_TITLE}{legend}{suffix}", origin=world, contents=top_contents(run),
                           eye_controls=_eye_top(run.framing, run.prefix), line_grid=rrb.LineGrid3D(visible=False)),
     ]
 

@@ -51,6 +51,8 @@ class _Run:
     series: dict[str, _Series]
     marks: frozenset[str] = frozenset()
     """The footstep adaptation's marks it has (`RunViews.marks`): runs with and without stepping mix."""
+    terrain: bool = False
+    """Whether it has terrain solids (`RunViews.terrain`)."""
 
 
 def run_labels(paths: Sequence[Path]) -> list[str]:
@@ -109,7 +111,9 @@ def _read_run(path: Path, label: str, zero_lines: set[str]) -> _Run:
         if entity.startswith("/__properties") and entity != "/__properties/metadata":
             continue  # the combined recording has its own name and start time
         chunks.append(chunk.with_entity_path(f"/{label}{entity}"))
-    return _Run(label, f"/{label}", framing, chunks, series, _marks({c.entity_path for c in chunks}, label))
+    entities = {c.entity_path for c in chunks}
+    terrain = any(e.startswith(f"/{label}/world/terrain/") for e in entities)
+    return _Run(label, f"/{label}", framing, chunks, series, _marks(entities, label), terrain)
 
 
 def _marks(entities: set[str], label: str) -> frozenset[str]:
@@ -150,8 +154,8 @@ def _blueprint(runs: Sequence[_Run]) -> rrb.Blueprint:
     for key, lines in by_plot.items():
         plotted = [PlotLine(s.path[len("/plots/"):], np.concatenate(s.values), s.name, (0, 0, 0)) for s in lines]
         ranges[key] = y_range(plotted, PLOTS[key], len(lines))
-    return default_blueprint([RunViews(r.prefix, r.label, r.framing, r.marks) for r in runs], plots=list(by_plot),
-                             y_ranges=ranges)
+    views = [RunViews(r.prefix, r.label, r.framing, r.marks, r.terrain) for r in runs]
+    return default_blueprint(views, plots=list(by_plot), y_ranges=ranges)
 
 
 def _log_line_styles(rec: rr.RecordingStream, run: _Run, color: Rgb) -> None:

@@ -9,7 +9,8 @@ rest of the run, so that a viewer loading it never shows a mesh at the origin. L
 - `world/robot/<body>`: a Transform3D per tick (the world pose of the body); its visual geoms are
   static children `world/robot/<body>/<geom>` (named after the geom, its mesh or its shape) in the
   body frame (Mesh3D, Boxes3D, Ellipsoids3D, Capsules3D, Cylinders3D).
-- `world/ground`, `world/footsteps/{left,right}` (static), `world/support_polygon` (outline) and
+- `world/ground`, `world/terrain/{solids,edges,map,map/outlines}` (static, only with terrain: see
+  `terrain_marks`), `world/footsteps/{left,right}` (static), `world/support_polygon` (outline) and
   `world/support_polygon/fill`, `world/zmp/{desired,reference,measured}/{point,trail}`,
   `world/com/{simulated,reference}/{point,ground}`, `world/com/simulated/plumb`,
   `world/forces/{left,right}`.
@@ -24,7 +25,7 @@ rest of the run, so that a viewer loading it never shows a mesh at the origin. L
   TextDocument at `metadata`; the default blueprint (see `blueprint`) is stored in the file.
 
 This module puts the parts in that order; each part has its own module: `robot_entities` (the
-robot), `ground_marks` (floor, support polygon, ZMP, CoM, forces), `footstep_marks`,
+robot), `ground_marks` (floor, support polygon, ZMP, CoM, forces), `terrain_marks`, `footstep_marks`,
 `capture_marks`, `recorded_plots`, `recorded_events`, `recorded_metadata`, `recording_stream`
 (file and viewers), `recording_input` (the log checked, the body poses).
 """
@@ -50,6 +51,7 @@ from humanoid_walk.output.recording_stream import PendingRecording, flush, start
 from humanoid_walk.output.robot_entities import log_robot_transforms, run_framing
 from humanoid_walk.output.robot_scene import robot_scene
 from humanoid_walk.output.run_log import RunLog
+from humanoid_walk.output.terrain_marks import log_terrain
 
 
 def _log_first_frame(pending: PendingRecording, log: RunLog, poses: BodyPoses, views: RunViews) -> None:
@@ -66,6 +68,7 @@ def _log_first_frame(pending: PendingRecording, log: RunLog, poses: BodyPoses, v
         root = scene.root_index
         base_xy = poses.pos_m[:, root, :2] if root is not None else np.zeros((0, 2))
         log_ground(rec, base_xy, [*log.footsteps, *log.original_footsteps])
+    log_terrain(rec, scene.terrain)
     log_footsteps(rec, log.footsteps, log.original_footsteps)
     log_metadata(rec, log.metadata)
     rec.send_property("framing", framing_property(views.framing))
@@ -99,7 +102,7 @@ def finish_recording(pending: PendingRecording, log: RunLog, poses: BodyPoses) -
         return
     lines = plot_lines(log.series, log.foot_offset_xy_m)
     plots, ranges = plot_layout(lines, log.events)
-    views = RunViews("", "", run_framing(pending.scene, poses.pos_m), stepping_marks(log))
+    views = RunViews("", "", run_framing(pending.scene, poses.pos_m), stepping_marks(log), bool(pending.scene.terrain))
     try:
         pending.rec.set_sinks(*sinks, default_blueprint=default_blueprint([views], plots=plots, y_ranges=ranges))
         _log_first_frame(pending, log, poses, views)

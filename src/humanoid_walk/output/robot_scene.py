@@ -12,6 +12,7 @@ import numpy as np
 from humanoid_walk.output.entity_paths import numbered, path_part
 from humanoid_walk.output.lazy_modules import mujoco
 from humanoid_walk.output.run_log import RunLog
+from humanoid_walk.output.terrain_scene import TerrainBox, terrain_boxes
 
 # ----------------------------------------------------------------------------------------------
 # model geometry
@@ -93,7 +94,8 @@ class GeomShape:
 @dataclass
 class RobotScene:
     """What the recording needs from the model, without rerun and cheap to pickle: the drawn
-    geoms, the bodies that carry them (plus the floating base) and their entity paths."""
+    geoms, the bodies that carry them (plus the floating base) and their entity paths, and the
+    terrain's solids."""
 
     bodies: list[int]
     body_entities: list[str]
@@ -102,6 +104,8 @@ class RobotScene:
     tracked_entity: str | None = None
     """A drawn geom of the floating base (or of the body with geometry nearest to it): what a 3D
     view's camera follows (the viewer cannot follow an entity that has only a transform)."""
+    terrain: tuple[TerrainBox, ...] = ()
+    """The world's terrain solids (`terrain_scene`); none on a flat floor."""
 
     @property
     def root_index(self) -> int | None:
@@ -165,7 +169,8 @@ def _body_depth(model: mujoco.MjModel, b: int) -> int:
 
 
 def robot_scene(model: mujoco.MjModel) -> RobotScene:
-    """The drawn geoms of `model` (see `visual_geom_ids`) and the bodies to pose each tick."""
+    """The drawn geoms of `model` (see `visual_geom_ids`), the bodies to pose each tick and the
+    terrain's solids."""
     names = body_entity_names(model)
     geoms = visual_geom_ids(model)
     root = root_body_id(model)
@@ -188,7 +193,7 @@ def robot_scene(model: mujoco.MjModel) -> RobotScene:
         tracked = shapes[near].entity
     return RobotScene(bodies=bodies, body_entities=[f"world/robot/{names[b]}" for b in bodies],
                       root_entity=f"world/robot/{names[root]}" if root > 0 else None, geoms=shapes,
-                      tracked_entity=tracked)
+                      tracked_entity=tracked, terrain=terrain_boxes(model))
 
 
 def log_body_poses(model: mujoco.MjModel, log: RunLog, rows: np.ndarray,

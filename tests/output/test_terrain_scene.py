@@ -1,0 +1,64 @@
+"""The terrain's solids read from a compiled model: which geoms, their poses, their top faces."""
+
+from __future__ import annotations
+
+import mujoco
+import numpy as np
+import pytest
+
+from humanoid_walk.output.robot_scene import robot_scene
+from humanoid_walk.output.terrain_scene import TerrainBox, terrain_boxes
+from tests.output.small_scene import TERRAIN_GEOMS, small_model
+
+
+def test_the_world_bodys_terrain_boxes_are_read_in_model_order():
+    boxes = terrain_boxes(small_model(terrain=True))
+    assert [b.name for b in boxes] == ["stairs[0].tread[0]", "stairs[0].tread[1]", "slope[0]"]  # not scene/crate
+    assert boxes[1].center_m == (0.9, 0.0, 0.15) and boxes[1].half_size_m == (0.15, 0.5, 0.15)
+    quat = np.array(TERRAIN_GEOMS["scene/terrain/slope[0]"][2])
+    np.testing.assert_allclose(boxes[2].quat_wxyz, quat / np.linalg.norm(quat), atol=1e-12)
+    assert robot_scene(small_model(terrain=True)).terrain == boxes
+
+
+def test_a_flat_floor_has_no_terrain():
+    assert terrain_boxes(small_model()) == ()
+    assert robot_scene(small_model()).terrain == ()
+
+
+def test_a_robot_geom_with_the_prefix_is_not_terrain():
+    spec = mujoco.MjSpec()
+    body = spec.worldbody.add_body(name="base", pos=[0, 0, 0.5])
+    body.add_freejoint()
+    body.add_geom(name="scene/terrain/box[0]", type=mujoco.mjtGeom.mjGEOM_BOX, size=[0.1, 0.1, 0.1])
+    assert terrain_boxes(spec.compile()) == ()
+
+
+def test_the_top_face_of_a_step_is_its_tread():
+    tread = terrain_boxes(small_model(terrain=True))[0]
+    corners = tread.top_corners_m()
+    np.testing.assert_allclose(corners[:, 2], 0.15)
+    np.testing.assert_allclose(np.sort(np.unique(corners[:, 0])), [0.45, 0.75])
+    np.testing.assert_allclose(np.sort(np.unique(corners[:, 1])), [-0.5, 0.5])
+    edges = np.linalg.norm(np.diff(np.vstack([corners, corners[:1]]), axis=0), axis=1)
+    np.testing.assert_allclose(edges, [0.3, 1.0, 0.3, 1.0])  # in order around the face
+
+
+def test_the_top_face_of_a_yawed_and_pitched_slab_follows_its_rotation():
+    slab = terrain_boxes(small_model(terrain=True))[2]
+    rot = np.zeros(9)
+    mujoco.mju_quat2Mat(rot, np.array(slab.quat_wxyz))
+    rot = rot.reshape(3, 3)
+    np.testing.assert_allclose(slab.rotation(), rot, atol=1e-12)
+    hx, hy, hz = slab.half_size_m
+    signs = ((1, 1), (-1, 1), (-1, -1), (1, -1))
+    expected = [np.array(slab.center_m) + rot @ [sx * hx, sy * hy, hz] for sx, sy in signs]
+    np.testing.assert_allclose(slab.top_corners_m(), expected, atol=1e-12)
+    z = slab.top_corners_m()[:, 2]
+    assert z[0] - z[1] == pytest.approx(0.8 * np.sin(0.2), abs=2e-3)  # about 0.2 rad of pitch: rises along x
+
+
+def test_an_upside_down_box_still_shows_the_face_that_looks_up():
+    box = TerrainBox("box[0]", (0.0, 0.0, 0.1), (0.2, 0.1, 0.1), (0.0, 1.0, 0.0, 0.0))  # half a turn about x
+    corners = box.top_corners_m()
+    np.testing.assert_allclose(corners[:, 2], 0.2, atol=1e-12)
+    np.testing.assert_allclose(np.abs(corners[:, :2]), [[0.2, 0.1]] * 4, atol=1e-12)
