@@ -7,6 +7,7 @@ import numpy as np
 import pytest
 
 from humanoid_walk.output.blueprint import TOP_TERRAIN_LEGEND, TOP_TITLE
+from humanoid_walk.output.ground_marks import Z_M
 from humanoid_walk.output.recording import write_recording
 from humanoid_walk.output.terrain_marks import HIGH, LOW, MAP_LIFT_M, STONE, height_colors
 from humanoid_walk.output.terrain_scene import terrain_boxes
@@ -89,3 +90,25 @@ def test_a_flat_run_has_no_terrain_and_its_layout_is_unchanged(recorded):
     (title, top), _ = _spatial(path)
     assert title == TOP_TITLE
     assert not [q for q in top["contents"] if "terrain" in q]
+
+
+def test_the_ground_markings_sit_on_the_step_under_them(tmp_path):
+    """ZMP, CoM projection, support polygon and centres of pressure moved 0.6 m on, over the
+    first step (its top at 0.15 m): each at its usual height above that top."""
+    model = small_model(terrain=True)
+    log = fabricated_log(model)
+    for name in ("zmp_measured_x", "zmp_ref_x", "com_x", "cop_left_x"):
+        log.series[name] = log.series[name] + 0.6
+    log.support_polygons = [p + [0.6, 0.0] for p in log.support_polygons]
+    write_recording(tmp_path / "on_step.rrd", model, log)
+    ents = read_entities(tmp_path / "on_step.rrd")
+    measured = np.array([r[0] for r in ents["/world/zmp/measured/point"]["Points3D:positions"] if r])
+    np.testing.assert_allclose(measured[:, 2], 0.15 + Z_M["point"]["measured"], atol=1e-6)
+    ground = np.array([r[0] for r in ents["/world/com/simulated/ground"]["Transform3D:translation"]])
+    np.testing.assert_allclose(ground[:, 2], 0.15 + Z_M["com"], atol=1e-6)  # the top view's camera follows it up
+    outline = np.array(ents["/world/support_polygon"]["LineStrips3D:strips"][0][0])
+    np.testing.assert_allclose(outline[:, 2], 0.15 + Z_M["outline"], atol=1e-6)
+    arrows = [r for r in ents["/world/forces/left"]["Arrows3D:origins"] if r]
+    np.testing.assert_allclose(np.array([a[0] for a in arrows])[:, 2], 0.15, atol=1e-6)
+    right = [r for r in ents["/world/forces/right"]["Arrows3D:origins"] if r]  # still on the floor beside it
+    np.testing.assert_allclose(np.array([a[0] for a in right])[:, 2], 0.0, atol=1e-6)

@@ -7,7 +7,7 @@ import numpy as np
 import pytest
 
 from humanoid_walk.output.robot_scene import robot_scene
-from humanoid_walk.output.terrain_scene import TerrainBox, terrain_boxes
+from humanoid_walk.output.terrain_scene import TerrainBox, on_surface, surface_height_m, terrain_boxes
 from tests.output.small_scene import TERRAIN_GEOMS, small_model
 
 
@@ -62,3 +62,23 @@ def test_an_upside_down_box_still_shows_the_face_that_looks_up():
     corners = box.top_corners_m()
     np.testing.assert_allclose(corners[:, 2], 0.2, atol=1e-12)
     np.testing.assert_allclose(np.abs(corners[:, :2]), [[0.2, 0.1]] * 4, atol=1e-12)
+
+
+def test_the_surface_is_the_highest_top_under_a_point_else_the_floor():
+    boxes = terrain_boxes(small_model(terrain=True))
+    xy = np.array([[0.0, 0.0], [0.5, 0.2], [0.8, -0.4], [1.05, 0.0], [0.6, 0.6], [np.nan, 0.0]])
+    np.testing.assert_allclose(surface_height_m(boxes, xy), [0.0, 0.15, 0.30, 0.30, 0.0, np.nan])
+    slab = boxes[2]
+    centre, u, v = slab.top_face()
+    on_slab = centre + 0.5 * u - 0.3 * v  # a point of its top face
+    assert surface_height_m(boxes, on_slab[:2]) == pytest.approx(on_slab[2], abs=1e-12)
+    grid = np.stack(np.meshgrid([0.5, 0.8], [0.0, 0.1]), axis=-1)  # (2, 2, 2): any leading shape
+    np.testing.assert_allclose(surface_height_m(boxes, grid), [[0.15, 0.30], [0.15, 0.30]])
+
+
+def test_points_go_on_the_surface_and_stay_as_they_are_on_a_flat_floor():
+    boxes = terrain_boxes(small_model(terrain=True))
+    points = np.array([[0.5, 0.0, 0.009], [0.0, 0.0, 0.009]])
+    np.testing.assert_allclose(on_surface(points, boxes), [[0.5, 0.0, 0.159], [0.0, 0.0, 0.009]])
+    assert points[0, 2] == 0.009  # not changed in place
+    assert on_surface(points, ()) is points

@@ -1,7 +1,8 @@
 """What the recording draws on the ground, seen in the top view and the 3D view: the floor, the
 support polygon (outline and fill), the ZMP points (desired, reference, measured) with a trail of
 the last half second, the CoM and its ground projection, the contact forces at the feet' centres
-of pressure. Each is a column per entity on the `sim_time` timeline.
+of pressure. Each is a column per entity on the `sim_time` timeline. On terrain each marking sits
+its height (Z_M) above the ground under it (`terrain_scene.on_surface`), not buried in a step.
 """
 
 from __future__ import annotations
@@ -14,6 +15,7 @@ from humanoid_walk.output.lazy_modules import rr
 from humanoid_walk.output.plot_series import BLACK, SIDE_COLORS, ZMP_COLORS
 from humanoid_walk.output.rerun_columns import finite_rows, send_points, send_strips, time_column, with_z, xyz
 from humanoid_walk.output.run_log import FootstepMark
+from humanoid_walk.output.terrain_scene import TerrainBox, on_surface
 
 FORCE_SCALE_M_PER_N = 1e-3
 """Length of a contact-force arrow: 1 mm per newton."""
@@ -70,30 +72,32 @@ def _padded_polygons(polys: Sequence[np.ndarray]) -> tuple[np.ndarray, np.ndarra
     return out, counts
 
 
-def log_support_polygons(rec: rr.RecordingStream, t_s: np.ndarray, polys: Sequence[np.ndarray]) -> None:
+def log_support_polygons(rec: rr.RecordingStream, t_s: np.ndarray, polys: Sequence[np.ndarray],
+                         terrain: Sequence[TerrainBox] = ()) -> None:
     """The polygon's outline and its fill, logged only on the ticks where it changes (latest-at
-    shows it in between); `polys` (M_i, 2) per tick, m."""
+    shows it in between); `polys` (M_i, 2) per tick, m; each vertex on the ground under it."""
     closed, counts = _padded_polygons([np.asarray(p, dtype=float).reshape(-1, 2) for p in polys])
     changed = np.ones(len(closed), dtype=bool)
     changed[1:] = (counts[1:] != counts[:-1]) | np.any(closed[1:] != closed[:-1], axis=(1, 2))
     rows = np.flatnonzero(changed)
     shown = (counts[rows] > 0) & np.isfinite(closed[rows]).all(axis=(1, 2))
     ring = closed[rows[shown]]
-    strips = with_z(ring, Z_M["outline"])
+    strips = on_surface(with_z(ring, Z_M["outline"]), terrain)
     columns = rr.LineStrips3D.columns(strips=strips.astype(np.float32)).partition(shown.astype(np.int32))
     rec.send_columns("world/support_polygon", indexes=[time_column(t_s[rows])], columns=columns)
     rec.log("world/support_polygon", rr.LineStrips3D.from_fields(colors=[BLACK], radii=[0.003]), static=True)
-    _log_support_fill(rec, t_s[rows], ring, shown)
+    _log_support_fill(rec, t_s[rows], ring, shown, terrain)
 
 
-def _log_support_fill(rec: rr.RecordingStream, t_s: np.ndarray, ring: np.ndarray, shown: np.ndarray) -> None:
+def _log_support_fill(rec: rr.RecordingStream, t_s: np.ndarray, ring: np.ndarray, shown: np.ndarray,
+                      terrain: Sequence[TerrainBox]) -> None:
     """The fill of the closed, padded polygons `ring` (N, K, 2) shown at the times `t_s`[`shown`]:
     a triangle fan (the polygon is convex); none below three vertices."""
     k = ring.shape[1] - 1  # the padded vertices, without the closing one
     if k < 3:
         return
     fan = np.stack([np.zeros(k - 2, dtype=int), np.arange(1, k - 1), np.arange(2, k)], axis=1).ravel()
-    tris = with_z(ring[:, fan], Z_M["fill"])
+    tris = on_surface(with_z(ring[:, fan], Z_M["fill"]), terrain)
     per_row = np.where(shown, len(fan), 0).astype(np.int32)
     columns = rr.Mesh3D.columns(vertex_positions=tris.reshape(-1, 3).astype(np.float32)).partition(per_row)
     rec.send_columns("world/support_polygon/fill", indexes=[time_column(t_s)], columns=columns)
@@ -108,22 +112,25 @@ def _trail_indices(t_s: np.ndarray) -> np.ndarray:
     return np.clip(idx, 0, None)
 
 
-def log_zmp(rec: rr.RecordingStream, t_s: np.ndarray, series: Mapping[str, np.ndarray]) -> None:
+def log_zmp(rec: rr.RecordingStream, t_s: np.ndarray, series: Mapping[str, np.ndarray],
+            terrain: Sequence[TerrainBox] = ()) -> None:
     """Per ZMP kind that the series have, a point per tick and the trail behind it."""
     for name, prefix in (("desired", "zmp_desired"), ("reference", "zmp_ref"), ("measured", "zmp_measured")):
         pos = xyz(series, prefix, z=Z_M["point"][name])
         if pos is None:
             continue
         color = ZMP_COLORS[name]
-        send_points(rec, f"world/zmp/{name}/point", t_s, pos, color, ZMP_RADIUS_M[name])
+        send_points(rec, f"world/zmp/{name}/point", t_s, on_surface(pos, terrain), color, ZMP_RADIUS_M[name])
         trail = pos[_trail_indices(t_s)]
         trail[..., 2] = Z_M["trail"][name]
-        send_strips(rec, f"world/zmp/{name}/trail", t_s, trail, color, ZMP_TRAIL_RADIUS_M[name])
+        send_strips(rec, f"world/zmp/{name}/trail", t_s, on_surface(trail, terrain), color, ZMP_TRAIL_RADIUS_M[name])
 
 
-def log_com(rec: rr.RecordingStream, t_s: np.ndarray, series: Mapping[str, np.ndarray]) -> None:
-    """The simulated and the reference CoM (a point per tick) and their ground projections; the
-    simulated one with a plumb line down to its projection."""
+def log_com(rec: rr.RecordingStream, t_s: np.ndarray, series: Mapping[str, np.ndarray],
+            terrain: Sequence[TerrainBox] = ()) -> None:
+    """The simulated and the reference CoM (a point per tick) and their projections on the ground
+    under them; the simulated one with a plumb line down to its projection (the top view's camera
+    follows it, up the steps too)."""
     for name, prefix, color in (("simulated", "com", SIDE_COLORS["left"]),
                                 ("reference", "com_ref", ZMP_COLORS["reference"])):
         com = xyz(series, prefix, z=f"{prefix}_z")
@@ -131,6 +138,7 @@ def log_com(rec: rr.RecordingStream, t_s: np.ndarray, series: Mapping[str, np.nd
             continue
         ground = com.copy()
         ground[:, 2] = Z_M["com"]
+        ground = on_surface(ground, terrain)
         send_points(rec, f"world/com/{name}/point", t_s, com, color, 0.02)
         if name == "simulated":
             send_strips(rec, f"world/com/{name}/plumb", t_s, np.stack([com, ground], axis=1), color, 0.002)
@@ -149,11 +157,13 @@ def _log_tracked_point(rec: rr.RecordingStream, path: str, t_s: np.ndarray, pos:
     rec.log(path, rr.Points3D([[0.0, 0.0, 0.0]], colors=[color], radii=[0.012]), static=True)
 
 
-def log_forces(rec: rr.RecordingStream, t_s: np.ndarray, series: Mapping[str, np.ndarray]) -> None:
-    """Each foot's contact force as an arrow from its centre of pressure (FORCE_SCALE_M_PER_N);
-    no arrow for a foot in the air."""
+def log_forces(rec: rr.RecordingStream, t_s: np.ndarray, series: Mapping[str, np.ndarray],
+               terrain: Sequence[TerrainBox] = ()) -> None:
+    """Each foot's contact force as an arrow from its centre of pressure (FORCE_SCALE_M_PER_N) on
+    the ground under it; no arrow for a foot in the air."""
     for side in ("left", "right"):
         cop = xyz(series, f"cop_{side}", z=0.0)
+        cop = None if cop is None else on_surface(cop, terrain)
         fz = series.get(f"fz_{side}", series.get(f"f_{side}_z"))
         if cop is None or fz is None:
             continue

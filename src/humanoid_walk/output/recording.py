@@ -75,19 +75,19 @@ def _log_first_frame(pending: PendingRecording, log: RunLog, poses: BodyPoses, v
 
 
 def _log_run(pending: PendingRecording, log: RunLog, poses: BodyPoses, lines: list[PlotLine]) -> None:
-    """The rest of the run: the body poses after the first tick, the ground markings, the plots,
-    the text columns and the events."""
-    rec = pending.rec
+    """The rest of the run: the body poses after the first tick, the ground markings (on the
+    terrain's surface), the plots, the text columns and the events."""
+    rec, terrain = pending.rec, pending.scene.terrain
     t_s = np.asarray(log.t_s, dtype=float).reshape(-1)
     t_pose = t_s[poses.rows]
     log_robot_transforms(rec, pending.scene, t_pose[1:], poses.pos_m[1:], poses.quat_wxyz[1:])
     if len(t_s):
         if log.support_polygons:
-            log_support_polygons(rec, t_s, log.support_polygons)
-        log_zmp(rec, t_s, log.series)
-        log_com(rec, t_s, log.series)
-        log_forces(rec, t_s, log.series)
-        log_capture(rec, t_s, log.series, log.capture_regions_xy_m)
+            log_support_polygons(rec, t_s, log.support_polygons, terrain)
+        log_zmp(rec, t_s, log.series, terrain)
+        log_com(rec, t_s, log.series, terrain)
+        log_forces(rec, t_s, log.series, terrain)
+        log_capture(rec, t_s, log.series, log.capture_regions_xy_m, terrain)
         log_plots(rec, t_s, lines)
         log_text_columns(rec, t_s, log.series)
     log_events(rec, log.events)
