@@ -125,6 +125,25 @@ def test_terrain_boxes_of_the_world_are_drawn():
     assert _magenta(after).sum() > 200 and _magenta(before).sum() == 0
 
 
+def test_the_camera_rises_with_the_terrain_under_the_base():
+    """Over a 0.3 m step the look-at point is 0.3 m higher (after the follow filter's settling);
+    beside it, on the floor, it stays at the first frame's height."""
+    spec = tiny_walker_spec()
+    spec.worldbody.add_geom(name="scene/terrain/box[0]", type=mujoco.mjtGeom.mjGEOM_BOX, size=[0.5, 0.5, 0.15],
+                            pos=[2.0, 0.0, 0.15])
+    model = spec.compile()
+    with OffscreenRenderer(model, 64, 48, CameraSpec(distance_m=2.0, lookat_height_m=0.4)) as r:
+        r.frame(model.qpos0)
+        first = r._camera.lookat.copy()
+        on_step = model.qpos0.copy()
+        on_step[0] = 2.0
+        for _ in range(40):  # 5 s: about 17 time constants of the follow filter
+            r.frame(on_step, 0.125)
+        np.testing.assert_allclose(r._camera.lookat, [2.0, 0.0, 0.7], atol=1e-6)
+        r.frame(model.qpos0, None)  # back on the floor: a jump
+        np.testing.assert_allclose(r._camera.lookat, first, atol=1e-12)
+
+
 def _magenta(image: np.ndarray) -> np.ndarray:
     r, g, b = (image[..., k].astype(int) for k in range(3))
     return (r > 60) & (b > 60) & (r > 2 * g) & (b > 2 * g)

@@ -1,4 +1,6 @@
-"""Offscreen MuJoCo pictures and videos of a run, from a camera that follows the floating base.
+"""Offscreen MuJoCo pictures and videos of a run, from a camera that follows the floating base (in
+x and y, and up and down with the terrain under it). The world's geoms, terrain included, are
+drawn as MuJoCo draws them.
 
 MuJoCo picks its OpenGL backend from `MUJOCO_GL` when `mujoco` is first imported, so this module
 sets `MUJOCO_GL=egl` (if unset) before its own import of mujoco, which helps only when nothing
@@ -19,17 +21,19 @@ import numpy as np
 
 from humanoid_walk.errors import UserError
 from humanoid_walk.output.robot_scene import root_body_id, visual_geom_ids
+from humanoid_walk.output.terrain_scene import surface_height_m, terrain_boxes
 
 os.environ.setdefault("MUJOCO_GL", "egl")
 
 
 @dataclass
 class CameraSpec:
-    """A camera looking at the floating base from a fixed direction, following it in x and y.
+    """A camera looking at the floating base from a fixed direction, following it in x and y, and
+    in z by the height of the terrain under the base (none on a flat floor).
 
     distance_m None: twice the robot's size at the first frame. lookat_height_m None: 0.6 x the
-    base height at the first frame. follow_tau_s: time constant of the low-pass filter on the
-    followed point, s.
+    base height at the first frame (above the ground under it then). follow_tau_s: time constant
+    of the low-pass filter on the followed point, s.
     """
 
     azimuth_deg: float = 130.0
@@ -105,7 +109,9 @@ class OffscreenRenderer:
         self._camera.elevation = self.spec.elevation_deg
         self._camera.distance = self.spec.distance_m or 0.0  # set on the first frame
         self._root = root_body_id(self.model)
+        self._terrain = terrain_boxes(self.model)
         self._follow: np.ndarray | None = None
+        self._start_m = (0.0, 0.0)  # the look-at height and the ground's under the base at the first frame
         self._pixels = np.empty((height, width, 3), dtype=np.uint8)
 
     def _robot_size(self) -> float:
@@ -116,6 +122,26 @@ class OffscreenRenderer:
         centre, radius = self._data.geom_xpos[robot], self.model.geom_rbound[robot][:, None]
         return float(np.max((centre + radius).max(axis=0) - (centre - radius).min(axis=0)))
 
+    def _followed(self, base: np.ndarray, dt_s: float | None) -> np.ndarray:
+        """The camera's look-at point for the base at `base`: its x and y, and the first frame's
+        height plus how far the ground under the base rose since; low-pass filtered over `dt_s`
+        (None: jump to it)."""
+        ground = float(surface_height_m(self._terrain, base[:2])) if self._terrain else 0.0
+        if self._camera.distance <= 0:
+            self._camera.distance = 2.0 * self._robot_size()
+        if self._follow is None:
+            height = self.spec.lookat_height_m
+            self._follow = np.array([base[0], base[1], 0.6 * base[2] if height is None else height])
+            self._start_m = (float(self._follow[2]), ground)
+        lookat_z0, ground0 = self._start_m
+        target = np.array([base[0], base[1], lookat_z0 + (ground - ground0)])
+        if dt_s is None:
+            self._follow[:] = target
+        else:
+            alpha = 1.0 - np.exp(-dt_s / max(self.spec.follow_tau_s, 1e-9))
+            self._follow += alpha * (target - self._follow)
+        return self._follow
+
     def frame(self, qpos: np.ndarray, dt_s: float | None = None) -> np.ndarray:
         """(H, W, 3) uint8 image of the model at `qpos`. `dt_s`: time since the previous frame
         (the followed point is low-pass filtered); None jumps to the base."""
@@ -123,18 +149,7 @@ class OffscreenRenderer:
         mujoco.mj_kinematics(self.model, self._data)
         mujoco.mj_comPos(self.model, self._data)  # subtree CoMs, for lights or cameras that track them
         mujoco.mj_camlight(self.model, self._data)
-        base = self._data.xpos[self._root]
-        if self._camera.distance <= 0:
-            self._camera.distance = 2.0 * self._robot_size()
-        if self._follow is None:
-            height = self.spec.lookat_height_m
-            self._follow = np.array([base[0], base[1], 0.6 * base[2] if height is None else height])
-        if dt_s is None:
-            self._follow[:2] = base[:2]
-        else:
-            alpha = 1.0 - np.exp(-dt_s / max(self.spec.follow_tau_s, 1e-9))
-            self._follow[:2] += alpha * (base[:2] - self._follow[:2])
-        self._camera.lookat[:] = self._follow
+        self._camera.lookat[:] = self._followed(self._data.xpos[self._root], dt_s)
         self._gl.make_current()
         mujoco.mjv_updateScene(self.model, self._data, self._option, None, self._camera,
                                mujoco.mjtCatBit.mjCAT_ALL, self._scene)
