@@ -1,10 +1,11 @@
-"""The world description: a flat floor, its height under any point, its checks."""
+"""The world description: a floor and its terrain, the height under any point, its checks."""
 
 from __future__ import annotations
 
 import pytest
 
 from humanoid_walk.errors import UserError
+from humanoid_walk.world.terrain import Stairs, Terrain
 from humanoid_walk.world.world import FLAT_FLOOR, FloorContact, World
 
 
@@ -26,3 +27,28 @@ def test_bad_values_name_themselves():
         World(floor_height_m=float("nan"))
     with pytest.raises(UserError, match="condim must be 1, 3, 4 or 6, got 2"):
         World(contact=FloorContact(condim=2))
+
+
+STEP = Terrain(stairs=(Stairs(start_x_m=0.5, rise_m=0.1, tread_m=0.3, count=2),))
+
+
+def test_the_ground_is_the_terrain_surface():
+    world = World(terrain=STEP)
+    assert world.ground_height_m(0.4, 0.0) == 0.0
+    assert world.ground_height_m(0.6, 0.0) == pytest.approx(0.1)
+    assert world.ground_height_m(5.0, 0.0) == pytest.approx(0.2)
+    assert world.ground_height_m(5.0, 3.0) == 0.0  # beside the stairs
+
+
+def test_a_flat_world_describes_itself_as_before_terrain_and_a_terrain_adds_itself():
+    assert FLAT_FLOOR.description() == World(terrain=Terrain()).description()
+    assert "terrain" not in FLAT_FLOOR.description()
+    d = World(terrain=STEP).description()
+    assert d["terrain"] == {"stairs": [{"start_x_m": 0.5, "rise_m": 0.1, "tread_m": 0.3, "count": 2, "width_m": 2.0,
+                                        "landing_m": 1.0}], "slopes": [], "boxes": []}
+    assert {k: v for k, v in d.items() if k != "terrain"} == FLAT_FLOOR.description()
+
+
+def test_a_world_with_terrain_has_its_floor_at_zero():
+    with pytest.raises(UserError, match="a world with terrain has its floor at z = 0, got floor height 0.2"):
+        World(floor_height_m=0.2, terrain=STEP)
