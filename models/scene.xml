@@ -11,6 +11,10 @@
     <texture name="grid" type="2d" builtin="checker" rgb1="0.82 0.84 0.86" rgb2="0.70 0.72 0.75"
              width="512" height="512" mark="edge" markrgb="0.55 0.57 0.6"/>
     <material name="floor" texture="grid" texrepeat="1 1" texuniform="true" reflectance="0.05"/>
+    <!-- Terrain solids (stairs, slopes, boxes) alternate between these two warm greys, so that
+         one tread reads apart from the next against the bluish floor. -->
+    <material name="terrain" rgba="0.66 0.62 0.56 1" reflectance="0.02"/>
+    <material name="terrain_alt" rgba="0.56 0.53 0.48 1" reflectance="0.02"/>
     <texture name="sky" type="skybox" builtin="gradient" rgb1="0.62 0.74 0.88" rgb2="0.95 0.96 0.98"
              width="256" height="256"/>
   </asset>
