@@ -188,7 +188,7 @@ def test_solids_top_every_patch():
 
 
 def _top_corners(s: Solid) -> np.ndarray:
-    R = rpy_rotation(0.0, s.pitch_rad, s.yaw_rad)
+    R = s.rotation()
     hx, hy, hz = s.half_size_m
     return np.array([np.array(s.center_m) + R @ (fx * hx, fy * hy, hz) for fx in (-1, 1) for fy in (-1, 1)])
 
@@ -198,6 +198,7 @@ def test_a_slope_solid_is_pitched_with_its_top_on_the_plane():
     solids = {s.name: s for s in t.solids()}
     slab = solids["slope[0]"]
     assert slab.pitch_rad == pytest.approx(-math.radians(12.0)) and slab.yaw_rad == 0.0
+    assert slab.rotation()[2, 0] == pytest.approx(math.sin(math.radians(12.0)))  # its x axis rises
     corners = _top_corners(slab)
     assert sorted(set(np.round(corners[:, 0], 12))) == pytest.approx([1.1, 3.1])
     for x, _, z in corners:

@@ -20,7 +20,6 @@ from pathlib import Path
 import mujoco
 import numpy as np
 
-from humanoid_walk.frames import rpy_rotation
 from humanoid_walk.paths import models_dir
 from humanoid_walk.world import terrain as terrain_module
 from humanoid_walk.world.terrain import Solid
@@ -93,7 +92,7 @@ def _add_terrain(scene: mujoco.MjSpec, world: World) -> None:
 def solid_quat(solid: Solid) -> list[float]:
     """MuJoCo's (w, x, y, z) quaternion of a solid's rotation Rz(yaw) Ry(pitch)."""
     q = np.zeros(4)
-    mujoco.mju_mat2Quat(q, rpy_rotation(0.0, solid.pitch_rad, solid.yaw_rad).ravel())
+    mujoco.mju_mat2Quat(q, solid.rotation().ravel())
     return q.tolist()
 
 

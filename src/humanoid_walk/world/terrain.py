@@ -34,6 +34,8 @@ import math
 from dataclasses import dataclass, field
 from typing import Any, NamedTuple, Protocol
 
+import numpy as np
+
 from humanoid_walk.errors import UserError
 from humanoid_walk.frames import ContactPose, rpy_rotation
 from humanoid_walk.world.terrain_rules import check_element
@@ -49,8 +51,8 @@ BEYOND_M = 20.0
 the landing's height for ever; a solid must end)."""
 
 SLOPE_THICKNESS_M = 0.2
-"""Vertical thickness of a slope's solid under its lower end (more under the higher end, so that
-its bottom face stays below both ends)."""
+"""How far a slope's slab reaches below its lower end's height all along (its bottom face is
+parallel to its top), so that no gap opens between it and the column under it."""
 
 START_PROBE_M = 1e-6
 """An element starts at the height of the surface this far before its start."""
@@ -141,6 +143,10 @@ class Solid:
     half_size_m: tuple[float, float, float]
     yaw_rad: float = 0.0
     pitch_rad: float = 0.0
+
+    def rotation(self) -> np.ndarray:
+        """(3, 3) world rotation of the box, Rz(yaw) Ry(pitch)."""
+        return rpy_rotation(0.0, self.pitch_rad, self.yaw_rad)
 
 
 class _Plane(NamedTuple):
