@@ -4,6 +4,7 @@ poses on them, the sole's patches, the solids, and the checks of a terrain made 
 from __future__ import annotations
 
 import math
+import pickle
 from dataclasses import dataclass
 
 import numpy as np
@@ -258,3 +259,12 @@ def test_touching_boxes_and_back_to_back_elements_are_allowed():
     Terrain(boxes=(Box((0.0, 0.0), (0.2, 0.2), 0.1), Box((0.2, 0.0), (0.2, 0.2), 0.05)))
     t = Terrain(stairs=(Stairs(0.0, 0.1, 0.3, 3, landing_m=0.4), Stairs(1.0, 0.1, 0.3, 2)))
     assert t.surface_at(1.0, 0.0) == SurfacePoint("stairs[1].tread[0]", pytest.approx(0.4), UP)
+
+
+def test_a_pickled_terrain_answers_the_same():
+    """Grid runs send their configuration to worker processes."""
+    t = Terrain(stairs=STAIRS_UP.stairs, slopes=(Slope(3.5, 1.0, 8.0),), boxes=(Box((1.0, 1.5), (0.3, 0.3), 0.05),))
+    u = pickle.loads(pickle.dumps(t))
+    assert u == t
+    for x, y in ((0.8, 0.0), (4.0, 0.2), (1.0, 1.5), (-1.0, 0.0)):
+        assert u.surface_at(x, y) == t.surface_at(x, y)
