@@ -8,6 +8,9 @@ import pytest
 
 from humanoid_walk.output.robot_scene import robot_scene
 from humanoid_walk.output.terrain_scene import TerrainBox, on_surface, surface_height_m, terrain_boxes
+from humanoid_walk.world.mujoco_world import add_world
+from humanoid_walk.world.terrain import Box, Slope, Stairs, Terrain
+from humanoid_walk.world.world import World
 from tests.output.small_scene import TERRAIN_GEOMS, small_model
 
 
@@ -82,3 +85,34 @@ def test_points_go_on_the_surface_and_stay_as_they_are_on_a_flat_floor():
     np.testing.assert_allclose(on_surface(points, boxes), [[0.5, 0.0, 0.159], [0.0, 0.0, 0.009]])
     assert points[0, 2] == 0.009  # not changed in place
     assert on_surface(points, ()) is points
+
+
+def _world_model(terrain: Terrain) -> mujoco.MjModel:
+    spec = mujoco.MjSpec()
+    add_world(spec, World(terrain=terrain))
+    return spec.compile()
+
+
+TERRAIN = Terrain(stairs=(Stairs(start_x_m=0.45, rise_m=0.15, tread_m=0.30, count=3, landing_m=0.5),),
+                  slopes=(Slope(start_x_m=2.0, length_m=1.0, angle_deg=10.0, landing_m=0.5),),
+                  boxes=(Box(center_xy_m=(-1.0, 0.3), size_xy_m=(0.26, 0.18), top_z_m=0.05, yaw_deg=30.0),))
+
+
+def test_the_world_builders_solids_are_read_back_as_built():
+    boxes = terrain_boxes(_world_model(TERRAIN))
+    solids = TERRAIN.solids()
+    assert [b.name for b in boxes] == [s.name for s in solids]
+    for box, solid in zip(boxes, solids):
+        np.testing.assert_allclose(box.center_m, solid.center_m, atol=1e-9)
+        np.testing.assert_allclose(box.half_size_m, solid.half_size_m, atol=1e-9)
+        np.testing.assert_allclose(box.rotation(), solid.rotation(), atol=1e-9)
+    assert terrain_boxes(_world_model(Terrain())) == ()
+
+
+def test_the_surface_read_from_the_model_is_the_terrains_height():
+    boxes = terrain_boxes(_world_model(TERRAIN))
+    points = [(0.0, 0.0), (0.5, 0.3), (0.9, -0.8), (1.2, 0.0), (1.6, 0.5), (2.3, 0.2), (2.9, -0.4), (3.3, 0.0),
+              (-1.0, 0.3), (-0.9, 0.35), (0.6, 1.2)]
+    got = surface_height_m(boxes, np.array(points))
+    np.testing.assert_allclose(got, [TERRAIN.height_m(x, y) for x, y in points], atol=1e-9)
+    assert got[5] > 0.45 and got[8] == pytest.approx(0.05)  # on the slope, on the box

@@ -34,7 +34,7 @@ TOP_TERRAIN = "world/terrain/map/**"
 """What the top view shows of a terrain, when there is one: its top faces shaded by height (the
 solids themselves would hide the markings)."""
 
-TOP_TERRAIN_LEGEND = "; treads shaded by height (darker: higher)"
+TOP_TERRAIN_LEGEND = "; treads: darker is higher"
 
 MAIN_SHARES = {"zmp_error": 1.5}
 """Heights of the main plots relative to the others: the tracking error gets more (its axis labels)."""

@@ -19,9 +19,9 @@ STONE = (186, 182, 172)
 
 STONE_EDGE = (92, 88, 80)
 
-LOW, HIGH = (236, 214, 160), (126, 78, 42)
-"""The top faces' colours at the floor's height and at the highest top: light sand to dark brown
-(no colour of the ZMP, CoM, footstep or support marks)."""
+LOW, HIGH = (238, 222, 180), (164, 116, 72)
+"""The top faces' colours at the floor's height and at the highest top: light sand to brown (no
+colour of the ZMP, CoM, footstep or support marks, which stay readable on the darkest)."""
 
 MAP_LIFT_M = 0.0005
 """The top faces are drawn this far above the solids' tops (no z-fighting with them)."""
