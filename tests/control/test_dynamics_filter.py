@@ -164,3 +164,17 @@ def test_a_replan_to_the_same_plan_changes_nothing(talos):
         np.testing.assert_allclose(f.e_ff, e0, atol=1e-9)
         np.testing.assert_allclose(f.correction, c0, atol=1e-9)
     assert np.sqrt(np.mean(e0[200:] ** 2)) > 0.01  # the excess is not trivially zero
+
+
+def test_the_excess_on_a_raised_plane_is_that_of_the_height_above_it():
+    """A CoM swaying z_c above a plane at 0.45 m has the excess of the same sway z_c above the
+    floor: the LIPM height is the CoM's height above the ZMP plane."""
+    t = np.arange(200) * 0.005
+    com = np.c_[0.05 * np.sin(3 * t), 0.02 * np.cos(2 * t), np.full_like(t, 0.8)]
+    ang = np.zeros_like(com)
+    lipm = com[:, :2] - 0.8 / 9.81 * np.c_[-0.45 * np.sin(3 * t), -0.08 * np.cos(2 * t)]
+    on_floor = multibody_zmp_excess(com, ang, lipm, 90.0, 0.005)
+    raised = com + [0.0, 0.0, 0.45]
+    assert multibody_zmp_excess(raised, ang, lipm, 90.0, 0.005, plane_z_m=np.full(len(t), 0.45)) == \
+        pytest.approx(on_floor, abs=1e-12)
+    assert np.abs(multibody_zmp_excess(raised, ang, lipm, 90.0, 0.005) - on_floor).max() > 1e-3

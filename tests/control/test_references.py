@@ -65,3 +65,12 @@ def test_the_target_starts_at_the_standing_com_and_ends_on_the_reference_at_the_
     np.testing.assert_array_equal(com_targets(ref, COM_FADE_S, COM0, Z_C), [0.3, 0.05, Z_C])
     half = com_targets(ref, COM_FADE_S / 2, COM0, Z_C)
     np.testing.assert_allclose(half, [(0.3 + 0.01) / 2, (0.05 - 0.02) / 2, (Z_C + 0.90) / 2], atol=1e-15)
+
+
+def test_the_com_target_stands_z_c_above_the_com_base():
+    com0 = np.array([0.0, 0.0, 0.9])
+    late = COM_FADE_S + 0.1
+    assert com_targets(np.array([0.1, 0.0]), late, com0, 0.8, 0.3).tolist() == pytest.approx([0.1, 0.0, 1.1])
+    many = com_targets(np.zeros((3, 2)), np.full(3, late), com0, 0.8, np.array([0.0, 0.15, 0.3]))
+    assert many[:, 2].tolist() == pytest.approx([0.8, 0.95, 1.1])
+    assert com_targets(np.zeros(2), 0.0, com0, 0.8, 0.3)[2] == pytest.approx(0.9)  # t = 0: the standing CoM

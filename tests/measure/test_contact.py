@@ -383,6 +383,32 @@ def test_the_zmp_on_a_raised_plane():
         assert s.zmp_xy_m[0] == pytest.approx(want, abs=1e-12) and s.plane_z_m == h
 
 
+def test_a_plane_height_per_tick_is_each_ticks_own_plane():
+    """A (T,) plane height measures every tick on its own plane: the same numbers as one call
+    per tick with that height (a walk whose ZMP plane follows the support sole up a stair)."""
+    rng = np.random.default_rng(3)
+    t_count = 20
+    force = np.zeros((t_count, 2, 3))
+    force[:, :, 2] = rng.uniform(50, 400, (t_count, 2))
+    force[:, :, :2] = rng.uniform(-30, 30, (t_count, 2, 2))
+    points = rng.uniform(-0.2, 0.2, (t_count, 2, 3))
+    moment = np.cross(points, force)
+    heights = rng.uniform(0.0, 0.6, t_count)
+    pos, rot = np.zeros((t_count, 2, 3)), np.tile(np.eye(3), (t_count, 2, 1, 1))
+    s = measure_zmp_series(force, moment, pos, rot, FOOT, plane_z_m=heights)
+    for k in range(t_count):
+        one = measure_zmp_series(force[k:k + 1], moment[k:k + 1], pos[k:k + 1], rot[k:k + 1], FOOT,
+                                 plane_z_m=float(heights[k]))
+        assert s.zmp_xy_m[k] == pytest.approx(one.zmp_xy_m[0], abs=1e-12)
+        assert s.cop_xy_m[k] == pytest.approx(one.cop_xy_m[0], abs=1e-12)
+        tick = tick_contacts(force[k], moment[k], plane_z_m=float(heights[k]))
+        assert tick.zmp_xy_m == pytest.approx(s.zmp_xy_m[k], abs=1e-12)
+    assert s.plane_z_m.tolist() == heights.tolist()
+    # the heights matter: the same wrenches on the floor plane give other points
+    flat = measure_zmp_series(force, moment, pos, rot, FOOT)
+    assert np.abs(flat.zmp_xy_m - s.zmp_xy_m).max() > 0.01
+
+
 def test_tick_contacts_gives_each_foot_and_the_zmp():
     # left 300 N at (0.1, 0.1), right 100 N at (0.1, -0.1): ZMP at (0.1, 0.05)
     f = np.array([[0, 0, 300.0], [0, 0, 100.0]])

@@ -36,12 +36,13 @@ if TYPE_CHECKING:
 
 def multibody_zmp_excess(com_m: np.ndarray, ang_mom: np.ndarray, zmp_lipm_m: np.ndarray,
                          mass_kg: float, dt_s: float, g: float = GRAVITY_MPS2,
-                         ang_mom_half_step_late: bool = False) -> np.ndarray:
+                         ang_mom_half_step_late: bool = False, plane_z_m: float | np.ndarray = 0.0) -> np.ndarray:
     """(n, 2) multibody ZMP minus the LIPM ZMP, from sampled CoM (n, 3, metres) and centroidal
-    angular momentum (n, 3, kg m^2/s), by central differences (end samples copy their neighbours):
+    angular momentum (n, 3, kg m^2/s), by central differences (end samples copy their neighbours),
+    on the ZMP plane z = h (`plane_z_m`, one height or one per sample; 0 on a flat floor):
 
-        p_x = c_x - (c_z m c''_x + L'_y) / (m (g + c''_z)),
-        p_y = c_y - (c_z m c''_y - L'_x) / (m (g + c''_z)).
+        p_x = c_x - ((c_z - h) m c''_x + L'_y) / (m (g + c''_z)),
+        p_y = c_y - ((c_z - h) m c''_y - L'_x) / (m (g + c''_z)).
 
     `ang_mom_half_step_late`: L[k] belongs to t_k - dt/2 (momentum of the backward-difference
     velocity of an IK step, as the pre-pass computes it), so L'(t_k) = (L[k+1] - L[k]) / dt.
@@ -54,8 +55,9 @@ def multibody_zmp_excess(com_m: np.ndarray, ang_mom: np.ndarray, zmp_lipm_m: np.
     else:
         dL[1:-1] = (ang_mom[2:] - ang_mom[:-2]) / (2 * dt_s)
     fz = mass_kg * (acc[:, 2] + g)
-    px = com_m[:, 0] - (com_m[:, 2] * mass_kg * acc[:, 0] + dL[:, 1]) / fz
-    py = com_m[:, 1] - (com_m[:, 2] * mass_kg * acc[:, 1] - dL[:, 0]) / fz
+    height = com_m[:, 2] - plane_z_m
+    px = com_m[:, 0] - (height * mass_kg * acc[:, 0] + dL[:, 1]) / fz
+    py = com_m[:, 1] - (height * mass_kg * acc[:, 1] - dL[:, 0]) / fz
     e = np.c_[px, py] - zmp_lipm_m
     if len(e) > 2:
         e[0] = e[1]
@@ -117,6 +119,7 @@ class DynamicsFilter:
         if k0 >= n:
             return
         last = cur.n - 1
+        plane, base = _heights(cur, n)
         self._restore(self.main, self._z_main, k0)
         self.com_ref[k0:], self.zmp_ref[k0:], self._z_main[k0:] = self.main.run_profile(cur.zmp.zmp_xy_m, k0, n, k0)
 
@@ -134,7 +137,7 @@ class DynamicsFilter:
             t = k * self.dt
             ph = cur.timeline.sample(min(k, last))
             (lp, rp), support, _ = feet_targets(cur, ph, t)
-            ik.solve(BodyTargets(com_m=com_targets(self.com_ref[k], t, self.com0, self.z_c),
+            ik.solve(BodyTargets(com_m=com_targets(self.com_ref[k], t, self.com0, self.z_c, float(base[k])),
                                  left_foot=lp.transform(), right_foot=rp.transform(),
                                  trunk_yaw_rad=mean_angle(lp.yaw_rad, rp.yaw_rad), support=support, time_s=t),
                      predict=True)
@@ -156,10 +159,10 @@ class DynamicsFilter:
             ks_all = np.r_[np.array(prev, dtype=int), ks]
             com_all = np.vstack([np.array([self._solves[k][2] for k in prev]).reshape(-1, 3), com])
             ang_all = np.vstack([np.array([self._solves[k][3] for k in prev]).reshape(-1, 3), ang])
-            e = _excess(com_all, ang_all, self.zmp_ref[ks_all], mass, ks_all * self.dt)
+            e = _excess(com_all, ang_all, self.zmp_ref[ks_all], mass, ks_all * self.dt, plane[ks_all])
             if self.every > 1:
-                cmd = com_targets(self.com_ref[ks_all], ks_all * self.dt, self.com0, self.z_c)
-                e -= _excess(cmd, np.zeros_like(cmd), self.zmp_ref[ks_all], mass, ks_all * self.dt)
+                cmd = com_targets(self.com_ref[ks_all], ks_all * self.dt, self.com0, self.z_c, base[ks_all])
+                e -= _excess(cmd, np.zeros_like(cmd), self.zmp_ref[ks_all], mass, ks_all * self.dt, plane[ks_all])
             settle = math.ceil(SETTLE_TICKS / self.every)
             if not prev and len(e) > settle:
                 e[:settle] = e[settle]  # a fresh IK's first solves carry its start-up transient
@@ -168,8 +171,9 @@ class DynamicsFilter:
             e_all = np.c_[np.interp(t, ks_all[use], e[use, 0]), np.interp(t, ks_all[use], e[use, 1])]
             if self.every > 1:
                 f0 = max(0, k0 - 2)
-                cmd = com_targets(self.com_ref[f0:], np.arange(f0, n) * self.dt, self.com0, self.z_c)
-                e_all += multibody_zmp_excess(cmd, np.zeros_like(cmd), self.zmp_ref[f0:], mass, self.dt)[k0 - f0:]
+                cmd = com_targets(self.com_ref[f0:], np.arange(f0, n) * self.dt, self.com0, self.z_c, base[f0:])
+                e_all += multibody_zmp_excess(cmd, np.zeros_like(cmd), self.zmp_ref[f0:], mass, self.dt,
+                                              plane_z_m=plane[f0:])[k0 - f0:]
             self.e_ff[k0:] = self.gain * e_all
 
         # second stage on the excess
@@ -182,14 +186,22 @@ class DynamicsFilter:
         pattern.restore(None if np.isnan(z).any() else z, k0)
 
 
-def _excess(com: np.ndarray, ang: np.ndarray, zmp_ref: np.ndarray, mass: float, t_s: np.ndarray) -> np.ndarray:
+def _heights(cur: PlanState, n: int) -> tuple[np.ndarray, np.ndarray]:
+    """(n,) the plan's ZMP plane and CoM base per tick, held at the plan's end."""
+    idx = np.minimum(np.arange(n), cur.n - 1)
+    return cur.heights.zmp_plane_z_m[idx], cur.heights.com_base_z_m[idx]
+
+
+def _excess(com: np.ndarray, ang: np.ndarray, zmp_ref: np.ndarray, mass: float, t_s: np.ndarray,
+            plane_z_m: np.ndarray) -> np.ndarray:
     """`multibody_zmp_excess` on samples at times t_s: uniform spacing but for a shorter last
     interval, which is handled by interpolating the last sample onto the uniform grid."""
     late = {"ang_mom_half_step_late": True}
     if len(t_s) < 3:
-        return multibody_zmp_excess(com, ang, zmp_ref, mass, float(t_s[1] - t_s[0]) if len(t_s) > 1 else 1.0, **late)
+        return multibody_zmp_excess(com, ang, zmp_ref, mass, float(t_s[1] - t_s[0]) if len(t_s) > 1 else 1.0,
+                                    plane_z_m=plane_z_m, **late)
     h = float(t_s[1] - t_s[0])
     if abs((t_s[-1] - t_s[-2]) - h) < 1e-9:
-        return multibody_zmp_excess(com, ang, zmp_ref, mass, h, **late)
-    e = multibody_zmp_excess(com[:-1], ang[:-1], zmp_ref[:-1], mass, h, **late)
+        return multibody_zmp_excess(com, ang, zmp_ref, mass, h, plane_z_m=plane_z_m, **late)
+    e = multibody_zmp_excess(com[:-1], ang[:-1], zmp_ref[:-1], mass, h, plane_z_m=plane_z_m[:-1], **late)
     return np.vstack([e, e[-1:]])

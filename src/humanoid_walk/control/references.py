@@ -47,8 +47,10 @@ def standing_weight(t_s: float | np.ndarray) -> float | np.ndarray:
     return fade * fade * (3 - 2 * fade)
 
 
-def com_targets(com_xy_m: np.ndarray, t_s: float | np.ndarray, com0_m: np.ndarray, z_c_m: float) -> np.ndarray:
-    """CoM target(s): the CoM (x, y) at height z_c, blended in from the standing CoM com0 by
+def com_targets(com_xy_m: np.ndarray, t_s: float | np.ndarray, com0_m: np.ndarray, z_c_m: float,
+                base_z_m: float | np.ndarray = 0.0) -> np.ndarray:
+    """CoM target(s): the CoM (x, y) at height z_c above the CoM base `base_z_m` (the plan's
+    `surface_heights`; 0 on a flat floor), blended in from the standing CoM com0 by
     `standing_weight`; (2,) at one time gives (3,), (n, 2) at times (n,) give (n, 3). The one
     place the fade-in is written: the whole-body stage, the dynamics filter's pre-pass and the
     run's com_cmd columns all call it."""
@@ -56,5 +58,6 @@ def com_targets(com_xy_m: np.ndarray, t_s: float | np.ndarray, com0_m: np.ndarra
     ref = np.asarray(com_xy_m, dtype=float)
     out = np.empty(ref.shape[:-1] + (3,))
     out[..., :2] = ref + (w if np.ndim(w) == 0 else w[..., None]) * (com0_m[:2] - ref)
-    out[..., 2] = z_c_m + w * (com0_m[2] - z_c_m)
+    z = z_c_m + base_z_m
+    out[..., 2] = z + w * (com0_m[2] - z)
     return out

@@ -91,7 +91,8 @@ class WholeBodyStage:
             share = left_share(support, left, right, target.zmp_xy_m, self.feet)
         if self.force_difference.active:
             left, right = self._height_difference(left, right, support, measured, feedback)
-        com_cmd = com_targets(target.com_m[:2] + out.com_offset_m, t_s, self.com0_m, self.com_height_m)
+        base = float(cur.heights.com_base_z_m[cur.timeline.index(t_s)])
+        com_cmd = com_targets(target.com_m[:2] + out.com_offset_m, t_s, self.com0_m, self.com_height_m, base)
         q = self.ik.solve(BodyTargets(com_m=com_cmd, left_foot=left.transform(), right_foot=right.transform(),
                                       trunk_yaw_rad=mean_angle(left.yaw_rad, right.yaw_rad), support=support,
                                       time_s=t_s),

@@ -5,7 +5,8 @@ contact sensors (`robot.mj_sensors`), in one place.
 Conventions: world frame, forces are those the world exerts on the robot. A sensor row gives the
 foot's net force f, its torque about the contacts' centroid c and c itself; the moment about the
 world origin is M = torque + c x f (`moment_about_origin`, the one place it is formed). The ZMP
-plane is z = h (`plane_z_m`; the flat floor's today, h = 0). The moment about the point (0, 0, h)
+plane is z = h (`plane_z_m`: one height, or one per tick, the plan's `surface_heights`; 0 on a flat
+floor). The moment about the point (0, 0, h)
 is M - (0, 0, h) x f (`moment_about_height`), and the point p of that plane about which the
 wrench has no horizontal moment is
 
@@ -55,16 +56,20 @@ def foot_wrenches(sensor_rows: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
     return force, moment_about_origin(sensor_rows[..., 4:7], sensor_rows[..., 7:10], force)
 
 
-def moment_about_height(force_N, moment_Nm, plane_z_m: float) -> np.ndarray:
+def moment_about_height(force_N, moment_Nm, plane_z_m: float | np.ndarray) -> np.ndarray:
     """Moment about the point (0, 0, plane_z_m) of a wrench given about the origin: M - (0, 0, h) x f
-    = (M_x + h f_y, M_y - h f_x, M_z). The input itself (no arithmetic) for h = 0."""
+    = (M_x + h f_y, M_y - h f_x, M_z). `plane_z_m` is one height, or one per tick ((T,) for (T, 2, 3)
+    wrenches). The input itself (no arithmetic) where every h is 0."""
     moment_Nm = np.asarray(moment_Nm, dtype=float)
-    if plane_z_m == 0.0:
+    h = np.asarray(plane_z_m, dtype=float)
+    if not h.any():
         return moment_Nm
     f = np.asarray(force_N, dtype=float)
+    if h.ndim == 1:
+        h = h.reshape(h.shape + (1,) * (f.ndim - 2))
     out = moment_Nm.copy()
-    out[..., 0] += plane_z_m * f[..., 1]
-    out[..., 1] -= plane_z_m * f[..., 0]
+    out[..., 0] += h * f[..., 1]
+    out[..., 1] -= h * f[..., 0]
     return out
 
 
@@ -158,8 +163,8 @@ class ZmpSeries:
     """(T) int, number of valid vertices: 0, 4 (one foot) or the hull's count (two feet)."""
     margin_m: np.ndarray
     """(T) `signed_margin` of the ZMP, NaN without a polygon (< 3 vertices) or without a ZMP."""
-    plane_z_m: float = 0.0
-    """Height of the ZMP plane, m."""
+    plane_z_m: np.ndarray | float = 0.0
+    """Height of the ZMP plane, m: one for the run, or (T,) one per tick (`plan.surface_heights`)."""
 
     def polygon(self, i: int) -> np.ndarray:
         """(M_i, 2) support polygon of tick i, equal to `support_polygon` of that tick."""
@@ -175,7 +180,7 @@ def _check_shape(name: str, a, shape: tuple) -> np.ndarray:
 
 
 def measure_zmp_series(force_N, moment_Nm, sole_pos_m, sole_rot, foot: FootGeometry,
-                       fz_min_N: float = DEFAULT_FZ_MIN_N, plane_z_m: float = 0.0) -> ZmpSeries:
+                       fz_min_N: float = DEFAULT_FZ_MIN_N, plane_z_m: float | np.ndarray = 0.0) -> ZmpSeries:
     """The measurement of T ticks in one vectorised call, from the buffered per-tick quantities:
     per-foot ground force (T, 2, 3) N and moment about the world origin (T, 2, 3) N m, sole
     positions (T, 2, 3) m and rotations (T, 2, 3, 3). The ZMP uses every ground force, the CoPs,
@@ -216,11 +221,12 @@ def measure_zmp_series(force_N, moment_Nm, sole_pos_m, sole_rot, foot: FootGeome
         vx[:, sel], vy[:, sel], count[sel] = _hull_of_points(cx[sel].reshape(-1, 8), cy[sel].reshape(-1, 8))
     return ZmpSeries(zmp_xy_m=zmp, cop_xy_m=cop, fz_N=fz.copy(), in_contact=contact, support=labels,
                      polygon_xy_m=np.stack([vx.T, vy.T], axis=-1), polygon_count=count,
-                     margin_m=_margins(zmp[:, 0], zmp[:, 1], vx, vy, count), plane_z_m=float(plane_z_m))
+                     margin_m=_margins(zmp[:, 0], zmp[:, 1], vx, vy, count),
+                     plane_z_m=float(plane_z_m) if np.ndim(plane_z_m) == 0 else np.asarray(plane_z_m, dtype=float))
 
 
 def measure_trace(trace: Trace, foot: FootGeometry, fz_min_N: float = DEFAULT_FZ_MIN_N,
-                  plane_z_m: float = 0.0) -> ZmpSeries:
+                  plane_z_m: float | np.ndarray = 0.0) -> ZmpSeries:
     """`measure_zmp_series` of every row of a run's `Trace`: the measurement of every run, standing
     or walking, taken once after its loop."""
     force, moment = foot_wrenches(trace.wrench)

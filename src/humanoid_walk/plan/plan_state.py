@@ -8,6 +8,7 @@ from collections.abc import Mapping
 from typing import TYPE_CHECKING
 
 from humanoid_walk.plan.desired_zmp import plan_to_zmp
+from humanoid_walk.plan.surface_heights import surface_heights
 from humanoid_walk.plan.swing import swing_for_step
 from humanoid_walk.plan.timeline import PlanTimeline
 
@@ -30,3 +31,5 @@ class PlanState:
         self.swings: list[Swing] = [given[i] if i in given else swing_for_step(self.timeline, i, step_height_m)
                                     for i in range(len(plan.steps))]
         self.n = len(self.zmp.t_s)
+        self.heights = surface_heights(self.timeline)
+        """The ZMP plane and the CoM base per sample (zeros on a flat floor)."""

@@ -46,6 +46,10 @@ class PlanFeed:
         self.support_planned = np.full(n, "", dtype="<U6")
         self.single_planned = np.zeros(n, bool)
         """(n,) the tick is in the single support of a planned step."""
+        self.zmp_plane_z_m = np.zeros(n)
+        """(n,) height of the ZMP plane of the plan in force (`plan.surface_heights`), metres."""
+        self.com_base_z_m = np.zeros(n)
+        """(n,) height the CoM target stands z_c above, metres."""
         self.segment = np.zeros(n, np.int32)
         """(n,) the phase segment of each tick, in the timeline `timelines[timeline_of[k]]`."""
         self.timeline_of = np.zeros(n, np.int32)
@@ -107,6 +111,8 @@ class PlanFeed:
         step = tl.step_index[idx]
         self.single_planned[k0:k1] = (tl.phase_code[idx] == SINGLE) & (step >= 0) & (step < len(cur.plan.steps))
         self.segment[k0:k1] = tl.segment[idx]
+        self.zmp_plane_z_m[k0:k1] = cur.heights.zmp_plane_z_m[idx]
+        self.com_base_z_m[k0:k1] = cur.heights.com_base_z_m[idx]
         if not self.timelines or self.timelines[-1] is not tl:
             self.timelines.append(tl)
         self.timeline_of[k0:k1] = len(self.timelines) - 1

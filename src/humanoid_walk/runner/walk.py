@@ -110,7 +110,8 @@ class Walk:
         feed, ref = self.feed, self.feed.reference
         planned = PlannedSeries(zmp_desired_xy_m=feed.zmp_desired_xy, zmp_ref_xy_m=ref.zmp_ref_xy_m,
                                 com_ref_xy_m=ref.com_ref_xy_m, com_correction_xy_m=ref.correction_xy_m,
-                                support_planned=feed.support_planned, single_planned=feed.single_planned)
+                                support_planned=feed.support_planned, single_planned=feed.single_planned,
+                                zmp_plane_z_m=feed.zmp_plane_z_m, com_base_z_m=feed.com_base_z_m)
         return WalkRecord(
             n_ticks=self.n_ticks, every=self.every, dt_s=self.dt_s, com0_m=self.com0_m,
             com_height_m=self.com_height_m, trace=self.trace, outcome=outcome,
@@ -164,7 +165,7 @@ def walk_periods(w: Walk, progress: Callable[[float], None] | None, clock: Clock
             if fell is not None:
                 w.events.add(w.sim.time_s, "fall", fell)
                 return LoopOutcome(fell_reason=fell)
-            w.feedback = latest_feedback(w.trace)
+            w.feedback = latest_feedback(w.trace, float(w.feed.zmp_plane_z_m[w.trace.n - 1]))
             clock.lap("feedback")
             if w.adapter is not None:
                 check_and_adapt(w.adapter, w.feed, w.trace, w.stabilizer, w.capture)
@@ -196,11 +197,12 @@ def simulate_period(w: Walk, k: int, ctrl: np.ndarray, clock: Clock) -> str | No
     return None
 
 
-def latest_feedback(trace: Trace) -> Feedback:
-    """The measured ZMP, the feet's forces and CoPs, the sole poses and the CoM of the trace's last row."""
+def latest_feedback(trace: Trace, plane_z_m: float = 0.0) -> Feedback:
+    """The measured ZMP (on the plane z = `plane_z_m`), the feet's forces and CoPs, the sole poses and
+    the CoM of the trace's last row."""
     row = trace.n - 1
     sole_pos, sole_yaw = trace.sole_pose(row)
-    c = trace_tick_contacts(trace, row)
+    c = trace_tick_contacts(trace, row, plane_z_m=plane_z_m)
     return Feedback(zmp_xy_m=c.zmp_xy_m, sole_pos_m=sole_pos, sole_yaw_rad=sole_yaw, foot_force_N=c.force_N,
                     cop_xy_m=c.cop_xy_m, sole_tilt_rad=trace.sole_tilt(row), com_m=trace.com_m[row].copy(),
                     com_vel_mps=trace.com_vel_m_s[row].copy())

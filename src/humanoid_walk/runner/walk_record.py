@@ -64,6 +64,10 @@ class PlannedSeries:
     """(n,) 'double', 'left', 'right' as planned."""
     single_planned: np.ndarray
     """(n,) bool: the tick is in the single support of a planned step."""
+    zmp_plane_z_m: np.ndarray
+    """(n,) height of the ZMP plane of the plan in force (`plan.surface_heights`; zeros on a flat floor)."""
+    com_base_z_m: np.ndarray
+    """(n,) height the CoM target stands z_c above."""
 
 
 @dataclass(frozen=True)

@@ -39,7 +39,7 @@ def walk_result(cfg: RunConfig, scenario: Scenario, robot: Robot, w: WalkRecord,
     n = w.trace.n
     trace = w.trace
     outcome = w.outcome
-    z = measure_trace(trace, robot.desc.foot)
+    z = measure_trace(trace, robot.desc.foot, plane_z_m=w.planned.zmp_plane_z_m[:n])
     ts = walking_columns(w, z)
     sole_xy = trace.sole_pos_m[:, :, :2]
     placement_err = w.steps.placement_errors(sole_xy, fell=outcome.fell_reason is not None)
