@@ -46,18 +46,18 @@ def test_heights_are_continuous_and_the_com_base_smooth():
     h = surface_heights(tl)
     # the plane moves 0.15 m over a 0.1 s double support: 7.5 mm per 5 ms tick at most
     assert np.abs(np.diff(h.zmp_plane_z_m)).max() == pytest.approx(0.15 * DT / 0.1, rel=1e-6)
-    # the base follows the feet's mean over each 0.8 s step, min-jerk: peak speed 1.875 x the change;
-    # the largest change is the second step's (the right foot 0 -> 0.30 m: the mean by 0.15 m)
+    # the base follows the lower foot over each 0.8 s step, min-jerk: peak speed 1.875 x the change
+    # (0.15 m: each step raises the lower foot by one tread)
     speed = np.abs(np.diff(h.com_base_z_m)) / DT
     assert speed.max() == pytest.approx(1.875 * 0.15 / 0.8, rel=0.01)
     assert h.com_base_z_m[0] == 0.0 and h.com_base_z_m[-1] == pytest.approx(0.30)
 
 
-def test_com_base_is_the_feet_mean_between_steps():
+def test_com_base_is_the_lower_foot_between_steps():
     plan = _climb()
     tl = PlanTimeline(plan, DT)
     h = surface_heights(tl)
     for i in range(len(plan.steps) + 1):
         left, right = plan.feet_before(i)
         k = tl.index(plan.segment_edges_s()[2 * i + 1])  # the start of step i's double support (or the end)
-        assert h.com_base_z_m[k] == pytest.approx(0.5 * (left.z_m + right.z_m), abs=1e-9)
+        assert h.com_base_z_m[k] == pytest.approx(min(left.z_m, right.z_m), abs=1e-9)

@@ -11,11 +11,14 @@ ZMP. Off a flat floor two heights say where that plane and the CoM are:
   phase's height to the next one's, as the desired ZMP moves from foot to foot. It is continuous,
   and on a flat floor it is 0 everywhere. On a static stance the ZMP on any horizontal plane is
   the CoM's projection, whatever the plane's height.
-- **The CoM base** `com_base_z_m`: the CoM target is z_c above it. It is the mean height of the
-  two feet, blended over each step's double and single support by the minimum-jerk scaling from
-  the mean before the step to the mean after it: a constant height above a reference surface
-  interpolated between the support footholds (as BaselineWalkingController does), with zero
-  vertical velocity and acceleration at each step's ends.
+- **The CoM base** `com_base_z_m`: the CoM target is z_c above it. It is the height of the lower
+  foot, blended over each step's double and single support by the minimum-jerk scaling from the
+  lower foot before the step to the lower foot after it: a constant height above a reference
+  surface interpolated between the support footholds (as BaselineWalkingController does), with
+  zero vertical velocity and acceleration at each step's ends. The lower foot rather than the
+  feet's mean keeps the lower leg at its nominal bend when the feet stand on two treads, so on a
+  stair climb the leg on the upper tread lifts the body in its single support instead of the
+  trailing leg being stretched towards its reach.
 
 A flat plan's heights are exact zeros, so the CoM target and the measured ZMP of a flat walk
 are those of the planar formulas bit for bit.
@@ -72,11 +75,11 @@ def _zmp_plane(timeline: PlanTimeline, heights: list[tuple[float, float]]) -> np
 
 
 def _com_base(timeline: PlanTimeline, heights: list[tuple[float, float]]) -> np.ndarray:
-    """The feet's mean height, each step's change blended over its double and single support."""
-    mean = np.array([0.5 * (left + right) for left, right in heights])
+    """The lower foot's height, each step's change blended over its double and single support."""
+    lower = np.array([min(left, right) for left, right in heights])
     n = len(timeline.plan.steps)
-    before = np.concatenate([[mean[0]], np.repeat(mean[:n], 2), [mean[n], mean[n]]])  # per segment
-    after = np.concatenate([[mean[0]], np.repeat(mean[1:], 2), [mean[n], mean[n]]])
+    before = np.concatenate([[lower[0]], np.repeat(lower[:n], 2), [lower[n], lower[n]]])  # per segment
+    after = np.concatenate([[lower[0]], np.repeat(lower[1:], 2), [lower[n], lower[n]]])
     edges = timeline.plan.segment_edges_s()
     t = timeline.t_s
     seg = timeline.segment
