@@ -60,6 +60,7 @@ def _spec_push(keys: Any, base: PushConfig, where: str) -> PushConfig:
 def run_one(spec: dict[str, Any], robots: Any = None) -> dict[str, Any]:
     """Run one spec (in this process; `robots` a `runner.one_run.Robots` kept between calls)."""
     from humanoid_walk.plan.scenarios import load_scenario
+    from humanoid_walk.robot.description import load_robot
     from humanoid_walk.runner.one_run import Robots
     from humanoid_walk.runner.status import run_status
     from humanoid_walk.runner.walk import run_walk
@@ -67,8 +68,8 @@ def run_one(spec: dict[str, Any], robots: Any = None) -> dict[str, Any]:
     cfg = None
     try:
         cfg = spec_config(spec)
-        robot = (robots or Robots()).get(cfg)
-        sc = load_scenario(cfg.scenario, robot.desc, cfg.sim.control_dt_s)
+        sc = load_scenario(cfg.scenario, load_robot(cfg.robot), cfg.sim.control_dt_s)
+        robot = (robots or Robots()).get(cfg, sc.world)
         sc = dataclasses.replace(sc, pushes=spec_pushes(spec, sc.pushes, cfg.push))
         m = run_walk(cfg, sc, robot).metrics
         m["status"] = run_status(m)

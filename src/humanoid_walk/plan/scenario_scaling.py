@@ -9,7 +9,8 @@ line, scaled, and put back about the robot's own; foot spacings likewise. Step l
 clipped to the robot's `step_length_max_m` and spacings to its width limits, so a scaled plan fits
 whenever the scenario's shape does. Phase times the file gives as single numbers (Talos's) become
 the robot's own, and replan times move with them so that a replan comes at the same step; phase
-times given per step (a scenario about timing) are kept.
+times given per step (a scenario about timing) are kept. A `[terrain]`'s lengths (positions,
+rises, treads, sizes, heights) are scaled by the same ratio, its angles and counts kept.
 """
 
 from __future__ import annotations
@@ -70,7 +71,8 @@ _GENERATOR = {
 def has_lengths(data: dict) -> bool:
     """Whether scaling would change anything (a turn in place or a stand has no lengths)."""
     gen = data.get("generator")
-    return (isinstance(gen, dict) and any(k in gen for k in _GENERATOR)) or "steps" in data or "replan" in data
+    return ((isinstance(gen, dict) and any(k in gen for k in _GENERATOR)) or "steps" in data or "replan" in data
+            or "terrain" in data)
 
 
 _PHASES = ("single_support_s", "double_support_s")
@@ -100,7 +102,20 @@ def scale_scenario(data: dict, scaling: Scaling) -> dict:
         out["steps"] = [_scaled_step(s, scaling) for s in out["steps"]]
     if isinstance(out.get("replan"), list):
         out["replan"] = [_scaled_replan(r, out, scaling) if isinstance(r, dict) else r for r in out["replan"]]
+    if isinstance(out.get("terrain"), dict):
+        out["terrain"] = _scaled_terrain(out["terrain"], scaling.ratio)
     return out
+
+
+def _scaled_terrain(terrain: dict, ratio: float) -> dict:
+    """Every length of the terrain's elements (keys ending in `_m`: positions, rises, treads, sizes,
+    heights) times the size ratio; angles and counts kept, so a staircase keeps its shape."""
+    def scaled(element: Any) -> Any:
+        if not isinstance(element, dict):
+            return element  # malformed: the terrain reader reports it
+        return {k: (_each(v, lambda x: x * ratio if isinstance(x, (int, float)) and not isinstance(x, bool) else x)
+                    if k.endswith("_m") else v) for k, v in element.items()}
+    return {kind: [scaled(e) for e in items] if isinstance(items, list) else items for kind, items in terrain.items()}
 
 
 def _scaled_replan(replan: dict, data: dict, scaling: Scaling) -> dict:

@@ -39,6 +39,7 @@ from humanoid_walk.robot.body_size import REFERENCE_ROBOT
 from humanoid_walk.robot.description import RobotDescription, robot_names
 from humanoid_walk.toml_tables import read_toml
 from humanoid_walk.validators import check_keys, did_you_mean, merge_tables, non_negative, positive, require
+from humanoid_walk.world.world import FLAT_FLOOR, World
 
 _SCENARIO_KEYS = ("name", "description", "replan", "push", "robot")
 
@@ -58,6 +59,8 @@ class Scenario:
     final_plan: FootstepPlan
     """The plan with every replan applied (checked against the robot's limits)."""
     path: Path
+    world: World = FLAT_FLOOR
+    """What the robot walks on: the floor and the file's `[terrain]`."""
 
 
 def scenario_dir() -> Path:

@@ -16,6 +16,7 @@ if TYPE_CHECKING:
     from humanoid_walk.plan.scenarios import Scenario
     from humanoid_walk.robot.robot import Robot
     from humanoid_walk.runner.result import RunResult
+    from humanoid_walk.world.world import World
 
 
 @dataclass
@@ -23,14 +24,17 @@ class Robots:
     """Built robots by what their MuJoCo model depends on (description, physics step, mass scale),
     so that the runs of one process pay the model's compilation once per robot."""
 
-    built: dict[tuple[str, float, float], Robot] = field(default_factory=dict)
+    built: dict[tuple, Robot] = field(default_factory=dict)
 
-    def get(self, cfg: RunConfig) -> Robot:
+    def get(self, cfg: RunConfig, world: World | None = None) -> Robot:
+        """The robot of `cfg` in `world` (the scenario's; the flat floor by default)."""
         from humanoid_walk.robot.robot import build_robot
+        from humanoid_walk.world.world import FLAT_FLOOR
 
-        key = (cfg.robot, cfg.sim.timestep_s, cfg.model_error.mass_scale)
+        world = world or FLAT_FLOOR
+        key = (cfg.robot, cfg.sim.timestep_s, cfg.model_error.mass_scale, world)
         if key not in self.built:
-            self.built[key] = build_robot(cfg.robot, cfg)
+            self.built[key] = build_robot(cfg.robot, cfg, world=world)
         return self.built[key]
 
 
@@ -91,5 +95,5 @@ def simulate(cfg: RunConfig, robots: Robots | None = None) -> RunResult:
 
     desc = load_robot(cfg.robot)
     scenario = load_scenario(cfg.scenario, desc, cfg.sim.control_dt_s)
-    robot = (robots or Robots()).get(cfg)
+    robot = (robots or Robots()).get(cfg, scenario.world)
     return run_scenario(robot, cfg, scenario)

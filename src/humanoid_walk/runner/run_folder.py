@@ -78,7 +78,7 @@ def execute(cfg: RunConfig, out: Path, *, spawn: bool = False, connect: str | No
         recorder = RecordingProcess()  # imports rerun in a child while we simulate
     try:
         with atomic_dir(out) as tmp:
-            robot = build_robot(desc, cfg)
+            robot = build_robot(desc, cfg, world=scenario.world)
             if recorder is not None:  # the child logs the robot's meshes while we simulate
                 recorder.start(tmp / "recording.rrd", robot.mj.model, spawn=spawn, connect=connect)
             progress = _Progress(simulated_duration_s(cfg, scenario), f"{desc.name} {scenario.name}", quiet)
