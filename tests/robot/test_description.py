@@ -198,3 +198,17 @@ def test_a_tune_table_is_accepted_and_must_be_a_table(tmp_path):
     bad.write_text('tune = 3\n' + text)
     with pytest.raises(UserError, match="bad.toml': tune"):
         load_robot(str(bad))
+
+
+def test_step_height_max_is_read_and_defaults_to_a_quarter_of_the_com_height(tmp_path):
+    assert load_robot("talos").walk.step_height_max_m == 0.203
+    assert load_robot("talos").walk.swing_clearance_m == 0.02
+    path = tmp_path / "talos.toml"
+    text = _talos_text()
+    line = next(row for row in text.splitlines() if row.startswith("step_height_max_m"))
+    path.write_text(text.replace(line, "swing_clearance_m = 0.03"))
+    walk = load_robot(str(path)).walk  # a third-party file without the key still loads
+    assert walk.step_height_max_m == 0.212 and walk.swing_clearance_m == 0.03  # 0.25 * com_height_m 0.85
+    path.write_text(text.replace(line, "step_height_max_m = -0.1"))
+    with pytest.raises(UserError, match=r"walk.step_height_max_m must be > 0, got -0.1"):
+        load_robot(str(path))

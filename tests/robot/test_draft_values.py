@@ -45,7 +45,7 @@ def test_walking_values_servo_gains_and_fall_bounds_scale_with_the_body(tmp_path
     assert values["walk"] == {
         "com_height_m": round(0.97 * body.com_height_m, 3), "foot_spacing_m": 0.2, "step_height_m": 0.039,
         "single_support_s": 0.8, "double_support_s": 0.1, "step_length_max_m": 0.227, "step_width_min_m": 0.12,
-        "step_width_max_m": 0.33, "step_yaw_max_rad": 0.3}
+        "step_width_max_m": 0.33, "step_yaw_max_rad": 0.3, "step_height_max_m": 0.163}
     assert values["servo"] == {"legs": {"joints": values["leg_joints"], "kp": 920.0, "kv": 73.6, "armature": 0.023}}
     assert values["fall"] == {"base_height_min_m": 0.368, "trunk_tilt_max_rad": 0.6}
     assert values["description"] == "drafted by robots init from robot"

@@ -83,6 +83,24 @@ class WalkParams:
     step_width_max_m: float
     step_yaw_max_rad: float
     """Largest yaw between the two feet."""
+    step_height_max_m: float | None = None
+    """Largest rise or drop of a footstep's sole centre above or below the support sole's, metres
+    (stairs, stepping stones). Not given: `STEP_HEIGHT_MAX_PER_LEG` times `com_height_m`, which
+    stands in for the leg length (the CoM height above the soles is close to the hip-to-sole
+    distance of a humanoid's straight leg); `robots init` writes it from the measured leg length."""
+    swing_clearance_m: float = 0.02
+    """Height the swing sole keeps above every surface edge it passes over (and the least height
+    above the higher end while the foot moves horizontally on a step up or down), metres."""
+
+    def __post_init__(self) -> None:
+        if self.step_height_max_m is None:
+            object.__setattr__(self, "step_height_max_m", round(STEP_HEIGHT_MAX_PER_LEG * self.com_height_m, 3))
+
+
+STEP_HEIGHT_MAX_PER_LEG = 0.25
+"""`step_height_max_m` as a fraction of the leg length: a quarter of it admits the 18.5 cm risers
+of industrial stairs for a human-sized humanoid (Caron et al., ICRA 2019, climbed them with HRP-4)
+while refusing steps that would need the knee bent beyond what the walking posture allows."""
 
 
 @dataclass(frozen=True)

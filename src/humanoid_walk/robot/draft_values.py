@@ -12,6 +12,7 @@ import numpy as np
 
 from humanoid_walk.frames import wrap_angle
 from humanoid_walk.robot import urdf_inertia
+from humanoid_walk.robot.description import STEP_HEIGHT_MAX_PER_LEG
 from humanoid_walk.robot.draft_feet import Feet
 from humanoid_walk.robot.draft_foot_rectangle import FootRectangle
 from humanoid_walk.robot.urdf_kinematics import centre_of_mass, link_poses
@@ -88,12 +89,14 @@ def _mujoco_fixes(model: UrdfModel) -> dict:
 
 
 def _walk(body: BodyMeasures, foot: FootRectangle) -> dict:
-    """The `[walk]` table: CoM height and foot spacing as found, step sizes from the leg length."""
+    """The `[walk]` table: CoM height and foot spacing as found, step sizes (and the largest rise,
+    `STEP_HEIGHT_MAX_PER_LEG`) from the leg length."""
     leg, spacing = body.leg_length_m, body.foot_spacing_m
     return {"com_height_m": round(0.97 * body.com_height_m, 3), "foot_spacing_m": round(spacing, 3),
             "step_height_m": round(0.06 * leg, 3), "single_support_s": 0.8, "double_support_s": 0.1,
             "step_length_max_m": round(0.35 * leg, 3), "step_width_min_m": round(foot.width_m + 0.02, 3),
-            "step_width_max_m": round(spacing + 0.2 * leg, 3), "step_yaw_max_rad": 0.3}
+            "step_width_max_m": round(spacing + 0.2 * leg, 3), "step_yaw_max_rad": 0.3,
+            "step_height_max_m": round(STEP_HEIGHT_MAX_PER_LEG * leg, 3)}
 
 
 def _servo(model: UrdfModel, leg_names: list[str], mass_kg: float) -> dict:
