@@ -138,12 +138,18 @@ def test_a_swing_between_sole_heights_and_tilts_starts_and_ends_on_the_poses():
     assert tr.pose(tr.t_end_s) == end and tr.pose(tr.t_end_s + 1.0) == end
     mid = tr.pose((tr.t_start_s + tr.t_end_s) / 2)
     assert mid.z_m == pytest.approx(0.08 + 0.05, abs=1e-12)  # apex above the higher sole
-    assert (mid.roll_rad, mid.pitch_rad) == pytest.approx((0.02, -0.05), abs=1e-15)  # s(1/2) = 1/2
-    quarter = tr.pose(tr.t_start_s + 0.25 * 0.7)
-    s = 0.25 ** 3 * (10 - 15 * 0.25 + 6 * 0.25 ** 2)
-    assert quarter.pitch_rad == pytest.approx(-0.1 * s, rel=1e-9)
-    pos, _, yaw, _ = tr.sample(tr.t_start_s + 0.25 * 0.7)
+    # the tilt follows the horizontal scaling, which waits until the sole is 2 cm above 0.08 m
+    ua, ub = tr.horizontal_window
+    assert tr.pose(tr.t_start_s + ua * 0.7).z_m == pytest.approx(0.10, abs=1e-12)
+    assert tr.pose(tr.t_start_s + ub * 0.7).z_m == pytest.approx(0.10, abs=1e-12)
+    u = 0.6
+    w = (u - ua) / (ub - ua)
+    s = w ** 3 * (10 - 15 * w + 6 * w ** 2)
+    quarter = tr.pose(tr.t_start_s + u * 0.7)
+    assert (quarter.roll_rad, quarter.pitch_rad) == pytest.approx((0.04 * s, -0.1 * s), rel=1e-9)
+    pos, _, yaw, _ = tr.sample(tr.t_start_s + u * 0.7)
     assert (quarter.x_m, quarter.y_m, quarter.z_m, quarter.yaw_rad) == (pos[0], pos[1], pos[2], yaw)
+    assert quarter.x_m == pytest.approx(0.25 * s, rel=1e-12)
 
 
 def test_a_level_swing_stays_level():

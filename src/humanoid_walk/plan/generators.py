@@ -23,6 +23,9 @@ from humanoid_walk.plan.footsteps import (
 from humanoid_walk.robot.description import WalkParams
 from humanoid_walk.validators import one_of
 
+GAITS = ("step-over", "step-to")
+"""Stair gaits: one footstep per tread (the feet passing each other), or both feet on each tread."""
+
 # ---- generators -------------------------------------------------------------------------------
 
 
@@ -72,8 +75,11 @@ def straight(n_steps: int, step_length_m: float | Sequence[float], walk: WalkPar
              start: ContactPose = ContactPose(0.0, 0.0, 0.0), single_support_s: float | Sequence[float] | None = None,
              double_support_s: float | Sequence[float] | None = None, start_hold_s: float = DEFAULT_START_HOLD_S,
              end_double_support_s: float | None = None,
-             end_hold_s: float = DEFAULT_END_HOLD_S) -> FootstepPlan:
+             end_hold_s: float = DEFAULT_END_HOLD_S, gait: str = "step-over") -> FootstepPlan:
     """Walk along the start heading (negative step_length_m: backward).
+
+    `gait` ("step-over" or "step-to", `GAITS`) says how stairs are climbed (`stair_steps.straight_on`,
+    the generator on a terrain); without stairs both give these footsteps.
 
     Each footstep lands `step_length_m` ahead of the support foot and `foot_spacing_m` beside it
     (both in the support foot's frame, scalars or one value per step). With a scalar length and
@@ -82,6 +88,7 @@ def straight(n_steps: int, step_length_m: float | Sequence[float], walk: WalkPar
     """
     n = _count(n_steps)
     side = _check_side(first_side)
+    one_of(gait, "gait", GAITS)
     w0 = walk.foot_spacing_m
     scalar = isinstance(step_length_m, (int, float))
     lengths = _per_step(step_length_m, n, "step_length_m")

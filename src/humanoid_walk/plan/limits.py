@@ -13,6 +13,8 @@ from humanoid_walk.errors import UserError
 from humanoid_walk.frames import ContactPose
 from humanoid_walk.geometry import placed_rectangle_xy
 from humanoid_walk.plan.footsteps import FootstepPlan, other_side
+from humanoid_walk.plan.surface import Surface, is_flat
+from humanoid_walk.plan.terrain_checks import check_on_terrain
 from humanoid_walk.robot.description import FootGeometry, WalkParams
 
 # ---- validation -------------------------------------------------------------------------------
@@ -74,13 +76,15 @@ def _duration(what: str, name: str, v: float, allow_zero: bool) -> None:
         raise UserError(f"{what}: {name} must be {'>= 0' if allow_zero else '> 0'}, got {v}")
 
 
-def check_plan(plan: FootstepPlan, walk: WalkParams, foot: FootGeometry) -> None:
+def check_plan(plan: FootstepPlan, walk: WalkParams, foot: FootGeometry, terrain: Surface | None = None) -> None:
     """Raise UserError naming the first step the robot cannot make (and the bad value).
 
     Checks, with the support foot's frame and sole centres: |step length| <= step_length_max_m,
     step_width_min_m <= lateral distance <= step_width_max_m, the swing foot on its own side (no
     crossing), |yaw between the feet| <= step_yaw_max_rad, no overlap of the foot rectangles;
-    durations > 0 (holds >= 0) and finite; poses finite.
+    durations > 0 (holds >= 0) and finite; poses finite. On a terrain (not flat), also
+    `terrain_checks.check_on_terrain`: each sole supported, the rise within step_height_max_m,
+    the swings clear of every edge.
     """
     for name in ("left_start", "right_start"):
         if not getattr(plan, name).is_finite():
@@ -97,6 +101,8 @@ def check_plan(plan: FootstepPlan, walk: WalkParams, foot: FootGeometry) -> None
         _duration(what, "single_support_s", st.single_support_s, False)
         _duration(what, "double_support_s", st.double_support_s, False)
         _check_pair(what, st.side, st.pose, plan.support_pose(i), walk, foot)
+    if not is_flat(terrain):
+        check_on_terrain(plan, walk, foot, terrain)
 
 
 def nearest_feasible_pose(target: ContactPose, side: str, support: ContactPose, walk: WalkParams,

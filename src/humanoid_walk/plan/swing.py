@@ -10,6 +10,16 @@ which keeps zero velocity and acceleration at both ends (the u^3 (1-u)^3 factor)
 the apex z(1/2) = max(z0, z1) + height with dz/du(1/2) = 0: a = 64 (apex - (z0 + z1) / 2),
 b = -120 (z1 - z0). Yaw moves along the shortest angle. The blend form x0 (1 - s) + x1 s returns the
 target exactly at u = 1. Per tick: a few dozen flops.
+
+A step up or down (z0 != z1) must not catch the edge between the two surfaces (a stair's
+nosing): the foot moves horizontally only while its sole is at least `clearance_m` above the
+higher end, zc = max(z0, z1) + clearance. The height rises from z0 to the apex in the first half
+(z0 + (apex - z0) s(2u)) and comes down to z1 in the second (apex + (z1 - apex) s(2u - 1)), at
+rest at the apex; the horizontal motion, yaw and tilt follow s((u - ua) / (ub - ua)), where ua is
+when the rise reaches zc and ub when the descent leaves it. So on a step up the foot waits for
+the height before it moves forward, and on a step down it has finished moving before it comes
+down: whatever edges lie between the two soles below max(z0, z1) are passed clearance_m above.
+A level swing (z0 == z1) keeps the degree-7 profile above, bit for bit.
 """
 
 from __future__ import annotations
@@ -30,6 +40,30 @@ def min_jerk(u: float) -> float:
     return u * u * u * (10.0 + u * (-15.0 + 6.0 * u))
 
 
+DEFAULT_CLEARANCE_M = 0.02
+"""Height above the higher end a swing between two heights keeps while it moves horizontally
+(`robot.description.WalkParams.swing_clearance_m` by default)."""
+
+
+def min_jerk_inverse(s: float) -> float:
+    """The u in [0, 1] with `min_jerk`(u) = s (s clamped to [0, 1]), by bisection."""
+    lo, hi = 0.0, 1.0
+    for _ in range(60):
+        mid = 0.5 * (lo + hi)
+        if min_jerk(mid) < s:
+            lo = mid
+        else:
+            hi = mid
+    return 0.5 * (lo + hi)
+
+
+def _min_jerk_rate(w: float) -> float:
+    """d/dw of the minimum-jerk scaling: 30 w^2 (1 - w)^2 (0 outside [0, 1])."""
+    if w <= 0.0 or w >= 1.0:
+        return 0.0
+    return 30.0 * w * w * (1.0 - w) * (1.0 - w)
+
+
 def in_flight_pose(pos: np.ndarray, yaw_rad: float, tilt_from: ContactPose, tilt_to: ContactPose,
                    s: float) -> ContactPose:
     """The swing foot's pose at position `pos` (3,) and yaw, its roll and pitch blended from
@@ -48,21 +82,31 @@ def _checked(p: ContactPose, where: str) -> ContactPose:
 @dataclass(frozen=True, init=False)
 class SwingTrajectory:
     """The swing from `start` to `end` (their heights are the profile's z0 and z1) over
-    [t_start_s, t_end_s], `height_m` above the higher of the two at mid-swing."""
+    [t_start_s, t_end_s], `height_m` above the higher of the two at mid-swing; between two
+    heights, moving horizontally only while `clearance_m` above the higher (module docstring)."""
 
     start: ContactPose
     end: ContactPose
     t_start_s: float
     t_end_s: float
     height_m: float
+    clearance_m: float
 
     def __init__(self, start: ContactPose, end: ContactPose, t_start_s: float, t_end_s: float,
-                 height_m: float) -> None:
+                 height_m: float, clearance_m: float = DEFAULT_CLEARANCE_M) -> None:
         s0, s1 = _checked(start, "start"), _checked(end, "end")
         if not (math.isfinite(t_start_s) and math.isfinite(t_end_s) and t_end_s > t_start_s):
             raise UserError(f"swing times must satisfy t_start < t_end, got {t_start_s}, {t_end_s}")
         if not (height_m >= 0 and math.isfinite(height_m)):
             raise UserError(f"swing height_m must be >= 0, got {height_m}")
+        if not (clearance_m >= 0 and math.isfinite(clearance_m)):
+            raise UserError(f"swing clearance_m must be >= 0, got {clearance_m}")
+        stepped = s0.z_m != s1.z_m
+        if stepped and not height_m > clearance_m:
+            raise UserError(f"a swing from z {s0.z_m:.4g} m to z {s1.z_m:.4g} m needs height_m ({height_m:g}) "
+                            f"above clearance_m ({clearance_m:g})")
+        object.__setattr__(self, "clearance_m", float(clearance_m))
+        object.__setattr__(self, "_stepped", stepped)
         object.__setattr__(self, "start", s0)
         object.__setattr__(self, "end", s1)
         object.__setattr__(self, "t_start_s", float(t_start_s))
@@ -77,10 +121,44 @@ class SwingTrajectory:
         object.__setattr__(self, "_b", -120.0 * (s1.z_m - s0.z_m))
         object.__setattr__(self, "_T", self.t_end_s - self.t_start_s)
         object.__setattr__(self, "_level", s0.is_level and s1.is_level)
+        if stepped:
+            zc = max(s0.z_m, s1.z_m) + clearance_m
+            ua = 0.5 * min_jerk_inverse((zc - s0.z_m) / (apex - s0.z_m))
+            ub = 0.5 + 0.5 * min_jerk_inverse((apex - zc) / (apex - s1.z_m))
+            object.__setattr__(self, "_window", (ua, ub))
 
     @property
     def apex_z_m(self) -> float:
         return max(self.start.z_m, self.end.z_m) + self.height_m
+
+    @property
+    def horizontal_window(self) -> tuple[float, float]:
+        """(ua, ub): the part of the normalised swing time in which the foot moves horizontally
+        ((0, 1) on a level swing)."""
+        return self._window if self._stepped else (0.0, 1.0)
+
+    def _scaling(self, u: float) -> tuple[float, float]:
+        """The horizontal time scaling and its time derivative (1/s) of a stepped swing at u."""
+        ua, ub = self._window
+        w = (u - ua) / (ub - ua)
+        return min_jerk(w), _min_jerk_rate(w) / ((ub - ua) * self._T)
+
+    def _stepped_height(self, u: float) -> tuple[float, float]:
+        """Height and vertical velocity of a stepped swing at u in (0, 1): up to the apex, then
+        down to z1, minimum-jerk each half."""
+        z0, z1, apex, T = self.start.z_m, self.end.z_m, self.apex_z_m, self._T
+        if u <= 0.5:
+            return z0 + (apex - z0) * min_jerk(2 * u), (apex - z0) * _min_jerk_rate(2 * u) * 2 / T
+        return apex + (z1 - apex) * min_jerk(2 * u - 1), (z1 - apex) * _min_jerk_rate(2 * u - 1) * 2 / T
+
+    def _sample_stepped(self, u: float) -> tuple[np.ndarray, np.ndarray, float, float]:
+        p0, p1 = self.start, self.end
+        s, ds = self._scaling(u)
+        z, dz = self._stepped_height(u)
+        r = 1.0 - s
+        pos = np.array([p0.x_m * r + p1.x_m * s, p0.y_m * r + p1.y_m * s, z])
+        vel = np.array([(p1.x_m - p0.x_m) * ds, (p1.y_m - p0.y_m) * ds, dz])
+        return pos, vel, p0.yaw_rad * r + self._yaw1 * s, (self._yaw1 - p0.yaw_rad) * ds
 
     def sample(self, t_s: float) -> tuple[np.ndarray, np.ndarray, float, float]:
         """(position (3,) m, velocity (3,) m/s, yaw rad, yaw rate rad/s) at time t (clamped)."""
@@ -91,6 +169,8 @@ class SwingTrajectory:
             return np.array([p0.x_m, p0.y_m, p0.z_m]), np.zeros(3), p0.yaw_rad, 0.0
         if u >= 1.0:
             return np.array([p1.x_m, p1.y_m, p1.z_m]), np.zeros(3), self._yaw1, 0.0
+        if self._stepped:
+            return self._sample_stepped(u)
         u2 = u * u
         u3 = u2 * u
         v = 1.0 - u
@@ -112,12 +192,16 @@ class SwingTrajectory:
         pos, _, yaw, _ = self.sample(t_s)
         if self._level:  # between level soles the foot stays level: no tilt to blend
             return ContactPose(pos[0], pos[1], yaw, z_m=pos[2])
-        return in_flight_pose(pos, yaw, self.start, self.end, min_jerk((t_s - self.t_start_s) / self._T))
+        u = min(1.0, max(0.0, (t_s - self.t_start_s) / self._T))
+        s = self._scaling(u)[0] if self._stepped else min_jerk(u)
+        return in_flight_pose(pos, yaw, self.start, self.end, s)
 
 
-def swing_for_step(timeline: PlanTimeline, i: int, height_m: float) -> SwingTrajectory:
+def swing_for_step(timeline: PlanTimeline, i: int, height_m: float,
+                   clearance_m: float = DEFAULT_CLEARANCE_M) -> SwingTrajectory:
     """The swing of step i over its single support: from the foot's pose before the step to the
-    planned footstep (the height profile from the one's z to the other's)."""
+    planned footstep (the height profile from the one's z to the other's, `clearance_m` above
+    the higher while moving between two heights)."""
     plan = timeline.plan
     if not 0 <= i < len(plan.steps):
         raise UserError(f"step index {i} out of range (plan has {len(plan.steps)} steps)")
@@ -125,4 +209,5 @@ def swing_for_step(timeline: PlanTimeline, i: int, height_m: float) -> SwingTraj
     left, right = plan.feet_before(i)
     p0 = left if step.side == "left" else right
     p1 = step.pose
-    return SwingTrajectory(p0, p1, float(timeline.single_start_s[i]), float(timeline.single_end_s[i]), height_m)
+    return SwingTrajectory(p0, p1, float(timeline.single_start_s[i]), float(timeline.single_end_s[i]), height_m,
+                           clearance_m)
