@@ -15,7 +15,7 @@ from humanoid_walk.plan.limits import check_plan
 from humanoid_walk.plan.replan import replace_steps_after
 from humanoid_walk.plan.scenarios import list_scenarios, load_scenario
 from humanoid_walk.plan.timeline import PlanTimeline
-from humanoid_walk.robot.description import FootGeometry, WalkParams
+from humanoid_walk.robot.description import FootGeometry, WalkParams, load_robot
 
 TALOS = SimpleNamespace(
     name="talos", foot=FootGeometry(0.205, 0.122),
@@ -36,7 +36,7 @@ def test_every_builtin_scenario_loads_for_both_robots():
     listed = dict(list_scenarios())
     assert REQUIRED <= set(listed)
     assert all(len(d) > 10 and "\n" not in d for d in listed.values())
-    for robot in (TALOS, G1):
+    for robot in (load_robot("talos"), load_robot("g1")):  # the real limits: the terrain scenarios use them fully
         for name in listed:
             sc = load_scenario(name, robot)
             check_plan(sc.plan, robot.walk, robot.foot)

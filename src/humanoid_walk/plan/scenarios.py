@@ -17,7 +17,9 @@ A scenario file is a plan file (a `[generator]` table or explicit `[[steps]]`, s
   values replace). Lengths are absolute metres: the file's top level carries the Talos numbers
   (the paper's), and other robots get their own table where Talos's would not fit. A robot with no
   table gets a built-in scenario's top level scaled to its size (`scenario_scaling`); a scenario
-  file given by path is used as written. Every plan is checked against the robot's limits.
+  file given by path is used as written. Every plan is checked against the robot's limits;
+- `[terrain]`: stairs, slopes and boxes (`world.terrain_file`); the footsteps are put on its
+  surface and checked against it (`plan.limits`), and the run's robot stands in that world.
 """
 
 from __future__ import annotations
@@ -39,9 +41,10 @@ from humanoid_walk.robot.body_size import REFERENCE_ROBOT
 from humanoid_walk.robot.description import RobotDescription, robot_names
 from humanoid_walk.toml_tables import read_toml
 from humanoid_walk.validators import check_keys, did_you_mean, merge_tables, non_negative, positive, require
+from humanoid_walk.world.terrain_file import terrain_from_dict
 from humanoid_walk.world.world import FLAT_FLOOR, World
 
-_SCENARIO_KEYS = ("name", "description", "replan", "push", "robot")
+_SCENARIO_KEYS = ("name", "description", "replan", "push", "robot", "terrain")
 
 
 @dataclass(frozen=True)
@@ -147,7 +150,8 @@ def load_scenario(name_or_path: str | Path, robot_desc: RobotDescription, dt_s: 
         raise UserError(f"{where}: name and description must be strings")
     replan_tables = data.pop("replan", [])
     push_tables = data.pop("push", None)
-    plan = plan_from_dict(data, walk, foot, where=where)
+    terrain = terrain_from_dict(data.pop("terrain", None), where)
+    plan = plan_from_dict(data, walk, foot, where=where, terrain=terrain)
 
     if not isinstance(replan_tables, list):
         raise UserError(f"{where}: replan must be an array of tables ([[replan]])")
@@ -164,10 +168,10 @@ def load_scenario(name_or_path: str | Path, robot_desc: RobotDescription, dt_s: 
         last_t = t
         ss = positive(tab.get("single_support_s", walk.single_support_s), f"{w}.single_support_s")
         ds = positive(tab.get("double_support_s", walk.double_support_s), f"{w}.double_support_s")
-        steps = steps_from_toml(tab["steps"], f"{w}.steps", ss, ds)
+        steps = steps_from_toml(tab["steps"], f"{w}.steps", ss, ds, foot, terrain)
         current = replace_steps_after(current, t, steps, dt_s)
         try:
-            check_plan(current, walk, foot)
+            check_plan(current, walk, foot, terrain)
         except UserError as exc:
             raise UserError(f"{w} (t_s {tab['t_s']}): {exc}") from None
         # Keep the steps as replace_steps_after adjusted them (double support in progress).
@@ -175,4 +179,5 @@ def load_scenario(name_or_path: str | Path, robot_desc: RobotDescription, dt_s: 
 
     pushes = _pushes(push_tables, current.duration_s, where)
     return Scenario(name=name, description=description, plan=plan, replans=tuple(replans),
-                    pushes=pushes, duration_hint_s=current.duration_s, final_plan=current, path=path)
+                    pushes=pushes, duration_hint_s=current.duration_s, final_plan=current, path=path,
+                    world=World(terrain=terrain) if not terrain.is_flat else FLAT_FLOOR)

@@ -19,7 +19,10 @@ rest at the apex; the horizontal motion, yaw and tilt follow s((u - ua) / (ub - 
 when the rise reaches zc and ub when the descent leaves it. So on a step up the foot waits for
 the height before it moves forward, and on a step down it has finished moving before it comes
 down: whatever edges lie between the two soles below max(z0, z1) are passed clearance_m above.
-A level swing (z0 == z1) keeps the degree-7 profile above, bit for bit.
+That window is the safe one when nothing is known of the ground between; `window` gives a wider
+one that a terrain allows (`swing_window.clear_swing`: a trailing foot lifted straight up behind
+the body reaches the hip's and ankle's limits). A level swing (z0 == z1) with no window keeps the
+degree-7 profile above, bit for bit; with one, its height rises and falls as a stepped swing's.
 """
 
 from __future__ import annotations
@@ -93,7 +96,8 @@ class SwingTrajectory:
     clearance_m: float
 
     def __init__(self, start: ContactPose, end: ContactPose, t_start_s: float, t_end_s: float,
-                 height_m: float, clearance_m: float = DEFAULT_CLEARANCE_M) -> None:
+                 height_m: float, clearance_m: float = DEFAULT_CLEARANCE_M,
+                 window: tuple[float, float] | None = None) -> None:
         s0, s1 = _checked(start, "start"), _checked(end, "end")
         if not (math.isfinite(t_start_s) and math.isfinite(t_end_s) and t_end_s > t_start_s):
             raise UserError(f"swing times must satisfy t_start < t_end, got {t_start_s}, {t_end_s}")
@@ -101,7 +105,9 @@ class SwingTrajectory:
             raise UserError(f"swing height_m must be >= 0, got {height_m}")
         if not (clearance_m >= 0 and math.isfinite(clearance_m)):
             raise UserError(f"swing clearance_m must be >= 0, got {clearance_m}")
-        stepped = s0.z_m != s1.z_m
+        stepped = s0.z_m != s1.z_m or window is not None
+        if window is not None and not (0.0 <= window[0] < window[1] <= 1.0):
+            raise UserError(f"swing window must satisfy 0 <= start < end <= 1, got {window}")
         if stepped and not height_m > clearance_m:
             raise UserError(f"a swing from z {s0.z_m:.4g} m to z {s1.z_m:.4g} m needs height_m ({height_m:g}) "
                             f"above clearance_m ({clearance_m:g})")
@@ -121,7 +127,9 @@ class SwingTrajectory:
         object.__setattr__(self, "_b", -120.0 * (s1.z_m - s0.z_m))
         object.__setattr__(self, "_T", self.t_end_s - self.t_start_s)
         object.__setattr__(self, "_level", s0.is_level and s1.is_level)
-        if stepped:
+        if window is not None:
+            object.__setattr__(self, "_window", (float(window[0]), float(window[1])))
+        elif stepped:
             zc = max(s0.z_m, s1.z_m) + clearance_m
             ua = 0.5 * min_jerk_inverse((zc - s0.z_m) / (apex - s0.z_m))
             ub = 0.5 + 0.5 * min_jerk_inverse((apex - zc) / (apex - s1.z_m))

@@ -13,20 +13,8 @@ from humanoid_walk.errors import UserError
 from humanoid_walk.frames import ContactPose
 from humanoid_walk.plan.footsteps import FootstepPlan
 from humanoid_walk.plan.surface import Surface, sole_grid
-from humanoid_walk.plan.swing import SwingTrajectory
+from humanoid_walk.plan.swing_window import SUPPORT_TOLERANCE_M, clear_swing, plane_height, worst_gap
 from humanoid_walk.robot.description import FootGeometry, WalkParams
-
-SUPPORT_TOLERANCE_M = 1e-3
-"""How far a sole point may lie from the surface under it and still count as resting on it."""
-
-SWING_SAMPLES = 20
-"""Swing poses checked per step, evenly spaced in time, the lift-off and touch-down excluded."""
-
-
-def _plane_height(pose: ContactPose, x_m: float, y_m: float) -> float:
-    """Height at (x, y) of the plane of the sole frame `pose` (its x-y plane)."""
-    n = pose.rotation()[:, 2]
-    return pose.z_m - (n[0] * (x_m - pose.x_m) + n[1] * (y_m - pose.y_m)) / n[2]
 
 
 def gaps_m(pose: ContactPose, foot: FootGeometry, terrain: Surface) -> list[tuple[float, str]]:
@@ -34,7 +22,7 @@ def gaps_m(pose: ContactPose, foot: FootGeometry, terrain: Surface) -> list[tupl
     out = []
     for x, y in sole_grid(pose, foot):
         sp = terrain.surface_at(x, y)
-        out.append((_plane_height(pose, x, y) - sp.z_m, sp.patch))
+        out.append((plane_height(pose, x, y) - sp.z_m, sp.patch))
     return out
 
 
@@ -67,33 +55,19 @@ def check_rise(what: str, side: str, pose: ContactPose, support: ContactPose, wa
                         f"the support sole, beyond step_height_max_m {walk.step_height_max_m:g}")
 
 
-def _on_own_surface(pose: ContactPose, end: ContactPose, foot: FootGeometry, terrain: Surface) -> bool:
-    """Whether every grid point of the swing sole `pose` lies over the surface the end pose `end`
-    rests in (the plane of `end` there, within the support tolerance)."""
-    for x, y in sole_grid(pose, foot):
-        if abs(terrain.surface_at(x, y).z_m - _plane_height(end, x, y)) > SUPPORT_TOLERANCE_M:
-            return False
-    return True
-
-
 def check_swing(what: str, side: str, start: ContactPose, end: ContactPose, walk: WalkParams, foot: FootGeometry,
                 terrain: Surface) -> None:
-    """UserError when the swing from `start` to `end` (`swing.SwingTrajectory` with the walk's
-    step height and clearance) passes an edge less than swing_clearance_m above it, or dips into
-    the surface. Checked at `SWING_SAMPLES` poses; where the whole sole is still over its start
-    surface or already over its target one it need only not dip into it."""
-    tr = SwingTrajectory(start, end, 0.0, 1.0, walk.step_height_m, walk.swing_clearance_m)
-    for k in range(1, SWING_SAMPLES + 1):
-        u = k / (SWING_SAMPLES + 1)
-        pose = tr.pose(u)
-        gaps = gaps_m(pose, foot, terrain)
-        gap, patch = min(gaps)
-        own = _on_own_surface(pose, start, foot, terrain) or _on_own_surface(pose, end, foot, terrain)
-        need = -SUPPORT_TOLERANCE_M if own else walk.swing_clearance_m - 1e-9
-        if gap < need:
-            where = "below" if gap < 0 else "above"
-            raise UserError(f"{what}: the {side} swing passes {abs(gap) * 100:.3g} cm {where} {patch} at "
-                            f"{u:.0%} of the swing, under swing_clearance_m {walk.swing_clearance_m:g}")
+    """UserError when the swing from `start` to `end` (the one the walk will take:
+    `swing_window.clear_swing` with the walk's step height and clearance) passes less than
+    swing_clearance_m above a surface other than the two it leaves and lands on (an edge, a tread
+    between, an obstacle), or dips into any surface (`swing_window.worst_gap`)."""
+    tr = clear_swing(start, end, 0.0, 1.0, walk.step_height_m, walk.swing_clearance_m, foot, terrain)
+    worst = worst_gap(tr, foot, terrain, walk.swing_clearance_m)
+    if worst is not None:
+        gap, u, patch = worst
+        where = "below" if gap < 0 else "above"
+        raise UserError(f"{what}: the {side} swing passes {abs(gap) * 100:.3g} cm {where} {patch} at "
+                        f"{u:.0%} of the swing, under swing_clearance_m {walk.swing_clearance_m:g}")
 
 
 def check_on_terrain(plan: FootstepPlan, walk: WalkParams, foot: FootGeometry, terrain: Surface) -> None:

@@ -80,7 +80,7 @@ class PlanFeed:
         cur = self.cur
         new_plan = replace_steps_after(cur.plan, t_re, list(new_steps), self.dt_s)
         first_new = kept_steps(cur.plan.steps, new_plan.steps)
-        self.cur = PlanState(new_plan, self.foot, self.dt_s, self.step_height_m)
+        self.cur = self._plan_state(new_plan)
         self.replanned_steps.update(range(first_new, len(new_plan.steps)))
         self.reference.replan(self.cur, t)
         self.reference.recompute(self.cur, self.k_fed)
@@ -92,7 +92,7 @@ class PlanFeed:
         the dynamics filter restart from that tick on the new desired ZMP. A generator that cannot
         replan there raises UserError and the plan stays as it was."""
         t = self.k_fed * self.dt_s
-        new = PlanState(plan, self.foot, self.dt_s, self.step_height_m, swings)
+        new = self._plan_state(plan, swings)
         self.reference.replan(new, t)  # may refuse (UserError): nothing changed then
         if self.unadapted is None:
             self.unadapted = self.cur
@@ -101,6 +101,11 @@ class PlanFeed:
         self.replanned_steps.update(range(first_new, len(plan.steps)))
         self.reference.recompute(self.cur, self.k_fed)
         self.events.add(t, "adapt", why)
+
+    def _plan_state(self, plan: FootstepPlan, swings: Mapping[int, Swing] | None = None) -> PlanState:
+        """A new plan in force, with the swing height, clearance and terrain of the one it replaces."""
+        cur = self.cur
+        return PlanState(plan, self.foot, self.dt_s, self.step_height_m, swings, cur.clearance_m, cur.terrain)
 
     def _fill(self, k0: int, k1: int) -> None:
         cur = self.cur

@@ -220,7 +220,9 @@ def set_up(cfg: RunConfig, scenario: Scenario, robot: Robot, clock: Clock = NO_C
     every = int(round(cfg.sim.whole_body_dt_s / dt))
     z_c = cfg.pattern.com_height_m or desc.walk.com_height_m
     lipm = LipmParams(com_height_m=z_c * cfg.model_error.com_height_scale, dt_s=dt)
-    cur = PlanState(scenario.plan, desc.foot, dt, desc.walk.step_height_m)
+    terrain = None if scenario.world.terrain.is_flat else scenario.world.terrain
+    cur = PlanState(scenario.plan, desc.foot, dt, desc.walk.step_height_m, clearance_m=desc.walk.swing_clearance_m,
+                    terrain=terrain)
     n_ticks = int(round(planned_duration(cfg, scenario) / dt))
     pattern = make_pattern(cfg.pattern, lipm, robot, cur, z_c)
     ik = make_whole_body_ik(robot, every * dt)
