@@ -105,7 +105,8 @@ def test_a_terrain_run_and_a_flat_one_combine_each_with_its_own_top_view(tmp_pat
     v = views(read_blueprint(out))
     (stairs_top,) = [x for name, x in v.items() if name.startswith("Feet from above") and name.endswith("(stairs)")]
     (flat_name,) = [name for name in v if name.startswith("Feet from above") and name.endswith("(flat)")]
-    assert in_view("/stairs/world/terrain/map", stairs_top) and not in_view("/stairs/world/terrain/solids", stairs_top)
+    assert in_view("/stairs/world/terrain/map", stairs_top) and in_view("/stairs/world/terrain/solids", stairs_top)
+    assert not in_view("/flat/world/terrain/solids", stairs_top)
     assert "treads" in next(name for name, x in v.items() if x is stairs_top) and "treads" not in flat_name
     assert not [q for q in v[flat_name]["contents"] if "terrain" in q]
 

@@ -74,14 +74,14 @@ def test_height_colors_run_from_sand_at_the_floor_to_brown_at_the_top():
     assert height_colors(np.array([0.0]), 0.0).tolist() == [list(LOW)]
 
 
-def test_the_top_view_shows_the_top_faces_and_the_3d_view_the_solids(terrain_run):
+def test_both_views_show_the_solids_and_their_top_faces(terrain_run):
     _, path, _ = terrain_run
     (title, top), three_d = _spatial(path)
     assert title == TOP_TITLE + TOP_TERRAIN_LEGEND
-    for entity in ("/world/terrain/map", "/world/terrain/map/outlines"):
+    for entity in ("/world/terrain/map", "/world/terrain/map/outlines", "/world/terrain/solids",
+                   "/world/terrain/edges"):
         assert in_view(entity, top) and in_view(entity, three_d), entity
-    for entity in ("/world/terrain/solids", "/world/terrain/edges"):
-        assert in_view(entity, three_d) and not in_view(entity, top), entity  # they would hide the markings
+    assert not in_view("/world/robot/foot/box", top)
 
 
 def test_a_flat_run_has_no_terrain_and_its_layout_is_unchanged(recorded):

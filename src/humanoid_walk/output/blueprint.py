@@ -30,9 +30,10 @@ TOP_CONTENTS = ("world/ground", "world/footsteps/**", "world/support_polygon/**"
 """What the top view shows: the ground markings only (the robot's feet would hide the ZMP). Its
 camera follows an entity only when the view contains it (query paths take no `*` in the middle)."""
 
-TOP_TERRAIN = "world/terrain/map/**"
-"""What the top view shows of a terrain, when there is one: its top faces shaded by height (the
-solids themselves would hide the markings)."""
+TOP_TERRAIN = "world/terrain/**"
+"""What the top view shows of a terrain, when there is one: its top faces shaded by height and the
+solids under them (the markings sit on the faces; the solids' sides fill what the top view's
+perspective shows between two treads)."""
 
 TOP_TERRAIN_LEGEND = "; treads: darker is higher"
 
@@ -63,7 +64,7 @@ class RunViews:
     """The footstep adaptation's marks the run has: `capture` (the capture-point check), `adapted`
     (footsteps it moved); the 3D view's title says what they are (see `title_3d`)."""
     terrain: bool = False
-    """Whether the run has terrain solids (the top view then shows their top faces)."""
+    """Whether the run has terrain solids (the top view then shows them and their top faces)."""
 
 
 def title_3d(marks: frozenset[str]) -> str:

@@ -1,7 +1,7 @@
 """The terrain in the recording, static: its solids in stone grey with darker edges
-(`world/terrain/solids`, `world/terrain/edges`, for the 3D view) and its top faces shaded by height
-(`world/terrain/map`, outlined in `world/terrain/map/outlines`, for the top view: darker is
-higher). Nothing at all on a flat floor.
+(`world/terrain/solids`, `world/terrain/edges`) and their top faces shaded by height
+(`world/terrain/map`, outlined in `world/terrain/map/outlines`: darker is higher), so that the
+treads read at a glance in the 3D view and from above. Nothing at all on a flat floor.
 """
 
 from __future__ import annotations
