@@ -236,7 +236,13 @@ class WholeBodyIK:
         return self.robot.get_T_world_frame(self._feet_names[side])
 
 
-def make_whole_body_ik(robot: Robot, dt_s: float) -> WholeBodyIK:
-    """A fresh `WholeBodyIK` on a fresh PlaCo model of `robot`, solving steps of dt_s seconds."""
+def make_whole_body_ik(robot: Robot, dt_s: float, stance_z_m: float = 0.0) -> WholeBodyIK:
+    """A fresh `WholeBodyIK` on a fresh PlaCo model of `robot`, solving steps of dt_s seconds, its
+    nominal posture raised by `stance_z_m` (the height of the ground the walk starts on: a platform,
+    a landing; 0 on the floor)."""
     d = robot.desc
-    return WholeBodyIK(robot.make_placo(), d.left_sole, d.right_sole, d.trunk_link, d.posture, dt_s)
+    placo_robot = robot.make_placo()
+    if stance_z_m != 0.0:
+        placo_robot.state.q[2] += stance_z_m
+        placo_robot.update_kinematics()
+    return WholeBodyIK(placo_robot, d.left_sole, d.right_sole, d.trunk_link, d.posture, dt_s)
