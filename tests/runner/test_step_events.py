@@ -81,7 +81,8 @@ def test_each_landing_is_measured_when_its_foot_supports_again_or_at_the_end():
     # steps 0-2 are measured at the next single support on that foot (steps 1-3 lift off the other one)
     assert [(k, j) for k, j, _ in steps.placements] == [(round(t / DT), 1 - j) for t, j in
                                                         zip(LIFT_OFF[1:], [1, 0, 1])]
-    np.testing.assert_allclose([xy for _, _, xy in steps.placements], [[0.2, 0.085], [0.4, -0.085], [0.6, 0.085]])
+    np.testing.assert_allclose([p for _, _, p in steps.placements],
+                               [[0.2, 0.085, 0.0], [0.4, -0.085, 0.0], [0.6, 0.085, 0.0]])
     assert list(steps.landed) == [3]  # the closing step: no later single support
     soles = _soles(feed, (0.003, 0.004), (0.0, -0.002))  # 5 mm off on the left, 2 mm on the right
     assert steps.placement_errors(soles, fell=False) == pytest.approx([0.005, 0.002, 0.005, 0.002], abs=1e-12)

@@ -19,9 +19,9 @@ class StepEvents:
         self.dt_s = float(dt_s)
         self.steps_completed = 0
         self.placements: list[tuple[int, int, np.ndarray]] = []
-        """(tick, side index, planned xy) of each landed foot, measured at that tick."""
+        """(tick, side index, planned xyz) of each landed foot, measured at that tick."""
         self.landed: dict[int, tuple[str, np.ndarray]] = {}
-        """step -> (side, planned xy) of feet landed but not yet measured."""
+        """step -> (side, planned xyz) of feet landed but not yet measured."""
         self._last_phase: tuple[int, str] | None = None
 
     def book(self, k_from: int, k_to: int, feed: PlanFeed) -> None:
@@ -36,10 +36,19 @@ class StepEvents:
         """Distances (m) of each landed sole (sole_xy_m (n, 2, 2) per tick and side) to its plan;
         feet not yet measured are measured at the last tick unless the robot fell."""
         n = len(sole_xy_m)
-        err = [float(np.hypot(*(sole_xy_m[k, j] - xy))) for k, j, xy in self.placements if k < n]
+        err = [float(np.hypot(*(sole_xy_m[k, j] - p[:2]))) for k, j, p in self.placements if k < n]
         if n and not fell:
-            for side, xy in self.landed.values():
-                err.append(float(np.hypot(*(sole_xy_m[-1, 0 if side == "left" else 1] - xy))))
+            for side, p in self.landed.values():
+                err.append(float(np.hypot(*(sole_xy_m[-1, 0 if side == "left" else 1] - p[:2]))))
+        return err
+
+    def height_errors(self, sole_z_m: np.ndarray, fell: bool) -> list[float]:
+        """|measured - planned| sole height (m) of each landed foot (sole_z_m (n, 2) per tick and
+        side), measured as `placement_errors` measures the horizontal distance."""
+        n = len(sole_z_m)
+        err = [abs(float(sole_z_m[k, j] - p[2])) for k, j, p in self.placements if k < n]
+        if n and not fell:
+            err += [abs(float(sole_z_m[-1, 0 if side == "left" else 1] - p[2])) for side, p in self.landed.values()]
         return err
 
     def _tick(self, k: int, feed: PlanFeed) -> None:
@@ -57,7 +66,7 @@ class StepEvents:
             st = steps[last[0]]
             self.events.add(t, "touchdown", f"step {last[0] + 1}: {st.side} foot touches down")
             self.steps_completed += 1
-            self.landed[last[0]] = (st.side, np.array([st.pose.x_m, st.pose.y_m]))
+            self.landed[last[0]] = (st.side, np.array([st.pose.x_m, st.pose.y_m, st.pose.z_m]))
         self._last_phase = key
         if ph.kind == "single":
             for i in [i for i, (side, _) in self.landed.items() if ph.support_side == side]:

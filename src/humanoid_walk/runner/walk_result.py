@@ -48,6 +48,9 @@ def walk_result(cfg: RunConfig, scenario: Scenario, robot: Robot, w: WalkRecord,
                               w.steps.steps_completed, placement_err, outcome.fell_reason, outcome.failure,
                               n * w.dt_s, wall, w.fall_time_s)
     metrics["loop_wall_time_s"] = wall_loop - wall0
+    if not scenario.world.terrain.is_flat:  # a walk on terrain: the landed soles' heights too
+        dz = w.steps.height_errors(trace.sole_pos_m[:n, :, 2], fell=outcome.fell_reason is not None)
+        metrics["foot_height_error_max_m"] = max(dz) if dz else None
     metrics.update(stepping_metrics(w.capture, w.moved_steps, ts["cp_margin_m"]))
     metrics.update(saturation_metrics(trace.actuator_force[:n], effort_limits(robot), robot.mj.joint_names,
                                       robot.desc))
