@@ -20,7 +20,7 @@ from typing import TYPE_CHECKING
 import numpy as np
 
 from humanoid_walk.errors import RunFailed
-from humanoid_walk.frames import yaw_rotation
+from humanoid_walk.frames import ContactPose, mean_angle, yaw_rotation
 from humanoid_walk.robot.robot import Robot
 
 if TYPE_CHECKING:
@@ -191,6 +191,25 @@ class WholeBodyIK:
         self._stepped = True
         return q.copy()
 
+    def settle_on(self, left: ContactPose, right: ContactPose, solves: int = 40) -> None:
+        """Move the model's feet onto the stance `left`, `right` (a stance off the floor: a foot on a
+        step), at rest: the lower foot held, the other brought onto its pose as a soft task, then
+        both held; joint velocity limits off meanwhile (the feet may start far from the stance,
+        which no bounded step reaches at once). The CoM target is the model's CoM, raised with
+        the lower foot."""
+        lower = "left" if left.z_m <= right.z_m else "right"
+        com = np.asarray(self.robot.com_world(), dtype=float)
+        self.solver.enable_velocity_limits(False)
+        try:
+            for k in range(solves):
+                self.solve(BodyTargets(com_m=com, left_foot=left.transform(), right_foot=right.transform(),
+                                       trunk_yaw_rad=mean_angle(left.yaw_rad, right.yaw_rad),
+                                       support=lower if k < solves // 2 else "double", time_s=0.0))
+        finally:
+            self.solver.enable_velocity_limits(True)
+        self.robot.state.qd[:] = 0.0
+        self._stepped = False
+
     def set_state(self, q: np.ndarray, qd: np.ndarray) -> None:
         """Continue from configuration q moving at qd (pinocchio order): the next predicted solve
         extrapolates from them, as if this solver had made that step."""
@@ -236,13 +255,19 @@ class WholeBodyIK:
         return self.robot.get_T_world_frame(self._feet_names[side])
 
 
-def make_whole_body_ik(robot: Robot, dt_s: float, stance_z_m: float = 0.0) -> WholeBodyIK:
-    """A fresh `WholeBodyIK` on a fresh PlaCo model of `robot`, solving steps of dt_s seconds, its
-    nominal posture raised by `stance_z_m` (the height of the ground the walk starts on: a platform,
-    a landing; 0 on the floor)."""
+def make_whole_body_ik(robot: Robot, dt_s: float,
+                       stance: tuple[ContactPose, ContactPose] | None = None) -> WholeBodyIK:
+    """A fresh `WholeBodyIK` on a fresh PlaCo model of `robot`, solving steps of dt_s seconds. With
+    a `stance` (left, right) off the floor (a platform, a foot on a step), its nominal posture is
+    raised by the lower foot's height and its feet settled onto the stance (`settle_on`); on the
+    floor, or with none, the nominal posture as it is."""
     d = robot.desc
     placo_robot = robot.make_placo()
-    if stance_z_m != 0.0:
-        placo_robot.state.q[2] += stance_z_m
+    off_floor = stance is not None and any(p.z_m != 0.0 or not p.is_level for p in stance)
+    if off_floor:
+        placo_robot.state.q[2] += min(stance[0].z_m, stance[1].z_m)
         placo_robot.update_kinematics()
-    return WholeBodyIK(placo_robot, d.left_sole, d.right_sole, d.trunk_link, d.posture, dt_s)
+    ik = WholeBodyIK(placo_robot, d.left_sole, d.right_sole, d.trunk_link, d.posture, dt_s)
+    if off_floor and (stance[0].z_m != stance[1].z_m or not (stance[0].is_level and stance[1].is_level)):
+        ik.settle_on(*stance)
+    return ik

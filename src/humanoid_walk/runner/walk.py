@@ -43,7 +43,7 @@ from humanoid_walk.control.whole_body import WholeBodyStage
 from humanoid_walk.control.whole_body_ik import BodyTargets, WholeBodyIK, make_whole_body_ik
 from humanoid_walk.errors import RunFailed
 from humanoid_walk.events import EventLog
-from humanoid_walk.frames import mean_angle
+from humanoid_walk.frames import ContactPose, mean_angle
 from humanoid_walk.measure.contact import trace_tick_contacts
 from humanoid_walk.pattern.lipm import LipmParams
 from humanoid_walk.pattern.selection import make_pattern, make_streaming_pattern
@@ -225,8 +225,8 @@ def set_up(cfg: RunConfig, scenario: Scenario, robot: Robot, clock: Clock = NO_C
                     terrain=terrain)
     n_ticks = int(round(planned_duration(cfg, scenario) / dt))
     pattern = make_pattern(cfg.pattern, lipm, robot, cur, z_c)
-    stance_z = min(scenario.plan.left_start.z_m, scenario.plan.right_start.z_m)
-    ik = make_whole_body_ik(robot, every * dt, stance_z)
+    stance = (scenario.plan.left_start, scenario.plan.right_start)
+    ik = make_whole_body_ik(robot, every * dt, stance)
     com0 = np.array(ik.robot.com_world())
     q0 = _settle_ik(ik, cur, com0) if settle else robot.nominal_q_placo.copy()
     sim = Simulation(robot.mj, dt)
@@ -240,7 +240,7 @@ def set_up(cfg: RunConfig, scenario: Scenario, robot: Robot, clock: Clock = NO_C
                                 force_difference(cfg, period), swing_compensation(cfg, period),
                                 foot_damping(cfg, robot, period))
     clock.lap("set-up")
-    dyn = _dynamics_filter(cfg, robot, pattern, lipm, cur, n_ticks, com0, z_c, stance_z) if prepass else None
+    dyn = _dynamics_filter(cfg, robot, pattern, lipm, cur, n_ticks, com0, z_c, stance) if prepass else None
     clock.lap("prepass")
     events = EventLog()
     reference = ReferenceStream(pattern, dyn, n_ticks, dt, z_c)
@@ -297,7 +297,8 @@ def _settle_ik(ik: WholeBodyIK, cur: PlanState, com0: np.ndarray) -> np.ndarray:
 
 
 def _dynamics_filter(cfg: RunConfig, robot: Robot, pattern: PatternGenerator, lipm: LipmParams, cur: PlanState,
-                     n_ticks: int, com0: np.ndarray, z_c: float, stance_z_m: float) -> DynamicsFilter | None:
+                     n_ticks: int, com0: np.ndarray, z_c: float,
+                     stance: tuple[ContactPose, ContactPose]) -> DynamicsFilter | None:
     """The dynamics filter with its pre-pass done, when the stabilizer's feedforward is on (only
     for the streaming generators: PlaCo's trajectory cannot be copied into a second stage)."""
     s = cfg.stabilizer
@@ -305,7 +306,7 @@ def _dynamics_filter(cfg: RunConfig, robot: Robot, pattern: PatternGenerator, li
     if not s.parts().feedforward or not isinstance(pattern, StreamingPattern):
         return None
     dt = cfg.sim.control_dt_s
-    dyn = DynamicsFilter(functools.partial(make_whole_body_ik, robot, stance_z_m=stance_z_m), pattern,
+    dyn = DynamicsFilter(functools.partial(make_whole_body_ik, robot, stance=stance), pattern,
                          make_streaming_pattern(cfg.pattern, lipm), gains, n_ticks, com0, z_c, dt,
                          int(round(s.prepass_dt_s / dt)))
     dyn.compute(cur, 0)

@@ -1,0 +1,197 @@
+"""Regenerate results/terrain.md: every terrain scenario on every robot it fits (advanced PZCSA,
+stabilizer on), and the largest stair rise Talos climbs and descends, step-over and step-to, by
+bisection on a 4-riser staircase.
+
+    python scripts/terrain_table.py [--out results/terrain.md] [--processes N] [--no-bisection]
+
+A row's status is the run's (`runner.status`): `ok` only when every planned step was made, no
+fall, and the measured ZMP stayed inside the support polygon in every single-support tick. The
+targets (Talos and G1: every scenario ok with at least 10 mm single-support margin, foot placement
+within 1 cm in x/y and 5 mm in height) are checked from the same numbers.
+"""
+
+from __future__ import annotations
+
+import argparse
+import platform
+import sys
+import time
+from pathlib import Path
+
+from humanoid_walk.errors import UserError, run_script
+from humanoid_walk.experiments.grid import run_grid
+from humanoid_walk.experiments.tables import fmt_mm
+from humanoid_walk.output.files import atomic_write_bytes
+from humanoid_walk.plan.scenarios import load_scenario
+from humanoid_walk.robot.description import load_robot
+
+SCENARIOS = ("stairs-up", "stairs-down", "stairs-tall", "slope-up", "slope-down", "stepping-stones")
+ROBOTS = ("talos", "g1", "romeo", "icub")
+TARGET_ROBOTS = ("talos", "g1")
+MARGIN_TARGET_M, PLACEMENT_XY_M, PLACEMENT_Z_M = 0.010, 0.010, 0.005
+
+STAIRS = """description = "bisection stairs"
+[generator]
+kind = "straight"
+n_steps = {n_steps}
+step_length_m = 0.2
+single_support_s = 1.0
+double_support_s = 0.3
+gait = "{gait}"
+{platform}
+[[terrain.stairs]]
+start_x_m = 0.45
+rise_m = {rise}
+tread_m = {tread}
+count = 4
+landing_m = 1.0
+"""
+PLATFORM = """[[terrain.box]]
+center_xy_m = [-0.55, 0.0]
+size_xy_m = [2.0, 2.0]
+top_z_m = {top}
+"""
+BISECTIONS = {  # name -> (gait, tread m, direction)
+    "step-over up": ("step-over", 0.30, 1), "step-over down": ("step-over", 0.30, -1),
+    "step-to up": ("step-to", 0.26, 1), "step-to down": ("step-to", 0.26, -1),
+}
+RISE_LOW_M, RISE_HIGH_M, BISECTION_STEPS = 0.05, 0.22, 4
+
+
+def fits(robot: str, scenario: str) -> str | None:
+    """None when the scenario's plan fits the robot, else why not (the plan check's message)."""
+    try:
+        load_scenario(scenario, load_robot(robot))
+    except UserError as exc:
+        return str(exc)
+    return None
+
+
+def scenario_rows(processes: int | None) -> tuple[list[list[str]], list[str]]:
+    """The table of every terrain scenario x robot, and the targets it misses."""
+    specs, skipped = [], {}
+    for robot in ROBOTS:
+        for sc in SCENARIOS:
+            why = fits(robot, sc)
+            if why is None:
+                specs.append({"robot": robot, "scenario": sc, "method": "pzcsa", "stabilizer": True})
+            else:
+                skipped[(robot, sc)] = why
+    results = {(m["spec"]["robot"], m["spec"]["scenario"]): m for m in run_grid(specs, processes)}
+    rows, missed = [], []
+    for robot in ROBOTS:
+        for sc in SCENARIOS:
+            if (robot, sc) in skipped:
+                rows.append([robot, sc, "does not fit", "", "", "", "", "", ""])
+                if robot in TARGET_ROBOTS:
+                    missed.append(f"{robot} {sc}: does not fit ({skipped[(robot, sc)]})")
+                continue
+            m = results[(robot, sc)]
+            rows.append(_row(robot, sc, m))
+            missed += _missed(robot, sc, m)
+    return rows, missed
+
+
+def _row(robot: str, sc: str, m: dict) -> list[str]:
+    if "error" in m:
+        return [robot, sc, "error", "", "", "", "", "", m["error"][:60]]
+    steps = f"{m.get('steps_completed', 0)}/{m.get('steps_planned', '?')}"
+    return [robot, sc, m.get("status", "?"), steps, fmt_mm(m.get("zmp_error_rms_m")), fmt_mm(m.get("zmp_error_max_m")),
+            fmt_mm(m.get("zmp_margin_min_single_support_m")), fmt_mm(m.get("foot_placement_error_max_m")),
+            fmt_mm(m.get("foot_height_error_max_m"))]
+
+
+def _missed(robot: str, sc: str, m: dict) -> list[str]:
+    """The targets `m` misses (Talos and G1 only)."""
+    if robot not in TARGET_ROBOTS:
+        return [] if m.get("status") in ("ok", "zmp_outside") else [f"{robot} {sc}: {m.get('status', 'error')}"]
+    out = []
+    if m.get("status") != "ok":
+        out.append(f"{robot} {sc}: status {m.get('status', 'error')}")
+    margin = m.get("zmp_margin_min_single_support_m")
+    if margin is not None and margin < MARGIN_TARGET_M:
+        out.append(f"{robot} {sc}: single-support margin {margin * 1000:.1f} mm < 10 mm")
+    xy, z = m.get("foot_placement_error_max_m"), m.get("foot_height_error_max_m")
+    if xy is not None and xy > PLACEMENT_XY_M:
+        out.append(f"{robot} {sc}: foot placement {xy * 1000:.1f} mm > 10 mm")
+    if z is not None and z > PLACEMENT_Z_M:
+        out.append(f"{robot} {sc}: foot height {z * 1000:.1f} mm > 5 mm")
+    return out
+
+
+def stairs_file(folder: Path, gait: str, tread: float, direction: int, rise: float) -> Path:
+    """A 4-riser staircase of `rise` (down from a platform when direction < 0), in `folder`."""
+    n_steps = 8 if gait == "step-over" else 13
+    top = 4 * rise if direction < 0 else None
+    text = STAIRS.format(n_steps=n_steps, gait=gait, rise=f"{direction * rise:.4f}", tread=tread,
+                         platform=PLATFORM.format(top=f"{top:.4f}") if top else "")
+    path = folder / f"stairs-{gait}-{'up' if direction > 0 else 'down'}-{rise:.4f}.toml"
+    path.write_text(text)
+    return path
+
+
+def bisect_rises(folder: Path, processes: int | None) -> dict[str, tuple[float, float, list[str]]]:
+    """name -> (largest rise climbed ok, smallest that was not, what each trial gave), all four
+    bisections advancing together (one grid of four runs per round)."""
+    folder.mkdir(parents=True, exist_ok=True)
+    state = {name: [0.0, RISE_HIGH_M, []] for name in BISECTIONS}
+    rounds = [RISE_LOW_M, RISE_HIGH_M] + [None] * BISECTION_STEPS
+    for fixed in rounds:
+        trial = {name: (fixed if fixed is not None else 0.5 * (s[0] + s[1])) for name, s in state.items()}
+        specs = [{"robot": "talos", "method": "pzcsa", "stabilizer": True,
+                  "scenario": str(stairs_file(folder, *BISECTIONS[name], trial[name]))} for name in BISECTIONS]
+        for name, m in zip(BISECTIONS, run_grid(specs, processes, progress=False)):
+            rise, ok = trial[name], m.get("status") == "ok"
+            state[name][2].append(f"{rise * 100:.1f} cm {m.get('status', 'error')}")
+            if ok:
+                state[name][0] = max(state[name][0], rise)
+            elif fixed is None or fixed == RISE_HIGH_M:
+                state[name][1] = min(state[name][1], rise)
+    return {name: (lo, hi, trials) for name, (lo, hi, trials) in state.items()}
+
+
+def markdown_table(head: list[str], rows: list[list[str]]) -> str:
+    """A markdown table of string cells."""
+    lines = ["| " + " | ".join(head) + " |", "|" + "|".join("---" for _ in head) + "|"]
+    return "\n".join(lines + ["| " + " | ".join(r) + " |" for r in rows])
+
+
+def report(rows: list[list[str]], missed: list[str], rises: dict | None, wall_s: float) -> str:
+    head = ["robot", "scenario", "status", "steps", "ZMP rms", "ZMP max", "margin SS", "placement xy", "height"]
+    out = ["# Terrain: stairs, slopes and stepping stones", "",
+           "Generated by `python scripts/terrain_table.py` (advanced PZCSA, stabilizer on; "
+           f"{platform.node()}, {time.strftime('%Y-%m-%d')}, {wall_s:.0f} s).", "",
+           "Figures in mm. `margin SS`: the least signed distance of the measured ZMP to the support "
+           "polygon over the single-support ticks (negative: outside). `placement xy` / `height`: the "
+           "largest distance of a landed sole to its footstep, horizontal and vertical. The ZMP is "
+           "measured on the plan's ZMP plane (`plan.surface_heights`: the support sole's height in "
+           "single support).", "", markdown_table(head, rows), "", "## Targets", ""]
+    out += [f"- not met: {m}" for m in missed] or ["- all met on Talos and G1"]
+    if rises is not None:
+        out += ["", "## The largest stair rise Talos climbs (4 risers; bisection)", "",
+                "Step-over on 0.30 m treads, step-to on 0.26 m treads, 1.0 s single and 0.3 s double "
+                "support; down from a platform. `ok` as in the table above. The anchor: 0.185 m "
+                "(lipm_walking_controller's HRP-4 staircase, step-to).", ""]
+        table = [[name, f"{lo * 100:.1f} cm" if lo else "none", f"{hi * 100:.1f} cm", ", ".join(trials)]
+                 for name, (lo, hi, trials) in rises.items()]
+        out.append(markdown_table(["gait", "largest ok", "smallest not ok", "trials"], table))
+    return "\n".join(out) + "\n"
+
+
+def main() -> int:
+    ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    ap.add_argument("--out", type=Path, default=Path("results/terrain.md"))
+    ap.add_argument("--processes", type=int, default=None)
+    ap.add_argument("--no-bisection", action="store_true")
+    a = ap.parse_args()
+    t0 = time.perf_counter()
+    rows, missed = scenario_rows(a.processes)
+    rises = None if a.no_bisection else bisect_rises(Path("runs/terrain-bisection"), a.processes)
+    text = report(rows, missed, rises, time.perf_counter() - t0)
+    atomic_write_bytes(a.out, text.encode())
+    print(text)
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(run_script(main, "terrain_table"))
