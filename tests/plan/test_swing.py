@@ -13,7 +13,7 @@ from humanoid_walk.plan.footsteps import Footstep, FootstepPlan
 from humanoid_walk.plan.generators import straight, turn
 from humanoid_walk.plan.swing import SwingTrajectory, swing_for_step
 from humanoid_walk.plan.timeline import PlanTimeline
-from humanoid_walk.robot.description import WalkParams
+from humanoid_walk.robot.description import WalkParams, load_robot
 
 WALK = WalkParams(com_height_m=0.87, foot_spacing_m=0.17, step_height_m=0.05,
                   single_support_s=0.7, double_support_s=0.1, step_length_max_m=0.3,
@@ -157,3 +157,87 @@ def test_a_level_swing_stays_level():
     for t in np.linspace(-0.1, 0.8, 19):
         pose = tr.pose(t)
         assert pose.roll_rad == 0.0 and pose.pitch_rad == 0.0 and pose.is_level
+
+
+def _old_level_sample(start, end, t0, t1, height, t):
+    """The degree-7 profile as it was written before swings between two heights had their own:
+    the reference a level swing must still equal bit for bit."""
+    T = t1 - t0
+    u = (t - t0) / T
+    if u <= 0.0:
+        return (start.x_m, start.y_m, start.z_m), (0.0, 0.0, 0.0)
+    if u >= 1.0:
+        return (end.x_m, end.y_m, end.z_m), (0.0, 0.0, 0.0)
+    a = 64.0 * (max(start.z_m, end.z_m) + height - 0.5 * (start.z_m + end.z_m))
+    b = -120.0 * (end.z_m - start.z_m)
+    u2 = u * u
+    u3 = u2 * u
+    v = 1.0 - u
+    s = u3 * (10.0 + u * (-15.0 + 6.0 * u))
+    ds = 30.0 * u2 * v * v / T
+    r = 1.0 - s
+    w3 = u3 * v * v * v
+    q = a + b * (u - 0.5)
+    dw3 = 3.0 * u2 * v * v * (1.0 - 2.0 * u)
+    z = start.z_m * r + end.z_m * s + w3 * q
+    dz = (end.z_m - start.z_m) * ds + (dw3 * q + w3 * b) / T
+    return ((start.x_m * r + end.x_m * s, start.y_m * r + end.y_m * s, z),
+            ((end.x_m - start.x_m) * ds, (end.y_m - start.y_m) * ds, dz))
+
+
+@pytest.mark.parametrize("z", [0.0, 0.45])
+def test_a_level_swing_is_the_old_profile_bit_for_bit(z):
+    start, end = _p(0.1, 0.085, z, 0.0), _p(0.37, 0.1, z, 0.0)
+    tr = SwingTrajectory(start, end, 1.1, 1.8, 0.05, clearance_m=0.03)
+    assert tr.horizontal_window == (0.0, 1.0)
+    for t in np.linspace(1.0, 1.9, 901):
+        pos, vel, _, _ = tr.sample(t)
+        old_pos, old_vel = _old_level_sample(start, end, 1.1, 1.8, 0.05, t)
+        assert tuple(pos) == old_pos and tuple(vel) == old_vel
+
+
+TALOS = load_robot("talos")
+
+
+def _lowest_over(tr, riser_x, n=2000):
+    """The lowest height of Talos's sole over the riser at `riser_x` (whenever the sole's length
+    spans it)."""
+    half = TALOS.foot.length_m / 2
+    z_over = [tr.sample(t)[0][2] for t in np.linspace(tr.t_start_s, tr.t_end_s, n)
+              if abs(tr.sample(t)[0][0] - riser_x) <= half]
+    return min(z_over)
+
+
+@pytest.mark.parametrize("x0, z0, x1, z1, riser_x", [
+    (0.6, 0.15, 0.9, 0.30, 0.75),    # step-to up, one riser
+    (0.6, 0.15, 1.2, 0.45, 1.05),    # step-over up: the higher riser
+    (0.9, 0.30, 0.6, 0.15, 0.75),    # backwards down
+])
+def test_the_sole_clears_a_stair_nosing_by_the_clearance(x0, z0, x1, z1, riser_x):
+    walk = TALOS.walk
+    start, end = _p(x0, -0.085, z0, 0.0), _p(x1, -0.085, z1, 0.0)
+    tr = SwingTrajectory(start, end, 0.0, walk.single_support_s, walk.step_height_m, walk.swing_clearance_m)
+    # whenever the sole is over the riser it is at least 2 cm above the higher tread
+    assert _lowest_over(tr, riser_x) >= max(z0, z1) + walk.swing_clearance_m - 1e-9
+    ua, ub = tr.horizontal_window
+    before, after = tr.sample(ua * walk.single_support_s * 0.999)[0], tr.sample(ub * walk.single_support_s * 1.001)[0]
+    assert before[0] == pytest.approx(x0, abs=1e-9) and after[0] == pytest.approx(x1, abs=1e-9)
+    assert tr.sample(ua * walk.single_support_s)[0][2] == pytest.approx(max(z0, z1) + 0.02, abs=1e-12)
+    assert max(tr.sample(t)[0][2] for t in np.linspace(0, 0.7, 701)) == pytest.approx(max(z0, z1) + 0.05, abs=1e-9)
+    pos, vel, _, _ = tr.sample(walk.single_support_s)
+    assert tuple(pos) == (x1, -0.085, z1) and np.all(vel == 0.0)  # lands on the tread at rest
+    for t in (0.1, 0.3, 0.45, 0.6):
+        np.testing.assert_allclose(tr.sample(t)[1], _fd(tr, t)[0], atol=1e-6)
+    # the degree-7 profile moving forward from lift-off catches the nosing
+    old = [_old_level_sample(start, end, 0.0, 0.7, 0.05, t)[0] for t in np.linspace(0, 0.7, 2000)]
+    assert min(z for x, _, z in old if abs(x - riser_x) <= TALOS.foot.length_m / 2) < max(z0, z1)
+
+
+def test_a_swing_between_two_heights_needs_its_height_above_the_clearance():
+    with pytest.raises(UserError, match=r"a swing from z 0 m to z 0.15 m needs height_m \(0.02\) above "
+                                        r"clearance_m \(0.02\)"):
+        SwingTrajectory(_p(0, 0, 0.0, 0), _p(0.3, 0, 0.15, 0), 0.0, 1.0, 0.02, clearance_m=0.02)
+    with pytest.raises(UserError, match="clearance_m must be >= 0"):
+        SwingTrajectory(_p(0, 0, 0.0, 0), _p(0.3, 0, 0.0, 0), 0.0, 1.0, 0.05, clearance_m=-0.01)
+    # a level swing has no window to fit: any height will do
+    assert SwingTrajectory(_p(0, 0, 0.0, 0), _p(0.3, 0, 0.0, 0), 0.0, 1.0, 0.02, clearance_m=0.02).apex_z_m == 0.02

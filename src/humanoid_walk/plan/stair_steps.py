@@ -87,9 +87,9 @@ def advance(u_m: float, length_m: float, zones: Sequence[Zone], half_m: float) -
     tread: its centre when it is within `length_m` (or the support stands at its zone's end or on
     the tread before); otherwise a step shortened so that the next one, of `length_m`, lands on
     the tread's centre, or the zone's last place before the edge when that is nearer (the next
-    step is then longer than `length_m`: `limits.check_plan` bounds it). Off a tread: `length_m` ahead but at least onto the next zone. From one
-    flat-or-slope zone across an edge to another: the nearer of this zone's last place and the
-    next zone's first one."""
+    step is then longer than `length_m`: `limits.check_plan` bounds it). Off a tread: `length_m`
+    ahead but at least onto the next zone. From one flat-or-slope zone across an edge to another:
+    the nearer of this zone's last place and the next zone's first one."""
     j = _zone_index(zones, u_m)
     here, cand = zones[j], u_m + length_m
     if not here.tread and cand <= here.last_m(half_m) + _TOL:
@@ -140,14 +140,15 @@ def straight_on(n_steps: int, step_length_m: float | Sequence[float], walk: Walk
     The count of footsteps is `n_steps`, as on the flat. On flat ground and slopes each footstep
     lands `step_length_m` ahead of the support foot (`advance`); the last flat step before a
     staircase is shortened so that the next lands on the first tread's centre (the next of the
-    nominal length if the sole then stays clear of the riser, else the last place before it). Step-over (the default): every
-    footstep goes to the next tread's centre, two treads up or down from where the foot was, one
-    from the support foot. `gait = "step-to"`: the leading foot steps onto the next tread, the
-    other joins it beside it (same x), then the lead goes on. Off the last tread the foot lands
-    at least a sole and a margin past the last riser, and the walk goes on with the nominal step
-    length. With a scalar length and `close`, the last step lands beside the support foot.
-    Lateral positions as `straight`. The stairs and slopes must run along x: the start heading
-    is 0 (with no stairs or slope, any heading: `straight`'s footsteps put on the surface).
+    nominal length if the sole then stays clear of the riser, else the last place before it).
+    Step-over (the default): every footstep goes to the next tread's centre, two treads up or
+    down from where the foot was, one from the support foot. `gait = "step-to"`: the leading
+    foot steps onto the next tread, the other joins it beside it (same x), then the lead goes
+    on. Off the last tread the foot lands at least a sole and a margin past the last riser, and
+    the walk goes on with the nominal step length. With a scalar length and `close`, the last
+    step lands beside the support foot. Lateral positions as `straight`. The stairs and slopes
+    must run along x: the start heading is 0 (with no stairs or slope, any heading:
+    `straight`'s footsteps put on the surface).
     """
     one_of(gait, "gait", GAITS)
     n = _count(n_steps)
