@@ -67,33 +67,34 @@ def check_rise(what: str, side: str, pose: ContactPose, support: ContactPose, wa
                         f"the support sole, beyond step_height_max_m {walk.step_height_max_m:g}")
 
 
-def _on_own_surface(pose: ContactPose, end: ContactPose, foot: FootGeometry, terrain: Surface) -> bool:
-    """Whether every grid point of the swing sole `pose` lies over the surface the end pose `end`
-    rests in (the plane of `end` there, within the support tolerance)."""
+def _swing_gaps(pose: ContactPose, start: ContactPose, end: ContactPose, foot: FootGeometry,
+                terrain: Surface) -> list[tuple[float, float, str]]:
+    """(height of the swing sole above the surface, the height it must keep, the patch) at each
+    point of the sole grid: above the start or the target sole's own surface (its plane there)
+    it must only not dip in (the height: -1 mm); above anything else, the clearance (None)."""
+    out = []
     for x, y in sole_grid(pose, foot):
-        if abs(terrain.surface_at(x, y).z_m - _plane_height(end, x, y)) > SUPPORT_TOLERANCE_M:
-            return False
-    return True
+        sp = terrain.surface_at(x, y)
+        own = any(abs(sp.z_m - _plane_height(p, x, y)) <= SUPPORT_TOLERANCE_M for p in (start, end))
+        out.append((_plane_height(pose, x, y) - sp.z_m, -SUPPORT_TOLERANCE_M if own else None, sp.patch))
+    return out
 
 
 def check_swing(what: str, side: str, start: ContactPose, end: ContactPose, walk: WalkParams, foot: FootGeometry,
                 terrain: Surface) -> None:
     """UserError when the swing from `start` to `end` (`swing.SwingTrajectory` with the walk's
-    step height and clearance) passes an edge less than swing_clearance_m above it, or dips into
-    the surface. Checked at `SWING_SAMPLES` poses; where the whole sole is still over its start
-    surface or already over its target one it need only not dip into it."""
+    step height and clearance) passes less than swing_clearance_m above a surface other than the
+    two it leaves and lands on (an edge, a tread between, an obstacle), or dips into any surface.
+    Checked at `SWING_SAMPLES` poses, at each point of the sole grid."""
     tr = SwingTrajectory(start, end, 0.0, 1.0, walk.step_height_m, walk.swing_clearance_m)
+    clearance = walk.swing_clearance_m - 1e-9
     for k in range(1, SWING_SAMPLES + 1):
         u = k / (SWING_SAMPLES + 1)
-        pose = tr.pose(u)
-        gaps = gaps_m(pose, foot, terrain)
-        gap, patch = min(gaps)
-        own = _on_own_surface(pose, start, foot, terrain) or _on_own_surface(pose, end, foot, terrain)
-        need = -SUPPORT_TOLERANCE_M if own else walk.swing_clearance_m - 1e-9
-        if gap < need:
-            where = "below" if gap < 0 else "above"
-            raise UserError(f"{what}: the {side} swing passes {abs(gap) * 100:.3g} cm {where} {patch} at "
-                            f"{u:.0%} of the swing, under swing_clearance_m {walk.swing_clearance_m:g}")
+        for gap, need, patch in _swing_gaps(tr.pose(u), start, end, foot, terrain):
+            if gap < (clearance if need is None else need):
+                where = "below" if gap < 0 else "above"
+                raise UserError(f"{what}: the {side} swing passes {abs(gap) * 100:.3g} cm {where} {patch} at "
+                                f"{u:.0%} of the swing, under swing_clearance_m {walk.swing_clearance_m:g}")
 
 
 def check_on_terrain(plan: FootstepPlan, walk: WalkParams, foot: FootGeometry, terrain: Surface) -> None:
