@@ -311,6 +311,8 @@ PLAN_KEYS = {
     "generator": "a `[generator]` table instead of steps (below)",
     "side": "the swinging foot: left or right (required)", "x_m": "sole frame origin, world x (required)",
     "y_m": "sole frame origin, world y (required)", "yaw_rad": "heading about z (default 0)",
+    "z_m": "height of the sole frame origin, checked against the surface under the sole (within 1 mm; "
+           "default: that surface's)",
 }
 """Meaning of each key of a plan file (its top level and its `[[steps]]`)."""
 
