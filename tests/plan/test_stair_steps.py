@@ -12,12 +12,12 @@ from humanoid_walk.plan.limits import check_plan
 from humanoid_walk.plan.plan_file import plan_from_dict
 from humanoid_walk.plan.stair_steps import straight_on, walking_zones
 from humanoid_walk.robot.description import load_robot
-from tests.plan.fake_terrain import Box, FakeTerrain, Slope, Stairs
+from humanoid_walk.world.terrain import Box, Slope, Stairs, Terrain
 
 TALOS = load_robot("talos")
 WALK, FOOT = TALOS.walk, TALOS.foot
-UP = FakeTerrain(stairs=(Stairs(start_x_m=0.45, rise_m=0.15, tread_m=0.30, count=6),))
-UP_AND_DOWN = FakeTerrain(stairs=(Stairs(0.45, 0.15, 0.30, 3, landing_m=1.0), Stairs(2.05, -0.15, 0.30, 3)))
+UP = Terrain(stairs=(Stairs(start_x_m=0.45, rise_m=0.15, tread_m=0.30, count=6),))
+UP_AND_DOWN = Terrain(stairs=(Stairs(0.45, 0.15, 0.30, 3, landing_m=1.0), Stairs(2.05, -0.15, 0.30, 3)))
 
 
 def _xz(plan):
@@ -36,7 +36,7 @@ def test_step_over_puts_one_foot_on_each_tread_centre():
 
 
 def test_the_last_flat_step_keeps_the_nominal_length_to_the_first_tread_when_it_can():
-    plan = straight_on(5, 0.28, WALK, FOOT, FakeTerrain(stairs=(Stairs(0.75, 0.15, 0.30, 3),)))
+    plan = straight_on(5, 0.28, WALK, FOOT, Terrain(stairs=(Stairs(0.75, 0.15, 0.30, 3),)))
     # 0.28, 0.56, then 0.84 would put the sole on the riser at 0.75: 0.62 (= 0.9 - 0.28), then 0.9
     assert _xz(plan)[:4] == [("left", 0.28, 0.0), ("right", 0.56, 0.0), ("left", 0.62, 0.0), ("right", 0.9, 0.15)]
 
@@ -75,7 +75,7 @@ def test_a_generator_table_with_a_gait_on_a_terrain():
 
 
 def test_on_a_slope_the_nominal_step_with_no_sole_across_its_foot_or_top():
-    slope = FakeTerrain(slopes=(Slope(start_x_m=0.5, length_m=2.0, angle_deg=10.0),))
+    slope = Terrain(slopes=(Slope(start_x_m=0.5, length_m=2.0, angle_deg=10.0),))
     plan = straight_on(16, 0.2, WALK, FOOT, slope)
     xs = [round(st.pose.x_m, 4) for st in plan.steps]
     # up to the foot of the slope's last place (0.5 - 0.1125), its first (0.5 + 0.1125), then 0.2 m
@@ -98,8 +98,8 @@ def test_backward_down_the_stairs_one_walked_up():
 def test_a_tread_too_short_for_the_sole_is_an_error_naming_it():
     with pytest.raises(UserError, match=r"^stairs\[0\].tread\[0\] is 0.22 m deep, shorter than the sole "
                                         r"\(0.205 m\) plus 2 cm: no foot fits on it$"):
-        straight_on(4, 0.2, WALK, FOOT, FakeTerrain(stairs=(Stairs(0.45, 0.15, 0.22, 3),)))
-    zones = walking_zones(FakeTerrain(stairs=(Stairs(0.45, 0.15, 0.225, 3),)), 1.0, 0.205)  # just fits
+        straight_on(4, 0.2, WALK, FOOT, Terrain(stairs=(Stairs(0.45, 0.15, 0.22, 3),)))
+    zones = walking_zones(Terrain(stairs=(Stairs(0.45, 0.15, 0.225, 3),)), 1.0, 0.205)  # just fits
     assert [z.name for z in zones] == ["floor", "stairs[0].tread[0]", "stairs[0].tread[1]", "stairs[0].landing"]
 
 
@@ -112,6 +112,6 @@ def test_turned_or_mixed_walks_on_stairs_are_errors():
 
 
 def test_boxes_only_keep_the_nominal_steps_and_put_them_on_the_tops():
-    boxes = FakeTerrain(boxes=(Box(center_xy_m=(0.4, 0.085), size_xy_m=(0.3, 0.16), top_z_m=0.05),))
+    boxes = Terrain(boxes=(Box(center_xy_m=(0.4, 0.085), size_xy_m=(0.3, 0.16), top_z_m=0.05),))
     plan = straight_on(2, 0.4, WALK, FOOT, boxes, close=False)
     assert [(st.pose.x_m, st.pose.z_m) for st in plan.steps] == [(0.4, 0.05), (0.8, 0.0)]

@@ -13,10 +13,10 @@ from humanoid_walk.plan.generators import straight
 from humanoid_walk.plan.plan_file import plan_from_dict
 from humanoid_walk.plan.surface import on_surface, plan_on_surface, sole_grid
 from humanoid_walk.robot.description import FootGeometry
-from tests.plan.fake_terrain import FakeTerrain, Slope, Stairs
+from humanoid_walk.world.terrain import Slope, Stairs, Terrain
 from tests.plan.talos_like import FOOT, WALK
 
-STAIRS = FakeTerrain(stairs=(Stairs(start_x_m=0.45, rise_m=0.15, tread_m=0.30, count=6),))
+STAIRS = Terrain(stairs=(Stairs(start_x_m=0.45, rise_m=0.15, tread_m=0.30, count=6),))
 EXPLICIT = {"steps": [{"side": "left", "x_m": 0.2, "y_m": 0.085}, {"side": "right", "x_m": 0.3, "y_m": -0.085},
                       {"side": "left", "x_m": 0.3, "y_m": 0.085, "yaw_rad": 0.1}]}
 
@@ -25,16 +25,16 @@ EXPLICIT = {"steps": [{"side": "left", "x_m": 0.2, "y_m": 0.085}, {"side": "righ
                                   {"generator": {"kind": "turn", "total_yaw_deg": 60}}])
 def test_no_terrain_and_a_flat_one_give_todays_plan_bit_for_bit(data):
     today = plan_from_dict(data, WALK, FOOT)
-    flat = plan_from_dict(data, WALK, FOOT, terrain=FakeTerrain())
+    flat = plan_from_dict(data, WALK, FOOT, terrain=Terrain())
     assert flat == today
     for st in flat.steps:
         assert st.pose == ContactPose(st.pose.x_m, st.pose.y_m, st.pose.yaw_rad)
         assert (st.pose.z_m, st.pose.roll_rad, st.pose.pitch_rad) == (0.0, 0.0, 0.0)
     assert plan_from_dict({"generator": {"kind": "straight", "n_steps": 6, "step_length_m": 0.2}}, WALK, FOOT,
-                          terrain=FakeTerrain()) == straight(6, 0.2, WALK)
+                          terrain=Terrain()) == straight(6, 0.2, WALK)
     pose = ContactPose(0.3, 0.1, 0.2)
-    assert on_surface(pose, FOOT, None) is pose and on_surface(pose, FOOT, FakeTerrain()) is pose
-    assert plan_on_surface(today, FOOT, FakeTerrain()) is today
+    assert on_surface(pose, FOOT, None) is pose and on_surface(pose, FOOT, Terrain()) is pose
+    assert plan_on_surface(today, FOOT, Terrain()) is today
 
 
 def test_explicit_steps_land_on_the_tread_under_them():
@@ -71,7 +71,7 @@ def test_a_zero_height_on_the_floor_is_accepted_and_changes_nothing():
 
 
 def test_a_footstep_on_a_slope_is_tilted_with_it():
-    slope = FakeTerrain(slopes=(Slope(start_x_m=0.5, length_m=2.0, angle_deg=10.0),))
+    slope = Terrain(slopes=(Slope(start_x_m=0.5, length_m=2.0, angle_deg=10.0),))
     foot = FootGeometry(length_m=0.205, width_m=0.122, offset_x_m=0.03)
     pose = on_surface(ContactPose(1.0, 0.085, 0.0), foot, slope)
     t = math.tan(math.radians(10.0))

@@ -13,11 +13,11 @@ from humanoid_walk.plan.plan_file import plan_from_dict
 from humanoid_walk.plan.surface import plan_on_surface
 from humanoid_walk.plan.terrain_checks import check_support, gaps_m
 from humanoid_walk.robot.description import load_robot
-from tests.plan.fake_terrain import Box, FakeTerrain, Slope, Stairs
+from humanoid_walk.world.terrain import Box, Slope, Stairs, Terrain
 
 TALOS = load_robot("talos")
 WALK, FOOT = TALOS.walk, TALOS.foot
-STAIRS = FakeTerrain(stairs=(Stairs(start_x_m=0.45, rise_m=0.15, tread_m=0.30, count=6),))
+STAIRS = Terrain(stairs=(Stairs(start_x_m=0.45, rise_m=0.15, tread_m=0.30, count=6),))
 
 
 def _plan(data, terrain):
@@ -33,7 +33,7 @@ def _plan(data, terrain):
      r"^plan: left_start: the left sole spans floor and stairs\[0\].tread\[0\] \(a point of it 0.15 m below "
      r"stairs\[0\].tread\[0\]\)$"),
     ({"steps": [{"side": "left", "x_m": 0.25, "y_m": 0.085}]},
-     FakeTerrain(slopes=(Slope(start_x_m=0.3, length_m=2.0, angle_deg=10.0),)),
+     Terrain(slopes=(Slope(start_x_m=0.3, length_m=2.0, angle_deg=10.0),)),
      r"^plan: step 1: the left sole spans floor and slope\[0\]"),
 ])
 def test_a_sole_not_resting_whole_on_one_plane_is_an_error_naming_the_patches(data, terrain, message):
@@ -42,7 +42,7 @@ def test_a_sole_not_resting_whole_on_one_plane_is_an_error_naming_the_patches(da
 
 
 def test_adjacent_patches_in_one_plane_support_a_sole_together():
-    two = FakeTerrain(boxes=(Box((0.2, 0.0), (0.2, 0.4), 0.05), Box((0.4, 0.0), (0.2, 0.4), 0.05)))
+    two = Terrain(boxes=(Box((0.2, 0.0), (0.2, 0.4), 0.05), Box((0.4, 0.0), (0.2, 0.4), 0.05)))
     pose = plan_on_surface(FootstepPlan(ContactPose(0.3, 0.085), ContactPose(0.0, -0.085), []), FOOT, two).left_start
     assert pose.z_m == 0.05 and two.sole_patches(pose, FOOT) == {"box[0]", "box[1]"}
     check_support("left_start", "left", pose, FOOT, two)  # no error
@@ -50,7 +50,7 @@ def test_adjacent_patches_in_one_plane_support_a_sole_together():
 
 
 def test_a_rise_or_drop_beyond_step_height_max_is_an_error():
-    tall = FakeTerrain(stairs=(Stairs(0.45, 0.25, 0.30, 2), Stairs(1.45, -0.25, 0.30, 2)))
+    tall = Terrain(stairs=(Stairs(0.45, 0.25, 0.30, 2, landing_m=0.7), Stairs(1.45, -0.25, 0.30, 2)))
     with pytest.raises(UserError, match=r"^plan: step 2: the right sole lands 0.25 m above the support sole, "
                                         r"beyond step_height_max_m 0.203$"):
         _plan({"left_start": {"x_m": 0.1, "y_m": 0.085}, "right_start": {"x_m": 0.1, "y_m": -0.085},
@@ -71,12 +71,12 @@ def test_a_rise_or_drop_beyond_step_height_max_is_an_error():
     (0.035, r"^plan: step 1: the left swing passes 1.47 cm above box\[0\] at 48% of the swing"),
 ])
 def test_a_swing_too_close_to_an_edge_it_passes_is_an_error(top_m, message):
-    obstacle = FakeTerrain(boxes=(Box(center_xy_m=(0.15, 0.085), size_xy_m=(0.06, 0.3), top_z_m=top_m),))
+    obstacle = Terrain(boxes=(Box(center_xy_m=(0.15, 0.085), size_xy_m=(0.06, 0.3), top_z_m=top_m),))
     start = {"x_m": -0.2, "y_m": 0.085} if top_m < 0.04 else {"x_m": 0.0, "y_m": 0.085}
     with pytest.raises(UserError, match=message):
         _plan({"left_start": start, "steps": [{"side": "left", "x_m": 0.3, "y_m": 0.085}]}, obstacle)
     # from stone to stone over the floor between them: no edge above the stones
-    stones = FakeTerrain(boxes=(Box((-0.2, 0.085), (0.22, 0.14), 0.05), Box((0.3, 0.085), (0.22, 0.14), 0.05),
+    stones = Terrain(boxes=(Box((-0.2, 0.085), (0.22, 0.14), 0.05), Box((0.3, 0.085), (0.22, 0.14), 0.05),
                                 Box((0.0, -0.085), (0.22, 0.14), 0.05)))
     plan = _plan({"left_start": {"x_m": -0.2, "y_m": 0.085}, "steps": [{"side": "left", "x_m": 0.3, "y_m": 0.085}]},
                  stones)
@@ -92,6 +92,6 @@ def test_the_checks_run_only_on_a_terrain():
     short = FootstepPlan(ContactPose(0.0, 0.085), ContactPose(0.2, -0.085),
                          [Footstep("left", ContactPose(0.45, 0.085), 0.7, 0.1)])
     check_plan(short, WALK, FOOT)
-    check_plan(short, WALK, FOOT, FakeTerrain())
+    check_plan(short, WALK, FOOT, Terrain())
     with pytest.raises(UserError, match=r"step 1: the left sole spans"):
         check_plan(plan_on_surface(short, FOOT, STAIRS), WALK, FOOT, STAIRS)
