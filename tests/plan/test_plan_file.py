@@ -80,12 +80,16 @@ def test_toml_file_errors(tmp_path):
         load_plan_toml(p, WALK, FOOT)
 
 
-def test_a_pose_off_the_floor_is_not_written_without_its_height():
+def test_a_raised_pose_is_written_with_its_height_and_a_tilted_one_refused(tmp_path):
     plan = straight(2, 0.2, WALK)
     raised = FootstepPlan(plan.left_start, plan.right_start,
                           [plan.steps[0], replace(plan.steps[1], pose=replace(plan.steps[1].pose, z_m=0.05))])
-    with pytest.raises(UserError, match="z_m 0.05.*x_m, y_m, yaw_rad only"):
-        plan_to_toml(raised)
+    text = plan_to_toml(raised)
+    assert text.count("z_m") == 1 and "z_m = 0.05" in text
+    path = tmp_path / "raised.toml"
+    path.write_text(text)
+    with pytest.raises(UserError, match=r"steps: step 2 \(right foot\): z_m 0.05 is not on the surface under it"):
+        load_plan_toml(path, WALK, FOOT)  # on the floor: the height is checked, not dropped
     tilted = FootstepPlan(replace(plan.left_start, pitch_rad=0.1), plan.right_start, plan.steps)
-    with pytest.raises(UserError, match="pitch_rad 0.1"):
+    with pytest.raises(UserError, match="a tilted pose .*pitch_rad 0.1.* x_m, y_m, z_m, yaw_rad only"):
         plan_to_toml(tilted)

@@ -176,12 +176,15 @@ def load_plan_toml(path: Path | str, walk: WalkParams, foot: FootGeometry) -> Fo
 
 
 def _pose_dict(p: ContactPose) -> dict:
-    """x_m, y_m, yaw_rad of a pose on the floor (the file has no height or tilt: refused rather than
-    dropped)."""
-    if p.z_m != 0.0 or not p.is_level:
-        raise UserError(f"plan file: a pose off the floor (z_m {p.z_m:g}, roll_rad {p.roll_rad:g}, "
-                        f"pitch_rad {p.pitch_rad:g}) cannot be written: the format has x_m, y_m, yaw_rad only")
-    return {"x_m": p.x_m, "y_m": p.y_m, "yaw_rad": p.yaw_rad}
+    """x_m, y_m, yaw_rad of a level pose, and z_m when it is not on the floor (read back on the
+    same terrain, checked against it); a tilted pose is refused rather than its tilt dropped."""
+    if not p.is_level:
+        raise UserError(f"plan file: a tilted pose (roll_rad {p.roll_rad:g}, pitch_rad {p.pitch_rad:g}) "
+                        "cannot be written: the format has x_m, y_m, z_m, yaw_rad only")
+    out = {"x_m": p.x_m, "y_m": p.y_m, "yaw_rad": p.yaw_rad}
+    if p.z_m != 0.0:
+        out["z_m"] = p.z_m
+    return out
 
 
 def step_to_dict(st: Footstep) -> dict:
