@@ -39,6 +39,7 @@ nav:
   - Concepts: concepts.md
   - How-to guides:
       - Write a footstep plan: how-to/footstep-plan.md
+      - Walk on stairs, slopes and stones: how-to/terrain.md
       - Add your robot from its URDF: how-to/add-robot.md
       - Run a sweep (locally, on Ray): how-to/sweep.md
       - A stability suite in CI: how-to/ci.md
@@ -58,6 +59,7 @@ nav:
       - Walking: results/walking.md
       - New robots: results/walking_new_robots.md
       - Tracking parts: results/tracking.md
+      - Terrain: results/terrain.md
       - Generators compared: results/comparison.md
       - Robustness: results/robustness.md
       - Push map: results/push_map.md

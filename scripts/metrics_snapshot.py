@@ -67,14 +67,23 @@ def flat(metrics: dict) -> dict:
     return out
 
 
+def _key(row: dict) -> str:
+    return json.dumps(row.get("spec"), sort_keys=True)
+
+
 def differences(old: list[dict], new: list[dict], skip: frozenset[str] = frozenset()) -> list[str]:
-    """Every metric the two snapshots both have and that differs (or a removed one), but `skip`
-    (and what lies below a skipped table)."""
-    if len(old) != len(new):
-        return [f"{len(old)} runs before, {len(new)} after"]
-    out = []
-    for a, b in zip(old, new):
-        fa, fb = flat(a), flat(b)
+    """Every metric that the runs of both snapshots (matched by their spec) both have and that
+    differs (or a removed one), but `skip` (and what lies below a skipped table); a run only one
+    snapshot has is listed as such (a scenario added or removed)."""
+    before, after = {_key(r): r for r in old}, {_key(r): r for r in new}
+    out = [f"only before: {k}" for k in before if k not in after]
+    added = [k for k in after if k not in before]
+    if added:
+        out.append(f"{len(added)} runs only after (new specs, not compared)")
+    for k, a in before.items():
+        if k not in after:
+            continue
+        fa, fb = flat(a), flat(after[k])
         for key in sorted(fa):
             if key in skip or key.split(".")[0] in skip:
                 continue
@@ -84,8 +93,10 @@ def differences(old: list[dict], new: list[dict], skip: frozenset[str] = frozens
 
 
 def additions(old: list[dict], new: list[dict]) -> list[str]:
-    """The metric (and parameter) keys only the new snapshot has (new figures, not changed ones)."""
-    return sorted({k for a, b in zip(old, new) for k in set(flat(b)) - set(flat(a))})
+    """The metric (and parameter) keys only the new snapshot has, in runs both have (new figures,
+    not changed ones)."""
+    after = {_key(r): r for r in new}
+    return sorted({k for a in old if _key(a) in after for k in set(flat(after[_key(a)])) - set(flat(a))})
 
 
 def status_report(rows: list[dict]) -> str:
@@ -125,7 +136,9 @@ def main() -> int:
     if args.compare is not None:
         before = json.loads(args.compare.read_text())
         diff = differences(before, rows, frozenset({"spec", "parameters"}) if args.stepping else frozenset())
-        print("\n".join(diff) if diff else f"{len(rows)} runs: every metric identical (timing fields aside)")
+        changed = [d for d in diff if not d.endswith("(new specs, not compared)")]
+        print("\n".join(diff) if changed else "\n".join(diff + [f"{len(before)} runs of both: every metric identical "
+                                                                 "(timing fields aside)"]))
         moved = [f"{r['robot']} {r['scenario']} {r['method']} stab. {r['stabilizer']}" for r in rows
                  if r.get("steps_adapted")]
         if moved:
