@@ -93,6 +93,7 @@ METRICS = {
     "steps_planned": "footsteps in the plan", "steps_completed": "footsteps landed",
     "distance_m": "distance walked by the soles' midpoint",
     "foot_placement_error_max_m": "largest distance of a landed foot from its plan",
+    "foot_height_error_max_m": "largest height error of a landed sole (walks on a terrain only)",
     "zmp_error_rms_m": "RMS of measured minus reference ZMP, ticks with contact",
     "zmp_error_max_m": "largest measured minus reference ZMP",
     "zmp_error_cmd_rms_m": "RMS of measured minus commanded ZMP",

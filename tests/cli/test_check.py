@@ -21,6 +21,9 @@ expect = { fell = false, ticks = 300, zmp_error_rms_m = "<= 0.01" }
 """Talos's reference ZMP error over its first 1.5 s is 12.0 mm, G1's 8.8 mm."""
 
 DEFAULT_SUITE = Path(__file__).parents[2] / "models" / "suites" / "default.toml"
+TERRAIN_SUITE = DEFAULT_SUITE.with_name("terrain.toml")
+NOT_IN_A_SUITE = {"stairs-up", "stairs-down"}
+"""Built-in scenarios the robots do not yet walk to the end (results/terrain.md): in no suite."""
 
 
 @pytest.mark.sim
@@ -59,14 +62,19 @@ def test_a_bad_suite_exits_2_before_running_and_its_report_names_the_problem(tmp
     assert "'~ 0.01' is not \"OP NUMBER\"" in case.find("error").get("message")
 
 
-def test_the_default_suite_covers_every_built_in_scenario_on_both_robots():
+def test_the_suites_cover_every_built_in_scenario_on_both_robots():
+    """The default suite every flat scenario, the terrain suite the terrain ones (the scenarios
+    with a [terrain]), on Talos and G1 with the defaults."""
     from humanoid_walk.experiments.check_suite import read_suite, suite_sweep
-    from humanoid_walk.plan.scenarios import scenario_names
+    from humanoid_walk.plan.scenarios import scenario_dir, scenario_names
+    from humanoid_walk.toml_tables import read_toml
 
-    cases = suite_sweep(read_suite(DEFAULT_SUITE)).cases
-    assert sorted((c.config.robot, c.config.scenario) for c in cases) == sorted(
-        (r, s) for r in ("talos", "g1") for s in scenario_names())
-    assert all(c.config.stabilizer.enabled and c.config.pattern.method == "pzcsa" for c in cases)
+    terrain = {s for s in scenario_names() if "terrain" in read_toml(scenario_dir() / f"{s}.toml", "scenario")}
+    for suite, names in ((DEFAULT_SUITE, set(scenario_names()) - terrain), (TERRAIN_SUITE, terrain - NOT_IN_A_SUITE)):
+        cases = suite_sweep(read_suite(suite)).cases
+        assert sorted((c.config.robot, c.config.scenario) for c in cases) == sorted(
+            (r, s) for r in ("talos", "g1") for s in names)
+        assert all(c.config.stabilizer.enabled and c.config.pattern.method == "pzcsa" for c in cases)
 
 
 @pytest.mark.slow
