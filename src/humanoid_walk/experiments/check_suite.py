@@ -27,7 +27,8 @@ from humanoid_walk.validators import check_keys, did_you_mean, one_of, table
 WALKING_METRICS = (
     "robot", "scenario", "method", "stabilizer", "fell", "fall_time_s", "fall_reason", "failed", "failure",
     "sim_time_s", "wall_time_s", "real_time_factor", "steps_planned", "steps_completed", "distance_m",
-    "foot_placement_error_max_m", "foot_height_error_max_m", "zmp_error_rms_m", "zmp_error_max_m", "zmp_error_cmd_rms_m",
+    "foot_placement_error_max_m", "foot_height_error_max_m", "zmp_error_rms_m", "zmp_error_max_m",
+    "zmp_error_cmd_rms_m",
     "zmp_error_cmd_max_m", "dcm_error_rms_m", "dcm_error_max_m", "zmp_inside_fraction",
     "zmp_inside_fraction_single_support", "zmp_margin_min_single_support_m", "zmp_margin_min_m",
     "com_error_rms_m", "com_jerk_rms_mps3", "ticks", "wall_per_tick_us", "loop_wall_time_s",
