@@ -4,6 +4,7 @@ bisection on a 4-riser staircase.
 
     python scripts/terrain_table.py [--out results/terrain.md] [--processes N] [--no-bisection]
 
+It also gives what the paper's constant-height LIPM costs on each terrain scenario (`height_cost`).
 A row's status is the run's (`runner.status`): `ok` only when every planned step was made, no
 fall, and the measured ZMP stayed inside the support polygon in every single-support tick. The
 targets (Talos and G1: every scenario ok with at least 10 mm single-support margin, foot placement
@@ -18,10 +19,15 @@ import sys
 import time
 from pathlib import Path
 
+import numpy as np
+
 from humanoid_walk.errors import UserError, run_script
 from humanoid_walk.experiments.grid import run_grid
 from humanoid_walk.experiments.tables import fmt_mm
 from humanoid_walk.output.files import atomic_write_bytes
+from humanoid_walk.pattern.lipm import GRAVITY_MPS2, LipmParams
+from humanoid_walk.pattern.offline import generate
+from humanoid_walk.plan.plan_state import PlanState
 from humanoid_walk.plan.scenarios import load_scenario
 from humanoid_walk.robot.description import load_robot
 
@@ -119,6 +125,24 @@ def _missed(robot: str, sc: str, m: dict) -> list[str]:
     return out
 
 
+def height_cost(robot: str, scenario: str) -> tuple[float, float]:
+    """(rms, max) m of what the constant LIPM height costs on `scenario`: the ZMP of the pattern's
+    CoM at the height the walk gives it above the ZMP plane, z_c + base - plane (with the CoM
+    base's vertical acceleration), p = c - (z - h) c'' / (g + z''), minus the pattern's own
+    reference ZMP p = c - z_c c'' / g (no simulation: the plan and the offline generator)."""
+    desc = load_robot(robot)
+    sc = load_scenario(scenario, desc)
+    dt, z_c = 0.005, desc.walk.com_height_m
+    cur = PlanState(sc.plan, desc.foot, dt, desc.walk.step_height_m, clearance_m=desc.walk.swing_clearance_m,
+                    terrain=sc.world.terrain)
+    res = generate("pzcsa", cur.zmp.zmp_xy_m, LipmParams(com_height_m=z_c, dt_s=dt))
+    z = z_c + cur.heights.com_base_z_m
+    zdd = np.gradient(np.gradient(z, dt), dt)
+    p = res.com_m - ((z - cur.heights.zmp_plane_z_m) / (GRAVITY_MPS2 + zdd))[:, None] * res.com_acc_mps2
+    err = np.hypot(*(p - res.zmp_ref_m).T)
+    return float(np.sqrt(np.mean(err ** 2))), float(err.max())
+
+
 def stairs_file(folder: Path, gait: str, tread: float, direction: int, rise: float) -> Path:
     """A 4-riser staircase of `rise` (down from a platform when direction < 0), in `folder`."""
     n_steps = 8 if gait == "step-over" else 13
@@ -156,6 +180,17 @@ def markdown_table(head: list[str], rows: list[list[str]]) -> str:
     return "\n".join(lines + ["| " + " | ".join(r) + " |" for r in rows])
 
 
+def height_rows() -> list[list[str]]:
+    """`height_cost` of every terrain scenario on Talos and G1 (those that fit)."""
+    rows = []
+    for robot in TARGET_ROBOTS:
+        for sc in SCENARIOS:
+            if fits(robot, sc) is None:
+                rms, worst = height_cost(robot, sc)
+                rows.append([robot, sc, fmt_mm(rms), fmt_mm(worst)])
+    return rows
+
+
 def report(rows: list[list[str]], missed: list[str], rises: dict | None, wall_s: float) -> str:
     head = ["robot", "scenario", "status", "steps", "ZMP rms", "ZMP max", "margin SS", "placement xy", "height"]
     out = ["# Terrain: stairs, slopes and stepping stones", "",
@@ -167,6 +202,17 @@ def report(rows: list[list[str]], missed: list[str], rises: dict | None, wall_s:
            "measured on the plan's ZMP plane (`plan.surface_heights`: the support sole's height in "
            "single support).", "", markdown_table(head, rows), "", "## Targets", ""]
     out += [f"- not met: {m}" for m in missed] or ["- all met on Talos and G1"]
+    out += ["", "## What the constant LIPM height costs", "",
+            "The paper's generator plans the x/y LIPM with a constant z_c; on terrain the CoM stands z_c "
+            "above the CoM base (the lower foot, blended over each step) while the ZMP plane follows the "
+            "support sole, so the height above the plane varies by up to a riser, and the base's vertical "
+            "acceleration adds to g. The ZMP the pattern's CoM has at that height, p = c - (z - h) c'' / "
+            "(g + z''), minus the reference ZMP the generator planned with z_c (mm; from the plan and the "
+            "offline generator, no simulation: `height_cost`). The generator itself is not corrected; "
+            "the dynamics filter (the stabilizer's feedforward, on by default) computes its multibody ZMP "
+            "with the CoM's height above the same plane, so its correction of the CoM takes this part out "
+            "with the rest of its excess.", "",
+            markdown_table(["robot", "scenario", "rms", "max"], height_rows())]
     if rises is not None:
         out += ["", "## The largest stair rise Talos climbs (4 risers; bisection)", "",
                 "Step-over on 0.30 m treads, step-to on 0.26 m treads, 1.0 s single and 0.3 s double "
