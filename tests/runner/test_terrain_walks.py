@@ -100,3 +100,13 @@ def test_terrain_scenarios_walk_to_the_end(robot, scenario):
     m = run_walk(cfg, sc, build_robot(desc, cfg, world=sc.world)).metrics
     assert not m["fell"] and m["failure"] is None
     assert m["steps_completed"] == m["steps_planned"]
+
+
+def test_footstep_adaptation_on_terrain_is_refused_before_anything_runs():
+    from humanoid_walk.config import config_with
+    from humanoid_walk.errors import UserError
+
+    cfg = config_with({"robot": "talos", "stepping.enabled": True})
+    sc = load_scenario("slope-up", load_robot("talos"))
+    with pytest.raises(UserError, match=r"^scenario 'slope-up': footstep adaptation \(\[stepping\]\) moves"):
+        run_walk(cfg, sc, None)

@@ -41,7 +41,7 @@ from humanoid_walk.control.step_adaptation import StepAdapter
 from humanoid_walk.control.swing_compensation import SwingCompensationGains, SwingFootCompensation
 from humanoid_walk.control.whole_body import WholeBodyStage
 from humanoid_walk.control.whole_body_ik import BodyTargets, WholeBodyIK, make_whole_body_ik
-from humanoid_walk.errors import RunFailed
+from humanoid_walk.errors import RunFailed, UserError
 from humanoid_walk.events import EventLog
 from humanoid_walk.frames import ContactPose, mean_angle
 from humanoid_walk.measure.contact import trace_tick_contacts
@@ -130,6 +130,10 @@ def run_walk(cfg: RunConfig, scenario: Scenario, robot: Robot,
     each stage (the benchmark's timing points).
     """
     cfg.validate()
+    if cfg.stepping_active and not scenario.world.terrain.is_flat:
+        raise UserError(f"scenario {scenario.name!r}: footstep adaptation ([stepping]) moves footsteps on a flat "
+                        "floor only; it would keep a moved step's height, whatever the terrain under it: "
+                        "run it with --stepping off")
     wall0 = time.perf_counter()  # the run's cost: set-up, pre-pass and the loop
     try:
         walk = set_up(cfg, scenario, robot, clock)
