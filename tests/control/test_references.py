@@ -11,6 +11,7 @@ from humanoid_walk.control.references import COM_FADE_S, com_targets, feet_targe
 from humanoid_walk.frames import ContactPose
 from humanoid_walk.plan.footsteps import Footstep, FootstepPlan
 from humanoid_walk.plan.plan_state import PlanState
+from humanoid_walk.plan.swing import min_jerk
 from tests.plan.talos_like import DT, FOOT, WALK
 
 LEFT = ContactPose(0.0, 0.085, z_m=0.02, roll_rad=0.01)
@@ -34,7 +35,9 @@ def test_in_single_support_the_swing_foot_is_the_swings_pose():
     assert support == "left" and poses[0] == LEFT
     assert poses[1] == cur.swings[0].pose(t)
     assert poses[1].z_m == pytest.approx(0.06 + WALK.step_height_m)  # above the raised landing
-    assert poses[1].pitch_rad == pytest.approx(-0.04)  # halfway to the footstep's tilt
+    ua, ub = cur.swings[0].horizontal_window  # a swing between two heights tilts as it moves
+    assert poses[1].pitch_rad == pytest.approx(-0.08 * min_jerk((0.5 - ua) / (ub - ua)))
+    assert -0.08 < poses[1].pitch_rad < 0.0
     assert swing_u == [None, pytest.approx(0.5)]
 
 
