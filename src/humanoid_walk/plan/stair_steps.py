@@ -80,16 +80,19 @@ def _zone_index(zones: Sequence[Zone], u_m: float) -> int:
     return next(i for i, z in enumerate(zones) if z.lo_m - _TOL <= u_m <= z.hi_m + _TOL)
 
 
-def advance(u_m: float, length_m: float, zones: Sequence[Zone], half_m: float) -> float:
+def advance(u_m: float, length_m: float, zones: Sequence[Zone], half_m: float, reach_m: float = 0.0) -> float:
     """The next sole centre ahead of a support sole centred at `u_m` (walking coordinates).
 
     In a flat-or-slope zone: `length_m` ahead while the sole stays inside the zone. Towards a
-    tread: its centre when it is within `length_m` (or the support stands at its zone's end or on
-    the tread before); otherwise a step shortened so that the next one, of `length_m`, lands on
-    the tread's centre, or the zone's last place before the edge when that is nearer (the next
-    step is then longer than `length_m`: `limits.check_plan` bounds it). Off a tread: `length_m` ahead but at least onto the next zone. From one
-    flat-or-slope zone across an edge to another: the nearer of this zone's last place and the
-    next zone's first one."""
+    tread: its centre when it is within the reach, the larger of `length_m` and `reach_m` (or the
+    support stands at its zone's end or on the tread before); otherwise a step shortened so that
+    the next one, of the reach, lands on the tread's centre, or the zone's last place before the
+    edge when that is nearer (the next step is then longer: `limits.check_plan` bounds it). A
+    reach beyond `length_m` (step-over: `step_length_max_m`) leaves the foot that stops before a
+    staircase room behind its first riser, so that its swing two treads up can move forward as it
+    rises instead of lifting straight up behind the body. Off a tread: `length_m` ahead but at
+    least onto the next zone. From one flat-or-slope zone across an edge to another: the nearer of
+    this zone's last place and the next zone's first one."""
     j = _zone_index(zones, u_m)
     here, cand = zones[j], u_m + length_m
     if not here.tread and cand <= here.last_m(half_m) + _TOL:
@@ -100,9 +103,10 @@ def advance(u_m: float, length_m: float, zones: Sequence[Zone], half_m: float) -
     nxt = zones[k]
     last_here = here.last_m(half_m)
     if nxt.tread:
-        if here.tread or nxt.centre_m - u_m <= length_m + _TOL or u_m >= last_here - _TOL:
+        reach = max(length_m, reach_m)
+        if here.tread or nxt.centre_m - u_m <= reach + _TOL or u_m >= last_here - _TOL:
             return nxt.centre_m
-        return min(nxt.centre_m - length_m, last_here)
+        return min(nxt.centre_m - reach, last_here)
     onto = min(max(cand, nxt.first_m(half_m)), nxt.last_m(half_m))
     if here.tread or last_here <= u_m + _TOL or onto - cand < cand - last_here:
         return onto
@@ -110,7 +114,7 @@ def advance(u_m: float, length_m: float, zones: Sequence[Zone], half_m: float) -
 
 
 def _centres(n: int, lengths: Sequence[float], zones: Sequence[Zone], half_m: float, u0: float,
-             first_side: str, gait: str, close: bool) -> list[float]:
+             first_side: str, gait: str, close: bool, reach_m: float = 0.0) -> list[float]:
     """The sole centre of each footstep, walking coordinates (see `straight_on`)."""
     at = {"left": u0, "right": u0}
     side, out = first_side, []
@@ -120,7 +124,7 @@ def _centres(n: int, lengths: Sequence[float], zones: Sequence[Zone], half_m: fl
         if (close and i == n - 1) or joins:
             u = sup
         else:
-            u = advance(sup, lengths[i], zones, half_m)
+            u = advance(sup, lengths[i], zones, half_m, reach_m)
         at[side] = u
         out.append(u)
         side = other_side(side)
@@ -139,8 +143,9 @@ def straight_on(n_steps: int, step_length_m: float | Sequence[float], walk: Walk
 
     The count of footsteps is `n_steps`, as on the flat. On flat ground and slopes each footstep
     lands `step_length_m` ahead of the support foot (`advance`); the last flat step before a
-    staircase is shortened so that the next lands on the first tread's centre (the next of the
-    nominal length if the sole then stays clear of the riser, else the last place before it). Step-over (the default): every
+    staircase is shortened so that the next lands on the first tread's centre (step-over: the next
+    of `step_length_max_m`; step-to: of the nominal length; in both the last place before the
+    riser if that is nearer). Step-over (the default): every
     footstep goes to the next tread's centre, two treads up or down from where the foot was, one
     from the support foot. `gait = "step-to"`: the leading foot steps onto the next tread, the
     other joins it beside it (same x), then the lead goes on. Off the last tread the foot lands
@@ -167,7 +172,8 @@ def straight_on(n_steps: int, step_length_m: float | Sequence[float], walk: Walk
     side = _check_side(first_side)
     u0 = sign * (start.x_m + foot.offset_x_m)
     centres = _centres(n, [abs(v) for v in lengths], zones, foot.length_m / 2, u0, side, gait,
-                       close and isinstance(step_length_m, (int, float)))
+                       close and isinstance(step_length_m, (int, float)),
+                       walk.step_length_max_m if gait == "step-over" else 0.0)
     widths = _per_step(walk.foot_spacing_m if foot_spacing_m is None else foot_spacing_m, n, "foot_spacing_m")
     left, right = _stance(start, walk.foot_spacing_m)
     y = {"left": left.y_m, "right": right.y_m}
