@@ -157,3 +157,25 @@ def test_a_level_swing_stays_level():
     for t in np.linspace(-0.1, 0.8, 19):
         pose = tr.pose(t)
         assert pose.roll_rad == 0.0 and pose.pitch_rad == 0.0 and pose.is_level
+
+
+def test_heel_lift_profile_is_level_at_both_ends_and_highest_midway():
+    from humanoid_walk.plan.swing import HEEL_LIFT_END, heel_lift_profile
+
+    assert heel_lift_profile(0.0) == 0.0 and heel_lift_profile(HEEL_LIFT_END) == 0.0
+    assert heel_lift_profile(0.9) == 0.0
+    assert heel_lift_profile(HEEL_LIFT_END / 2) == pytest.approx(1.0)
+    assert heel_lift_profile(HEEL_LIFT_END / 4) == pytest.approx(0.5)
+
+
+def test_a_heel_lift_turns_the_sole_about_its_toe():
+    start, end = _p(0.0, -0.085, 0.0, 0.0), _p(0.6, -0.085, 0.3, 0.0)
+    tr = SwingTrajectory(start, end, 0.0, 1.0, 0.05, 0.02, (0.1, 0.9), heel_lift_rad=0.4, toe_m=0.1)
+    plain = SwingTrajectory(start, end, 0.0, 1.0, 0.05, 0.02, (0.1, 0.9))
+    p, q = tr.pose(0.3), plain.pose(0.3)  # the lift's peak
+    assert p.pitch_rad == pytest.approx(0.4)
+    assert p.x_m + 0.1 * math.cos(0.4) == pytest.approx(q.x_m + 0.1)
+    assert p.z_m - 0.1 * math.sin(0.4) == pytest.approx(q.z_m)
+    assert tr.pose(1.0) == end and tr.pose(0.0) == start
+    with pytest.raises(UserError, match="heel_lift_rad"):
+        SwingTrajectory(start, end, 0.0, 1.0, 0.05, 0.02, heel_lift_rad=-0.1)

@@ -47,7 +47,7 @@ class PlanState:
             return swing_for_step(self.timeline, i, height_m, clearance_m)
         step = self.plan.steps[i]
         left, right = self.plan.feet_before(i)
-        start = left if step.side == "left" else right
+        start, support = (left, right) if step.side == "left" else (right, left)
         tl = self.timeline
         return clear_swing(start, step.pose, float(tl.single_start_s[i]), float(tl.single_end_s[i]), height_m,
-                           clearance_m, foot.on(step.side), self.terrain)
+                           clearance_m, foot.on(step.side), self.terrain, support.z_m)

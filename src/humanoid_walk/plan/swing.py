@@ -23,6 +23,10 @@ That window is the safe one when nothing is known of the ground between; `window
 one that a terrain allows (`swing_window.clear_swing`: a trailing foot lifted straight up behind
 the body reaches the hip's and ankle's limits). A level swing (z0 == z1) with no window keeps the
 degree-7 profile above, bit for bit; with one, its height rises and falls as a stepped swing's.
+
+`heel_lift_rad` (0 by default: none) pitches the sole heel up over the first part of the swing
+(`heel_lift_profile`), turned about its toe (`toe_m` ahead of the sole frame in the sole's x):
+the toe keeps the path above, the rest of the sole rises.
 """
 
 from __future__ import annotations
@@ -41,6 +45,19 @@ def min_jerk(u: float) -> float:
     """The minimum-jerk time scaling s(u) = 10u^3 - 15u^4 + 6u^5, u clamped to [0, 1]."""
     u = min(1.0, max(0.0, u))
     return u * u * u * (10.0 + u * (-15.0 + 6.0 * u))
+
+
+HEEL_LIFT_END = 0.6
+"""Normalised swing time by which a heel lift is over (`heel_lift_profile`)."""
+
+
+def heel_lift_profile(u: float) -> float:
+    """The share of the heel lift at normalised swing time u: sin^2(pi u / HEEL_LIFT_END) up to
+    HEEL_LIFT_END, 0 after: level at lift-off, heel highest at HEEL_LIFT_END / 2, level again
+    well before touch-down, each end with zero rate."""
+    if not 0.0 < u < HEEL_LIFT_END:
+        return 0.0
+    return math.sin(math.pi * u / HEEL_LIFT_END) ** 2
 
 
 DEFAULT_CLEARANCE_M = 0.02
@@ -94,10 +111,17 @@ class SwingTrajectory:
     t_end_s: float
     height_m: float
     clearance_m: float
+    heel_lift_rad: float
+    """Pitch (heel up, toe down) added to the sole over the first part of the swing, rad
+    (`heel_lift_profile`; 0: none), about the sole's toe: the toe keeps the path of the swing
+    without it, the rest of the sole is raised."""
+    toe_m: float
+    """The toe's x in the sole frame, metres: the point the heel lift turns the sole about."""
 
     def __init__(self, start: ContactPose, end: ContactPose, t_start_s: float, t_end_s: float,
                  height_m: float, clearance_m: float = DEFAULT_CLEARANCE_M,
-                 window: tuple[float, float] | None = None) -> None:
+                 window: tuple[float, float] | None = None, heel_lift_rad: float = 0.0,
+                 toe_m: float = 0.0) -> None:
         s0, s1 = _checked(start, "start"), _checked(end, "end")
         if not (math.isfinite(t_start_s) and math.isfinite(t_end_s) and t_end_s > t_start_s):
             raise UserError(f"swing times must satisfy t_start < t_end, got {t_start_s}, {t_end_s}")
@@ -106,6 +130,8 @@ class SwingTrajectory:
         if not (clearance_m >= 0 and math.isfinite(clearance_m)):
             raise UserError(f"swing clearance_m must be >= 0, got {clearance_m}")
         stepped = s0.z_m != s1.z_m or window is not None
+        if not (0.0 <= heel_lift_rad < 0.5 * math.pi):
+            raise UserError(f"swing heel_lift_rad must be in [0, pi/2), got {heel_lift_rad}")
         if window is not None and not (0.0 <= window[0] < window[1] <= 1.0):
             raise UserError(f"swing window must satisfy 0 <= start < end <= 1, got {window}")
         if stepped and not height_m > clearance_m:
@@ -127,6 +153,8 @@ class SwingTrajectory:
         object.__setattr__(self, "_b", -120.0 * (s1.z_m - s0.z_m))
         object.__setattr__(self, "_T", self.t_end_s - self.t_start_s)
         object.__setattr__(self, "_level", s0.is_level and s1.is_level)
+        object.__setattr__(self, "heel_lift_rad", float(heel_lift_rad))
+        object.__setattr__(self, "toe_m", float(toe_m))
         if window is not None:
             object.__setattr__(self, "_window", (float(window[0]), float(window[1])))
         elif stepped:
@@ -198,11 +226,17 @@ class SwingTrajectory:
         """The foot's pose at time t (clamped): `sample`'s position and yaw, roll and pitch moving
         from the start's to the end's with the same time scaling."""
         pos, _, yaw, _ = self.sample(t_s)
-        if self._level:  # between level soles the foot stays level: no tilt to blend
-            return ContactPose(pos[0], pos[1], yaw, z_m=pos[2])
         u = min(1.0, max(0.0, (t_s - self.t_start_s) / self._T))
+        lift = self.heel_lift_rad * heel_lift_profile(u) if self.heel_lift_rad else 0.0
+        if self._level and not lift:  # between level soles the foot stays level: no tilt to blend
+            return ContactPose(pos[0], pos[1], yaw, z_m=pos[2])
         s = self._scaling(u)[0] if self._stepped else min_jerk(u)
-        return in_flight_pose(pos, yaw, self.start, self.end, s)
+        p = in_flight_pose(pos, yaw, self.start, self.end, s)
+        if not lift:
+            return p
+        back, up = self.toe_m * (1.0 - math.cos(lift)), self.toe_m * math.sin(lift)
+        return ContactPose(p.x_m + back * math.cos(yaw), p.y_m + back * math.sin(yaw), p.yaw_rad, z_m=p.z_m + up,
+                           roll_rad=p.roll_rad, pitch_rad=p.pitch_rad + lift)
 
 
 def swing_for_step(timeline: PlanTimeline, i: int, height_m: float,

@@ -4,10 +4,19 @@
 normalised time. The safe window (the foot `clearance_m` above the higher end before it moves)
 needs no knowledge of the ground, but lifting a trailing foot straight up behind the body bends
 its knee and extends its hip towards their limits (Talos's trailing ankle reaches its limit on a
-0.15 m step-over). With the terrain known, `clear_swing` widens the window step by step towards
-(0, 1), the plain swing, and keeps the widest whose sampled sole path keeps `clearance_m` above
-every surface it passes over (`worst_gap`): the swing of a riser just ahead of the toe waits, the
-swing of a tread far ahead does not.
+0.15 m step-over). With the terrain known, `clear_swing` widens the window's start and end, each
+in steps from the safe window's towards the plain swing's 0 and 1, and keeps the widest pair whose
+sampled sole path keeps `clearance_m` above every surface it passes over (`worst_gap`): the swing
+of a riser just ahead of the toe waits, the swing of a tread far ahead does not, and a landing
+just past an edge delays only the window's end, not its start.
+
+A step-over climb (from below the support foot's tread to above it) also lifts the heel, turning
+the sole about its toe (`swing.heel_lift_profile`) by the largest of `HEEL_LIFTS_RAD` that still
+clears: a trailing foot lifted high behind the body with its sole level drives the ankle pitch
+to its limit (Talos and G1 on their stair-up scenarios), and with it the dynamics filter's
+kinematic pre-pass, whose multibody ZMP then spikes and, through the preview, drags the CoM
+command back seconds ahead. The toe keeps the path of the swing without the lift, so the lift
+cannot bring the sole nearer an edge ahead.
 
 The path is looked at on the grid of `surface.sole_grid` at `SWING_SAMPLES` poses: while the
 whole sole is over the surface it leaves or the one it lands on, it must only not dip in (1 mm);
@@ -28,6 +37,9 @@ SWING_SAMPLES = 20
 
 SUPPORT_TOLERANCE_M = 1e-3
 """How far a sole point may lie from the surface under it and still count as resting on it."""
+
+HEEL_LIFTS_RAD = (0.5, 0.4, 0.3, 0.2, 0.1)
+"""Heel lifts a climbing swing tries, largest first (`swing.heel_lift_profile`)."""
 
 WIDENINGS = 10
 """Steps from the safe window to the plain swing that `clear_swing` tries."""
@@ -70,24 +82,40 @@ def worst_gap(swing: SwingTrajectory, foot: FootGeometry, terrain: Surface,
 
 
 def clear_swing(start: ContactPose, end: ContactPose, t_start_s: float, t_end_s: float, height_m: float,
-                clearance_m: float, foot: FootGeometry, terrain: Surface | None) -> SwingTrajectory:
-    """The swing from `start` to `end` with the widest horizontal window (from the plain swing's
-    (0, 1) down to the safe one) that clears `terrain` (`worst_gap`); the safe swing when none
-    does or when there is no terrain (a plan check then reports it), the plain swing of a level
-    step whose path clears, so a flat plan's swings are today's bit for bit."""
+                clearance_m: float, foot: FootGeometry, terrain: Surface | None,
+                support_z_m: float | None = None) -> SwingTrajectory:
+    """The swing from `start` to `end` with the widest horizontal window (its start and end each
+    from the plain swing's 0 and 1 to the safe one's, the widest pair that clears `terrain`
+    (`worst_gap`), the earlier start between equally wide ones); the safe swing when none does
+    or when there is no terrain (a plan check then reports it), the plain swing of a level step
+    whose path clears, so a flat plan's swings are today's bit for bit. A step-over climb (the
+    support foot, at `support_z_m`, stands above the start and below the end) also lifts the
+    heel (`_heel_lifted`)."""
     safe = SwingTrajectory(start, end, t_start_s, t_end_s, height_m, clearance_m)
     if is_flat(terrain):
         return safe
+    if start.z_m == end.z_m:
+        plain = SwingTrajectory(start, end, t_start_s, t_end_s, height_m, clearance_m)
+        if worst_gap(plain, foot, terrain, clearance_m) is None:
+            return plain
     ua, ub = safe.horizontal_window
-    for k in range(WIDENINGS + 1):
-        f = k / WIDENINGS  # 0: the plain swing, 1: the safe one
-        window = (f * ua, 1.0 - f * (1.0 - ub))
-        if window == (0.0, 1.0) and start.z_m == end.z_m:
-            swing = SwingTrajectory(start, end, t_start_s, t_end_s, height_m, clearance_m)
-        elif k == WIDENINGS:
-            swing = safe
-        else:
-            swing = SwingTrajectory(start, end, t_start_s, t_end_s, height_m, clearance_m, window)
+    fs = [k / WIDENINGS for k in range(WIDENINGS + 1)]
+    windows = sorted(((fa * ua, 1.0 - fb * (1.0 - ub)) for fa in fs for fb in fs), key=lambda w: (w[0] - w[1], w[0]))
+    for window in windows:
+        swing = SwingTrajectory(start, end, t_start_s, t_end_s, height_m, clearance_m, window)
         if worst_gap(swing, foot, terrain, clearance_m) is None:
-            return swing
+            over = support_z_m is not None and start.z_m + 1e-9 < support_z_m < end.z_m - 1e-9
+            return _heel_lifted(swing, foot, terrain) if over else swing
     return safe
+
+
+def _heel_lifted(swing: SwingTrajectory, foot: FootGeometry, terrain: Surface) -> SwingTrajectory:
+    """`swing` with the largest of `HEEL_LIFTS_RAD` (about the toe) whose path still clears
+    `terrain`; `swing` itself when none does."""
+    toe = foot.offset_x_m + foot.length_m / 2
+    for lift in HEEL_LIFTS_RAD:
+        lifted = SwingTrajectory(swing.start, swing.end, swing.t_start_s, swing.t_end_s, swing.height_m,
+                                 swing.clearance_m, swing.horizontal_window, lift, toe)
+        if worst_gap(lifted, foot, terrain, swing.clearance_m) is None:
+            return lifted
+    return swing
