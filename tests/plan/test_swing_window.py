@@ -1,5 +1,5 @@
-"""Swings that clear the terrain: the horizontal window's start and end chosen together, and the
-heel lift of a climbing swing about the toe."""
+"""Swings that clear the terrain: the horizontal window (its start and end apart on a step-over
+climb), and the heel lift of a step-over climb about the toe."""
 
 from __future__ import annotations
 
@@ -37,12 +37,17 @@ def test_a_level_swing_on_the_flat_part_is_the_plain_swing():
 def test_onto_the_landing_the_window_starts_early_though_it_must_end_early():
     # from the last tread but one (z 0.60, centre 1.50) onto the landing (z 0.90), the heel landing
     # 1 cm past the last riser (1.95): the descent waits for the heel, the start need not
-    sw = _swing(1.5, 0.60, 1.95 + 0.01 + TOE, 0.90)
+    sw = _swing(1.5, 0.60, 1.95 + 0.01 + TOE, 0.90, 0.75)  # step-over: the support on the last tread
     ua, ub = sw.horizontal_window
     safe = SwingTrajectory(sw.start, sw.end, 0.0, 1.0, HEIGHT, CLEARANCE).horizontal_window
     assert ub < 1.0 and ub >= safe[1]
     assert ua < 0.05 < safe[0]
     assert worst_gap(sw, FOOT, STAIRS, CLEARANCE) is None
+    # not a step-over climb (no support between): the two ends move together, the start waits
+    together = _swing(1.5, 0.60, 1.95 + 0.01 + TOE, 0.90)
+    (ta, tb), f = together.horizontal_window, together.horizontal_window[0] / safe[0]
+    assert ta > 0.1 and tb == pytest.approx(1.0 - f * (1.0 - safe[1]))
+    assert worst_gap(together, FOOT, STAIRS, CLEARANCE) is None
 
 
 def test_a_climbing_swing_lifts_the_heel_about_the_toe():

@@ -4,11 +4,13 @@
 normalised time. The safe window (the foot `clearance_m` above the higher end before it moves)
 needs no knowledge of the ground, but lifting a trailing foot straight up behind the body bends
 its knee and extends its hip towards their limits (Talos's trailing ankle reaches its limit on a
-0.15 m step-over). With the terrain known, `clear_swing` widens the window's start and end, each
-in steps from the safe window's towards the plain swing's 0 and 1, and keeps the widest pair whose
-sampled sole path keeps `clearance_m` above every surface it passes over (`worst_gap`): the swing
-of a riser just ahead of the toe waits, the swing of a tread far ahead does not, and a landing
-just past an edge delays only the window's end, not its start.
+0.15 m step-over). With the terrain known, `clear_swing` widens the window step by step towards
+(0, 1), the plain swing, and keeps the widest whose sampled sole path keeps `clearance_m` above
+every surface it passes over (`worst_gap`): the swing of a riser just ahead of the toe waits, the
+swing of a tread far ahead does not. A step-over climb passes two edges, the riser ahead of its
+start and the one behind its landing: its window's start and end are widened apart, so that a
+landing just past an edge delays only the end (G1 fell onto its landing with the two moved
+together).
 
 A step-over climb (from below the support foot's tread to above it) also lifts the heel, turning
 the sole about its toe (`swing.heel_lift_profile`) by the largest of `HEEL_LIFTS_RAD` that still
@@ -84,13 +86,12 @@ def worst_gap(swing: SwingTrajectory, foot: FootGeometry, terrain: Surface,
 def clear_swing(start: ContactPose, end: ContactPose, t_start_s: float, t_end_s: float, height_m: float,
                 clearance_m: float, foot: FootGeometry, terrain: Surface | None,
                 support_z_m: float | None = None) -> SwingTrajectory:
-    """The swing from `start` to `end` with the widest horizontal window (its start and end each
-    from the plain swing's 0 and 1 to the safe one's, the widest pair that clears `terrain`
-    (`worst_gap`), the earlier start between equally wide ones); the safe swing when none does
-    or when there is no terrain (a plan check then reports it), the plain swing of a level step
-    whose path clears, so a flat plan's swings are today's bit for bit. A step-over climb (the
-    support foot, at `support_z_m`, stands above the start and below the end) also lifts the
-    heel (`_heel_lifted`)."""
+    """The swing from `start` to `end` with the widest horizontal window (`_windows`, from the
+    plain swing's (0, 1) down to the safe one) that clears `terrain` (`worst_gap`); the safe swing
+    when none does or when there is no terrain (a plan check then reports it), the plain swing of
+    a level step whose path clears, so a flat plan's swings are today's bit for bit. A step-over
+    climb (the support foot, at `support_z_m`, stands above the start and below the end) tries
+    the window's start and end apart and lifts the heel (`_heel_lifted`)."""
     safe = SwingTrajectory(start, end, t_start_s, t_end_s, height_m, clearance_m)
     if is_flat(terrain):
         return safe
@@ -98,15 +99,23 @@ def clear_swing(start: ContactPose, end: ContactPose, t_start_s: float, t_end_s:
         plain = SwingTrajectory(start, end, t_start_s, t_end_s, height_m, clearance_m)
         if worst_gap(plain, foot, terrain, clearance_m) is None:
             return plain
-    ua, ub = safe.horizontal_window
-    fs = [k / WIDENINGS for k in range(WIDENINGS + 1)]
-    windows = sorted(((fa * ua, 1.0 - fb * (1.0 - ub)) for fa in fs for fb in fs), key=lambda w: (w[0] - w[1], w[0]))
-    for window in windows:
+    over = support_z_m is not None and start.z_m + 1e-9 < support_z_m < end.z_m - 1e-9
+    for window in _windows(safe.horizontal_window, over):
         swing = SwingTrajectory(start, end, t_start_s, t_end_s, height_m, clearance_m, window)
         if worst_gap(swing, foot, terrain, clearance_m) is None:
-            over = support_z_m is not None and start.z_m + 1e-9 < support_z_m < end.z_m - 1e-9
             return _heel_lifted(swing, foot, terrain) if over else swing
     return safe
+
+
+def _windows(safe: tuple[float, float], pairs: bool) -> list[tuple[float, float]]:
+    """The windows to try, widest first, from the plain swing's (0, 1) to `safe`: with `pairs`,
+    every pair of a start and an end each in WIDENINGS steps (the earlier start first between
+    equally wide ones); else the two ends moved together."""
+    ua, ub = safe
+    fs = [k / WIDENINGS for k in range(WIDENINGS + 1)]
+    if not pairs:
+        return [(f * ua, 1.0 - f * (1.0 - ub)) for f in fs]
+    return sorted(((fa * ua, 1.0 - fb * (1.0 - ub)) for fa in fs for fb in fs), key=lambda w: (w[0] - w[1], w[0]))
 
 
 def _heel_lifted(swing: SwingTrajectory, foot: FootGeometry, terrain: Surface) -> SwingTrajectory:
