@@ -38,3 +38,12 @@ def test_an_approach_already_within_reach_steps_onto_the_tread():
     xs = _xs(straight_on(6, 0.2, WALK, FOOT, near))
     # tread centre 0.45: 0.45 from the start, beyond reach; then 0.15 short of it, then onto it
     assert xs[:3] == [0.15, 0.45, 0.75]
+
+
+def test_down_a_staircase_the_approach_keeps_the_last_place_before_the_edge():
+    from tests.plan.fake_terrain import Box
+
+    down = FakeTerrain(boxes=(Box(center_xy_m=(-0.55, 0.0), size_xy_m=(2.0, 2.0), top_z_m=0.9),),
+                       stairs=(Stairs(start_x_m=0.45, rise_m=-0.15, tread_m=0.30, count=6),))
+    xs = _xs(straight_on(10, 0.2, WALK, FOOT, down))
+    assert xs[:3] == [0.2, pytest.approx(0.45 - SOLE_MARGIN_M - FOOT.length_m / 2), 0.6]

@@ -39,6 +39,8 @@ class Zone:
     name: str
     """The surface patch it is (`Surface.surface_at`'s name at its middle)."""
     tread: bool
+    z_m: float = 0.0
+    """The surface's height at its middle, metres."""
 
     @property
     def centre_m(self) -> float:
@@ -67,12 +69,14 @@ def walking_zones(terrain: Surface, sign: float, sole_length_m: float) -> list[Z
     zones = []
     for a, b in zip(bounds[:-1], bounds[1:]):
         mid = (a + b) / 2 if math.isfinite(a + b) else (b - 1.0 if math.isfinite(b) else a + 1.0)
-        name = terrain.surface_at(mid, 0.0).patch
+        point = terrain.surface_at(mid, 0.0)
+        name = point.patch
         is_tread = (a, b) in treads
         if is_tread and b - a < sole_length_m + 2 * SOLE_MARGIN_M - _TOL:
             raise UserError(f"{name} is {b - a:.4g} m deep, shorter than the sole ({sole_length_m:g} m) "
                             f"plus {2 * SOLE_MARGIN_M * 100:g} cm: no foot fits on it")
-        zones.append(Zone(sign * a, sign * b, name, is_tread) if sign > 0 else Zone(-b, -a, name, is_tread))
+        lo, hi = (sign * a, sign * b) if sign > 0 else (-b, -a)
+        zones.append(Zone(lo, hi, name, is_tread, point.z_m))
     return zones if sign > 0 else zones[::-1]
 
 
@@ -88,9 +92,10 @@ def advance(u_m: float, length_m: float, zones: Sequence[Zone], half_m: float, r
     support stands at its zone's end or on the tread before); otherwise a step shortened so that
     the next one, of the reach, lands on the tread's centre, or the zone's last place before the
     edge when that is nearer (the next step is then longer: `limits.check_plan` bounds it). A
-    reach beyond `length_m` (step-over: `step_length_max_m`) leaves the foot that stops before a
-    staircase room behind its first riser, so that its swing two treads up can move forward as it
-    rises instead of lifting straight up behind the body. Off a tread: `length_m` ahead but at
+    reach beyond `length_m` (step-over: `step_length_max_m`; only towards a tread higher than
+    the zone) leaves the foot that stops before a staircase up room behind its first riser, so
+    that its swing two treads up can move forward as it rises instead of lifting straight up
+    behind the body. Off a tread: `length_m` ahead but at
     least onto the next zone. From one flat-or-slope zone across an edge to another: the nearer of
     this zone's last place and the next zone's first one."""
     j = _zone_index(zones, u_m)
@@ -103,7 +108,7 @@ def advance(u_m: float, length_m: float, zones: Sequence[Zone], half_m: float, r
     nxt = zones[k]
     last_here = here.last_m(half_m)
     if nxt.tread:
-        reach = max(length_m, reach_m)
+        reach = max(length_m, reach_m) if nxt.z_m > here.z_m else length_m
         if here.tread or nxt.centre_m - u_m <= reach + _TOL or u_m >= last_here - _TOL:
             return nxt.centre_m
         return min(nxt.centre_m - reach, last_here)
