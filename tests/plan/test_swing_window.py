@@ -71,10 +71,18 @@ def test_a_climbing_swing_lifts_the_heel_about_the_toe():
 @pytest.mark.parametrize("start, end, support", [
     ((0.30, 0.0), (0.60, 0.15), 0.0),  # step-to: the leading foot from the support's tread
     ((0.34, 0.0), (0.60, 0.15), 0.15),  # step-to: the trailing foot joins the support
-    ((1.20, 0.45), (0.60, 0.15), 0.30),  # a step-over descent
     ((0.30, 0.0), (0.90, 0.30), None),  # no support given
 ])
-def test_only_a_step_over_climb_lifts_the_heel(start, end, support):
+def test_only_a_step_over_lifts_the_heel(start, end, support):
     sw = _swing(*start, *end, support)
     assert sw.heel_lift_rad == 0.0
     assert all(sw.pose(u).pitch_rad == 0.0 for u in np.linspace(0.0, 1.0, 11))
+
+
+def test_a_step_over_descent_lifts_the_heel_and_moves_both_window_ends_together():
+    sw = _swing(1.20, 0.45, 0.60, 0.15, 0.30)  # backward down: over the support's tread
+    assert sw.heel_lift_rad > 0.0
+    safe = SwingTrajectory(sw.start, sw.end, 0.0, 1.0, HEIGHT, CLEARANCE).horizontal_window
+    (_, ub), f = sw.horizontal_window, sw.horizontal_window[0] / safe[0]
+    assert ub == pytest.approx(1.0 - f * (1.0 - safe[1]))
+    assert worst_gap(sw, FOOT, STAIRS, CLEARANCE) is None

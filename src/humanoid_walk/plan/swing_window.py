@@ -12,10 +12,11 @@ start and the one behind its landing: its window's start and end are widened apa
 landing just past an edge delays only the end (G1 fell onto its landing with the two moved
 together).
 
-A step-over climb (from below the support foot's tread to above it) also lifts the heel, turning
-the sole about its toe (`swing.heel_lift_profile`) by the largest of `HEEL_LIFTS_RAD` that still
-clears: a trailing foot lifted high behind the body with its sole level drives the ankle pitch
-to its limit (Talos and G1 on their stair-up scenarios), and with it the dynamics filter's
+A step-over (from one side of the support foot's tread height to the other, up or down) also
+lifts the heel, turning the sole about its toe (`swing.heel_lift_profile`) by the largest of
+`HEEL_LIFTS_RAD` that still clears: a trailing foot held high behind the body with its sole level
+(lifted over two risers, or kept above its tread while the body goes down) drives the ankle pitch
+to its limit (Talos and G1 on their stair scenarios), and with it the dynamics filter's
 kinematic pre-pass, whose multibody ZMP then spikes and, through the preview, drags the CoM
 command back seconds ahead. The toe keeps the path of the swing without the lift, so the lift
 cannot bring the sole nearer an edge ahead.
@@ -90,8 +91,8 @@ def clear_swing(start: ContactPose, end: ContactPose, t_start_s: float, t_end_s:
     plain swing's (0, 1) down to the safe one) that clears `terrain` (`worst_gap`); the safe swing
     when none does or when there is no terrain (a plan check then reports it), the plain swing of
     a level step whose path clears, so a flat plan's swings are today's bit for bit. A step-over
-    climb (the support foot, at `support_z_m`, stands above the start and below the end) tries
-    the window's start and end apart and lifts the heel (`_heel_lifted`)."""
+    (the support foot, at `support_z_m`, stands between the start's and the end's heights) lifts
+    the heel (`_heel_lifted`); a step-over climb also tries the window's start and end apart."""
     safe = SwingTrajectory(start, end, t_start_s, t_end_s, height_m, clearance_m)
     if is_flat(terrain):
         return safe
@@ -99,8 +100,8 @@ def clear_swing(start: ContactPose, end: ContactPose, t_start_s: float, t_end_s:
         plain = SwingTrajectory(start, end, t_start_s, t_end_s, height_m, clearance_m)
         if worst_gap(plain, foot, terrain, clearance_m) is None:
             return plain
-    over = support_z_m is not None and start.z_m + 1e-9 < support_z_m < end.z_m - 1e-9
-    for window in _windows(safe.horizontal_window, over):
+    over = support_z_m is not None and min(start.z_m, end.z_m) + 1e-9 < support_z_m < max(start.z_m, end.z_m) - 1e-9
+    for window in _windows(safe.horizontal_window, over and end.z_m > start.z_m):
         swing = SwingTrajectory(start, end, t_start_s, t_end_s, height_m, clearance_m, window)
         if worst_gap(swing, foot, terrain, clearance_m) is None:
             return _heel_lifted(swing, foot, terrain) if over else swing
