@@ -72,6 +72,7 @@ def test_a_climbing_swing_lifts_the_heel_about_the_toe():
     ((0.30, 0.0), (0.60, 0.15), 0.0),  # step-to: the leading foot from the support's tread
     ((0.34, 0.0), (0.60, 0.15), 0.15),  # step-to: the trailing foot joins the support
     ((0.30, 0.0), (0.90, 0.30), None),  # no support given
+    ((0.30, 0.0), (0.90, 0.30), 0.26),  # the support nearer the end than the swing height
 ])
 def test_only_a_step_over_lifts_the_heel(start, end, support):
     sw = _swing(*start, *end, support)

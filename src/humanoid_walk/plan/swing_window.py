@@ -91,8 +91,9 @@ def clear_swing(start: ContactPose, end: ContactPose, t_start_s: float, t_end_s:
     plain swing's (0, 1) down to the safe one) that clears `terrain` (`worst_gap`); the safe swing
     when none does or when there is no terrain (a plan check then reports it), the plain swing of
     a level step whose path clears, so a flat plan's swings are today's bit for bit. A step-over
-    (the support foot, at `support_z_m`, stands between the start's and the end's heights) lifts
-    the heel (`_heel_lifted`); a step-over climb also tries the window's start and end apart."""
+    (`_steps_over`: the support foot, at `support_z_m`, stands between the start's and the end's
+    heights, more than `height_m` from each) lifts the heel (`_heel_lifted`); a step-over climb
+    also tries the window's start and end apart."""
     safe = SwingTrajectory(start, end, t_start_s, t_end_s, height_m, clearance_m)
     if is_flat(terrain):
         return safe
@@ -100,12 +101,22 @@ def clear_swing(start: ContactPose, end: ContactPose, t_start_s: float, t_end_s:
         plain = SwingTrajectory(start, end, t_start_s, t_end_s, height_m, clearance_m)
         if worst_gap(plain, foot, terrain, clearance_m) is None:
             return plain
-    over = support_z_m is not None and min(start.z_m, end.z_m) + 1e-9 < support_z_m < max(start.z_m, end.z_m) - 1e-9
+    over = _steps_over(start.z_m, end.z_m, support_z_m, height_m)
     for window in _windows(safe.horizontal_window, over and end.z_m > start.z_m):
         swing = SwingTrajectory(start, end, t_start_s, t_end_s, height_m, clearance_m, window)
         if worst_gap(swing, foot, terrain, clearance_m) is None:
             return _heel_lifted(swing, foot, terrain) if over else swing
     return safe
+
+
+def _steps_over(start_z_m: float, end_z_m: float, support_z_m: float | None, height_m: float) -> bool:
+    """The swing passes the support foot's tread height (a step-over on stairs, up or down): the
+    support stands more than the swing's `height_m` above one end and below the other. A walk
+    on a slope, whose footholds differ by a few centimetres, does not."""
+    if support_z_m is None:
+        return False
+    lo, hi = sorted((start_z_m, end_z_m))
+    return support_z_m - lo > height_m and hi - support_z_m > height_m
 
 
 def _windows(safe: tuple[float, float], pairs: bool) -> list[tuple[float, float]]:
