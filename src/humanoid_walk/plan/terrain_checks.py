@@ -56,12 +56,13 @@ def check_rise(what: str, side: str, pose: ContactPose, support: ContactPose, wa
 
 
 def check_swing(what: str, side: str, start: ContactPose, end: ContactPose, walk: WalkParams, foot: FootGeometry,
-                terrain: Surface) -> None:
+                terrain: Surface, support_z_m: float | None = None) -> None:
     """UserError when the swing from `start` to `end` (the one the walk will take:
-    `swing_window.clear_swing` with the walk's step height and clearance) passes less than
-    swing_clearance_m above a surface other than the two it leaves and lands on (an edge, a tread
-    between, an obstacle), or dips into any surface (`swing_window.worst_gap`)."""
-    tr = clear_swing(start, end, 0.0, 1.0, walk.step_height_m, walk.swing_clearance_m, foot, terrain)
+    `swing_window.clear_swing` with the walk's step height and clearance and the support foot's
+    height `support_z_m`) passes less than swing_clearance_m above a surface other than the two it
+    leaves and lands on (an edge, a tread between, an obstacle), or dips into any surface
+    (`swing_window.worst_gap`)."""
+    tr = clear_swing(start, end, 0.0, 1.0, walk.step_height_m, walk.swing_clearance_m, foot, terrain, support_z_m)
     worst = worst_gap(tr, foot, terrain, walk.swing_clearance_m)
     if worst is not None:
         gap, u, patch = worst
@@ -81,5 +82,6 @@ def check_on_terrain(plan: FootstepPlan, walk: WalkParams, foot: FootGeometry, t
         support_side = "right" if st.side == "left" else "left"
         check_support(what, st.side, st.pose, own, terrain)
         check_rise(what, st.side, st.pose, plan.support_pose(i), walk, own, foot.on(support_side))
-        check_swing(what, st.side, left if st.side == "left" else right, st.pose, walk, own, terrain)
+        check_swing(what, st.side, left if st.side == "left" else right, st.pose, walk, own, terrain,
+                    plan.support_pose(i).z_m)
 
