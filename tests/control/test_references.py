@@ -35,10 +35,9 @@ def test_in_single_support_the_swing_foot_is_the_swings_pose():
     assert support == "left" and poses[0] == LEFT
     assert poses[1] == cur.swings[0].pose(t)
     assert poses[1].z_m == pytest.approx(0.06 + WALK.step_height_m)  # above the raised landing
-    # between two heights the tilt follows the horizontal motion, which waits for the clearance
-    ua, ub = cur.swings[0].horizontal_window
-    assert 0.0 < ua < 0.5 < ub < 1.0
+    ua, ub = cur.swings[0].horizontal_window  # a swing between two heights tilts as it moves
     assert poses[1].pitch_rad == pytest.approx(-0.08 * min_jerk((0.5 - ua) / (ub - ua)))
+    assert -0.08 < poses[1].pitch_rad < 0.0
     assert swing_u == [None, pytest.approx(0.5)]
 
 

@@ -10,9 +10,11 @@ from humanoid_walk.frames import ContactPose
 from humanoid_walk.plan.generators import straight
 from humanoid_walk.plan.limits import check_plan
 from humanoid_walk.plan.plan_file import plan_from_dict
-from humanoid_walk.plan.stair_steps import straight_on, walking_zones
+from humanoid_walk.plan.stair_steps import SOLE_MARGIN_M, straight_on, walking_zones
 from humanoid_walk.robot.description import load_robot
 from humanoid_walk.world.terrain import Box, Slope, Stairs, Terrain
+from tests.plan.talos_like import FOOT as TL_FOOT
+from tests.plan.talos_like import WALK as TL_WALK
 
 TALOS = load_robot("talos")
 WALK, FOOT = TALOS.walk, TALOS.foot
@@ -26,19 +28,21 @@ def _xz(plan):
 
 def test_step_over_puts_one_foot_on_each_tread_centre():
     plan = straight_on(9, 0.2, WALK, FOOT, UP)
-    # flat 0.2 m, shortened to the last place before the riser (0.45 - 0.01 - 0.1025), then the
-    # tread centres 0.6, 0.9, ... one per step, the landing a sole and 1 cm past the last riser
-    assert _xz(plan) == [("left", 0.2, 0.0), ("right", 0.3375, 0.0), ("left", 0.6, 0.15), ("right", 0.9, 0.3),
+    # flat 0.2 m, then step_length_max_m (0.30) short of the first tread's centre (room behind the
+    # riser for the trailing foot's climb), then the tread centres 0.6, 0.9, ... one per step, the
+    # landing a sole and 1 cm past the last riser
+    assert _xz(plan) == [("left", 0.2, 0.0), ("right", 0.3, 0.0), ("left", 0.6, 0.15), ("right", 0.9, 0.3),
                          ("left", 1.2, 0.45), ("right", 1.5, 0.6), ("left", 1.8, 0.75), ("right", 2.0625, 0.9),
                          ("left", 2.0625, 0.9)]
     check_plan(plan, WALK, FOOT, UP)
     assert all(st.pose.is_level and st.pose.y_m == (0.085 if st.side == "left" else -0.085) for st in plan.steps)
 
 
-def test_the_last_flat_step_keeps_the_nominal_length_to_the_first_tread_when_it_can():
+def test_the_last_flat_step_before_a_climb_stops_a_step_short_of_the_first_tread():
     plan = straight_on(5, 0.28, WALK, FOOT, Terrain(stairs=(Stairs(0.75, 0.15, 0.30, 3),)))
-    # 0.28, 0.56, then 0.84 would put the sole on the riser at 0.75: 0.62 (= 0.9 - 0.28), then 0.9
-    assert _xz(plan)[:4] == [("left", 0.28, 0.0), ("right", 0.56, 0.0), ("left", 0.62, 0.0), ("right", 0.9, 0.15)]
+    # 0.28, 0.56, then 0.84 would put the sole on the riser at 0.75: step-over stops
+    # step_length_max_m (0.30) short of the first tread's centre, 0.6, then 0.9
+    assert _xz(plan)[:4] == [("left", 0.28, 0.0), ("right", 0.56, 0.0), ("left", 0.6, 0.0), ("right", 0.9, 0.15)]
 
 
 def test_step_to_puts_both_feet_on_each_tread():
@@ -115,3 +119,44 @@ def test_boxes_only_keep_the_nominal_steps_and_put_them_on_the_tops():
     boxes = Terrain(boxes=(Box(center_xy_m=(0.4, 0.085), size_xy_m=(0.3, 0.16), top_z_m=0.05),))
     plan = straight_on(2, 0.4, WALK, FOOT, boxes, close=False)
     assert [(st.pose.x_m, st.pose.z_m) for st in plan.steps] == [(0.4, 0.05), (0.8, 0.0)]
+
+
+# ---- the approach to a staircase ----
+
+STAIRS_6 = Terrain(stairs=(Stairs(start_x_m=0.45, rise_m=0.15, tread_m=0.30, count=6),))
+"""Six risers of 0.15 m on 0.30 m treads from x 0.45: the first tread's centre is at x 0.60."""
+
+
+def _xs6(plan):
+    return [round(st.pose.x_m, 4) for st in plan.steps]
+
+
+def test_step_over_approach_leaves_the_trailing_foot_room_behind_the_first_riser():
+    plan = straight_on(10, 0.2, TL_WALK, TL_FOOT, STAIRS_6)
+    xs = _xs6(plan)
+    # left 0.2, then the right stops step_length_max_m (0.3) short of the first tread's centre
+    # rather than at the last place before the riser (0.45 - 0.01 - 0.1025 = 0.3375)
+    assert xs[:4] == [0.2, 0.3, 0.6, 0.9]
+    assert 0.45 - (xs[1] + TL_FOOT.length_m / 2) == pytest.approx(0.0475)
+    assert [st.pose.z_m for st in plan.steps[:4]] == pytest.approx([0.0, 0.0, 0.15, 0.30])
+    assert xs[2] - xs[1] == pytest.approx(TL_WALK.step_length_max_m)
+
+
+def test_step_to_approach_keeps_the_last_place_before_the_riser():
+    plan = straight_on(13, 0.2, TL_WALK, TL_FOOT, STAIRS_6, gait="step-to")
+    xs = _xs6(plan)
+    assert xs[:4] == [0.2, pytest.approx(0.45 - SOLE_MARGIN_M - TL_FOOT.length_m / 2), 0.6, 0.6]
+
+
+def test_an_approach_already_within_reach_steps_onto_the_tread():
+    near = Terrain(stairs=(Stairs(start_x_m=0.30, rise_m=0.15, tread_m=0.30, count=3),))
+    xs = _xs6(straight_on(6, 0.2, TL_WALK, TL_FOOT, near))
+    # tread centre 0.45: 0.45 from the start, beyond reach; then 0.15 short of it, then onto it
+    assert xs[:3] == [0.15, 0.45, 0.75]
+
+
+def test_down_a_staircase_the_approach_keeps_the_last_place_before_the_edge():
+    down = Terrain(boxes=(Box(center_xy_m=(-0.55, 0.0), size_xy_m=(2.0, 2.0), top_z_m=0.9),),
+                       stairs=(Stairs(start_x_m=0.45, rise_m=-0.15, tread_m=0.30, count=6),))
+    xs = _xs6(straight_on(10, 0.2, TL_WALK, TL_FOOT, down))
+    assert xs[:3] == [0.2, pytest.approx(0.45 - SOLE_MARGIN_M - TL_FOOT.length_m / 2), 0.6]

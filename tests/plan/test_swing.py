@@ -241,3 +241,23 @@ def test_a_swing_between_two_heights_needs_its_height_above_the_clearance():
         SwingTrajectory(_p(0, 0, 0.0, 0), _p(0.3, 0, 0.0, 0), 0.0, 1.0, 0.05, clearance_m=-0.01)
     # a level swing has no window to fit: any height will do
     assert SwingTrajectory(_p(0, 0, 0.0, 0), _p(0.3, 0, 0.0, 0), 0.0, 1.0, 0.02, clearance_m=0.02).apex_z_m == 0.02
+def test_heel_lift_profile_is_level_at_both_ends_and_highest_midway():
+    from humanoid_walk.plan.swing import HEEL_LIFT_END, heel_lift_profile
+
+    assert heel_lift_profile(0.0) == 0.0 and heel_lift_profile(HEEL_LIFT_END) == 0.0
+    assert heel_lift_profile(0.9) == 0.0
+    assert heel_lift_profile(HEEL_LIFT_END / 2) == pytest.approx(1.0)
+    assert heel_lift_profile(HEEL_LIFT_END / 4) == pytest.approx(0.5)
+
+
+def test_a_heel_lift_turns_the_sole_about_its_toe():
+    start, end = _p(0.0, -0.085, 0.0, 0.0), _p(0.6, -0.085, 0.3, 0.0)
+    tr = SwingTrajectory(start, end, 0.0, 1.0, 0.05, 0.02, (0.1, 0.9), heel_lift_rad=0.4, toe_m=0.1)
+    plain = SwingTrajectory(start, end, 0.0, 1.0, 0.05, 0.02, (0.1, 0.9))
+    p, q = tr.pose(0.3), plain.pose(0.3)  # the lift's peak
+    assert p.pitch_rad == pytest.approx(0.4)
+    assert p.x_m + 0.1 * math.cos(0.4) == pytest.approx(q.x_m + 0.1)
+    assert p.z_m - 0.1 * math.sin(0.4) == pytest.approx(q.z_m)
+    assert tr.pose(1.0) == end and tr.pose(0.0) == start
+    with pytest.raises(UserError, match="heel_lift_rad"):
+        SwingTrajectory(start, end, 0.0, 1.0, 0.05, 0.02, heel_lift_rad=-0.1)

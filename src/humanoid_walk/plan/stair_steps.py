@@ -39,6 +39,8 @@ class Zone:
     name: str
     """The surface patch it is (`Surface.surface_at`'s name at its middle)."""
     tread: bool
+    z_m: float = 0.0
+    """The surface's height at its middle, metres."""
 
     @property
     def centre_m(self) -> float:
@@ -67,12 +69,14 @@ def walking_zones(terrain: Surface, sign: float, sole_length_m: float) -> list[Z
     zones = []
     for a, b in zip(bounds[:-1], bounds[1:]):
         mid = (a + b) / 2 if math.isfinite(a + b) else (b - 1.0 if math.isfinite(b) else a + 1.0)
-        name = terrain.surface_at(mid, 0.0).patch
+        point = terrain.surface_at(mid, 0.0)
+        name = point.patch
         is_tread = (a, b) in treads
         if is_tread and b - a < sole_length_m + 2 * SOLE_MARGIN_M - _TOL:
             raise UserError(f"{name} is {b - a:.4g} m deep, shorter than the sole ({sole_length_m:g} m) "
                             f"plus {2 * SOLE_MARGIN_M * 100:g} cm: no foot fits on it")
-        zones.append(Zone(sign * a, sign * b, name, is_tread) if sign > 0 else Zone(-b, -a, name, is_tread))
+        lo, hi = (sign * a, sign * b) if sign > 0 else (-b, -a)
+        zones.append(Zone(lo, hi, name, is_tread, point.z_m))
     return zones if sign > 0 else zones[::-1]
 
 
@@ -80,16 +84,20 @@ def _zone_index(zones: Sequence[Zone], u_m: float) -> int:
     return next(i for i, z in enumerate(zones) if z.lo_m - _TOL <= u_m <= z.hi_m + _TOL)
 
 
-def advance(u_m: float, length_m: float, zones: Sequence[Zone], half_m: float) -> float:
+def advance(u_m: float, length_m: float, zones: Sequence[Zone], half_m: float, reach_m: float = 0.0) -> float:
     """The next sole centre ahead of a support sole centred at `u_m` (walking coordinates).
 
     In a flat-or-slope zone: `length_m` ahead while the sole stays inside the zone. Towards a
-    tread: its centre when it is within `length_m` (or the support stands at its zone's end or on
-    the tread before); otherwise a step shortened so that the next one, of `length_m`, lands on
-    the tread's centre, or the zone's last place before the edge when that is nearer (the next
-    step is then longer than `length_m`: `limits.check_plan` bounds it). Off a tread: `length_m`
-    ahead but at least onto the next zone. From one flat-or-slope zone across an edge to another:
-    the nearer of this zone's last place and the next zone's first one."""
+    tread: its centre when it is within the reach, the larger of `length_m` and `reach_m` (or the
+    support stands at its zone's end or on the tread before); otherwise a step shortened so that
+    the next one, of the reach, lands on the tread's centre, or the zone's last place before the
+    edge when that is nearer (the next step is then longer: `limits.check_plan` bounds it). A
+    reach beyond `length_m` (step-over: `step_length_max_m`; only towards a tread higher than
+    the zone) leaves the foot that stops before a staircase up room behind its first riser, so
+    that its swing two treads up can move forward as it rises instead of lifting straight up
+    behind the body. Off a tread: `length_m` ahead but at
+    least onto the next zone. From one flat-or-slope zone across an edge to another: the nearer of
+    this zone's last place and the next zone's first one."""
     j = _zone_index(zones, u_m)
     here, cand = zones[j], u_m + length_m
     if not here.tread and cand <= here.last_m(half_m) + _TOL:
@@ -100,9 +108,10 @@ def advance(u_m: float, length_m: float, zones: Sequence[Zone], half_m: float) -
     nxt = zones[k]
     last_here = here.last_m(half_m)
     if nxt.tread:
-        if here.tread or nxt.centre_m - u_m <= length_m + _TOL or u_m >= last_here - _TOL:
+        reach = max(length_m, reach_m) if nxt.z_m > here.z_m else length_m
+        if here.tread or nxt.centre_m - u_m <= reach + _TOL or u_m >= last_here - _TOL:
             return nxt.centre_m
-        return min(nxt.centre_m - length_m, last_here)
+        return min(nxt.centre_m - reach, last_here)
     onto = min(max(cand, nxt.first_m(half_m)), nxt.last_m(half_m))
     if here.tread or last_here <= u_m + _TOL or onto - cand < cand - last_here:
         return onto
@@ -110,7 +119,7 @@ def advance(u_m: float, length_m: float, zones: Sequence[Zone], half_m: float) -
 
 
 def _centres(n: int, lengths: Sequence[float], zones: Sequence[Zone], half_m: float, u0: float,
-             first_side: str, gait: str, close: bool) -> list[float]:
+             first_side: str, gait: str, close: bool, reach_m: float = 0.0) -> list[float]:
     """The sole centre of each footstep, walking coordinates (see `straight_on`)."""
     at = {"left": u0, "right": u0}
     side, out = first_side, []
@@ -120,7 +129,7 @@ def _centres(n: int, lengths: Sequence[float], zones: Sequence[Zone], half_m: fl
         if (close and i == n - 1) or joins:
             u = sup
         else:
-            u = advance(sup, lengths[i], zones, half_m)
+            u = advance(sup, lengths[i], zones, half_m, reach_m)
         at[side] = u
         out.append(u)
         side = other_side(side)
@@ -139,16 +148,16 @@ def straight_on(n_steps: int, step_length_m: float | Sequence[float], walk: Walk
 
     The count of footsteps is `n_steps`, as on the flat. On flat ground and slopes each footstep
     lands `step_length_m` ahead of the support foot (`advance`); the last flat step before a
-    staircase is shortened so that the next lands on the first tread's centre (the next of the
-    nominal length if the sole then stays clear of the riser, else the last place before it).
-    Step-over (the default): every footstep goes to the next tread's centre, two treads up or
-    down from where the foot was, one from the support foot. `gait = "step-to"`: the leading
-    foot steps onto the next tread, the other joins it beside it (same x), then the lead goes
-    on. Off the last tread the foot lands at least a sole and a margin past the last riser, and
-    the walk goes on with the nominal step length. With a scalar length and `close`, the last
-    step lands beside the support foot. Lateral positions as `straight`. The stairs and slopes
-    must run along x: the start heading is 0 (with no stairs or slope, any heading:
-    `straight`'s footsteps put on the surface).
+    staircase is shortened so that the next lands on the first tread's centre (step-over: the next
+    of `step_length_max_m`; step-to: of the nominal length; in both the last place before the
+    riser if that is nearer). Step-over (the default): every
+    footstep goes to the next tread's centre, two treads up or down from where the foot was, one
+    from the support foot. `gait = "step-to"`: the leading foot steps onto the next tread, the
+    other joins it beside it (same x), then the lead goes on. Off the last tread the foot lands
+    at least a sole and a margin past the last riser, and the walk goes on with the nominal step
+    length. With a scalar length and `close`, the last step lands beside the support foot.
+    Lateral positions as `straight`. The stairs and slopes must run along x: the start heading
+    is 0 (with no stairs or slope, any heading: `straight`'s footsteps put on the surface).
     """
     one_of(gait, "gait", GAITS)
     n = _count(n_steps)
@@ -168,7 +177,8 @@ def straight_on(n_steps: int, step_length_m: float | Sequence[float], walk: Walk
     side = _check_side(first_side)
     u0 = sign * (start.x_m + foot.offset_x_m)
     centres = _centres(n, [abs(v) for v in lengths], zones, foot.length_m / 2, u0, side, gait,
-                       close and isinstance(step_length_m, (int, float)))
+                       close and isinstance(step_length_m, (int, float)),
+                       walk.step_length_max_m if gait == "step-over" else 0.0)
     widths = _per_step(walk.foot_spacing_m if foot_spacing_m is None else foot_spacing_m, n, "foot_spacing_m")
     left, right = _stance(start, walk.foot_spacing_m)
     y = {"left": left.y_m, "right": right.y_m}
