@@ -14,6 +14,7 @@ within 1 cm in x/y and 5 mm in height) are checked from the same numbers.
 from __future__ import annotations
 
 import argparse
+import math
 import platform
 import sys
 import time
@@ -41,7 +42,7 @@ STAIRS = """description = "bisection stairs"
 kind = "straight"
 n_steps = {n_steps}
 step_length_m = 0.2
-single_support_s = 1.0
+single_support_s = {single_s}
 double_support_s = 0.3
 gait = "{gait}"
 {platform}
@@ -57,11 +58,12 @@ center_xy_m = [-0.55, 0.0]
 size_xy_m = [2.0, 2.0]
 top_z_m = {top}
 """
-BISECTIONS = {  # name -> (gait, tread m, direction)
-    "step-over up": ("step-over", 0.30, 1), "step-over down": ("step-over", 0.30, -1),
-    "step-to up": ("step-to", 0.26, 1), "step-to down": ("step-to", 0.26, -1),
+BISECTIONS = {  # name -> (gait, tread m, direction, single support s): the built-in stairs' timing
+    "step-over up": ("step-over", 0.30, 1, 1.4), "step-over down": ("step-over", 0.30, -1, 1.4),
+    "step-to up": ("step-to", 0.26, 1, 1.0), "step-to down": ("step-to", 0.26, -1, 1.0),
 }
-RISE_LOW_M, RISE_HIGH_M, BISECTION_STEPS = 0.05, 0.22, 4
+RISE_LOW_M, RISE_HIGH_M, BISECTION_STEPS = 0.05, 0.20, 4
+"""The bisection's range (m): the upper end within Talos's step_height_max_m (0.203 m), which no plan exceeds."""
 
 
 def fits(robot: str, scenario: str) -> str | None:
@@ -143,11 +145,11 @@ def height_cost(robot: str, scenario: str) -> tuple[float, float]:
     return float(np.sqrt(np.mean(err ** 2))), float(err.max())
 
 
-def stairs_file(folder: Path, gait: str, tread: float, direction: int, rise: float) -> Path:
+def stairs_file(folder: Path, gait: str, tread: float, direction: int, single_s: float, rise: float) -> Path:
     """A 4-riser staircase of `rise` (down from a platform when direction < 0), in `folder`."""
     n_steps = 8 if gait == "step-over" else 13
     top = 4 * rise if direction < 0 else None
-    text = STAIRS.format(n_steps=n_steps, gait=gait, rise=f"{direction * rise:.4f}", tread=tread,
+    text = STAIRS.format(n_steps=n_steps, gait=gait, rise=f"{direction * rise:.4f}", tread=tread, single_s=single_s,
                          platform=PLATFORM.format(top=f"{top:.4f}") if top else "")
     path = folder / f"stairs-{gait}-{'up' if direction > 0 else 'down'}-{rise:.4f}.toml"
     path.write_text(text)
@@ -155,21 +157,28 @@ def stairs_file(folder: Path, gait: str, tread: float, direction: int, rise: flo
 
 
 def bisect_rises(folder: Path, processes: int | None) -> dict[str, tuple[float, float, list[str]]]:
-    """name -> (largest rise climbed ok, smallest that was not, what each trial gave), all four
-    bisections advancing together (one grid of four runs per round)."""
+    """name -> (largest rise walked ok, smallest that was not: 0 / inf when none), and what each
+    trial gave: both ends of the range first, then `BISECTION_STEPS` halvings where the one end was
+    ok and the other not; the four bisections advance together (one grid of runs per round)."""
     folder.mkdir(parents=True, exist_ok=True)
-    state = {name: [0.0, RISE_HIGH_M, []] for name in BISECTIONS}
-    rounds = [RISE_LOW_M, RISE_HIGH_M] + [None] * BISECTION_STEPS
-    for fixed in rounds:
-        trial = {name: (fixed if fixed is not None else 0.5 * (s[0] + s[1])) for name, s in state.items()}
+    state = {name: [0.0, math.inf, []] for name in BISECTIONS}
+    for round_ in range(2 + BISECTION_STEPS):
+        trial = {}
+        for name, (lo, hi, _) in state.items():
+            if round_ < 2:
+                trial[name] = (RISE_LOW_M, RISE_HIGH_M)[round_]
+            elif lo > 0.0 and hi < math.inf:
+                trial[name] = 0.5 * (lo + hi)
+        if not trial:
+            break
         specs = [{"robot": "talos", "method": "pzcsa", "stabilizer": True,
-                  "scenario": str(stairs_file(folder, *BISECTIONS[name], trial[name]))} for name in BISECTIONS]
-        for name, m in zip(BISECTIONS, run_grid(specs, processes, progress=False)):
-            rise, ok = trial[name], m.get("status") == "ok"
+                  "scenario": str(stairs_file(folder, *BISECTIONS[name], rise))} for name, rise in trial.items()]
+        for (name, rise), m in zip(trial.items(), run_grid(specs, processes, progress=False)):
+            ok = m.get("status") == "ok"
             state[name][2].append(f"{rise * 100:.1f} cm {m.get('status', 'error')}")
             if ok:
                 state[name][0] = max(state[name][0], rise)
-            elif fixed is None or fixed == RISE_HIGH_M:
+            else:
                 state[name][1] = min(state[name][1], rise)
     return {name: (lo, hi, trials) for name, (lo, hi, trials) in state.items()}
 
@@ -215,10 +224,12 @@ def report(rows: list[list[str]], missed: list[str], rises: dict | None, wall_s:
             markdown_table(["robot", "scenario", "rms", "max"], height_rows())]
     if rises is not None:
         out += ["", "## The largest stair rise Talos climbs (4 risers; bisection)", "",
-                "Step-over on 0.30 m treads, step-to on 0.26 m treads, 1.0 s single and 0.3 s double "
-                "support; down from a platform. `ok` as in the table above. The anchor: 0.185 m "
-                "(lipm_walking_controller's HRP-4 staircase, step-to).", ""]
-        table = [[name, f"{lo * 100:.1f} cm" if lo else "none", f"{hi * 100:.1f} cm", ", ".join(trials)]
+                "Step-over on 0.30 m treads at 1.4 s single support, step-to on 0.26 m treads at 1.0 s "
+                "(the built-in stairs' timing), 0.3 s double support; down from a platform. `ok` as in "
+                "the table above. Rises from 5 cm to 20 cm (Talos's step_height_max_m is 0.203 m: no plan "
+                "goes beyond it). The anchor: 0.185 m (lipm_walking_controller's HRP-4 staircase, step-to).", ""]
+        table = [[name, f"{lo * 100:.1f} cm" if lo else "none", f"{hi * 100:.1f} cm" if hi < math.inf else "none",
+                  ", ".join(trials)]
                  for name, (lo, hi, trials) in rises.items()]
         out.append(markdown_table(["gait", "largest ok", "smallest not ok", "trials"], table))
     return "\n".join(out) + "\n"
