@@ -148,16 +148,23 @@ def height_cost(robot: str, scenario: str) -> tuple[float, float]:
 def stairs_file(folder: Path, gait: str, tread: float, direction: int, single_s: float, rise: float) -> Path:
     """A 4-riser staircase of `rise` (down from a platform when direction < 0), in `folder`."""
     n_steps = 8 if gait == "step-over" else 13
+    rise = round(rise, 4)  # as written, so that the platform is exactly four of them
     top = 4 * rise if direction < 0 else None
     text = STAIRS.format(n_steps=n_steps, gait=gait, rise=f"{direction * rise:.4f}", tread=tread, single_s=single_s,
-                         platform=PLATFORM.format(top=f"{top:.4f}") if top else "")
+                         platform=PLATFORM.format(top=repr(top)) if top else "")
     path = folder / f"stairs-{gait}-{'up' if direction > 0 else 'down'}-{rise:.4f}.toml"
     path.write_text(text)
     return path
 
 
+def walked(m: dict) -> bool:
+    """Every planned step made, no fall, no failure (the ZMP may have reached the sole's edge)."""
+    return (m.get("status") in ("ok", "zmp_outside") and m.get("steps_completed") == m.get("steps_planned")
+            and not m.get("fell"))
+
+
 def bisect_rises(folder: Path, processes: int | None) -> dict[str, tuple[float, float, list[str]]]:
-    """name -> (largest rise walked ok, smallest that was not: 0 / inf when none), and what each
+    """name -> (largest rise walked (`walked`), smallest that was not: 0 / inf when none), and what each
     trial gave: both ends of the range first, then `BISECTION_STEPS` halvings where the one end was
     ok and the other not; the four bisections advance together (one grid of runs per round)."""
     folder.mkdir(parents=True, exist_ok=True)
@@ -174,7 +181,7 @@ def bisect_rises(folder: Path, processes: int | None) -> dict[str, tuple[float, 
         specs = [{"robot": "talos", "method": "pzcsa", "stabilizer": True,
                   "scenario": str(stairs_file(folder, *BISECTIONS[name], rise))} for name, rise in trial.items()]
         for (name, rise), m in zip(trial.items(), run_grid(specs, processes, progress=False)):
-            ok = m.get("status") == "ok"
+            ok = walked(m)
             state[name][2].append(f"{rise * 100:.1f} cm {m.get('status', 'error')}")
             if ok:
                 state[name][0] = max(state[name][0], rise)
@@ -225,13 +232,13 @@ def report(rows: list[list[str]], missed: list[str], rises: dict | None, wall_s:
     if rises is not None:
         out += ["", "## The largest stair rise Talos climbs (4 risers; bisection)", "",
                 "Step-over on 0.30 m treads at 1.4 s single support, step-to on 0.26 m treads at 1.0 s "
-                "(the built-in stairs' timing), 0.3 s double support; down from a platform. `ok` as in "
-                "the table above. Rises from 5 cm to 20 cm (Talos's step_height_max_m is 0.203 m: no plan "
+                "(the built-in stairs' timing), 0.3 s double support; down from a platform. Walked: every "
+                "step, no fall (the status of each trial says whether the ZMP also stayed inside). Rises from 5 cm to 20 cm (Talos's step_height_max_m is 0.203 m: no plan "
                 "goes beyond it). The anchor: 0.185 m (lipm_walking_controller's HRP-4 staircase, step-to).", ""]
         table = [[name, f"{lo * 100:.1f} cm" if lo else "none", f"{hi * 100:.1f} cm" if hi < math.inf else "none",
                   ", ".join(trials)]
                  for name, (lo, hi, trials) in rises.items()]
-        out.append(markdown_table(["gait", "largest ok", "smallest not ok", "trials"], table))
+        out.append(markdown_table(["gait", "largest walked", "smallest not walked", "trials"], table))
     return "\n".join(out) + "\n"
 
 

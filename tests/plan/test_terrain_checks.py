@@ -66,9 +66,9 @@ def test_a_rise_or_drop_beyond_step_height_max_is_an_error():
 
 
 @pytest.mark.parametrize("top_m, message", [
-    (0.04, r"^plan: step 1: the left swing passes 2.09 cm below box\[0\] at 24% of the swing, under "
+    (0.04, r"^plan: step 1: the left swing passes 0.543 cm above box\[0\] at 38% of the swing, under "
            r"swing_clearance_m 0.02$"),
-    (0.035, r"^plan: step 1: the left swing passes 1.47 cm above box\[0\] at 48% of the swing"),
+    (0.035, r"^plan: step 1: the left swing passes 1.38 cm above box\[0\] at 57% of the swing"),
 ])
 def test_a_swing_too_close_to_an_edge_it_passes_is_an_error(top_m, message):
     obstacle = Terrain(boxes=(Box(center_xy_m=(0.15, 0.085), size_xy_m=(0.06, 0.3), top_z_m=top_m),))

@@ -99,6 +99,15 @@ def _checked(p: ContactPose, where: str) -> ContactPose:
     return p
 
 
+def safe_window(z0_m: float, z1_m: float, height_m: float, clearance_m: float) -> tuple[float, float]:
+    """(ua, ub): the horizontal window of a swing from height z0 to z1 that moves only while
+    `clearance_m` above the higher end, zc = max(z0, z1) + clearance: ua when the rise to the apex
+    reaches zc, ub when the descent leaves it (the module docstring; height_m > clearance_m)."""
+    apex, zc = max(z0_m, z1_m) + height_m, max(z0_m, z1_m) + clearance_m
+    return (0.5 * min_jerk_inverse((zc - z0_m) / (apex - z0_m)),
+            0.5 + 0.5 * min_jerk_inverse((apex - zc) / (apex - z1_m)))
+
+
 @dataclass(frozen=True, init=False)
 class SwingTrajectory:
     """The swing from `start` to `end` (their heights are the profile's z0 and z1) over
@@ -158,10 +167,7 @@ class SwingTrajectory:
         if window is not None:
             object.__setattr__(self, "_window", (float(window[0]), float(window[1])))
         elif stepped:
-            zc = max(s0.z_m, s1.z_m) + clearance_m
-            ua = 0.5 * min_jerk_inverse((zc - s0.z_m) / (apex - s0.z_m))
-            ub = 0.5 + 0.5 * min_jerk_inverse((apex - zc) / (apex - s1.z_m))
-            object.__setattr__(self, "_window", (ua, ub))
+            object.__setattr__(self, "_window", safe_window(s0.z_m, s1.z_m, height_m, clearance_m))
 
     @property
     def apex_z_m(self) -> float:

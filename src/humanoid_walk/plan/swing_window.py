@@ -21,15 +21,18 @@ kinematic pre-pass, whose multibody ZMP then spikes and, through the preview, dr
 command back seconds ahead. The toe keeps the path of the swing without the lift, so the lift
 cannot bring the sole nearer an edge ahead.
 
-The path is looked at on the grid of `surface.sole_grid` at `SWING_SAMPLES` poses (`swing_gaps`
-says which points must keep the clearance and which must only not dip in).
+The path is looked at on the grid of `surface.sole_grid` at `SWING_SAMPLES` poses: while the
+whole sole is over the surface it leaves or the one it lands on, it must only not dip in (1 mm);
+partly over anything else (an edge, a tread between, an obstacle) it must keep the clearance.
 """
 
 from __future__ import annotations
 
+import math
+
 from humanoid_walk.frames import ContactPose
 from humanoid_walk.plan.surface import Surface, is_flat, sole_grid
-from humanoid_walk.plan.swing import SwingTrajectory
+from humanoid_walk.plan.swing import SwingTrajectory, safe_window
 from humanoid_walk.robot.description import FootGeometry
 
 SWING_SAMPLES = 20
@@ -52,20 +55,18 @@ def plane_height(pose: ContactPose, x_m: float, y_m: float) -> float:
 
 
 def swing_gaps(pose: ContactPose, start: ContactPose, end: ContactPose, foot: FootGeometry,
-               terrain: Surface) -> list[tuple[float, float | None, str]]:
-    """(height of the swing sole above the surface, the height it must keep, the patch) at each
-    point of the sole grid. A point over the surface the foot leaves (its plane there) must only
-    not dip in (-1 mm): lifting off it or moving past its edge to lower ground hits nothing. So
-    must every point once the whole sole is over the surface it lands on (the touch-down). Any
-    other point, over an edge, a tread between, an obstacle or the target surface before the
-    sole is whole over it (a toe reaching over a riser's nosing), must keep the clearance (None)."""
-    points = [(x, y, terrain.surface_at(x, y)) for x, y in sole_grid(pose, foot)]
-    landing = all(abs(sp.z_m - plane_height(end, x, y)) <= SUPPORT_TOLERANCE_M for x, y, sp in points)
-    out = []
-    for x, y, sp in points:
-        own = landing or abs(sp.z_m - plane_height(start, x, y)) <= SUPPORT_TOLERANCE_M
-        out.append((plane_height(pose, x, y) - sp.z_m, -SUPPORT_TOLERANCE_M if own else None, sp.patch))
-    return out
+               terrain: Surface) -> tuple[list[tuple[float, str]], float]:
+    """(height of the swing sole above the surface, the patch) at each point of the sole grid, and
+    the least height the sole must keep: while the whole sole is over the surface it leaves or
+    the one it lands on (their planes there), only not to dip in (-1 mm); else, partly over an
+    edge, a tread between or an obstacle, the clearance (NaN: the caller's)."""
+    gaps, on_start, on_end = [], True, True
+    for x, y in sole_grid(pose, foot):
+        sp = terrain.surface_at(x, y)
+        on_start = on_start and abs(sp.z_m - plane_height(start, x, y)) <= SUPPORT_TOLERANCE_M
+        on_end = on_end and abs(sp.z_m - plane_height(end, x, y)) <= SUPPORT_TOLERANCE_M
+        gaps.append((plane_height(pose, x, y) - sp.z_m, sp.patch))
+    return gaps, (-SUPPORT_TOLERANCE_M if on_start or on_end else math.nan)
 
 
 def worst_gap(swing: SwingTrajectory, foot: FootGeometry, terrain: Surface,
@@ -76,9 +77,10 @@ def worst_gap(swing: SwingTrajectory, foot: FootGeometry, terrain: Surface,
     t0, span = swing.t_start_s, swing.t_end_s - swing.t_start_s
     for k in range(1, SWING_SAMPLES + 1):
         u = k / (SWING_SAMPLES + 1)
-        for gap, need, patch in swing_gaps(swing.pose(t0 + u * span), swing.start, swing.end, foot, terrain):
-            if gap < (clearance_m - 1e-9 if need is None else need):
-                return gap, u, patch
+        gaps, need = swing_gaps(swing.pose(t0 + u * span), swing.start, swing.end, foot, terrain)
+        gap, patch = min(gaps)
+        if gap < (clearance_m - 1e-9 if math.isnan(need) else need):
+            return gap, u, patch
     return None
 
 
@@ -99,6 +101,11 @@ def clear_swing(start: ContactPose, end: ContactPose, t_start_s: float, t_end_s:
         plain = SwingTrajectory(start, end, t_start_s, t_end_s, height_m, clearance_m)
         if worst_gap(plain, foot, terrain, clearance_m) is None:
             return plain
+        if height_m <= clearance_m:
+            return plain
+        # a level swing over something higher between (a stone, a box): it waits for the clearance too
+        safe = SwingTrajectory(start, end, t_start_s, t_end_s, height_m, clearance_m,
+                               safe_window(start.z_m, end.z_m, height_m, clearance_m))
     over = _steps_over(start.z_m, end.z_m, support_z_m, height_m)
     for window in _windows(safe.horizontal_window, over and end.z_m > start.z_m):
         swing = SwingTrajectory(start, end, t_start_s, t_end_s, height_m, clearance_m, window)
