@@ -233,8 +233,9 @@ def report(rows: list[list[str]], missed: list[str], rises: dict | None, wall_s:
         out += ["", "## The largest stair rise Talos climbs (4 risers; bisection)", "",
                 "Step-over on 0.30 m treads at 1.4 s single support, step-to on 0.26 m treads at 1.0 s "
                 "(the built-in stairs' timing), 0.3 s double support; down from a platform. Walked: every "
-                "step, no fall (the status of each trial says whether the ZMP also stayed inside). Rises from 5 cm to 20 cm (Talos's step_height_max_m is 0.203 m: no plan "
-                "goes beyond it). The anchor: 0.185 m (lipm_walking_controller's HRP-4 staircase, step-to).", ""]
+                "step, no fall (the status of each trial says whether the ZMP also stayed inside). "
+                "Rises from 5 cm to 20 cm (Talos's step_height_max_m is 0.203 m: no plan goes beyond "
+                "it). The anchor: 0.185 m (lipm_walking_controller's HRP-4 staircase, step-to).", ""]
         table = [[name, f"{lo * 100:.1f} cm" if lo else "none", f"{hi * 100:.1f} cm" if hi < math.inf else "none",
                   ", ".join(trials)]
                  for name, (lo, hi, trials) in rises.items()]
