@@ -22,8 +22,6 @@ expect = { fell = false, ticks = 300, zmp_error_rms_m = "<= 0.01" }
 
 DEFAULT_SUITE = Path(__file__).parents[2] / "models" / "suites" / "default.toml"
 TERRAIN_SUITE = DEFAULT_SUITE.with_name("terrain.toml")
-NOT_IN_A_SUITE = {"stairs-up", "stairs-down"}
-"""Built-in scenarios the robots do not yet walk to the end (results/terrain.md): in no suite."""
 
 
 @pytest.mark.sim
@@ -70,7 +68,7 @@ def test_the_suites_cover_every_built_in_scenario_on_both_robots():
     from humanoid_walk.toml_tables import read_toml
 
     terrain = {s for s in scenario_names() if "terrain" in read_toml(scenario_dir() / f"{s}.toml", "scenario")}
-    for suite, names in ((DEFAULT_SUITE, set(scenario_names()) - terrain), (TERRAIN_SUITE, terrain - NOT_IN_A_SUITE)):
+    for suite, names in ((DEFAULT_SUITE, set(scenario_names()) - terrain), (TERRAIN_SUITE, terrain)):
         cases = suite_sweep(read_suite(suite)).cases
         assert sorted((c.config.robot, c.config.scenario) for c in cases) == sorted(
             (r, s) for r in ("talos", "g1") for s in names)
