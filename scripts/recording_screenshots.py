@@ -34,6 +34,8 @@ from pathlib import Path
 CHROMIUM_ARGS = ["--no-sandbox", "--use-gl=angle", "--use-angle=swiftshader", "--enable-unsafe-swiftshader",
                  "--enable-webgl", "--ignore-gpu-blocklist"]
 VIEWPORT = {"width": 1600, "height": 1000}
+SCREENSHOT_TIMEOUT_MS = 240_000
+"""How long one screenshot may take (playwright's 30 s default times out on a loaded 2-core machine)."""
 TIME_FIELD_XY = (1500, 986)
 """Where the collapsed time panel's current-time field is at 1600x1000 (it accepts a typed time)."""
 
@@ -127,6 +129,7 @@ def main(argv: list[str] | None = None) -> int:
             with sync_playwright() as p:
                 browser = p.chromium.launch(executable_path=a.chromium, headless=True, args=CHROMIUM_ARGS)
                 page = browser.new_page(viewport=VIEWPORT)
+                page.set_default_timeout(SCREENSHOT_TIMEOUT_MS)  # software WebGL on a busy machine is slow
                 page.goto(url, wait_until="load", timeout=120_000)
                 t_load = time.monotonic()
                 if a.loading is not None:

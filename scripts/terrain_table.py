@@ -22,11 +22,12 @@ from pathlib import Path
 
 import numpy as np
 
+from humanoid_walk.control.dynamics_filter import multibody_zmp_excess
 from humanoid_walk.errors import UserError, run_script
 from humanoid_walk.experiments.grid import run_grid
 from humanoid_walk.experiments.tables import fmt_mm
 from humanoid_walk.output.files import atomic_write_bytes
-from humanoid_walk.pattern.lipm import GRAVITY_MPS2, LipmParams
+from humanoid_walk.pattern.lipm import LipmParams
 from humanoid_walk.pattern.offline import generate
 from humanoid_walk.plan.plan_state import PlanState
 from humanoid_walk.plan.scenarios import load_scenario
@@ -129,19 +130,20 @@ def _missed(robot: str, sc: str, m: dict) -> list[str]:
 
 def height_cost(robot: str, scenario: str) -> tuple[float, float]:
     """(rms, max) m of what the constant LIPM height costs on `scenario`: the ZMP of the pattern's
-    CoM at the height the walk gives it above the ZMP plane, z_c + base - plane (with the CoM
-    base's vertical acceleration), p = c - (z - h) c'' / (g + z''), minus the pattern's own
-    reference ZMP p = c - z_c c'' / g (no simulation: the plan and the offline generator)."""
+    CoM at the height the walk gives it, z_c above the CoM base, on the plan's ZMP plane
+    (`control.dynamics_filter.multibody_zmp_excess` with no angular momentum: p = c - (z - h) c'' /
+    (g + z'')), minus the pattern's own reference ZMP p = c - z_c c'' / g (no simulation: the plan
+    and the offline generator)."""
     desc = load_robot(robot)
     sc = load_scenario(scenario, desc)
     dt, z_c = 0.005, desc.walk.com_height_m
     cur = PlanState(sc.plan, desc.foot, dt, desc.walk.step_height_m, clearance_m=desc.walk.swing_clearance_m,
                     terrain=sc.world.terrain)
     res = generate("pzcsa", cur.zmp.zmp_xy_m, LipmParams(com_height_m=z_c, dt_s=dt))
-    z = z_c + cur.heights.com_base_z_m
-    zdd = np.gradient(np.gradient(z, dt), dt)
-    p = res.com_m - ((z - cur.heights.zmp_plane_z_m) / (GRAVITY_MPS2 + zdd))[:, None] * res.com_acc_mps2
-    err = np.hypot(*(p - res.zmp_ref_m).T)
+    com = np.c_[res.com_m, z_c + cur.heights.com_base_z_m]
+    excess = multibody_zmp_excess(com, np.zeros_like(com), res.zmp_ref_m, 1.0, dt,
+                                  plane_z_m=cur.heights.zmp_plane_z_m)
+    err = np.hypot(*excess.T)
     return float(np.sqrt(np.mean(err ** 2))), float(err.max())
 
 
