@@ -145,7 +145,7 @@ def main(argv: list[str] | None = None) -> int:
                 print(f"{shot} (steady {time.monotonic() - t_load:.0f} s after the page loaded)")
                 for t_s in a.at:
                     set_time(page, t_s)
-                    wait_steady(page, 6.0, 60.0, every_s=3.0)
+                    wait_steady(page, 10.0, a.max_wait, every_s=8.0)  # a busy viewer can freeze for 3 s
                     shot = out / f"{a.prefix}t_{t_s:g}.png"
                     page.screenshot(path=shot)
                     written.append(shot)
