@@ -61,7 +61,7 @@ top_z_m = {top}
 """
 BISECTIONS = {  # name -> (gait, tread m, direction, single support s): the built-in stairs' timing
     "step-over up": ("step-over", 0.30, 1, 1.4), "step-over down": ("step-over", 0.30, -1, 1.4),
-    "step-to up": ("step-to", 0.26, 1, 1.0), "step-to down": ("step-to", 0.26, -1, 1.0),
+    "step-to up": ("step-to", 0.26, 1, 1.2), "step-to down": ("step-to", 0.26, -1, 1.2),
 }
 RISE_LOW_M, RISE_HIGH_M, BISECTION_STEPS = 0.05, 0.20, 4
 """The bisection's range (m): the upper end within Talos's step_height_max_m (0.203 m), which no plan exceeds."""
@@ -233,7 +233,7 @@ def report(rows: list[list[str]], missed: list[str], rises: dict | None, wall_s:
             markdown_table(["robot", "scenario", "rms", "max"], height_rows())]
     if rises is not None:
         out += ["", "## The largest stair rise Talos climbs (4 risers; bisection)", "",
-                "Step-over on 0.30 m treads at 1.4 s single support, step-to on 0.26 m treads at 1.0 s "
+                "Step-over on 0.30 m treads at 1.4 s single support, step-to on 0.26 m treads at 1.2 s "
                 "(the built-in stairs' timing), 0.3 s double support; down from a platform. Walked: every "
                 "step, no fall (the status of each trial says whether the ZMP also stayed inside). "
                 "Rises from 5 cm to 20 cm (Talos's step_height_max_m is 0.203 m: no plan goes beyond "
