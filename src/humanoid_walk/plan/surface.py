@@ -43,8 +43,6 @@ class Surface(Protocol):
 
     def sole_patches(self, pose: ContactPose, foot: FootGeometry) -> frozenset[str]: ...
 
-    def max_height_under(self, pose: ContactPose, foot: FootGeometry) -> float: ...
-
 
 def is_flat(terrain: Surface | None) -> bool:
     return terrain is None or terrain.is_flat
@@ -84,7 +82,7 @@ def steps_on_surface(steps: Sequence[Footstep], foot: FootGeometry, terrain: Sur
 
 def sole_grid(pose: ContactPose, foot: FootGeometry) -> list[tuple[float, float]]:
     """World (x, y) of the sole rectangle's corners, edge midpoints and centre (`foot` that
-    side's): the points the terrain's `sole_patches` and `max_height_under` look under."""
+    side's): the points the terrain's `sole_patches` looks under."""
     hx, hy = foot.length_m / 2.0, foot.width_m / 2.0
     return [pose.point(foot.offset_x_m + i * hx, foot.offset_y_m + j * hy)
             for i in (-1, 0, 1) for j in (-1, 0, 1)]
