@@ -6,7 +6,7 @@ import math
 
 import pytest
 
-from humanoid_walk.config import PushConfig, RunConfig
+from humanoid_walk.config import PushConfig, RunConfig, config_with
 from humanoid_walk.errors import UserError
 
 
@@ -188,3 +188,23 @@ def test_every_config_key_has_a_dotted_name():
     assert keys[:3] == ("robot", "scenario", "pattern.method")
     assert {"stabilizer.zmp_gain", "sim.duration_s", "push.direction_deg", "stepping.enabled",
             "output.rrd"} <= set(keys)
+
+
+def test_a_run_takes_the_stabilizer_gains_it_leaves_unset_from_the_robot_then_the_built_in_ones():
+    robot = {"zmp_gain": 0.9, "dcm_p_gain": 0.4}
+    given = config_with({"stabilizer.zmp_gain": 0.3})
+    assert given.stabilizer.zmp_gain == 0.3 and given.stabilizer.dcm_gain is None
+    s = given.for_robot(robot).stabilizer
+    assert (s.zmp_gain, s.dcm_gain, s.dcm_p_gain, s.dcm_i_gain) == (0.3, 1.5, 0.4, 0.0)  # run, built-in, robot
+    s = RunConfig().for_robot(robot).stabilizer
+    assert (s.zmp_gain, s.dcm_gain) == (0.9, 1.5)
+    resolved = RunConfig().for_robot({})
+    assert resolved.for_robot(robot) is resolved  # every gain set: the robot's no longer apply
+
+
+def test_a_saved_configuration_keeps_the_gains_it_sets_and_leaves_the_others_to_the_robot(tmp_path):
+    path = tmp_path / "config.toml"
+    path.write_text(config_with({"stabilizer.dcm_gain": 2.0}).to_toml())
+    text = path.read_text()
+    assert "dcm_gain = 2.0" in text and "zmp_gain" not in text
+    assert RunConfig.from_toml(path).for_robot({"zmp_gain": 0.7, "dcm_gain": 3.0}).stabilizer.zmp_gain == 0.7

@@ -40,6 +40,12 @@ METHODS = (*LIPM_METHODS, "placo")
 """Every pattern generator a run may use: the LIPM designs and PlaCo's own walk pattern."""
 STABILIZER_KINDS = ("zmp-feedback", "dcm-feedback")
 """The stabilizers `[stabilizer] kind` names (`control.stabilizer_selection` builds each)."""
+ROBOT_STABILIZER_GAINS: Mapping[str, float] = types.MappingProxyType(
+    {"zmp_gain": 0.6, "dcm_gain": 1.5, "dcm_p_gain": 0.6, "dcm_i_gain": 0.0})
+"""The stabilizer gains a robot file's own `[stabilizer]` table may set, with their built-in
+values. A run's value of such a gain comes from the run's configuration when it sets one, else
+from the robot file, else from here (`StabilizerConfig.with_robot_gains`): a robot tuned with its
+gains (`humanoid-walk tune`) walks with them wherever it is named."""
 
 
 @dataclass
@@ -111,19 +117,23 @@ class StabilizerConfig:
     """The swing foot's height and tilt compensation, when `swing_height_s` / `swing_tilt_s` are not 0."""
     foot_damping: bool = True
     """Foot damping, when `foot_damping_rate` is not 0."""
-    zmp_gain: float = checked(0.6, non_negative)
-    """k_z: share of the estimated ZMP disturbance (measured minus commanded) cancelled."""
-    dcm_gain: float = checked(1.5, non_negative)
-    """k_xi: gain on the DCM of the CoM offset itself (> 1 keeps the offset bounded)."""
+    zmp_gain: float | None = checked(None, non_negative)
+    """k_z: share of the estimated ZMP disturbance (measured minus commanded) cancelled (None:
+    the robot file's, else ROBOT_STABILIZER_GAINS')."""
+    dcm_gain: float | None = checked(None, non_negative)
+    """k_xi: gain on the DCM of the CoM offset itself, > 1 keeps the offset bounded (None: the
+    robot file's, else ROBOT_STABILIZER_GAINS')."""
     filter_s: float = checked(0.04, positive)
     """Time constant of the low-pass ZMP-disturbance estimate, seconds."""
     max_offset_m: float = checked(0.03, non_negative)
     """Largest CoM-reference offset of the feedback, metres."""
-    dcm_p_gain: float = checked(0.6, non_negative)
+    dcm_p_gain: float | None = checked(None, non_negative)
     """k_p of `dcm-feedback`: the commanded ZMP moves by k_p times the measured DCM error (on top
-    of `dcm_gain` times the offset's own DCM, which keeps the offset bounded)."""
-    dcm_i_gain: float = checked(0.0, non_negative)
-    """k_i of `dcm-feedback`, 1/s: on the integral of the DCM error (removes a steady error)."""
+    of `dcm_gain` times the offset's own DCM, which keeps the offset bounded). None: the robot
+    file's, else ROBOT_STABILIZER_GAINS'."""
+    dcm_i_gain: float | None = checked(None, non_negative)
+    """k_i of `dcm-feedback`, 1/s: on the integral of the DCM error, which removes a steady error
+    (None: the robot file's, else ROBOT_STABILIZER_GAINS')."""
     dcm_integral_max_m: float = checked(0.01, non_negative)
     """Bound of each axis of k_i times the DCM error's integral (anti-windup), metres."""
     max_zmp_offset_m: float = checked(0.05, non_negative)
@@ -172,6 +182,13 @@ class StabilizerConfig:
     """Time constant of the low-pass on each foot's CoP error, seconds (0: none): a tilt step
     moves the servos' velocity targets too, whose damping makes the loop's gain at the solve
     rate several times its gain at low frequency."""
+
+    def with_robot_gains(self, robot: Mapping[str, float]) -> StabilizerConfig:
+        """This table with every gain of ROBOT_STABILIZER_GAINS it leaves None set: the robot
+        file's value (`robot`, its `[stabilizer]` table) if it has one, else the built-in one. A
+        table whose gains are all set is returned as it is."""
+        unset = {k: robot.get(k, default) for k, default in ROBOT_STABILIZER_GAINS.items() if getattr(self, k) is None}
+        return dataclasses.replace(self, **unset) if unset else self
 
     def parts(self) -> StabilizerParts:
         """What the run uses: each part on when the master switch and its own are."""
@@ -332,6 +349,13 @@ class RunConfig:
     push: PushConfig = field(default_factory=PushConfig)
     stepping: SteppingConfig = field(default_factory=SteppingConfig)
     output: OutputConfig = field(default_factory=OutputConfig)
+
+    def for_robot(self, robot_gains: Mapping[str, float]) -> RunConfig:
+        """This configuration with the stabilizer gains it leaves unset taken from the robot file's
+        `[stabilizer]` table `robot_gains`, else the built-in values (`with_robot_gains`): what a
+        run of this robot uses, and what its `config.toml` says."""
+        stabilizer = self.stabilizer.with_robot_gains(robot_gains)
+        return self if stabilizer is self.stabilizer else dataclasses.replace(self, stabilizer=stabilizer)
 
     @property
     def stepping_active(self) -> bool:

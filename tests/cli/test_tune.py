@@ -8,7 +8,9 @@ import json
 import pytest
 
 from humanoid_walk.cli.main import main
+from humanoid_walk.config import RunConfig
 from humanoid_walk.paths import models_dir
+from humanoid_walk.robot.description import load_robot
 
 SHORT_SUITE = """
 [base]
@@ -62,7 +64,11 @@ def test_a_short_study_writes_a_robot_file_that_runs_and_resumes(tmp_path, capsy
     assert "3 trials (1 in the last session" in out.read_text()
     assert sorted(p.name for p in (tmp_path / "g1.tuned.trials").iterdir()) == [
         "trial_0000.toml", "trial_0001.toml", "trial_0002.toml"]
+    assert not list(tmp_path.glob("*.run.toml"))  # the gains are the robot file's own
     run = tmp_path / "run"
-    assert main(["run", "--config", str(tmp_path / "g1.tuned.run.toml"), "--scenario", "stand", "--duration", "1",
+    assert main(["run", "--robot", str(out), "--scenario", "stand", "--duration", "1",
                  "--no-rrd", "--quiet", "--out", str(run)]) == 0
     assert not json.loads((run / "metrics.json").read_text())["fell"]
+    tuned = load_robot(str(out)).stabilizer
+    assert set(tuned) == {"zmp_gain", "dcm_gain"}
+    assert RunConfig.from_toml(run / "config.toml").stabilizer.zmp_gain == tuned["zmp_gain"]

@@ -16,7 +16,7 @@ from dataclasses import replace
 import numpy as np
 import pytest
 
-from humanoid_walk.config import StabilizerConfig
+from humanoid_walk.config import ROBOT_STABILIZER_GAINS, StabilizerConfig
 from humanoid_walk.control.dcm_feedback import DcmFeedbackStabilizer, clip_norm, dcm_xy
 from humanoid_walk.control.feedback import Feedback
 from humanoid_walk.control.reference_stream import ReferenceSample
@@ -53,12 +53,12 @@ def test_a_robot_ahead_of_its_dcm_gets_the_zmp_moved_ahead_and_the_com_held_back
     s = _stabilizer()
     s.step(np.array([0.01, -0.004]))
     # the ZMP offset has the error's sign (it pushes the DCM back), the CoM offset starts opposite
-    assert s.zmp_offset_m == pytest.approx(StabilizerConfig().dcm_p_gain * np.array([0.01, -0.004]))
+    assert s.zmp_offset_m == pytest.approx(ROBOT_STABILIZER_GAINS["dcm_p_gain"] * np.array([0.01, -0.004]))
     assert s.delta_vel[0] < 0 < s.delta_vel[1]
 
 
 def test_without_the_integral_a_steady_error_remains_as_the_steady_state_says():
-    c = StabilizerConfig()
+    c = StabilizerConfig().with_robot_gains({})
     e = np.array([0.004, -0.002])
     err = _close_loop(_stabilizer(dcm_i_gain=0.0), e, 1000)
     expected = e * (c.dcm_gain - 1) / (c.dcm_p_gain + c.dcm_gain - 1)

@@ -8,6 +8,7 @@ import pytest
 from humanoid_walk.config import RunConfig
 from humanoid_walk.errors import UserError
 from humanoid_walk.experiments.sweep_file import case_id, read_sweep
+from humanoid_walk.paths import models_dir
 
 SWEEP = """
 [base]
@@ -50,8 +51,9 @@ def test_grid_and_cases_on_top_of_base(tmp_path):
 
 
 def test_case_id_is_a_hash_of_the_effective_config():
-    a = RunConfig(robot="g1")
-    b = RunConfig.from_dict({"robot": "g1", "pattern": {"method": "pzcsa"}, "output": {"rrd": False}})
+    a = RunConfig(robot="g1").for_robot({})  # g1's file has no [stabilizer]: the built-in gains
+    b = RunConfig.from_dict({"robot": "g1", "pattern": {"method": "pzcsa"}, "output": {"rrd": False},
+                             "stabilizer": {"zmp_gain": 0.6, "dcm_gain": 1.5, "dcm_p_gain": 0.6, "dcm_i_gain": 0.0}})
     assert case_id(a) == case_id(b)  # the defaults spelt out, the outputs aside
     assert case_id(a) == "890f5b780e16"  # stable across processes and versions of this file
     b.pattern.n_order = 200
@@ -83,3 +85,15 @@ def test_a_sweep_can_set_the_push_heading(tmp_path):
     sweep = read_sweep(_write(tmp_path, '[base]\n"push.force_n" = 50.0\n[grid]\n"push.direction_deg" = [0, 45, 400]\n'))
     assert [c.config.push.direction_deg for c in sweep.cases] == [0.0, 45.0, 400.0]
     assert sweep.swept_keys == ["push.direction_deg"] and len({c.case_id for c in sweep.cases}) == 3
+
+
+def test_a_case_on_a_robot_with_its_own_gains_runs_and_is_named_with_them(tmp_path):
+    talos = (models_dir() / "robots" / "talos.toml").read_text()
+    robot = tmp_path / "tuned.toml"
+    robot.write_text(talos + "\n[stabilizer]\nzmp_gain = 0.9\n")  # its urdf: in example-robot-data
+    sweep = read_sweep(_write(tmp_path, f'[grid]\nrobot = ["talos", {str(robot)!r}]\n'
+                                        '"stabilizer.dcm_gain" = [1.5, 2.0]\n'))
+    gains = {(c.config.robot == "talos", c.config.stabilizer.dcm_gain): c.config.stabilizer.zmp_gain
+             for c in sweep.cases}
+    assert gains == {(True, 1.5): 0.6, (True, 2.0): 0.6, (False, 1.5): 0.9, (False, 2.0): 0.9}
+    assert len({c.case_id for c in sweep.cases}) == 4

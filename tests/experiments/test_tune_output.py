@@ -1,11 +1,10 @@
-"""What tune writes: a plain robot file with its comment block, the run configuration of the
-stabilizer gains, and the summary table."""
+"""What tune writes: a plain robot file with its comment block and its tuned stabilizer gains,
+and the summary table."""
 
 from __future__ import annotations
 
-from humanoid_walk.config import RunConfig
 from humanoid_walk.experiments.tune_objective import CaseScore, TrialScore
-from humanoid_walk.experiments.tune_output import run_config_text, summary_table, tuned_comments, write_robot
+from humanoid_walk.experiments.tune_output import summary_table, tuned_comments, write_robot
 from humanoid_walk.experiments.tune_space import robot_with, search_space
 from humanoid_walk.robot.description import load_robot
 from humanoid_walk.robot.robot_data_files import robots_dir
@@ -20,9 +19,8 @@ AFTER = TrialScore(13.0, True, (CaseScore("stand", "ok", None, None, ()),
 def test_the_tuned_file_is_a_robot_file_with_what_was_tuned_on_top(tmp_path):
     robot = g1_table() | {"urdf": str(robots_dir() / g1_table()["urdf"])}
     space = search_space(robot)
-    after = space.nominal() | {"walk.single_support_s": 0.7}
-    comments = tuned_comments("g1.toml", space, space.nominal(), after, (BEFORE, AFTER), (30, 10, 17), 4.25,
-                              "g1.tuned.run.toml")
+    after = space.nominal() | {"walk.single_support_s": 0.7, "stabilizer.zmp_gain": 0.75}
+    comments = tuned_comments("g1.toml", space, space.nominal(), after, (BEFORE, AFTER), (30, 10, 17), 4.25)
     path = tmp_path / "g1.tuned.toml"
     write_robot(path, robot_with(robot, after), comments)
     text = path.read_text()
@@ -31,15 +29,10 @@ def test_the_tuned_file_is_a_robot_file_with_what_was_tuned_on_top(tmp_path):
     assert "# tuned walk.single_support_s in [0.45, 0.9]: 0.6 -> 0.7\n" in text
     assert "# before forward: fell ZMP error 40.0 mm rms, margin -1.0 mm (fell: trunk tilt)\n" in text
     assert "# after forward: ok ZMP error 12.1 mm rms, margin 13.2 mm\n" in text
-    desc = load_robot(str(path))  # a plain robot file
+    assert "# the tuned stabilizer gains are this file's [stabilizer] table: a run that sets none uses them\n" in text
+    desc = load_robot(str(path))  # a plain robot file, the gains its own
     assert desc.walk.single_support_s == 0.7 and not list(tmp_path.glob(".*.tmp"))
-
-
-def test_the_run_configuration_holds_the_stabilizer_gains(tmp_path):
-    path = tmp_path / "r.run.toml"
-    path.write_text(run_config_text("/x/g1.tuned.toml", {"zmp_gain": 0.75, "dcm_gain": 2.25}))
-    cfg = RunConfig.from_toml(path)
-    assert (cfg.robot, cfg.stabilizer.zmp_gain, cfg.stabilizer.dcm_gain) == ("/x/g1.tuned.toml", 0.75, 2.25)
+    assert desc.stabilizer == {"zmp_gain": 0.75, "dcm_gain": 1.5}
 
 
 def test_the_summary_lists_the_best_trials_passing_first():

@@ -1,5 +1,5 @@
 """The tuning search space: ranges derived from the robot file, its [tune] overrides, and the
-values applied to a robot table and a run's stabilizer."""
+values applied to a robot table (its stabilizer gains into its own [stabilizer] table)."""
 
 from __future__ import annotations
 
@@ -59,7 +59,13 @@ def test_values_go_to_the_walk_table_and_scale_only_the_leg_servo_groups():
         factor = (2.0, 0.5) if name in legs else (1.0, 1.0)
         assert (tuned["servo"][name]["kp"], tuned["servo"][name]["kv"]) == pytest.approx(
             (group["kp"] * factor[0], group["kv"] * factor[1]), abs=0.01)
+    assert tuned["stabilizer"] == {"dcm_gain": 2.0} and "stabilizer" not in robot
     assert stabilizer_values({"stabilizer.dcm_gain": 2.0, "walk.com_height_m": 0.6}) == {"dcm_gain": 2.0}
+
+
+def test_the_gains_range_spans_the_robot_file_s_own_gain_else_the_built_in_one():
+    own = {p.name: p.nominal for p in search_space(g1_table() | {"stabilizer": {"zmp_gain": 0.9}}).params}
+    assert (own["stabilizer.zmp_gain"], own["stabilizer.dcm_gain"]) == (0.9, 1.5)
 
 
 def test_the_first_matching_servo_group_drives_a_joint():

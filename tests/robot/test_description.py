@@ -102,8 +102,12 @@ def test_bad_description_is_one_clear_error(tmp_path, edit, message):
 @pytest.mark.parametrize("edit, message", [
     (lambda t: t.replace("[walk]", "[walkk]"),
      r"talos.toml': unknown key 'walkk' \(did you mean 'walk'\?\) \(known: name, description, urdf, .*walk, "
-     r".*root_yaw_rad, tune\)$"),
-    (lambda t: t + "\n[stabilizer]\nzmp_gain = 0.5\n", r"talos.toml': unknown key 'stabilizer' \(known: "),
+     r".*root_yaw_rad, stabilizer, tune\)$"),
+    (lambda t: t + "\n[stabilizer]\nzmp_gian = 0.5\n",
+     r"talos.toml': stabilizer: unknown key 'zmp_gian' \(did you mean 'stabilizer.zmp_gain'\?\) "
+     r"\(known: zmp_gain, dcm_gain, dcm_p_gain, dcm_i_gain\)$"),
+    (lambda t: t + "\n[stabilizer]\nkind = 'dcm-feedback'\n", r"talos.toml': stabilizer: unknown key 'kind' "),
+    (lambda t: t + "\n[stabilizer]\ndcm_gain = -1.0\n", r"talos.toml': stabilizer.dcm_gain must be >= 0, got -1.0$"),
     (lambda t: t.replace("root_link =", "root_lnk ="),
      r"talos.toml': unknown key 'root_lnk' \(did you mean 'root_link'\?\) \(known: "),
     (lambda t: t.replace("step_height_m =", "step_heigth_m ="),

@@ -81,3 +81,18 @@ def test_hw_run_is_the_api_function_after_every_submodule_is_imported():
 
     assert hw.run is humanoid_walk.runner.python_api.run
     assert hw.load_run is humanoid_walk.runner.python_api.load_run
+
+
+def test_a_robot_file_s_own_stabilizer_gains_are_the_run_s_unless_the_run_sets_them(api_run, tmp_path):
+    from humanoid_walk.paths import models_dir
+
+    tuned = tmp_path / "g1_tuned.toml"
+    tuned.write_text((models_dir() / "robots" / "g1.toml").read_text() + "\n[stabilizer]\nzmp_gain = 0.9\n")
+    own = hw.run(robot=str(tuned), scenario="forward", **OPTIONS)
+    spelt = hw.run(robot="g1", scenario="forward", **OPTIONS, **{"stabilizer.zmp_gain": 0.9})
+    overridden = hw.run(robot=str(tuned), scenario="forward", **OPTIONS, **{"stabilizer.zmp_gain": 0.6})
+    assert own.config.stabilizer.zmp_gain == 0.9 and own.config.stabilizer.dcm_gain == 1.5
+    for key in ("zmp_error_rms_m", "zmp_error_max_m", "com_error_rms_m"):
+        assert own.metrics[key] == spelt.metrics[key], key
+        assert overridden.metrics[key] == api_run.metrics[key], key
+    assert own.metrics["zmp_error_rms_m"] != api_run.metrics["zmp_error_rms_m"]

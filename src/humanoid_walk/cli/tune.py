@@ -1,9 +1,9 @@
 """`humanoid-walk tune ROBOT.toml`: search the robot's walking timing, CoM height, leg servo gains
 and stabilizer gains for the smallest measured ZMP error that passes a suite (`experiments.tune_*`).
 
-Writes TUNED.toml (a plain robot file: `run`, `sweep` and `check` take it) with a comment block
-saying what was tuned, the trials and the before/after metrics; TUNED.run.toml, the run
-configuration with the tuned stabilizer gains; the study (TUNED.study.db, SQLite, for --resume) and
+Writes TUNED.toml (a plain robot file: `run`, `sweep` and `check` take it, its tuned stabilizer
+gains in its own `[stabilizer]` table) with a comment block saying what was tuned, the trials and
+the before/after metrics; the study (TUNED.study.db, SQLite, for --resume) and
 each trial's robot file (TUNED.trials/). Ctrl-C stops the study and writes the best trial so far.
 """
 
@@ -108,30 +108,24 @@ def _run_with_progress(study, space, robot, checks, engine, options, quiet: bool
 
 def _finish(report, space, robot: dict, robot_path: Path, out: Path, minutes: float) -> int:
     from humanoid_walk.experiments import tune_output as to
-    from humanoid_walk.experiments.tune_space import robot_with, stabilizer_values
+    from humanoid_walk.experiments.tune_space import robot_with
 
     best, before = report.best(), report.baseline()
     if best is None:
         raise UserError("no trial finished: nothing to write")
     values = {**best.values, **space.fixed}
-    stabilizer = stabilizer_values(values)
-    run_config = out.with_name(f"{out.with_suffix('').name}.run.toml") if stabilizer else None
     if out.parent.resolve() != robot_path.parent.resolve():
         from humanoid_walk.robot.description import load_robot
 
         robot = {**robot, "urdf": str(load_robot(str(robot_path)).urdf_path())}
     here = len(report.trials) - report.earlier
     comments = to.tuned_comments(str(robot_path), space, before.values, values, (before.score, best.score),
-                                 (len(report.trials), here, best.number), minutes,
-                                 str(run_config) if run_config else None)
+                                 (len(report.trials), here, best.number), minutes)
     to.write_robot(out, robot_with(robot, values), comments)
-    if run_config is not None:
-        run_config.write_text(to.run_config_text(str(out.resolve()), stabilizer))
     print(to.summary_table([(t.number, t.score, t.values) for t in report.trials], [p.name for p in space.params]))
     for line in to.metrics_lines("before", before.score) + to.metrics_lines("after ", best.score):
         print(f"  {line}")
     stopped = " (interrupted: the best trial so far)" if report.interrupted else ""
     verdict = "passes the suite" if best.score.passed else "does NOT pass the suite"
-    print(f"wrote {out}{stopped}: trial {best.number} {verdict}" + (f"; stabilizer gains in {run_config}"
-                                                                     if run_config else ""))
+    print(f"wrote {out}{stopped}: trial {best.number} {verdict}")
     return 0

@@ -50,7 +50,7 @@ class DcmFeedbackStabilizer:
     """CoM-reference offset (2,) from the measured DCM error (see the module docstring)."""
 
     def __init__(self, cfg: StabilizerConfig, omega_rad_s: float, dt_s: float) -> None:
-        self.cfg = cfg
+        self.cfg = cfg.with_robot_gains({})  # gains a run left to the robot are set by then: built-in ones
         self.omega = float(omega_rad_s)
         self.dt = float(dt_s)
         self.delta_m = np.zeros(2)

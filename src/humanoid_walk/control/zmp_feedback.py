@@ -46,7 +46,7 @@ class ZmpFeedbackStabilizer:
     """
 
     def __init__(self, cfg: StabilizerConfig, omega_rad_s: float, dt_s: float) -> None:
-        self.cfg = cfg
+        self.cfg = cfg.with_robot_gains({})  # gains a run left to the robot are set by then: built-in ones
         self.omega = float(omega_rad_s)
         self.dt = float(dt_s)
         self.reset()

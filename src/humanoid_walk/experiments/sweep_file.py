@@ -77,8 +77,7 @@ def expand(base: Mapping[str, Any], grid: Mapping[str, Any], explicit: Sequence[
     cases: dict[str, Case] = {}
     for i, options in enumerate(combos, 1):
         name = f"{where}: case {i} ({' '.join(f'{k}={_text(v)}' for k, v in options.items())})"
-        cfg = config_with({**flatten(base), **options}, where=name)
-        checked.check(cfg, name)
+        cfg = checked.check(config_with({**flatten(base), **options}, where=name), name)
         values = flatten(cfg.to_dict())
         case = Case(case_id=case_id(cfg), config=cfg, swept={k: values.get(k) for k in swept})
         cases.setdefault(case.case_id, case)
@@ -107,23 +106,28 @@ def case_id(cfg: RunConfig) -> str:
 
 class _Checked:
     """Loads each robot and each (robot, scenario, tick) once: the plan is checked against the
-    robot's limits without building a model."""
+    robot's limits without building a model, and each case's configuration gets the stabilizer
+    gains it leaves to the robot (`RunConfig.for_robot`), so that its id and its table row say
+    what runs."""
 
     def __init__(self) -> None:
         self.done: set[tuple[str, str, float]] = set()
+        self.gains: dict[str, dict[str, float]] = {}
 
-    def check(self, cfg: RunConfig, where: str) -> None:
+    def check(self, cfg: RunConfig, where: str) -> RunConfig:
         from humanoid_walk.plan.scenarios import load_scenario
         from humanoid_walk.robot.description import load_robot
 
         key = (cfg.robot, cfg.scenario, cfg.sim.control_dt_s)
-        if key in self.done:
-            return
-        try:
-            load_scenario(cfg.scenario, load_robot(cfg.robot), cfg.sim.control_dt_s)
-        except UserError as exc:
-            raise UserError(f"{where}: {exc}") from None
-        self.done.add(key)
+        if key not in self.done:
+            try:
+                desc = load_robot(cfg.robot)
+                load_scenario(cfg.scenario, desc, cfg.sim.control_dt_s)
+            except UserError as exc:
+                raise UserError(f"{where}: {exc}") from None
+            self.gains[cfg.robot] = desc.stabilizer
+            self.done.add(key)
+        return cfg.for_robot(self.gains[cfg.robot])
 
 
 def _text(value: Any) -> str:

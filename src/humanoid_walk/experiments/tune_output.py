@@ -1,7 +1,6 @@
 """What `humanoid-walk tune` writes and prints: robot files (a trial's, and the tuned one with a
-comment block saying what was tuned, the trials and the before/after metrics), the run
-configuration holding the tuned stabilizer gains (they are run settings, which a robot file does
-not hold), and the summary table.
+comment block saying what was tuned, the trials and the before/after metrics; the tuned stabilizer
+gains in its own `[stabilizer]` table) and the summary table.
 """
 
 from __future__ import annotations
@@ -40,10 +39,9 @@ def metrics_lines(label: str, s: TrialScore) -> list[str]:
 
 
 def tuned_comments(source: str, space: Space, before: Mapping[str, float], after: Mapping[str, float],
-                   scores: tuple[TrialScore, TrialScore], trials: tuple[int, int, int], minutes: float,
-                   run_config: str | None) -> list[str]:
+                   scores: tuple[TrialScore, TrialScore], trials: tuple[int, int, int], minutes: float) -> list[str]:
     """The tuned file's comment block. `trials`: (finished, in this session, the best's number);
-    `scores`: (before, after); `run_config`: the file with the stabilizer gains, if written."""
+    `scores`: (before, after)."""
     done, here, best = trials
     lines = [f"Tuned by `humanoid-walk tune` from {source}: {done} trials ({here} in the last session, "
              f"{minutes:.1f} min), best trial {best}; objective {scores[0].value_mm:.2f} -> {scores[1].value_mm:.2f} "
@@ -52,18 +50,9 @@ def tuned_comments(source: str, space: Space, before: Mapping[str, float], after
         lines.append(f"tuned {p.name} in [{p.low:g}, {p.high:g}]: {before.get(p.name, p.nominal):.4g} -> "
                      f"{after[p.name]:.4g}")
     lines += [f"fixed by [tune]: {k} = {v:g}" for k, v in space.fixed.items()]
-    if run_config:
-        lines.append(f"the stabilizer gains are run settings: `humanoid-walk run --config {run_config}` uses them")
+    if any(p.name.startswith("stabilizer.") for p in space.params):
+        lines.append("the tuned stabilizer gains are this file's [stabilizer] table: a run that sets none uses them")
     return lines + metrics_lines("before", scores[0]) + metrics_lines("after", scores[1])
-
-
-def run_config_text(robot_file: str, stabilizer: Mapping[str, float]) -> str:
-    """A run configuration (`run --config`) of the tuned robot with the tuned stabilizer gains."""
-    import tomli_w
-
-    return ("# The tuned stabilizer gains of humanoid-walk tune, for `humanoid-walk run --config` (any\n"
-            "# --scenario); a sweep or check suite takes them as stabilizer.* keys.\n"
-            + tomli_w.dumps({"robot": robot_file, "stabilizer": dict(stabilizer)}))
 
 
 def summary_table(rows: Sequence[tuple[int, TrialScore, Mapping[str, float]]], names: Sequence[str]) -> str:

@@ -4,9 +4,10 @@ values, and how a set of values becomes a robot table and a run's stabilizer gai
 The parameters: the walking timing (`walk.single_support_s`, `walk.double_support_s`), the LIPM's
 CoM height (`walk.com_height_m`), the leg servos' stiffness and damping (`servo.kp_scale`,
 `servo.kv_scale`: factors on every servo group that drives a leg joint, so the ratios between
-groups stay as written) and the stabilizer's gains (`stabilizer.zmp_gain`, `stabilizer.dcm_gain`:
-run settings, not robot ones). Each range spans the robot's value (or the run default), so the
-robot as written is one point of the space. The robot file's `[tune]` table overrides a range
+groups stay as written) and the stabilizer's gains (`stabilizer.zmp_gain`, `stabilizer.dcm_gain`,
+written into the robot file's own `[stabilizer]` table, which a run that leaves them unset uses).
+Each range spans the robot's value (its `[stabilizer]` gain, else the built-in one), so the robot
+as written is one point of the space. The robot file's `[tune]` table overrides a range
 (`"walk.single_support_s" = [0.7, 1.1]`), fixes a value (`= 0.9`: set, not searched) or leaves a
 parameter out (`= false`: kept as written).
 """
@@ -19,10 +20,8 @@ from collections.abc import Mapping
 from dataclasses import dataclass
 from typing import Any
 
+from humanoid_walk.config import ROBOT_STABILIZER_GAINS
 from humanoid_walk.errors import UserError
-
-STABILIZER_DEFAULTS = {"stabilizer.zmp_gain": 0.6, "stabilizer.dcm_gain": 1.5}
-"""The run defaults of the stabilizer gains searched (`config.StabilizerConfig`'s)."""
 
 
 @dataclass(frozen=True)
@@ -53,7 +52,8 @@ def derived_ranges(robot: Mapping[str, Any]) -> list[Param]:
     """Each parameter's range from the robot table's values (a parsed robot TOML)."""
     walk = robot["walk"]
     ss, ds, h = float(walk["single_support_s"]), float(walk["double_support_s"]), float(walk["com_height_m"])
-    zmp, dcm = STABILIZER_DEFAULTS.values()
+    gains = {**ROBOT_STABILIZER_GAINS, **dict(robot.get("stabilizer", {}))}
+    zmp, dcm = float(gains["zmp_gain"]), float(gains["dcm_gain"])
     return [
         Param("walk.single_support_s", round(0.75 * ss, 3), round(1.5 * ss, 3), ss),
         Param("walk.double_support_s", round(min(0.05, ds), 3), round(max(0.3, 2.0 * ds), 3), ds),
@@ -94,13 +94,13 @@ def _is_number(value: Any) -> bool:
 
 
 def robot_with(robot: Mapping[str, Any], values: Mapping[str, float]) -> dict[str, Any]:
-    """A copy of the robot table with the `walk.*` and `servo.*` values of `values` applied (the
-    `stabilizer.*` ones are the run's: `stabilizer_values`)."""
+    """A copy of the robot table with the `walk.*`, `servo.*` and `stabilizer.*` values of
+    `values` applied (the gains into its `[stabilizer]` table)."""
     out = copy.deepcopy(dict(robot))
     for key, v in values.items():
         table, _, name = key.partition(".")
-        if table == "walk":
-            out["walk"][name] = round(float(v), 4)
+        if table in ("walk", "stabilizer"):
+            out.setdefault(table, {})[name] = round(float(v), 4)
     kp, kv = values.get("servo.kp_scale", 1.0), values.get("servo.kv_scale", 1.0)
     for group in leg_servo_groups(out):
         g = out["servo"][group]
@@ -109,7 +109,8 @@ def robot_with(robot: Mapping[str, Any], values: Mapping[str, float]) -> dict[st
 
 
 def stabilizer_values(values: Mapping[str, float]) -> dict[str, float]:
-    """The run's stabilizer settings among `values` (dotted keys without the table)."""
+    """The stabilizer gains among `values` (dotted keys without the table): a trial's cases set
+    them, so that they win over whatever the suite's cases took from the robot as written."""
     return {k.partition(".")[2]: round(float(v), 4) for k, v in values.items() if k.startswith("stabilizer.")}
 
 

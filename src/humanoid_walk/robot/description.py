@@ -3,7 +3,9 @@
 A description names a URDF and gives what the pipeline needs to know that the URDF does not say:
 sole frames and foot rectangle, the nominal standing posture, walking parameters and limits, servo
 gains per joint group, fall bounds, and how to load a URDF as shipped (`[mujoco]`: inertia fixes,
-locked joints; `root_yaw_rad`: which way the robot faces). Adding a humanoid means writing one such
+locked joints; `root_yaw_rad`: which way the robot faces), and optionally the robot's own
+stabilizer gains (`[stabilizer]`: the keys of `config.ROBOT_STABILIZER_GAINS`, which a run's
+configuration that sets them overrides). Adding a humanoid means writing one such
 file. Every table and key is checked (`validators`): a misspelt one is an error naming it and the
 known ones, never ignored.
 
@@ -22,6 +24,7 @@ from dataclasses import dataclass, field
 from pathlib import Path
 from typing import Any
 
+from humanoid_walk.config import ROBOT_STABILIZER_GAINS
 from humanoid_walk.errors import UserError
 from humanoid_walk.paths import models_dir
 from humanoid_walk.robot import robot_data_files as erd
@@ -199,6 +202,9 @@ class RobotDescription:
     root_yaw_rad: float = 0.0
     """Yaw of the root link in the nominal posture: turns a robot whose URDF faces another way
     so that it faces +x (its left foot at +y)."""
+    stabilizer: dict[str, float] = field(default_factory=dict)
+    """The robot's own stabilizer gains by key of `config.ROBOT_STABILIZER_GAINS` (the
+    `[stabilizer]` table): a run that leaves a gain unset uses the robot's (`RunConfig.for_robot`)."""
     source: str = ""
     """The TOML file the description was read from."""
 
@@ -309,7 +315,7 @@ def load_robot(name_or_path: str) -> RobotDescription:
 
 _FILE_KEYS = ("name", "description", "urdf", "root_link", "left_sole", "right_sole", "trunk_link",
               "leg_joints", "foot", "walk", "fall", "posture", "servo", "frames", "contact", "mujoco",
-              "root_yaw_rad", "tune")
+              "root_yaw_rad", "stabilizer", "tune")
 """Every key a robot description file may have at its top level (a misspelt one is an error);
 `tune` holds `humanoid-walk tune`'s search ranges, which the tuner checks (`experiments.tune_space`)."""
 _SERVO_KEYS = ("joints", "kp", "kv", "armature", "effort_scale")
@@ -342,7 +348,8 @@ def _parse(d: dict, source: str = "") -> RobotDescription:
         posture=posture, servo=_servo_groups(d["servo"], f"{where}: servo"),
         frames=_frames(d.get("frames", {}), f"{where}: frames"), contact=_contact(d.get("contact", {}), where),
         mujoco=_mujoco_params(d.get("mujoco", {}), f"{where}: mujoco"),
-        root_yaw_rad=number(d.get("root_yaw_rad", 0.0), f"{where}: root_yaw_rad"), source=source)
+        root_yaw_rad=number(d.get("root_yaw_rad", 0.0), f"{where}: root_yaw_rad"),
+        stabilizer=_stabilizer_gains(d.get("stabilizer", {}), f"{where}: stabilizer"), source=source)
 
 
 _TABLES = {"foot": FootGeometry, "walk": WalkParams, "fall": FallBounds, "contact": ContactParams,
@@ -363,6 +370,13 @@ def _numbers_table(cls: type, data: object, where: str, positive_keys: Sequence[
     check_keys(data, names, where, section, _table_keys())
     require(data, [f.name for f in dataclasses.fields(cls) if f.default is dataclasses.MISSING], where)
     return cls(**{k: (positive if k in positive_keys else number)(v, f"{where}.{k}") for k, v in data.items()})
+
+
+def _stabilizer_gains(data: object, where: str) -> dict[str, float]:
+    """The `[stabilizer]` table: gains of `config.ROBOT_STABILIZER_GAINS`, each a number >= 0
+    (the run's own `[stabilizer]` rules those keys the same way)."""
+    gains = check_keys(data, ROBOT_STABILIZER_GAINS, where, "stabilizer")
+    return {str(k): non_negative(v, f"{where}.{k}") for k, v in gains.items()}
 
 
 def _servo_groups(data: object, where: str) -> tuple[ServoGroup, ...]:

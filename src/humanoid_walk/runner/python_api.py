@@ -83,8 +83,10 @@ def run(config: RunConfig | Mapping[str, Any] | None = None, /, *, robots: Robot
     """Simulate one configuration: `run(robot="g1", scenario="turn", **{"pattern.method": "preview"})`
     or `run(cfg)`. `robots` keeps built robots between calls (faster repeated runs)."""
     from humanoid_walk.output.files import _jsonable, columns_table
+    from humanoid_walk.robot.description import load_robot
 
     cfg = make_config(config, **{**options, "output.rrd": False})  # no recording in memory
+    cfg = cfg.for_robot(load_robot(cfg.robot).stabilizer)  # the gains it leaves to the robot, as run
     result = simulate(cfg, robots)
     return Run(config=cfg, metrics=_jsonable(result.metrics), timeseries=columns_table(result.columns))
 

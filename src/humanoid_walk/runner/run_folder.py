@@ -28,7 +28,9 @@ ROBOT_COPY = "robot.toml"
 def _config_with_robot_copy(cfg: RunConfig, desc: RobotDescription, folder: Path) -> RunConfig:
     """The configuration to save: a robot given as a TOML file is copied into the run folder (its
     `urdf` made absolute, so the copy loads from anywhere) and named relative to `config.toml`, so
-    `--config` repeats the run even after the original file changes. Built-in robots stay names."""
+    `--config` repeats the run even after the original file changes. Built-in robots stay names.
+    The stabilizer gains the run left to the robot are written as the robot gave them."""
+    cfg = cfg.for_robot(desc.stabilizer)  # the gains the run used, the robot's among them
     if Path(cfg.robot).suffix != ".toml":
         return cfg
     import tomli_w

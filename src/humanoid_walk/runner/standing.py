@@ -48,6 +48,7 @@ def run_stand(robot: Robot, cfg: RunConfig, progress: Callable[[float], None] | 
     the metrics' `failure`); both still give a RunResult with the ticks simulated so far.
     `progress(t_s)` is called every 100 ticks.
     """
+    cfg = cfg.for_robot(robot.desc.stabilizer)  # no stabilizer here; its config.toml says the robot's gains
     sim = Simulation(robot.mj, cfg.sim.control_dt_s)  # at the `stand` keyframe; its reset checks the fall
     n_ticks = int(round(stand_duration(cfg, scenario_s) / sim.control_dt_s))
     trace = Trace(sim, n_ticks + 1)

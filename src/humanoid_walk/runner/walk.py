@@ -129,6 +129,7 @@ def run_walk(cfg: RunConfig, scenario: Scenario, robot: Robot,
     `progress(t_s)` is called every 10 whole-body periods; `clock.lap(stage)` marks the end of
     each stage (the benchmark's timing points).
     """
+    cfg = cfg.for_robot(robot.desc.stabilizer)
     cfg.validate()
     if cfg.stepping_active and not scenario.world.terrain.is_flat:
         raise UserError(f"scenario {scenario.name!r}: footstep adaptation ([stepping]) moves footsteps on a flat "
@@ -220,6 +221,7 @@ def set_up(cfg: RunConfig, scenario: Scenario, robot: Robot, clock: Clock = NO_C
     `settle=False` starts from the nominal configuration and `prepass=False` leaves the filter
     out: the stages of a run that failed before its loop, so that it still has a result."""
     desc = robot.desc
+    cfg = cfg.for_robot(desc.stabilizer)
     dt = cfg.sim.control_dt_s
     every = int(round(cfg.sim.whole_body_dt_s / dt))
     z_c = cfg.pattern.com_height_m or desc.walk.com_height_m
