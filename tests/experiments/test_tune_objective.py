@@ -70,3 +70,14 @@ def test_a_case_without_a_result_fails_and_the_score_survives_storage(checks):
     s = score(case_scores(checks, rows_of(some)), margin_min_m=0.01)
     assert not s.passed and s.cases[-1].failures == ("error: no result",)
     assert score_from_dict(score_to_dict(s)) == s
+
+
+def test_a_zmp_outside_the_sole_fails_a_case_and_the_suite_s_own_duration_does_not(checks):
+    mixed = _outcomes(checks, {"stand": ("ok", None, None, {}), "forward": ("zmp_outside", 0.012, -0.001, {}),
+                               "turn": ("incomplete", 0.010, 0.02, {}), "lateral": ("ok", 0.012, 0.02, {}),
+                               "backward": ("ok", 0.012, 0.02, {})})
+    s = score(case_scores(checks, rows_of(mixed)), margin_min_m=0.01)
+    failures = {c.scenario: c.failures for c in s.cases}
+    assert failures["forward"] == ("zmp_outside: why",) and failures["turn"] == ()
+    # mean rms 11.5 mm; shortfall 11 mm on forward alone -> 2.75 mm; one failing case
+    assert not s.passed and s.value_mm == pytest.approx(11.5 + 2.75 + FAILURE_PENALTY_MM)

@@ -3,9 +3,10 @@ better, and whether the trial passed the suite.
 
 The number is in millimetres: the mean measured ZMP error (rms) over the walking cases, plus the
 mean shortfall of their single-support ZMP margin below `margin_min_m`, plus `FAILURE_PENALTY_MM`
-per case that fell, failed, raised or broke one of its suite expectations. A walking case is one
-whose metrics have a ZMP error; standing cases only pass or fail. A trial passes when no case
-fails.
+per failing case: one whose status is a failure (`FAILING_STATUSES`: its measured ZMP left the
+sole, it fell, failed or raised) or that broke one of its suite expectations. `incomplete` is not
+a failure: the suite's own duration ended the run, not the robot. A walking case is one whose
+metrics have a ZMP error; standing cases only pass or fail. A trial passes when no case fails.
 """
 
 from __future__ import annotations
@@ -20,6 +21,8 @@ from humanoid_walk.experiments.check_suite import Check, judge
 
 FAILURE_PENALTY_MM = 100.0
 """Added per failing case: more than any ZMP error a walk that passes has."""
+FAILING_STATUSES = frozenset(("zmp_outside", "fell", "failed", "error"))
+"""The run statuses (`runner.status`) that fail a case whatever its suite expects."""
 
 
 @dataclass(frozen=True)
@@ -61,7 +64,7 @@ def case_scores(checks: Sequence[Check], rows: Mapping[str, Mapping[str, Any]]) 
     for v in judge(list(checks), rows):
         scenario[v.case.case_id] = v.case.config.scenario
         found = failures.setdefault(v.case.case_id, [])
-        if v.status != "ok" and v.status not in found:
+        if v.status in FAILING_STATUSES and v.status not in found:
             found.append(v.status if v.error is None else f"{v.status}: {v.error}")
         if v.status != "error":  # an error has no metrics to break expectations with
             found += [f"{e.metric} {measured!r} not {e}" for e, measured in v.violations if e.metric != "status"]
