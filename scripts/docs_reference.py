@@ -108,6 +108,8 @@ METRICS = {
     "loop_wall_time_s": "wall time of the walking loop",
     "torque_saturation_worst_joint": "joint at its effort limit most often",
     "torque_saturation_worst_fraction": "share of ticks that joint is at its limit",
+    "joint_stop_worst_joint": "joint at its position limit most often (none: no joint reached one)",
+    "joint_stop_worst_fraction": "share of ticks that joint is at its position limit",
     "steps_adapted": "footsteps moved by footstep adaptation", "adaptations": "adaptations made",
     "step_displacement_max_m": "largest distance of a footstep from the original plan",
     "cp_margin_min_m": "smallest capture-point margin",

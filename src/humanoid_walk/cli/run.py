@@ -117,6 +117,10 @@ def summary(metrics: dict, out: Path, rrd: bool) -> str:
         groups = ", ".join(f"{g} {100 * f:.1f} %" for g, f in m["torque_saturation_fraction"].items() if f > 0)
         lines.append(f"  torque at the effort limit: {groups} of ticks (worst {m['torque_saturation_worst_joint']}, "
                      f"{100 * m['torque_saturation_worst_fraction']:.1f} %)")
+    if m.get("joint_stop_worst_fraction"):
+        groups = ", ".join(f"{g} {100 * f:.1f} %" for g, f in m["joint_stop_fraction"].items() if f > 0)
+        lines.append(f"  joint at its position limit: {groups} of ticks (worst {m['joint_stop_worst_joint']}, "
+                     f"{100 * m['joint_stop_worst_fraction']:.1f} %)")
     if m.get("foot_placement_error_max_m") is not None:
         lines.append(f"  foot placement error max {m['foot_placement_error_max_m'] * 1000:.1f} mm")
     if m.get("real_time_factor"):

@@ -32,8 +32,8 @@ WALKING_METRICS = (
     "zmp_error_cmd_max_m", "dcm_error_rms_m", "dcm_error_max_m", "zmp_inside_fraction",
     "zmp_inside_fraction_single_support", "zmp_margin_min_single_support_m", "zmp_margin_min_m",
     "com_error_rms_m", "com_jerk_rms_mps3", "ticks", "wall_per_tick_us", "loop_wall_time_s",
-    "torque_saturation_worst_joint", "torque_saturation_worst_fraction",
-    "steps_adapted", "adaptations", "step_displacement_max_m", "cp_margin_min_m")
+    "torque_saturation_worst_joint", "torque_saturation_worst_fraction", "joint_stop_worst_joint",
+    "joint_stop_worst_fraction", "steps_adapted", "adaptations", "step_displacement_max_m", "cp_margin_min_m")
 STANDING_METRICS = (
     "control_dt_s", "timestep_s", "mass_kg", "mass_scale", "settle_s", "com_drift_after_settle_m",
     "zmp_com_offset_max_m", "fz_total_error_max_rel", "double_support_fraction", "version")
@@ -41,7 +41,7 @@ OUTPUT_METRICS = ("execute_wall_time_s", "record_wall_time_s", "record_overhead_
 KNOWN = frozenset((*WALKING_METRICS, *STANDING_METRICS, *OUTPUT_METRICS, "status", "error"))
 """What `expect` may name: the scalar fields of metrics.json (walking and standing) and a row's status."""
 TEXT_METRICS = frozenset(("robot", "scenario", "method", "stabilizer", "fall_reason", "failure",
-                          "torque_saturation_worst_joint", "version", "status", "error"))
+                          "torque_saturation_worst_joint", "joint_stop_worst_joint", "version", "status", "error"))
 """The metrics whose values are text (an `expect` literal of them is a string)."""
 FLAG_METRICS = frozenset(("fell", "failed"))
 """The metrics whose values are true or false."""

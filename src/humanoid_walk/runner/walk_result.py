@@ -26,6 +26,7 @@ from humanoid_walk.runner.columns import (
     trace_columns,
 )
 from humanoid_walk.runner.footstep_adaptation import CaptureLog
+from humanoid_walk.runner.joint_stops import stop_metrics
 from humanoid_walk.runner.metrics import walking_metrics
 from humanoid_walk.runner.result import RunResult
 from humanoid_walk.runner.torque_saturation import saturation_metrics
@@ -54,6 +55,8 @@ def walk_result(cfg: RunConfig, scenario: Scenario, robot: Robot, w: WalkRecord,
     metrics.update(stepping_metrics(w.capture, w.moved_steps, ts["cp_margin_m"]))
     metrics.update(saturation_metrics(trace.actuator_force[:n], effort_limits(robot), robot.mj.joint_names,
                                       robot.desc))
+    metrics.update(stop_metrics(trace.qpos[:n][:, robot.mj.qpos_adr], joint_ranges(robot), robot.mj.joint_names,
+                                robot.desc))
     log = RunLog(t_s=ts["t"], qpos=trace.qpos[:n].copy(), series=ts, footsteps=footstep_marks(w, robot),
                  original_footsteps=original_marks(w, robot) if w.unadapted_plan else [],
                  capture_regions_xy_m=capture_regions(w, robot) if w.stepping else None,
@@ -71,6 +74,14 @@ def effort_limits(robot: Robot) -> np.ndarray:
     """(nu, 2) the effort limits of each servo's joint, N m, as the simulation clamps them."""
     m = robot.mj.model
     return m.jnt_actfrcrange[m.actuator_trnid[:, 0]].copy()
+
+
+def joint_ranges(robot: Robot) -> np.ndarray:
+    """(nu, 2) the position range of each servo's joint, radians, as the simulation limits it
+    (a zero range: unlimited)."""
+    m = robot.mj.model
+    jids = m.actuator_trnid[:, 0]
+    return np.where(m.jnt_limited[jids, None].astype(bool), m.jnt_range[jids], 0.0)
 
 
 def walking_columns(w: WalkRecord, z: ZmpSeries) -> dict:
