@@ -36,6 +36,9 @@ def test_the_status_line_says_it_in_words():
     outside = {**WALKED, "zmp_margin_min_single_support_m": -0.0008, "zmp_inside_fraction_single_support": 0.997}
     assert status_line(outside) == ("status zmp_outside: the measured ZMP left the support polygon in single "
                                     "support by 0.8 mm (inside at 99.7 % of single-support ticks)")
+    stop = {**outside, "joint_stop_worst_joint": "right_ankle_roll_joint", "joint_stop_worst_fraction": 0.022}
+    assert status_line(stop).endswith("(inside at 99.7 % of single-support ticks); right_ankle_roll_joint at its "
+                                      "position limit at 2.2 % of ticks")
     fell = {**WALKED, "fell": True, "fall_time_s": 3.2, "fall_reason": "base height 0.41 m"}
     assert status_line(fell) == "status fell: the robot fell at 3.20 s (base height 0.41 m)"
     assert status_line({"fell": False, "failure": None}) == "status ok: no fall"  # standing

@@ -60,10 +60,17 @@ def status_reason(metrics: Mapping[str, Any]) -> str | None:
         margin = m["zmp_margin_min_single_support_m"]
         inside = m.get("zmp_inside_fraction_single_support")
         share = f" (inside at {100 * inside:.1f} % of single-support ticks)" if inside is not None else ""
-        return f"the measured ZMP left the support polygon in single support by {_mm(-margin)}{share}"
+        return f"the measured ZMP left the support polygon in single support by {_mm(-margin)}{share}{_stop(m)}"
     if status == "error":
         return f"the run raised: {m.get('error')}"
     return None
+
+
+def _stop(m: Mapping[str, Any]) -> str:
+    """"; JOINT at its position limit at N % of ticks" when a joint reached one (a foot on its edge
+    may be why the ZMP left the sole), else nothing."""
+    joint, share = m.get("joint_stop_worst_joint"), m.get("joint_stop_worst_fraction")
+    return f"; {joint} at its position limit at {100 * share:.1f} % of ticks" if joint and share else ""
 
 
 def _mm(metres: float) -> str:
