@@ -129,12 +129,12 @@ def run_walk(cfg: RunConfig, scenario: Scenario, robot: Robot,
     `progress(t_s)` is called every 10 whole-body periods; `clock.lap(stage)` marks the end of
     each stage (the benchmark's timing points).
     """
-    cfg = cfg.for_robot(robot.desc.stabilizer)
     cfg.validate()
     if cfg.stepping_active and not scenario.world.terrain.is_flat:
         raise UserError(f"scenario {scenario.name!r}: footstep adaptation ([stepping]) moves footsteps on a flat "
                         "floor only; it would keep a moved step's height, whatever the terrain under it: "
                         "run it with --stepping off")
+    cfg = cfg.for_robot(robot.desc.stabilizer)
     wall0 = time.perf_counter()  # the run's cost: set-up, pre-pass and the loop
     try:
         walk = set_up(cfg, scenario, robot, clock)
