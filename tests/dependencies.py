@@ -14,13 +14,14 @@ BOUNDED = ("numpy", "mujoco", "placo", "rerun-sdk", "ray")
 
 
 def requirements() -> dict[str, str]:
-    """Name -> version specifier ("numpy" -> ">=2.0,<3") of the dependencies and the extras."""
+    """Name -> version specifier ("numpy" -> ">=2.0,<3", "ray[tune]>=2.40,<3" -> ">=2.40,<3") of the
+    dependencies and the extras."""
     project = tomllib.loads(PYPROJECT.read_text())["project"]
     specs = list(project["dependencies"])
     specs += [s for extra in project.get("optional-dependencies", {}).values() for s in extra]
     out: dict[str, str] = {}
     for spec in specs:
-        m = re.match(r"^\s*([A-Za-z0-9_.-]+)\s*(.*)$", spec)
+        m = re.match(r"^\s*([A-Za-z0-9_.-]+)\s*(?:\[[^\]]*\])?\s*(.*)$", spec)  # an extra ("ray[tune]") is not a bound
         out.setdefault(m.group(1).lower(), m.group(2).strip())
     return out
 
