@@ -65,23 +65,8 @@ class RayEngine:
         if address:
             check_reachable(address)
         if not self.ray.is_initialized():
-            self._init(address)
-
-    def _init(self, address: str | None) -> None:
-        kwargs: dict[str, Any] = dict(include_dashboard=False, log_to_driver=False, logging_level="error")
-        if address:
-            kwargs["address"] = address
-        else:
-            kwargs["num_cpus"] = self.workers
-        where = f"the Ray cluster at {address!r}" if address else "a local Ray"
-        try:
-            with _deadline(CONNECT_TIMEOUT_S, f"{where} did not answer within {CONNECT_TIMEOUT_S:.0f} s"):
-                self.ray.init(**kwargs)
-        except UserError:
-            raise
-        except Exception as exc:  # noqa: BLE001 - any failure to start or connect is one line
-            raise UserError(f"cannot start or reach {where}: {_first(exc)}") from None
-        self.owned = True
+            start_ray(self.ray, self.workers, address)
+            self.owned = True
 
     def run(self, tasks: Iterable[CaseTask]) -> Iterator[CaseOutcome]:
         """The outcome of every task, in the order they finish."""
@@ -117,6 +102,24 @@ class RayEngine:
         if self.owned:
             self.ray.shutdown()
             self.owned = False
+
+
+def start_ray(ray: Any, workers: int, address: str | None) -> None:
+    """`ray.init`: a local Ray of `workers` CPUs, or connected to the cluster at `address`; any
+    failure, or no answer within CONNECT_TIMEOUT_S, is one UserError line."""
+    kwargs: dict[str, Any] = dict(include_dashboard=False, log_to_driver=False, logging_level="error")
+    if address:
+        kwargs["address"] = address
+    else:
+        kwargs["num_cpus"] = workers
+    where = f"the Ray cluster at {address!r}" if address else "a local Ray"
+    try:
+        with _deadline(CONNECT_TIMEOUT_S, f"{where} did not answer within {CONNECT_TIMEOUT_S:.0f} s"):
+            ray.init(**kwargs)
+    except UserError:
+        raise
+    except Exception as exc:  # noqa: BLE001 - any failure to start or connect is one line
+        raise UserError(f"cannot start or reach {where}: {_first(exc)}") from None
 
 
 def check_reachable(address: str) -> None:

@@ -179,22 +179,29 @@ def run_study(study: Any, space: Space, robot: dict[str, Any], checks: list[Chec
 def _run_batch(batch: list[Any], space: Space, robot: dict[str, Any], checks: list[Check], engine: Any,
                options: TuneOptions) -> list[TrialRecord]:
     """Every case of the batch's trials on the engine at once, scored per trial."""
-    from humanoid_walk.experiments.tune_output import write_robot
-
     tasks: dict[int, list[CaseTask]] = {}
     values: dict[int, dict[str, float]] = {}
     for trial in batch:
         values[trial.number] = {**dict(trial.params), **space.fixed}
-        path = options.folder / f"trial_{trial.number:04d}.toml"
-        write_robot(path, robot_with(robot, values[trial.number]), [f"trial {trial.number} of humanoid-walk tune"])
         tasks[trial.number] = [_tagged(t, trial.number) for t in
-                               trial_tasks(checks, str(path), stabilizer_values(values[trial.number]))]
+                               write_trial(options.folder, trial.number, robot, checks, values[trial.number])]
     outcomes: dict[int, list[CaseOutcome]] = {n: [] for n in tasks}
     for out in engine.run([t for ts in tasks.values() for t in ts]):
         number, _, cid = out.case_id.partition(":")
         outcomes[int(number)].append(CaseOutcome(cid, out.status, out.error, out.metrics))
     return [TrialRecord(n, values[n], score(case_scores(checks, rows_of(outcomes[n])), options.margin_min_m))
             for n in tasks]
+
+
+def write_trial(folder: Path, number: int, robot: dict[str, Any], checks: list[Check],
+                values: dict[str, float]) -> list[CaseTask]:
+    """Trial `number`'s robot file (FOLDER/trial_NNNN.toml: `robot` with `values`) and the suite's
+    cases on it (every engine's trials are written so)."""
+    from humanoid_walk.experiments.tune_output import write_robot
+
+    path = folder / f"trial_{number:04d}.toml"
+    write_robot(path, robot_with(robot, values), [f"trial {number} of humanoid-walk tune"])
+    return trial_tasks(checks, str(path), stabilizer_values(values))
 
 
 def _tagged(task: CaseTask, number: int) -> CaseTask:
