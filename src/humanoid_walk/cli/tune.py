@@ -3,8 +3,9 @@ and stabilizer gains for the smallest measured ZMP error that passes a suite (`e
 
 Writes TUNED.toml (a plain robot file: `run`, `sweep` and `check` take it, its tuned stabilizer
 gains in its own `[stabilizer]` table) with a comment block saying what was tuned, the trials and
-the before/after metrics; the study (TUNED.study.db, SQLite, for --resume) and
-each trial's robot file (TUNED.trials/). Ctrl-C stops the study and writes the best trial so far.
+the before/after metrics; the study (TUNED.study.db, SQLite, for --resume; with --engine ray-tune
+the Ray Tune experiments' folder TUNED.raytune/) and each trial's robot file (TUNED.trials/).
+Ctrl-C stops the study and writes the best trial so far.
 """
 
 from __future__ import annotations
@@ -18,6 +19,9 @@ from humanoid_walk.errors import UserError
 from humanoid_walk.experiments.engines import ENGINES
 
 DEFAULT_TRIALS = 50
+RAY_TUNE = "ray-tune"
+"""The engine that hands the whole study to Ray Tune (`experiments.tune_ray`); `ray` keeps Optuna
+here and sends each trial's cases to Ray workers."""
 
 
 def add_arguments(parser: argparse.ArgumentParser) -> None:
@@ -32,12 +36,16 @@ def add_tune_arguments(parser: argparse.ArgumentParser, prefix: str = "") -> Non
                              "backward at the robot's scaled sizes without a fall)")
     parser.add_argument("--trials", type=int, default=DEFAULT_TRIALS, metavar="N",
                         help=f"the study's trials in all, a resumed one's too (default: {DEFAULT_TRIALS})")
-    parser.add_argument("--engine", choices=ENGINES, default="local", help="where the runs run (default: local)")
+    parser.add_argument("--engine", choices=(*ENGINES, RAY_TUNE), default="local",
+                        help="where the runs run (default: local); ray-tune: the study on Ray Tune, a trial per "
+                             "worker (its cases one after the other)")
     parser.add_argument("--workers", type=int, metavar="N", help="worker processes (default: the cores)")
     parser.add_argument("--address", metavar="ADDR",
-                        help="a running Ray cluster (--engine ray; default: $RAY_ADDRESS, else a local Ray)")
+                        help="a running Ray cluster (--engine ray or ray-tune; default: $RAY_ADDRESS, else a "
+                             "local Ray)")
     parser.add_argument("--storage", metavar="URL",
-                        help="the Optuna storage (default: sqlite:///TUNED.study.db beside --out)")
+                        help="the Optuna storage (default: sqlite:///TUNED.study.db beside --out); with --engine "
+                             "ray-tune a folder (default: TUNED.raytune beside --out)")
     parser.add_argument("--resume", action="store_true", help="continue the study in --storage")
     parser.add_argument("--margin", type=float, default=10.0, metavar="MM",
                         help="the single-support ZMP margin below which a walk is penalised (default: 10 mm)")
@@ -69,19 +77,38 @@ def tune(robot_path: Path, args: argparse.Namespace, out: Path | None) -> int:
     if out.exists() and not args.resume:
         raise UserError(f"{str(out)!r} exists: give another --out, or --resume")
     stem = out.with_suffix("")
-    options = ts.TuneOptions(trials=args.trials, storage=args.storage or f"sqlite:///{stem}.study.db",
+    default_storage = f"{stem}.raytune" if args.engine == RAY_TUNE else f"sqlite:///{stem}.study.db"
+    options = ts.TuneOptions(trials=args.trials, storage=args.storage or default_storage,
                              study_name=stem.name, folder=Path(f"{stem}.trials"), resume=args.resume,
                              margin_min_m=args.margin / 1000.0,
                              batch=ts.batch_size(args.workers or 1, len(ts.suite_sweep(checks).cases)))
+    trial_robot = {**robot, "urdf": str(desc.urdf_path())}  # trial files live in another folder
+    quiet = getattr(args, "quiet", False)
+    if args.engine == RAY_TUNE:
+        return _ray_tune(space, trial_robot, checks, options, args, (robot, robot_path, out), quiet)
     study = ts.open_study(options, space)
     os.environ.setdefault("PYTHONWARNINGS", "ignore::humanoid_walk.errors.LoadWarning")  # workers: once per trial
     engine = make_engine(args.engine, args.workers, args.address, keep_open=True)
-    trial_robot = {**robot, "urdf": str(desc.urdf_path())}  # trial files live in another folder
     start = time.monotonic()
     try:
-        report = _run_with_progress(study, space, trial_robot, checks, engine, options, getattr(args, "quiet", False))
+        report = _run_with_progress(study, space, trial_robot, checks, engine, options, quiet)
     finally:
         getattr(engine, "close", lambda: None)()
+    return _finish(report, space, robot, robot_path, out, (time.monotonic() - start) / 60.0)
+
+
+def _ray_tune(space, trial_robot, checks, options, args: argparse.Namespace, files: tuple, quiet: bool) -> int:
+    """The study on Ray Tune (`experiments.tune_ray`), then the same outputs as the other engines'."""
+    from humanoid_walk.experiments import tune_ray
+    from humanoid_walk.experiments.engines import default_workers
+
+    if args.workers is not None and args.workers < 1:
+        raise UserError(f"--workers must be >= 1, got {args.workers}")
+    cluster = tune_ray.Cluster(args.workers or default_workers(), args.address or os.environ.get("RAY_ADDRESS") or None)
+    os.environ.setdefault("PYTHONWARNINGS", "ignore::humanoid_walk.errors.LoadWarning")  # trials: once each
+    start = time.monotonic()
+    report = tune_ray.run_study(space, trial_robot, checks, options, cluster, quiet)
+    robot, robot_path, out = files
     return _finish(report, space, robot, robot_path, out, (time.monotonic() - start) / 60.0)
 
 
