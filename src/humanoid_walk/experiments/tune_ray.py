@@ -137,7 +137,7 @@ def record_of(metrics: Mapping[str, Any], config: Mapping[str, Any], space: Spac
     or failed)."""
     if METRIC not in metrics or "score" not in metrics:
         return None
-    values = {**{p.name: float(config[p.name]) for p in space.params}, **space.fixed}
+    values = {**{k: float(v) for k, v in config.items()}, **space.fixed}  # what the trial ran with
     return TrialRecord(int(metrics["number"]), values, score_from_dict(json.loads(metrics["score"])))
 
 
@@ -208,36 +208,45 @@ class Cluster:
 def run_study(space: Space, robot: dict[str, Any], checks: list[Check], options: TuneOptions, cluster: Cluster,
               quiet: bool = False) -> StudyReport:
     """Run the trials the study in `options.storage` lacks for `options.trials` in all (the module
-    docstring): the last experiment restored and finished, then a new one for the trials still
-    lacking. `robot`: the robot table being tuned."""
+    docstring): the last experiment restored and run to its end, then a new one for the trials
+    still lacking. `robot`: the robot table being tuned."""
+    storage = storage_folder(options.storage)
     tune = import_tune()
     import_optuna()  # OptunaSearch's, with its logging quiet
-    storage = storage_folder(options.storage)
     parts = find_parts(storage, tune.Tuner.can_restore)
     check_resume(storage, parts, options.resume)
     options.folder.mkdir(parents=True, exist_ok=True)
     setup = TrialSetup(robot, checks, dict(space.fixed), str(options.folder.resolve()), options.margin_min_m,
                        os.getcwd())
-    records: list[TrialRecord] = []
-    earlier, interrupted = 0, False
     with _ray_running(cluster), _quiet_ray_output():
         trainable = tune.with_resources(tune.with_parameters(run_trial, setup=setup), {"cpu": 1})
-        for part in parts[:-1]:
-            records += _records(tune.Tuner.restore(str(storage / part.name), trainable=trainable).get_results(), space)
-        if parts:
-            tuner = tune.Tuner.restore(str(storage / parts[-1].name), trainable=trainable)
-            earlier = len(records) + len(_records(tuner.get_results(), space))
-            done, interrupted = _fit(tuner, parts[-1], space)
-            records += done
+        records, earlier, interrupted = _restored(tune, trainable, storage, parts, space, options.trials, quiet)
         left = options.trials - len(records)
         if left > 0 and not interrupted:
             first = parts[-1].last + 1 if parts else 0
             part = Part(first, first + left - 1)
-            tuner = _new_tuner(tune, trainable, space, records, part, storage, cluster.workers,
-                               _progress(options.trials, len(records), quiet))
-            done, interrupted = _fit(tuner, part, space)
+            tuner = _new_tuner(tune, trainable, space, records, part, storage, cluster.workers)
+            done, interrupted = _fit(tuner, part, space, (options.trials, len(records), quiet))
             records += done
     return StudyReport(sorted(records, key=lambda t: t.number), interrupted, earlier)
+
+
+def _restored(tune: Any, trainable: Any, storage: Path, parts: Sequence[Part], space: Space, trials: int,
+              quiet: bool) -> tuple[list[TrialRecord], int, bool]:
+    """The study's experiments restored, the last one run to its end if the study lacks trials (a
+    stopped experiment runs all of its own): (the finished trials, those finished before this
+    session, whether it stopped again)."""
+    records: list[TrialRecord] = []
+    for part in parts:
+        tuner = tune.Tuner.restore(str(storage / part.name), trainable=trainable)
+        before = _records(tuner.get_results(), space)
+        if part is not parts[-1] or len(records) + len(before) >= trials:
+            records += before
+            continue
+        earlier = len(records) + len(before)
+        done, interrupted = _fit(tuner, part, space, (trials, len(records), quiet))
+        return records + done, earlier, interrupted
+    return records, len(records), False
 
 
 def _records(grid: Any, space: Space) -> list[TrialRecord]:
@@ -246,36 +255,36 @@ def _records(grid: Any, space: Space) -> list[TrialRecord]:
     return [r for r in found if r is not None]
 
 
-def _fit(tuner: Any, part: Part, space: Space) -> tuple[list[TrialRecord], bool]:
-    """The experiment run to its end: its finished trials, and whether it stopped before (Ctrl-C:
-    Ray Tune stops the experiment, keeps its state for a restore and returns). UserError when
-    every trial failed."""
-    grid = tuner.fit()
+def _fit(tuner: Any, part: Part, space: Space, shown: tuple[int, int, bool]) -> tuple[list[TrialRecord], bool]:
+    """The experiment run to its end, its progress `shown` (the study's total, the trials finished
+    before the experiment, quiet): its finished trials, and whether it stopped before (Ctrl-C: Ray
+    Tune stops the experiment, keeps its state for a restore and returns). UserError when every
+    trial failed."""
+    from humanoid_walk.experiments.tune_ray_progress import progress_shown
+
+    with progress_shown(*shown):
+        grid = tuner.fit()
     done = _records(grid, space)
     failed = [r.error for r in grid if r.error is not None]
     if failed and not done:
-        raise UserError(f"every Ray Tune trial of {part.name} failed, the first: {_last_line(failed[0])}")
+        raise UserError(f"every Ray Tune trial of {part.name} failed, the last: {_last_line(failed[-1])}")
     return done, len(done) + len(failed) < part.count
 
 
 def _new_tuner(tune: Any, trainable: Any, space: Space, records: Sequence[TrialRecord], part: Part, storage: Path,
-               workers: int, progress: Any) -> Any:
+               workers: int) -> Any:
     """A new experiment of `part.count` trials, its searcher warm-started (`warm_start`)."""
     from ray.tune.search.optuna import OptunaSearch
+
+    from humanoid_walk.experiments.tune_ray_progress import TrialProgress
 
     points, rewards = warm_start(records, space)
     search = OptunaSearch(metric=METRIC, mode="min", seed=SEED + part.first, points_to_evaluate=points,
                           evaluated_rewards=rewards)
     config = tune.TuneConfig(search_alg=search, num_samples=part.count, max_concurrent_trials=workers,
                              reuse_actors=True, trial_name_creator=TrialNames(part.first))
-    run = tune.RunConfig(name=part.name, storage_path=str(storage), verbose=0, callbacks=[progress])
+    run = tune.RunConfig(name=part.name, storage_path=str(storage), verbose=0, callbacks=[TrialProgress()])
     return tune.Tuner(trainable, param_space=param_space(tune, space), tune_config=config, run_config=run)
-
-
-def _progress(total: int, done: int, quiet: bool) -> Any:
-    from humanoid_walk.experiments.tune_ray_progress import TrialProgress
-
-    return TrialProgress(total, done, quiet)
 
 
 @contextlib.contextmanager
