@@ -96,17 +96,57 @@ def test_knees_that_only_bend_backwards_are_bent_backwards_with_a_note(tmp_path)
     assert notes == ["GUESS: knees bent backwards: bending them forwards leaves the URDF's joint limits"]
 
 
-def test_limits_that_fit_no_symmetric_bend_get_the_angles_farthest_from_them(tmp_path):
-    text = _limited(_limited(synthetic.urdf(), "knee", 0.0, 0.3), "ankle_pitch", 0.0, 2.0)
-    posture, _, notes = _posture(_layout(tmp_path, text, None))
+def _sole_heights(urdf: Path, posture: dict[str, float]) -> tuple[float, float]:
+    model = parse_urdf(urdf.read_text())
+    poses = link_poses(model, posture)
+    return poses["left_sole"][2, 3], poses["right_sole"][2, 3]
+
+
+def _sole_ahead_of_hip(urdf: Path, posture: dict[str, float], side: str) -> float:
+    poses = link_poses(parse_urdf(urdf.read_text()), posture)
+    return poses[f"{side}_sole"][0, 3] - poses[f"{side}_hip_yaw_link"][0, 3]
+
+
+def test_limits_that_fit_no_symmetric_bend_get_level_soles_under_the_hips_farthest_from_them(tmp_path):
+    urdf = _layout(tmp_path, _limited(synthetic.urdf(), "knee", 0.0, 0.3), None)
+    posture, _, notes = _posture(urdf)
     hip, knee, ankle = (posture[f"left_{j}"] for j in ("hip_pitch", "knee", "ankle_pitch"))
-    assert knee == pytest.approx(0.15) and hip + knee + ankle == pytest.approx(0.0, abs=1e-9)  # flat sole
-    assert 0.0 < ankle <= 2.0 and -2.0 <= hip < 0.0
+    assert knee == pytest.approx(0.15) and -0.1 <= hip < 0.0 and hip + knee + ankle == pytest.approx(0.0)
+    assert abs(_sole_ahead_of_hip(urdf, posture, "left")) < 0.03 * 0.65  # under the hip (legs 0.65 m)
     assert notes[-1].startswith("GUESS: bending the knees either way leaves the URDF's joint limits: the legs put "
-                                "where they are farthest from them (left_hip_pitch = ")
+                                "where they are farthest from them, soles flat under the hips and level (")
 
 
-def test_limits_that_fit_no_bent_knee_at_all_are_flagged_to_set_by_hand(tmp_path):
-    _, _, notes = _posture(_layout(tmp_path, _limited(synthetic.urdf(), "knee", -0.05, 0.05), None))
+def test_legs_bending_different_ways_are_bent_to_the_same_sole_height(tmp_path):
+    text = _limited(synthetic.urdf(), "knee", 0.0, 0.3)
+    i = text.index('<joint name="right_knee"')
+    j, k = text.index("<limit", i), text.index("/>", text.index("<limit", i))
+    urdf = _layout(tmp_path, text[:j] + '<limit lower="-0.5" upper="-0.2" effort="100" velocity="10"' + text[k:], None)
+    posture, _, _ = _posture(urdf)
+    assert posture["left_knee"] > 0.0 > posture["right_knee"]
+    left, right = _sole_heights(urdf, posture)
+    assert left != pytest.approx(-0.65, abs=1e-4) and abs(left - right) < 0.002  # bent, and level
+
+
+def test_a_leg_that_cannot_bend_under_its_hip_leaves_both_legs_straight_and_says_it_cannot_walk(tmp_path):
+    """A knee that bends only forwards and an ankle that pitches only toe-down keep the sole ahead of
+    the hip whenever the knee bends: the legs stay straight (at zero), and the note says why."""
+    text = synthetic.urdf()
+    i = text.index('<joint name="right_ankle_pitch"')
+    j, k = text.index("<limit", i), text.index("/>", text.index("<limit", i))
+    text = text[:j] + '<limit lower="0" upper="2" effort="100" velocity="10"' + text[k:]
+    i = text.index('<joint name="right_knee"')
+    j, k = text.index("<limit", i), text.index("/>", text.index("<limit", i))
+    urdf = _layout(tmp_path, text[:j] + '<limit lower="0" upper="2" effort="100" velocity="10"' + text[k:], None)
+    posture, _, notes = _posture(urdf)
+    assert all(posture[f"{s}_{n}"] == 0.0 for s in ("left", "right") for n in ("hip_pitch", "knee", "ankle_pitch"))
+    assert notes[-1] == ("GUESS: right_hip_pitch in [-2.00, +2.00], right_knee in [+0.00, +2.00], "
+                         "right_ankle_pitch in [+0.00, +2.00] leave no bent knee with the sole flat under the hip: "
+                         "the legs are straight, so the draft stands but cannot walk (a walk lowers the CoM below its "
+                         "straight-leg height); check the URDF's limits")
+
+
+def test_limits_that_fit_no_bent_knee_nor_straight_legs_are_flagged_to_set_by_hand(tmp_path):
+    _, _, notes = _posture(_layout(tmp_path, _limited(synthetic.urdf(), "knee", 0.05, 0.08), None))
     assert notes[-1] == ("GUESS: bent knees put left_knee = 0.700, right_knee = 0.700 outside the URDF's limits: "
                          "set [posture] by hand")
