@@ -55,9 +55,16 @@ def test_a_urdf_without_any_collision_geometry_gets_a_draft_listing_its_guesses(
     out = tmp_path / "simple.toml"
     assert main(["robots", "init", "simple_humanoid_description/urdf/simple_humanoid.urdf", "--out", str(out)]) == 0
     printed = capsys.readouterr().out
-    guesses = [line for line in printed.splitlines() if line.strip().startswith("GUESS:")]
-    assert len(guesses) == 4 and "sole frame 'l_ankle_sole' put at its origin (the ankle)" in guesses[1]
+    guesses = [line.strip() for line in printed.splitlines() if line.strip().startswith("GUESS:")]
+    assert len(guesses) == 5 and "sole frame 'l_ankle_sole' put at its origin (the ankle)" in guesses[1]
     assert 'left_sole = "l_ankle_sole"' in out.read_text() and "# GUESS: no geometry under 'l_ankle'" in out.read_text()
+    # its right leg's limits (knee and ankle pitch both >= 0) keep the sole ahead of the hip whenever the knee bends
+    assert guesses[2].startswith("GUESS: RLEG_HIP_P in [-0.52, +0.52], RLEG_KNEE in [+0.00, +2.62], RLEG_ANKLE_P in "
+                                 "[+0.00, +2.62] leave no bent knee with the sole flat under the hip: the legs are "
+                                 "straight, so the draft stands but cannot walk")
+    assert guesses[3] == ("GUESS: WAIST_P turned from +0.00 to -0.31 rad: holding the body beyond it there needs "
+                          "42.1 N m, above its 30 N m effort limit (0.6 N m now)")
+    assert "posture legs straight" in printed
 
 
 def test_the_human_body_model_is_a_biped_the_project_cannot_walk_said_in_one_line(tmp_path, capsys):
@@ -83,6 +90,27 @@ def test_an_unedited_draft_stands_and_walks_a_scaled_forward(tmp_path, robot, ca
         m = json.loads((out / "metrics.json").read_text())
         assert not m["fell"] and not m.get("failed")
     assert m["steps_completed"] == m["steps_planned"] == 16
+
+
+SIMPLE = {"simple_humanoid": "simple_humanoid_description/urdf/simple_humanoid.urdf",
+          "simple_humanoid_classical": "simple_humanoid_description/urdf/simple_humanoid_classical.urdf"}
+"""pinocchio's test humanoids: their right knee and ankle pitch both bend only one way (the draft
+stands them with straight legs and says they cannot walk), and their waist cannot hold the upper
+body upright."""
+
+
+@pytest.mark.sim
+@pytest.mark.slow
+@pytest.mark.parametrize("robot", sorted(SIMPLE))
+def test_an_unedited_draft_of_a_test_humanoid_stands_5_s(tmp_path, robot, capsys):
+    draft = tmp_path / f"{robot}-draft.toml"
+    assert main(["robots", "init", SIMPLE[robot], "--out", str(draft), "--name", f"{robot}-draft"]) == 0
+    out = tmp_path / "stand"
+    argv = ["run", "--robot", str(draft), "--scenario", "stand", "--duration", "5", "--no-rrd", "--quiet",
+            "--out", str(out)]
+    assert main(argv) == 0
+    m = json.loads((out / "metrics.json").read_text())
+    assert not m["fell"] and m["com_drift_after_settle_m"] < 0.01 and m["zmp_margin_min_m"] > 0.05
 
 
 @pytest.mark.sim

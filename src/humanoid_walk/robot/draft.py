@@ -6,7 +6,8 @@ joint origins and axes, no simulator), each by its own module:
   the sole frame (`draft_feet`); `root_yaw_rad` turning the robot to face +x, and a trunk frame on
   the root link facing the same way (the root link is z-up by definition at zero angles);
 - the nominal posture: the SRDF's `half_sitting` if it leaves the soles flat, else knees bent
-  (`draft_posture`);
+  (`draft_posture`), with any joint too weak to hold the body beyond it turned until it can
+  (`draft_holding`);
 - the foot rectangle from the foot's collision geometry (`draft_foot_rectangle`);
 - CoM height, foot spacing, step limits from the leg length, servo gains from the total mass,
   fall bounds from the root height; the `[mujoco]` fixes the URDF's inertias need (`draft_values`).
@@ -20,6 +21,7 @@ from pathlib import Path
 
 from humanoid_walk.robot.draft_feet import find_feet
 from humanoid_walk.robot.draft_foot_rectangle import foot_rectangle
+from humanoid_walk.robot.draft_holding import hold_posture
 from humanoid_walk.robot.draft_posture import draft_posture
 from humanoid_walk.robot.draft_values import body_measures, draft_values
 from humanoid_walk.robot.urdf_kinematics import link_poses
@@ -43,10 +45,18 @@ def draft_description(urdf_path: Path, name: str) -> Draft:
     poses0 = link_poses(model, {})  # UserError unless the URDF has one root link
     feet = find_feet(model, urdf_path.parent, poses0, notes)
     posture, from_srdf = draft_posture(model, urdf_path, feet, poses0, notes)
+    posture = hold_posture(model, feet, posture, notes)
     body = body_measures(model, feet, posture, poses0)
     foot = foot_rectangle(model, feet, urdf_path.parent, poses0, notes, body.leg_length_m)
     values = draft_values(model, urdf_path, feet, posture, body, foot, notes)
     notes.insert(0, f"{len(feet.legs[0])} + {len(feet.legs[1])} leg joints, {body.mass_kg:.2f} kg, "
                     f"leg length {body.leg_length_m:.3f} m, CoM {body.com_height_m:.3f} m above the soles, "
-                    f"posture {'from the SRDF' if from_srdf else 'knees bent'}")
+                    f"posture {_posture_kind(posture, feet.legs, from_srdf)}")
     return Draft(name=name, urdf=str(urdf_path), values=values, notes=notes)
+
+
+def _posture_kind(posture: dict[str, float], legs: tuple[list[str], list[str]], from_srdf: bool) -> str:
+    """How the posture was found, in the draft's summary line."""
+    if from_srdf:
+        return "from the SRDF"
+    return "legs straight" if all(posture.get(n, 0.0) == 0.0 for leg in legs for n in leg) else "knees bent"
