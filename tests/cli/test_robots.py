@@ -56,7 +56,7 @@ def test_a_urdf_without_any_collision_geometry_gets_a_draft_listing_its_guesses(
     assert main(["robots", "init", "simple_humanoid_description/urdf/simple_humanoid.urdf", "--out", str(out)]) == 0
     printed = capsys.readouterr().out
     guesses = [line.strip() for line in printed.splitlines() if line.strip().startswith("GUESS:")]
-    assert len(guesses) == 5 and "sole frame 'l_ankle_sole' put at its origin (the ankle)" in guesses[1]
+    assert len(guesses) == 6 and "sole frame 'l_ankle_sole' put at its origin (the ankle)" in guesses[1]
     assert 'left_sole = "l_ankle_sole"' in out.read_text() and "# GUESS: no geometry under 'l_ankle'" in out.read_text()
     # its right leg's limits (knee and ankle pitch both >= 0) keep the sole ahead of the hip whenever the knee bends
     assert guesses[2].startswith("GUESS: RLEG_HIP_P in [-0.52, +0.52], RLEG_KNEE in [+0.00, +2.62], RLEG_ANKLE_P in "
@@ -64,6 +64,9 @@ def test_a_urdf_without_any_collision_geometry_gets_a_draft_listing_its_guesses(
                                  "straight, so the draft stands but cannot walk")
     assert guesses[3] == ("GUESS: WAIST_P turned from +0.00 to -0.31 rad: holding the body beyond it there needs "
                           "42.1 N m, above its 30 N m effort limit (0.6 N m now)")
+    assert guesses[5] == ("GUESS: RLEG_ANKLE_P's 30 N m effort limit moves the ZMP at most 23 mm from the ankle "
+                          "under the robot's 130.8 kg (the foot reaches 82 mm each way): walking will saturate it; "
+                          "check the URDF's effort limits")
     assert "posture legs straight" in printed
 
 

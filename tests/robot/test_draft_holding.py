@@ -7,7 +7,7 @@ import math
 import pytest
 
 from humanoid_walk.robot.draft_feet import find_feet
-from humanoid_walk.robot.draft_holding import hold_posture, holding_torque_nm
+from humanoid_walk.robot.draft_holding import flag_weak_ankles, hold_posture, holding_torque_nm
 from humanoid_walk.robot.urdf_kinematics import link_poses
 from humanoid_walk.robot.urdf_model import parse_urdf
 from tests.robot import synthetic
@@ -54,3 +54,23 @@ def test_a_joint_that_cannot_hold_anywhere_in_its_range_is_flagged():
     assert "waist" not in posture
     assert notes == ["GUESS: waist needs at least 6.8 N m to hold the body beyond it anywhere in its range, above "
                      "its 5 N m effort limit: the robot cannot stand; check the URDF's effort limits"]
+
+
+def _ankle_notes(right_ankle_effort: float) -> list[str]:
+    text = synthetic.urdf()
+    i = text.index('<joint name="right_ankle_pitch"')
+    j, k = text.index("<limit", i), text.index("/>", text.index("<limit", i))
+    text = text[:j] + f'<limit lower="-2" upper="2" effort="{right_ankle_effort}" velocity="10"' + text[k:]
+    model, notes = parse_urdf(text), []
+    poses0 = link_poses(model, {})
+    flag_weak_ankles(model, find_feet(model, None, poses0, notes), poses0, 23.0, 0.2, notes)
+    return notes
+
+
+def test_an_ankle_too_weak_to_move_the_zmp_over_half_its_foot_is_flagged_with_the_figures():
+    """23 kg on a 0.2 m foot: an ankle pitch needs 23 * 9.81 * 0.05 = 11.3 N m to move the ZMP
+    half way from the centre to the toe."""
+    assert _ankle_notes(12.0) == []
+    assert _ankle_notes(5.0) == ["GUESS: right_ankle_pitch's 5 N m effort limit moves the ZMP at most 22 mm from the "
+                                 "ankle under the robot's 23.0 kg (the foot reaches 100 mm each way): walking will "
+                                 "saturate it; check the URDF's effort limits"]

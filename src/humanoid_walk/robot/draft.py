@@ -7,7 +7,7 @@ joint origins and axes, no simulator), each by its own module:
   the root link facing the same way (the root link is z-up by definition at zero angles);
 - the nominal posture: the SRDF's `half_sitting` if it leaves the soles flat, else knees bent
   (`draft_posture`), with any joint too weak to hold the body beyond it turned until it can
-  (`draft_holding`);
+  (`draft_holding`, which also flags an ankle too weak to move the ZMP over its foot);
 - the foot rectangle from the foot's collision geometry (`draft_foot_rectangle`);
 - CoM height, foot spacing, step limits from the leg length, servo gains from the total mass,
   fall bounds from the root height; the `[mujoco]` fixes the URDF's inertias need (`draft_values`).
@@ -21,7 +21,7 @@ from pathlib import Path
 
 from humanoid_walk.robot.draft_feet import find_feet
 from humanoid_walk.robot.draft_foot_rectangle import foot_rectangle
-from humanoid_walk.robot.draft_holding import hold_posture
+from humanoid_walk.robot.draft_holding import flag_weak_ankles, hold_posture
 from humanoid_walk.robot.draft_posture import draft_posture
 from humanoid_walk.robot.draft_values import body_measures, draft_values
 from humanoid_walk.robot.urdf_kinematics import link_poses
@@ -48,6 +48,7 @@ def draft_description(urdf_path: Path, name: str) -> Draft:
     posture = hold_posture(model, feet, posture, notes)
     body = body_measures(model, feet, posture, poses0)
     foot = foot_rectangle(model, feet, urdf_path.parent, poses0, notes, body.leg_length_m)
+    flag_weak_ankles(model, feet, poses0, body.mass_kg, foot.length_m, notes)
     values = draft_values(model, urdf_path, feet, posture, body, foot, notes)
     notes.insert(0, f"{len(feet.legs[0])} + {len(feet.legs[1])} leg joints, {body.mass_kg:.2f} kg, "
                     f"leg length {body.leg_length_m:.3f} m, CoM {body.com_height_m:.3f} m above the soles, "

@@ -9,6 +9,10 @@ such angle): a position servo holding a torque `tau` against gravity settles whe
 torque is `tau kp / (kp - m g h)` (m g h: the body's gravity stiffness about the joint), so an
 angle that merely fits the limit is not enough. A joint that cannot hold anywhere in its range is
 flagged. Joints are taken from the root out, each with the angles already chosen nearer the root.
+
+In the legs, the ankle pitch's effort limit bounds how far from the ankle it can move the ZMP
+under the robot's weight (effort / (m g)); an ankle that cannot reach `ZMP_REACH_FRACTION` of
+the half foot length is flagged, since walking and balancing need the ZMP anywhere on the foot.
 """
 
 from __future__ import annotations
@@ -16,12 +20,15 @@ from __future__ import annotations
 import numpy as np
 
 from humanoid_walk.robot.draft_feet import Feet
+from humanoid_walk.robot.draft_posture import lateral_axis, pitch_joints
 from humanoid_walk.robot.urdf_kinematics import link_poses
 from humanoid_walk.robot.urdf_model import UrdfModel
 
 GRAVITY_M_S2 = 9.81
 HOLD_STEP_RAD = 0.01
 """The grid of a weak joint's angles searched."""
+ZMP_REACH_FRACTION = 0.5
+"""The share of the half foot length an ankle pitch must be able to move the ZMP by."""
 
 
 def holding_torque_nm(model: UrdfModel, q: dict[str, float], joint: str) -> float:
@@ -59,6 +66,23 @@ def hold_posture(model: UrdfModel, feet: Feet, posture: dict[str, float], notes:
                      f"({abs(after):.1f} N m now)")
         posture[name] = angle
     return posture
+
+
+def flag_weak_ankles(model: UrdfModel, feet: Feet, poses0: dict[str, np.ndarray], mass_kg: float,
+                     foot_length_m: float, notes: list[str]) -> None:
+    """Note each ankle pitch (a leg's last pitch joint) too weak to move the ZMP over its foot
+    (module docstring); `poses0`: the links' world poses at zero angles."""
+    for leg in feet.legs:
+        ankle = pitch_joints(model, leg, poses0, lateral_axis(feet))[-1][0]
+        lim = model.joint(ankle).limit
+        if lim is None or lim.effort <= 0.0:
+            continue
+        reach_m = lim.effort / (mass_kg * GRAVITY_M_S2)
+        if reach_m < ZMP_REACH_FRACTION * foot_length_m / 2:
+            notes.append(f"GUESS: {ankle}'s {lim.effort:g} N m effort limit moves the ZMP at most "
+                         f"{1000 * reach_m:.0f} mm from the ankle under the robot's {mass_kg:.1f} kg (the foot "
+                         f"reaches {1000 * foot_length_m / 2:.0f} mm each way): walking will saturate it; check the "
+                         f"URDF's effort limits")
 
 
 def _holding_angle(model: UrdfModel, posture: dict[str, float], name: str) -> tuple[float, float]:

@@ -101,15 +101,15 @@ def _legs_within_limits(model: UrdfModel, feet: Feet,
     the knee bent at least `FIT_BEND_MIN_RAD` either way, the sole under the hip), the pair of
     level bends (`LEVEL_M`) farthest from the limits. When a leg has no such bend, both legs
     straight (their pitch joints at zero) if zero is within the limits, else None."""
-    y_axis = np.array([-math.sin(feet.heading_rad), math.cos(feet.heading_rad), 0.0])
+    y_axis = lateral_axis(feet)
     bends = [_leg_bends(model, feet, leg, sole, poses0, y_axis) for leg, sole in zip(feet.legs, feet.soles)]
-    stiff = [n for leg, b in zip(feet.legs, bends) if not b for n, _ in _pitch_joints(model, leg, poses0, y_axis)]
+    stiff = [n for leg, b in zip(feet.legs, bends) if not b for n, _ in pitch_joints(model, leg, poses0, y_axis)]
     pairs = [(min(a.margin_rad, b.margin_rad), i, j) for i, a in enumerate(bends[0]) for j, b in enumerate(bends[1])
              if abs(a.rise_m - b.rise_m) < LEVEL_M]
     if pairs:
         _, i, j = max(pairs)
         return {n: round(float(v), 4) for n, v in {**bends[0][i].angles, **bends[1][j].angles}.items()}, []
-    straight = {n: 0.0 for leg in feet.legs for n, _ in _pitch_joints(model, leg, poses0, y_axis)}
+    straight = {n: 0.0 for leg in feet.legs for n, _ in pitch_joints(model, leg, poses0, y_axis)}
     if outside_limits(model, straight):
         return None, stiff
     return straight, stiff or [n for n in straight]
@@ -118,7 +118,7 @@ def _legs_within_limits(model: UrdfModel, feet: Feet,
 def _leg_bends(model: UrdfModel, feet: Feet, leg: list[str], sole: str, poses0: dict[str, np.ndarray],
                y_axis: np.ndarray) -> list[_Bend]:
     """The leg's bends of `_legs_within_limits` that keep its sole under its hip."""
-    pitch = _pitch_joints(model, leg, poses0, y_axis)  # three or more: `_bent_legs` checked it
+    pitch = pitch_joints(model, leg, poses0, y_axis)  # three or more: `_bent_legs` checked it
     (hip, sh), (knee, sk), (ankle, sa) = pitch[0], pitch[1], pitch[-1]
     x_axis = np.array([y_axis[1], -y_axis[0], 0.0])
     sole0 = feet.sole_pose(poses0, sole)[:3, 3]
@@ -166,10 +166,10 @@ def outside_limits(model: UrdfModel, posture: dict[str, float]) -> list[str]:
 def _bent_legs(model: UrdfModel, feet: Feet, poses0: dict[str, np.ndarray], sense: float) -> dict[str, float]:
     """Each leg's hip, knee and ankle pitch bent as the module docstring says (`sense` -1: the
     other way)."""
-    y_axis = np.array([-math.sin(feet.heading_rad), math.cos(feet.heading_rad), 0.0])  # lateral when facing +x
+    y_axis = lateral_axis(feet)
     posture = {}
     for leg in feet.legs:
-        pitch = _pitch_joints(model, leg, poses0, y_axis)
+        pitch = pitch_joints(model, leg, poses0, y_axis)
         if len(pitch) < 3:
             raise UserError(f"leg {leg[0]}...: fewer than 3 pitch joints (hip, knee, ankle)")
         (hip, sh), (knee, sk), (ankle, sa) = pitch[0], pitch[1], pitch[-1]
@@ -178,7 +178,12 @@ def _bent_legs(model: UrdfModel, feet: Feet, poses0: dict[str, np.ndarray], sens
     return posture
 
 
-def _pitch_joints(model: UrdfModel, leg: list[str], poses0: dict[str, np.ndarray],
+def lateral_axis(feet: Feet) -> np.ndarray:
+    """The robot's lateral (left) axis in the world when facing `feet.heading_rad`."""
+    return np.array([-math.sin(feet.heading_rad), math.cos(feet.heading_rad), 0.0])
+
+
+def pitch_joints(model: UrdfModel, leg: list[str], poses0: dict[str, np.ndarray],
                   y_axis: np.ndarray) -> list[tuple[str, float]]:
     """The leg's pitch joints, each with the sign (+1 or -1) of its world axis along `y_axis`."""
     pitch = []
