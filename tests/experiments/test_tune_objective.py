@@ -9,6 +9,7 @@ from humanoid_walk.experiments.case_run import CaseOutcome
 from humanoid_walk.experiments.check_suite import suite_sweep
 from humanoid_walk.experiments.tune_objective import (
     FAILURE_PENALTY_MM,
+    MARGIN_WEIGHT,
     case_scores,
     rows_of,
     score,
@@ -46,8 +47,8 @@ def test_all_passing_is_the_mean_error_plus_the_margin_shortfall_in_mm(checks):
                             "turn": ("ok", 0.010, 0.004, {}), "lateral": ("ok", 0.014, 0.010, {}),
                             "backward": ("ok", 0.008, 0.0, {})})
     s = score(case_scores(checks, rows_of(ok)), margin_min_m=0.01)
-    # mean rms 11 mm; shortfalls 0, 6, 0, 10 mm -> mean 4 mm
-    assert s.passed and s.value_mm == pytest.approx(11.0 + 4.0)
+    # mean rms 11 mm; shortfalls 0, 6, 0, 10 mm -> mean 4 mm, weighed MARGIN_WEIGHT
+    assert s.passed and s.value_mm == pytest.approx(11.0 + MARGIN_WEIGHT * 4.0)
     assert s.worst() == pytest.approx((0.014, 0.0))
     assert [c.scenario for c in s.cases] == ["stand", "forward", "turn", "lateral", "backward"]
 
@@ -80,4 +81,4 @@ def test_a_zmp_outside_the_sole_fails_a_case_and_the_suite_s_own_duration_does_n
     failures = {c.scenario: c.failures for c in s.cases}
     assert failures["forward"] == ("zmp_outside: why",) and failures["turn"] == ()
     # mean rms 11.5 mm; shortfall 11 mm on forward alone -> 2.75 mm; one failing case
-    assert not s.passed and s.value_mm == pytest.approx(11.5 + 2.75 + FAILURE_PENALTY_MM)
+    assert not s.passed and s.value_mm == pytest.approx(11.5 + MARGIN_WEIGHT * 2.75 + FAILURE_PENALTY_MM)

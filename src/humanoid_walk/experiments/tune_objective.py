@@ -1,8 +1,9 @@
 """`humanoid-walk tune`'s objective: one number per trial from its suite's case results, lower
 better, and whether the trial passed the suite.
 
-The number is in millimetres: the mean measured ZMP error (rms) over the walking cases, plus the
-mean shortfall of their single-support ZMP margin below `margin_min_m`, plus `FAILURE_PENALTY_MM`
+The number is in millimetres: the mean measured ZMP error (rms) over the walking cases, plus
+`MARGIN_WEIGHT` times the mean shortfall of their single-support ZMP margin below `margin_min_m`,
+plus `FAILURE_PENALTY_MM`
 per failing case: one whose status is a failure (`FAILING_STATUSES`: its measured ZMP left the
 sole, it fell, failed or raised) or that broke one of its suite expectations. `incomplete` is not
 a failure: the suite's own duration ended the run, not the robot. A walking case is one whose
@@ -21,6 +22,10 @@ from humanoid_walk.experiments.check_suite import Check, judge
 
 FAILURE_PENALTY_MM = 100.0
 """Added per failing case: more than any ZMP error a walk that passes has."""
+MARGIN_WEIGHT = 10.0
+"""Objective millimetres per millimetre of margin shortfall: the margin is a target the tuned robot
+must meet, not a figure to trade for a little less ZMP error (at weight 1, a study settled on a
+walk 0.1 mm short of a 10 mm margin, which cost it 0.025 mm)."""
 FAILING_STATUSES = frozenset(("zmp_outside", "fell", "failed", "error"))
 """The run statuses (`runner.status`) that fail a case whatever its suite expects."""
 
@@ -82,8 +87,8 @@ def score(cases: Sequence[CaseScore], margin_min_m: float) -> TrialScore:
     value = 0.0
     if walking:
         value += 1000.0 * sum(c.rms_m for c in walking) / len(walking)
-        value += 1000.0 * sum(max(0.0, margin_min_m - (c.margin_m if c.margin_m is not None else 0.0))
-                              for c in walking) / len(walking)
+        value += MARGIN_WEIGHT * 1000.0 * sum(max(0.0, margin_min_m - (c.margin_m if c.margin_m is not None else 0.0))
+                                              for c in walking) / len(walking)
     failing = sum(1 for c in cases if c.failures)
     value += FAILURE_PENALTY_MM * failing
     return TrialScore(round(value, 4), failing == 0, tuple(cases))

@@ -45,7 +45,7 @@ def tuned_comments(source: str, space: Space, before: Mapping[str, float], after
     done, here, best = trials
     lines = [f"Tuned by `humanoid-walk tune` from {source}: {done} trials ({here} in the last session, "
              f"{minutes:.1f} min), best trial {best}; objective {scores[0].value_mm:.2f} -> {scores[1].value_mm:.2f} "
-             f"(mean ZMP error rms + margin shortfall, mm; lower is better)"]
+             f"(mean ZMP error rms + 10 x margin shortfall, mm; lower is better)"]
     for p in space.params:
         lines.append(f"tuned {p.name} in [{p.low:g}, {p.high:g}]: {before.get(p.name, p.nominal):.4g} -> "
                      f"{after[p.name]:.4g}")
