@@ -16,7 +16,7 @@ from collections.abc import Mapping, Sequence
 import numpy as np
 
 from humanoid_walk.robot.description import RobotDescription
-from humanoid_walk.robot.servos import servo_for
+from humanoid_walk.runner.torque_saturation import group_fractions
 
 AT_STOP_RAD = 1e-3
 """Distance from a bound of the range within which a joint counts as at its stop, radians."""
@@ -42,13 +42,6 @@ def stop_metrics(q_rad: np.ndarray, ranges_rad: np.ndarray, joint_names: Sequenc
     if len(q_rad) == 0:
         return {"joint_stop_fraction": {}, "joint_stop_worst_joint": None, "joint_stop_worst_fraction": None}
     stop = at_stop_ticks(q_rad, ranges_rad, rest_angles(joint_names, desc.posture))
-    groups: dict[str, list[int]] = {}
-    for i, name in enumerate(joint_names):
-        groups.setdefault(servo_for(desc, name).name, []).append(i)
-    per_joint = stop.mean(axis=0)
-    worst = int(np.argmax(per_joint))
-    return {
-        "joint_stop_fraction": {g: float(stop[:, idx].any(axis=1).mean()) for g, idx in groups.items()},
-        "joint_stop_worst_joint": joint_names[worst] if per_joint[worst] > 0 else None,
-        "joint_stop_worst_fraction": float(per_joint[worst]),
-    }
+    groups, worst, fraction = group_fractions(stop, joint_names, desc)
+    return {"joint_stop_fraction": groups, "joint_stop_worst_joint": worst if fraction > 0 else None,
+            "joint_stop_worst_fraction": fraction}

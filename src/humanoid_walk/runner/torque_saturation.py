@@ -34,14 +34,19 @@ def saturation_metrics(force: np.ndarray, limits: np.ndarray, joint_names: Seque
     if len(force) == 0:
         return {"torque_saturation_fraction": {}, "torque_saturation_worst_joint": None,
                 "torque_saturation_worst_fraction": None}
-    sat = saturated_ticks(force, limits)
+    groups, worst, fraction = group_fractions(saturated_ticks(force, limits), joint_names, desc)
+    return {"torque_saturation_fraction": groups, "torque_saturation_worst_joint": worst,
+            "torque_saturation_worst_fraction": fraction}
+
+
+def group_fractions(flags: np.ndarray, joint_names: Sequence[str],
+                    desc: RobotDescription) -> tuple[dict[str, float], str, float]:
+    """Of (n, nj) per-tick flags with n > 0: each servo group's fraction of ticks at which any of
+    its joints is flagged, the joint flagged most often and its fraction of the ticks."""
     groups: dict[str, list[int]] = {}
     for i, name in enumerate(joint_names):
         groups.setdefault(servo_for(desc, name).name, []).append(i)
-    per_joint = sat.mean(axis=0)
+    per_joint = flags.mean(axis=0)
     worst = int(np.argmax(per_joint))
-    return {
-        "torque_saturation_fraction": {g: float(sat[:, idx].any(axis=1).mean()) for g, idx in groups.items()},
-        "torque_saturation_worst_joint": joint_names[worst],
-        "torque_saturation_worst_fraction": float(per_joint[worst]),
-    }
+    return ({g: float(flags[:, idx].any(axis=1).mean()) for g, idx in groups.items()}, joint_names[worst],
+            float(per_joint[worst]))
