@@ -22,7 +22,7 @@ def test_ranges_span_the_robots_own_values():
     assert (by_name["walk.single_support_s"].low, by_name["walk.single_support_s"].high) == (
         round(0.75 * ss, 3), round(1.5 * ss, 3))
     assert (by_name["walk.com_height_m"].low, by_name["walk.com_height_m"].high) == (round(0.95 * h, 4),
-                                                                                    round(1.03 * h, 4))
+                                                                                    round(1.06 * h, 4))
     assert all(p.low <= p.nominal <= p.high for p in space.params)
     assert space.nominal()["servo.kp_scale"] == 1.0 and by_name["servo.kp_scale"].log
     assert space.fixed == {}

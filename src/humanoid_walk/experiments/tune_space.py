@@ -23,6 +23,12 @@ from typing import Any
 from humanoid_walk.config import ROBOT_STABILIZER_GAINS
 from humanoid_walk.errors import UserError
 
+COM_HEIGHT_HIGH = 1.06
+"""Top of the CoM height's range, as a factor on the robot's `walk.com_height_m`. A draft sets that
+3 % below its nominal posture's CoM, so a range ending at +3 % never lets the search straighten
+the legs beyond the posture (Romeo's draft walked with its ankle pitch at its stop); a height the
+legs cannot reach fails its trial (the IK or a fall), which the objective penalises."""
+
 
 @dataclass(frozen=True)
 class Param:
@@ -57,7 +63,7 @@ def derived_ranges(robot: Mapping[str, Any]) -> list[Param]:
     return [
         Param("walk.single_support_s", round(0.75 * ss, 3), round(1.5 * ss, 3), ss),
         Param("walk.double_support_s", round(min(0.05, ds), 3), round(max(0.3, 2.0 * ds), 3), ds),
-        Param("walk.com_height_m", round(0.95 * h, 4), round(1.03 * h, 4), h),
+        Param("walk.com_height_m", round(0.95 * h, 4), round(COM_HEIGHT_HIGH * h, 4), h),
         Param("servo.kp_scale", 0.4, 2.5, 1.0, log=True),
         Param("servo.kv_scale", 0.4, 2.5, 1.0, log=True),
         Param("stabilizer.zmp_gain", 0.0, 1.2, zmp),
