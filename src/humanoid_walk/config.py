@@ -42,10 +42,9 @@ STABILIZER_KINDS = ("zmp-feedback", "dcm-feedback")
 """The stabilizers `[stabilizer] kind` names (`control.stabilizer_selection` builds each)."""
 ROBOT_STABILIZER_GAINS: Mapping[str, float] = types.MappingProxyType(
     {"zmp_gain": 0.6, "dcm_gain": 1.5, "dcm_p_gain": 0.6, "dcm_i_gain": 0.0})
-"""The stabilizer gains a robot file's own `[stabilizer]` table may set, with their built-in
-values. A run's value of such a gain comes from the run's configuration when it sets one, else
-from the robot file, else from here (`StabilizerConfig.with_robot_gains`): a robot tuned with its
-gains (`humanoid-walk tune`) walks with them wherever it is named."""
+"""The gains a robot file's `[stabilizer]` table may set, with their built-in values: a run's gain
+is its own if set, else the robot file's, else this (`StabilizerConfig.with_robot_gains`), so a
+robot tuned with its gains (`humanoid-walk tune`) walks with them wherever it is named."""
 
 
 @dataclass
@@ -118,22 +117,19 @@ class StabilizerConfig:
     foot_damping: bool = True
     """Foot damping, when `foot_damping_rate` is not 0."""
     zmp_gain: float | None = checked(None, non_negative)
-    """k_z: share of the estimated ZMP disturbance (measured minus commanded) cancelled (None:
-    the robot file's, else ROBOT_STABILIZER_GAINS')."""
+    """k_z: share of the estimated ZMP disturbance (measured minus commanded) cancelled (None: the
+    robot's; ROBOT_STABILIZER_GAINS)."""
     dcm_gain: float | None = checked(None, non_negative)
-    """k_xi: gain on the DCM of the CoM offset itself, > 1 keeps the offset bounded (None: the
-    robot file's, else ROBOT_STABILIZER_GAINS')."""
+    """k_xi: gain on the DCM of the CoM offset itself, > 1 keeps it bounded (None: the robot's)."""
     filter_s: float = checked(0.04, positive)
     """Time constant of the low-pass ZMP-disturbance estimate, seconds."""
     max_offset_m: float = checked(0.03, non_negative)
     """Largest CoM-reference offset of the feedback, metres."""
     dcm_p_gain: float | None = checked(None, non_negative)
     """k_p of `dcm-feedback`: the commanded ZMP moves by k_p times the measured DCM error (on top
-    of `dcm_gain` times the offset's own DCM, which keeps the offset bounded). None: the robot
-    file's, else ROBOT_STABILIZER_GAINS'."""
+    of `dcm_gain` times the offset's own DCM, which keeps the offset bounded; None: the robot's)."""
     dcm_i_gain: float | None = checked(None, non_negative)
-    """k_i of `dcm-feedback`, 1/s: on the integral of the DCM error, which removes a steady error
-    (None: the robot file's, else ROBOT_STABILIZER_GAINS')."""
+    """k_i of `dcm-feedback`, 1/s, on the DCM error's integral: removes a steady error (None: the robot's)."""
     dcm_integral_max_m: float = checked(0.01, non_negative)
     """Bound of each axis of k_i times the DCM error's integral (anti-windup), metres."""
     max_zmp_offset_m: float = checked(0.05, non_negative)
@@ -185,8 +181,7 @@ class StabilizerConfig:
 
     def with_robot_gains(self, robot: Mapping[str, float]) -> StabilizerConfig:
         """This table with every gain of ROBOT_STABILIZER_GAINS it leaves None set: the robot
-        file's value (`robot`, its `[stabilizer]` table) if it has one, else the built-in one. A
-        table whose gains are all set is returned as it is."""
+        file's (`robot`, its `[stabilizer]` table), else the built-in one; all set: itself."""
         unset = {k: robot.get(k, default) for k, default in ROBOT_STABILIZER_GAINS.items() if getattr(self, k) is None}
         return dataclasses.replace(self, **unset) if unset else self
 
