@@ -32,6 +32,8 @@ from humanoid_walk.pattern.offline import generate
 from humanoid_walk.plan.plan_state import PlanState
 from humanoid_walk.plan.scenarios import load_scenario
 from humanoid_walk.robot.description import load_robot
+from humanoid_walk.runner.kinematic_fit import kinematic_misfit
+from humanoid_walk.runner.one_run import Robots
 
 SCENARIOS = ("stairs-up", "stairs-down", "stairs-tall", "slope-up", "slope-down", "stepping-stones")
 ROBOTS = ("talos", "g1", "romeo", "icub")
@@ -67,21 +69,23 @@ RISE_LOW_M, RISE_HIGH_M, BISECTION_STEPS = 0.05, 0.20, 4
 """The bisection's range (m): the upper end within Talos's step_height_max_m (0.203 m), which no plan exceeds."""
 
 
-def fits(robot: str, scenario: str) -> str | None:
-    """None when the scenario's plan fits the robot, else why not (the plan check's message)."""
+def fits(robot: str, scenario: str, robots: Robots) -> str | None:
+    """None when the scenario's plan fits the robot, else why not (the plan check's message, or
+    the joints at their limits on the plan: `runner.kinematic_fit`), as `scenarios --robot` says."""
     try:
-        load_scenario(scenario, load_robot(robot))
+        sc = load_scenario(scenario, load_robot(robot))
     except UserError as exc:
         return str(exc)
-    return None
+    return kinematic_misfit(robot, sc, robots)
 
 
-def scenario_rows(processes: int | None) -> tuple[list[list[str]], list[str]]:
-    """The table of every terrain scenario x robot, and the targets it misses."""
-    specs, skipped = [], {}
+def scenario_rows(processes: int | None) -> tuple[list[list[str]], list[str], dict[tuple[str, str], str]]:
+    """The table of every terrain scenario x robot, the targets it misses, and why each scenario
+    that does not fit a robot does not."""
+    specs, skipped, robots = [], {}, Robots()
     for robot in ROBOTS:
         for sc in SCENARIOS:
-            why = fits(robot, sc)
+            why = fits(robot, sc, robots)
             if why is None:
                 specs.append({"robot": robot, "scenario": sc, "method": "pzcsa", "stabilizer": True})
             else:
@@ -98,7 +102,7 @@ def scenario_rows(processes: int | None) -> tuple[list[list[str]], list[str]]:
             m = results[(robot, sc)]
             rows.append(_row(robot, sc, m))
             missed += _missed(robot, sc, m)
-    return rows, missed
+    return rows, missed, skipped
 
 
 def _row(robot: str, sc: str, m: dict) -> list[str]:
@@ -206,16 +210,17 @@ def markdown_table(head: list[str], rows: list[list[str]]) -> str:
 
 def height_rows() -> list[list[str]]:
     """`height_cost` of every terrain scenario on Talos and G1 (those that fit)."""
-    rows = []
+    rows, robots = [], Robots()
     for robot in TARGET_ROBOTS:
         for sc in SCENARIOS:
-            if fits(robot, sc) is None:
+            if fits(robot, sc, robots) is None:
                 rms, worst = height_cost(robot, sc)
                 rows.append([robot, sc, fmt_mm(rms), fmt_mm(worst)])
     return rows
 
 
-def report(rows: list[list[str]], missed: list[str], rises: dict | None, wall_s: float) -> str:
+def report(rows: list[list[str]], missed: list[str], skipped: dict[tuple[str, str], str], rises: dict | None,
+           wall_s: float) -> str:
     head = ["robot", "scenario", "status", "steps", "ZMP rms", "ZMP max", "margin SS", "placement xy", "height",
             "joint at its stop"]
     out = ["# Terrain: stairs, slopes and stepping stones", "",
@@ -228,6 +233,11 @@ def report(rows: list[list[str]], missed: list[str], rises: dict | None, wall_s:
            "measured on the plan's ZMP plane (`plan.surface_heights`: the support sole's height in "
            "single support).", "", markdown_table(head, rows), "", "## Targets", ""]
     out += [f"- not met: {m}" for m in missed] or ["- all met on Talos and G1"]
+    out += ["", "## Why a scenario does not fit", "",
+            "As `humanoid-walk scenarios --robot NAME` says: a plan check (step limits, the sole on one "
+            "surface), or the whole-body IK run over the plan without the simulation finding the joints "
+            "the plan asks beyond their range (`runner.kinematic_fit`).", ""]
+    out += [f"- {robot} {sc}: {why}" for (robot, sc), why in skipped.items()] or ["- every scenario fits every robot"]
     out += ["", "## What the constant LIPM height costs", "",
             "The paper's generator plans the x/y LIPM with a constant z_c; on terrain the CoM stands z_c "
             "above the CoM base (the lower foot, blended over each step) while the ZMP plane follows the "
@@ -260,9 +270,9 @@ def main() -> int:
     ap.add_argument("--no-bisection", action="store_true")
     a = ap.parse_args()
     t0 = time.perf_counter()
-    rows, missed = scenario_rows(a.processes)
+    rows, missed, skipped = scenario_rows(a.processes)
     rises = None if a.no_bisection else bisect_rises(Path("runs/terrain-bisection"), a.processes)
-    text = report(rows, missed, rises, time.perf_counter() - t0)
+    text = report(rows, missed, skipped, rises, time.perf_counter() - t0)
     atomic_write_bytes(a.out, text.encode())
     print(text)
     return 0

@@ -2,8 +2,12 @@
 
 from __future__ import annotations
 
+import pytest
+
 from humanoid_walk.cli import main as cli
 from humanoid_walk.plan.scenarios import list_scenarios
+
+pytestmark = pytest.mark.sim  # a plan that passes its checks is followed by the whole-body IK too
 
 
 def test_scenarios_command_lists_steps_and_durations(capsys):
@@ -33,6 +37,11 @@ def test_every_scenario_is_listed_with_why_it_does_not_fit(tmp_path, capsys):
     assert rows["lateral"].split()[1] == "no"  # 0.192 m + 0.1 m x 0.835 apart
     assert "does not fit: scenario 'lateral': step 1 (left foot): lateral distance 0.275" in rows["lateral"]
     assert rows["forward"].split()[1:4] == ["yes", "16", "20.5"]  # 1 + 16 * 1.15 + 0.15 + 1 (Romeo's phases)
+    # the plan checks pass, but Romeo's ankle pitch cannot hold its soles on the slope
+    assert rows["slope-up"].split()[1] == "no"
+    assert "does not fit: the whole-body IK cannot follow its plan: whole-body IK infeasible at t = " \
+        in rows["slope-up"]
+    assert "RAnklePitch (-0.524 at lower -0.524)" in rows["slope-up"]
 
 
 def test_every_push_of_a_scenario_is_listed(tmp_path, capsys, monkeypatch):

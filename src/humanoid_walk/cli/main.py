@@ -18,7 +18,7 @@ COMMANDS = {
     "run": "simulate a humanoid (default: Talos walking forward) and record it",
     "pattern": "generate a CoM/ZMP pattern from a desired ZMP (the paper's generator)",
     "paper": "reproduce the paper's figures and tracking table in results/paper/",
-    "scenarios": "list the built-in scenarios",
+    "scenarios": "list the built-in scenarios and which fit a robot (plan checks, then the IK over each plan)",
     "robots": "list the robot descriptions",
     "view": "open one or several runs' recordings in the Rerun viewer (--web: in a browser)",
     "bench": "measure the cost of each stage per control tick",

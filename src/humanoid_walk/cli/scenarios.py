@@ -1,7 +1,8 @@
 """`humanoid-walk scenarios [--robot NAME]`: the built-in scenarios, as planned for a robot.
 
 Every scenario is listed, each with whether its plan fits the robot and, when not, why (the
-limit check's message), so one scenario out of reach does not hide the others.
+plan check's message, or the joints the whole-body IK found at their limits on the plan:
+`runner.kinematic_fit`), so one scenario out of reach does not hide the others.
 """
 
 from __future__ import annotations
@@ -21,14 +22,21 @@ def main(args: argparse.Namespace) -> int:
     from humanoid_walk.plan.scenarios import list_scenarios, load_scenario
     from humanoid_walk.robot.body_size import REFERENCE_ROBOT, size_ratio
     from humanoid_walk.robot.description import load_robot
+    from humanoid_walk.runner.kinematic_fit import kinematic_misfit
+    from humanoid_walk.runner.one_run import Robots
 
     robot = load_robot(args.robot)
+    robots = Robots()
     rows = []
     for name, description in list_scenarios():
         try:
             sc = load_scenario(name, robot)
         except UserError as exc:
             rows.append((name, "no", "-", "-", f"does not fit: {exc}"))
+            continue
+        why = kinematic_misfit(args.robot, sc, robots)
+        if why is not None:
+            rows.append((name, "no", "-", "-", f"does not fit: {why}"))
             continue
         extra = f", replans at {', '.join(f'{t:g} s' for t, _ in sc.replans)}" if sc.replans else ""
         extra += "".join(f", push {p.describe()} at {p.time_s:g} s" for p in sc.pushes)
