@@ -25,6 +25,21 @@ def test_generator_lengths_scale_and_clip():
     assert curve["generator"]["radius_m"] == pytest.approx(0.5)
 
 
+def test_a_staircase_scales_its_lengths_and_clips_its_tread_and_rise_to_the_robots_step():
+    """SMALL's longest step is 0.12 m and its highest 0.113 m (a quarter of 0.45 m): half of
+    Talos's 0.30 m tread is 0.15 m, clipped; half of a 0.3 m rise is 0.15 m, clipped with its sign."""
+    half = Scaling(0.5, SMALL, TALOS)
+    terrain = {"stairs": [{"start_x_m": 0.45, "rise_m": -0.3, "tread_m": 0.30, "count": 6, "landing_m": 1.0},
+                          {"start_x_m": 3.0, "rise_m": 0.1, "tread_m": 0.2, "count": 2}],
+               "slope": [{"start_x_m": 1.0, "length_m": 2.0, "angle_deg": 10.0}]}
+    out = scale_scenario({"terrain": terrain}, half)["terrain"]
+    steep, shallow = out["stairs"]
+    assert (steep["tread_m"], steep["rise_m"]) == pytest.approx((0.12, -0.113))
+    assert (steep["start_x_m"], steep["landing_m"], steep["count"]) == pytest.approx((0.225, 0.5, 6))
+    assert (shallow["tread_m"], shallow["rise_m"]) == pytest.approx((0.1, 0.05))  # within both: scaled only
+    assert out["slope"] == [{"start_x_m": 0.5, "length_m": 1.0, "angle_deg": 10.0}]
+
+
 def test_explicit_steps_scale_about_the_robots_foot_line_and_phases_become_the_robots():
     slow = Scaling(0.5, WalkParams(**{**SMALL.__dict__, "single_support_s": 0.9, "double_support_s": 0.1}), TALOS)
     data = {"single_support_s": 0.7, "double_support_s": 0.1, "start_hold_s": 1.0,

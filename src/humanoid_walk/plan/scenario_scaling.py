@@ -10,7 +10,9 @@ clipped to the robot's `step_length_max_m` and spacings to its width limits, so 
 whenever the scenario's shape does. Phase times the file gives as single numbers (Talos's) become
 the robot's own, and replan times move with them so that a replan comes at the same step; phase
 times given per step (a scenario about timing) are kept. A `[terrain]`'s lengths (positions,
-rises, treads, sizes, heights) are scaled by the same ratio, its angles and counts kept.
+rises, treads, sizes, heights) are scaled by the same ratio, its angles and counts kept; like the
+step lengths, a staircase's tread is then clipped to `step_length_max_m` (a foot per tread steps
+one tread) and its rise to `step_height_max_m`.
 """
 
 from __future__ import annotations
@@ -103,7 +105,7 @@ def scale_scenario(data: dict, scaling: Scaling) -> dict:
     if isinstance(out.get("replan"), list):
         out["replan"] = [_scaled_replan(r, out, scaling) if isinstance(r, dict) else r for r in out["replan"]]
     if isinstance(out.get("terrain"), dict):
-        out["terrain"] = _scaled_terrain(out["terrain"], scaling.ratio)
+        out["terrain"] = _clipped_stairs(_scaled_terrain(out["terrain"], scaling.ratio), scaling.walk)
     return out
 
 
@@ -116,6 +118,29 @@ def _scaled_terrain(terrain: dict, ratio: float) -> dict:
         return {k: (_each(v, lambda x: x * ratio if isinstance(x, (int, float)) and not isinstance(x, bool) else x)
                     if k.endswith("_m") else v) for k, v in element.items()}
     return {kind: [scaled(e) for e in items] if isinstance(items, list) else items for kind, items in terrain.items()}
+
+
+def _clipped_stairs(terrain: dict, walk: WalkParams) -> dict:
+    """The scaled terrain with each staircase's tread within the robot's longest step and its rise
+    within its highest (the sign of a rise kept: negative is down)."""
+    stairs = terrain.get("stairs")
+    if not isinstance(stairs, list):
+        return terrain
+    def clipped(st: Any) -> Any:
+        if not isinstance(st, dict):
+            return st
+        out = dict(st)
+        tread, rise = out.get("tread_m"), out.get("rise_m")
+        if _is_number(tread):
+            out["tread_m"] = min(tread, walk.step_length_max_m)
+        if _is_number(rise) and walk.step_height_max_m is not None and abs(rise) > walk.step_height_max_m:
+            out["rise_m"] = walk.step_height_max_m if rise > 0 else -walk.step_height_max_m
+        return out
+    return {**terrain, "stairs": [clipped(st) for st in stairs]}
+
+
+def _is_number(v: Any) -> bool:
+    return isinstance(v, (int, float)) and not isinstance(v, bool)
 
 
 def _scaled_replan(replan: dict, data: dict, scaling: Scaling) -> dict:
