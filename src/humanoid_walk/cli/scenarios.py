@@ -8,6 +8,7 @@ plan check's message, or the joints the whole-body IK found at their limits on t
 from __future__ import annotations
 
 import argparse
+import sys
 
 from humanoid_walk.config import RunConfig
 
@@ -28,6 +29,8 @@ def main(args: argparse.Namespace) -> int:
     robot = load_robot(args.robot)
     robots = Robots()
     rows = []
+    print(f"checking each plan on {robot.name}: its limits, then the whole-body IK over it (about a second each)",
+          file=sys.stderr)
     for name, description in list_scenarios():
         try:
             sc = load_scenario(name, robot)
