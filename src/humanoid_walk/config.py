@@ -297,8 +297,8 @@ class SteppingConfig:
 
     It closes the loop with the stabilizer's and acts only when the stabilizer is on. Off by
     default: it leaves every unpushed walk as it is, and on Talos it survives pushes that fell
-    the robot on its fixed footsteps, but on G1 it also falls at some pushes survived without it
-    (results/push_map.md); turn it on with `--stepping on` or `[stepping] enabled = true`."""
+    the robot on its fixed footsteps, but on G1, Romeo and iCub it also falls at some pushes
+    survived without it (results/push_map.md); turn it on with `--stepping on` or `[stepping] enabled = true`."""
 
     enabled: bool = False
     """Footstep adaptation on (`--stepping on`); it acts only with the stabilizer on."""

@@ -25,7 +25,7 @@ new steps go to the pattern generator through the same replanning as the paper's
 of footsteps (its Fig. 10), and the swing is re-aimed in flight from its current state
 (`plan.retarget.RetargetedSwing`). The step's timing is kept: landing earlier when the limits
 cut the move short (after Khadiv et al.'s step timing adaptation, IEEE T-RO 2020) was tried and
-raised no push survived. What it does on Talos and G1: results/push_map.md.
+raised no push survived. What it does on the four shipped robots: results/push_map.md.
 """
 
 from __future__ import annotations
