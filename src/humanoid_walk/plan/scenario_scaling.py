@@ -115,8 +115,8 @@ def _scaled_terrain(terrain: dict, ratio: float) -> dict:
     def scaled(element: Any) -> Any:
         if not isinstance(element, dict):
             return element  # malformed: the terrain reader reports it
-        return {k: (_each(v, lambda x: x * ratio if isinstance(x, (int, float)) and not isinstance(x, bool) else x)
-                    if k.endswith("_m") else v) for k, v in element.items()}
+        return {k: (_each(v, lambda x: x * ratio if _is_number(x) else x) if k.endswith("_m") else v)
+                for k, v in element.items()}
     return {kind: [scaled(e) for e in items] if isinstance(items, list) else items for kind, items in terrain.items()}
 
 
