@@ -23,7 +23,7 @@ from pathlib import Path
 import numpy as np
 
 from humanoid_walk.control.dynamics_filter import multibody_zmp_excess
-from humanoid_walk.errors import UserError, run_script
+from humanoid_walk.errors import run_script
 from humanoid_walk.experiments.grid import run_grid
 from humanoid_walk.experiments.tables import fmt_mm
 from humanoid_walk.output.files import atomic_write_bytes
@@ -32,7 +32,7 @@ from humanoid_walk.pattern.offline import generate
 from humanoid_walk.plan.plan_state import PlanState
 from humanoid_walk.plan.scenarios import load_scenario
 from humanoid_walk.robot.description import load_robot
-from humanoid_walk.runner.kinematic_fit import kinematic_misfit
+from humanoid_walk.runner.kinematic_fit import scenario_fit
 from humanoid_walk.runner.one_run import Robots
 
 SCENARIOS = ("stairs-up", "stairs-down", "stairs-tall", "slope-up", "slope-down", "stepping-stones")
@@ -70,13 +70,9 @@ RISE_LOW_M, RISE_HIGH_M, BISECTION_STEPS = 0.05, 0.20, 4
 
 
 def fits(robot: str, scenario: str, robots: Robots) -> str | None:
-    """None when the scenario's plan fits the robot, else why not (the plan check's message, or
-    the joints at their limits on the plan: `runner.kinematic_fit`), as `scenarios --robot` says."""
-    try:
-        sc = load_scenario(scenario, load_robot(robot))
-    except UserError as exc:
-        return str(exc)
-    return kinematic_misfit(robot, sc, robots)
+    """None when the scenario's plan fits the robot, else why not, as `scenarios --robot` says
+    (`runner.kinematic_fit.scenario_fit`: the plan check, then the IK over the plan)."""
+    return scenario_fit(scenario, robot, load_robot(robot), robots)[1]
 
 
 def scenario_rows(processes: int | None) -> tuple[list[list[str]], list[str], dict[tuple[str, str], str]]:
@@ -208,12 +204,12 @@ def markdown_table(head: list[str], rows: list[list[str]]) -> str:
     return "\n".join(lines + ["| " + " | ".join(r) + " |" for r in rows])
 
 
-def height_rows() -> list[list[str]]:
-    """`height_cost` of every terrain scenario on Talos and G1 (those that fit)."""
-    rows, robots = [], Robots()
+def height_rows(skipped: dict[tuple[str, str], str]) -> list[list[str]]:
+    """`height_cost` of every terrain scenario on Talos and G1 but those `skipped` (that do not fit)."""
+    rows = []
     for robot in TARGET_ROBOTS:
         for sc in SCENARIOS:
-            if fits(robot, sc, robots) is None:
+            if (robot, sc) not in skipped:
                 rms, worst = height_cost(robot, sc)
                 rows.append([robot, sc, fmt_mm(rms), fmt_mm(worst)])
     return rows
@@ -248,7 +244,7 @@ def report(rows: list[list[str]], missed: list[str], skipped: dict[tuple[str, st
             "the dynamics filter (the stabilizer's feedforward, on by default) computes its multibody ZMP "
             "with the CoM's height above the same plane, so its correction of the CoM takes this part out "
             "with the rest of its excess.", "",
-            markdown_table(["robot", "scenario", "rms", "max"], height_rows())]
+            markdown_table(["robot", "scenario", "rms", "max"], height_rows(skipped))]
     if rises is not None:
         out += ["", "## The largest stair rise Talos climbs (4 risers; bisection)", "",
                 "Step-over on 0.30 m treads at 1.4 s single support, step-to on 0.26 m treads at 1.2 s "

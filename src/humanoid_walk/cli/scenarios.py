@@ -19,11 +19,10 @@ def add_arguments(parser: argparse.ArgumentParser) -> None:
 
 
 def main(args: argparse.Namespace) -> int:
-    from humanoid_walk.errors import UserError
-    from humanoid_walk.plan.scenarios import list_scenarios, load_scenario
+    from humanoid_walk.plan.scenarios import list_scenarios
     from humanoid_walk.robot.body_size import REFERENCE_ROBOT, size_ratio
     from humanoid_walk.robot.description import load_robot
-    from humanoid_walk.runner.kinematic_fit import kinematic_misfit
+    from humanoid_walk.runner.kinematic_fit import scenario_fit
     from humanoid_walk.runner.one_run import Robots
 
     robot = load_robot(args.robot)
@@ -32,13 +31,8 @@ def main(args: argparse.Namespace) -> int:
     print(f"checking each plan on {robot.name}: its limits, then the whole-body IK over it (about a second each)",
           file=sys.stderr)
     for name, description in list_scenarios():
-        try:
-            sc = load_scenario(name, robot)
-        except UserError as exc:
-            rows.append((name, "no", "-", "-", f"does not fit: {exc}"))
-            continue
-        why = kinematic_misfit(args.robot, sc, robots)
-        if why is not None:
+        sc, why = scenario_fit(name, args.robot, robot, robots)
+        if sc is None:
             rows.append((name, "no", "-", "-", f"does not fit: {why}"))
             continue
         extra = f", replans at {', '.join(f'{t:g} s' for t, _ in sc.replans)}" if sc.replans else ""

@@ -21,7 +21,24 @@ from humanoid_walk.errors import RunFailed
 
 if TYPE_CHECKING:
     from humanoid_walk.plan.scenarios import Scenario
+    from humanoid_walk.robot.description import RobotDescription
     from humanoid_walk.runner.one_run import Robots
+
+
+def scenario_fit(name: str, robot: str, desc: RobotDescription,
+                 robots: Robots) -> tuple[Scenario | None, str | None]:
+    """(the scenario `name` as planned for `robot`, None) when it fits, else (None, why not): the
+    plan check's message (`plan.scenarios.load_scenario`), or the IK's (`kinematic_misfit`).
+    `desc` is `robot`'s description, loaded once by the caller."""
+    from humanoid_walk.errors import UserError
+    from humanoid_walk.plan.scenarios import load_scenario
+
+    try:
+        sc = load_scenario(name, desc)
+    except UserError as exc:
+        return None, str(exc)
+    why = kinematic_misfit(robot, sc, robots)
+    return (sc, None) if why is None else (None, why)
 
 
 def kinematic_misfit(robot: str, scenario: Scenario, robots: Robots) -> str | None:
